@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(skateproof VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Verification suite for Morin & Samson, Feedback control of a motorized skateboard (IEEE TAC 2018)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SKATEPROOF_BUILD_TESTS "Build the Catch2 tests" ON)
+option(SKATEPROOF_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+set(SKATEPROOF_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
+
+# Soundness: interval code changes the rounding mode at run time, so the optimiser
+# must not fold or reorder floating-point operations across it (-frounding-math), and
+# must not contract a*b+c into one FMA (-ffp-contract=off). Never -ffast-math/-Ofast.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -frounding-math -ffp-contract=off)
+if(SKATEPROOF_SANITIZE)
+  list(JOIN SKATEPROOF_SANITIZE "," _san)
+  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${_san})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+find_package(tomlplusplus REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 QUIET)
+find_package(nlohmann_json 3 REQUIRED)
+
+include(GNUInstallDirs)
+add_subdirectory(src)
+
+if(SKATEPROOF_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/checks/CMakeLists.txt)
+    add_subdirectory(checks)
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/proofs/CMakeLists.txt)
+    add_subdirectory(proofs)
+  endif()
+endif()
+
+# Exported package: find_package(skateproof) gives skateproof::<layer> targets.
+include(CMakePackageConfigHelpers)
+install(EXPORT skateproofTargets NAMESPACE skateproof:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
+configure_package_config_file(cmake/skateproofConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/skateproofConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skateproof FILES_MATCHING PATTERN "*.hpp")

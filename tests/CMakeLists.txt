@@ -1,0 +1,19 @@
+# Catch2 tests, one executable per layer folder, registered with CTest.
+add_library(skateproof_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(skateproof_catch_main PUBLIC Catch2::Catch2)
+target_include_directories(skateproof_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# skateproof_test(NAME SOURCES ... LIBS ... [LABELS ...]) adds one test executable.
+function(skateproof_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE skateproof_catch_main ${T_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS "${T_LABELS}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(layer scalar lie transverse model reference control certify checker sim io cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
