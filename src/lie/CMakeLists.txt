@@ -1,0 +1,1 @@
+skateproof_layer(lie DEPS Eigen3::Eigen)

@@ -1,0 +1,1 @@
+skateproof_layer(model SOURCES params.cpp DEPS tomlplusplus::tomlplusplus)

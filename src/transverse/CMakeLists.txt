@@ -1,0 +1,1 @@
+skateproof_layer(transverse SOURCES instantiate.cpp DEPS skateproof::lie)

@@ -1,0 +1,78 @@
+#pragma once
+/// Sec. IV.B, control of the first subsystem (11): pose error g̃, p_g (14), z_g (15), A_g (17),
+/// H_g and H̄_g (18)–(19), B_g and q_g (21). Templated on the scalar.
+#include "lie/se2.hpp"
+#include "transverse/transverse.hpp"
+
+namespace skateproof {
+
+/// g̃ = g_r⁻¹ • g (after (12)).
+template <typename T>
+Vec3<T> pose_error(const Vec3<T>& g_r, const Vec3<T>& g) {
+  return se2_compose(se2_inverse(g_r), g);
+}
+
+/// Eq. (14): p_g(g̃, t) = −u_r + (g̃2 u_r3, −g̃1 u_r3, 0).
+template <typename T>
+Vec3<T> p_g(const Vec3<T>& g_tilde, const Vec3<T>& u_r) {
+  return Vec3<T>(-u_r(0) + g_tilde(1) * u_r(2), -u_r(1) - g_tilde(0) * u_r(2), -u_r(2));
+}
+
+/// Eq. (15): z_g = g̃ • f_g⁻¹.
+template <typename T>
+Vec3<T> z_g(const Vec3<T>& g_tilde, const Vec3<T>& f_g) {
+  return se2_compose(g_tilde, se2_inverse(f_g));
+}
+
+/// Eq. (17).
+template <typename T>
+Mat3<T> A_g(const Vec3<T>& f_g) {
+  Mat3<T> a = Mat3<T>::Identity();
+  a(0, 2) = f_g(1);
+  a(1, 2) = -f_g(0);
+  return a;
+}
+
+/// Eq. (18), rebuilt from (13) and (15) because the OCR garbles it: column 1 is
+/// (cos f_g3, sin f_g3, x4), columns 2–3 are −∂f_g/∂α (row i holds −∂f_gi/∂α; the OCR shows
+/// rows 1 and 2 swapped). Confirmed by differentiating z_g along random motions
+/// (tests/transverse/first_subsystem_test.cpp, "(16)").
+template <typename T>
+Mat3<T> H_g(const T& x4, const Vec3<T>& f_g, const Mat32<T>& df_g_dalpha) {
+  using std::cos;
+  using std::sin;
+  Mat3<T> h;
+  h(0, 0) = cos(f_g(2));
+  h(1, 0) = sin(f_g(2));
+  h(2, 0) = x4;
+  h.template rightCols<2>() = -df_g_dalpha;
+  return h;
+}
+
+/// Eq. (19): H̄_g(α, t) = H_g(x4*(α, t), α, t).
+template <typename T>
+Mat3<T> H_g_bar(const TransverseValue<T>& tv) {
+  return H_g(tv.x4_star, tv.f_g, tv.df_g_dalpha);
+}
+
+/// det H̄_g(α, η̄_r): the quantity hypothesis 1 of Prop. 4.1 bounds away from zero.
+template <typename T>
+T det_H_g_bar(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  return det3(H_g_bar(transverse(p, a1, a2, eta)));
+}
+
+/// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.
+template <typename T>
+Mat3<T> B_g(const Vec3<T>& zg, const TransverseValue<T>& tv) {
+  return rot_bar(zg(2)) * A_g(tv.f_g) * H_g_bar(tv);
+}
+
+/// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r.
+template <typename T>
+Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot,
+            const Vec3<T>& pg) {
+  const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
+  return rot_bar(zg(2)) * A_g(tv.f_g) * (-df_dt + rot_bar(T(-zg(2))) * pg);
+}
+
+}  // namespace skateproof

@@ -1,0 +1,157 @@
+// Analytic derivatives of (35)–(37), (39) against forward-mode autodiff at special and seeded
+// random points; det H_ξ = ε5ε6/2; z_g = e ⟺ g̃ = f_g and z_ξ = 0 ⟺ ξ = h.
+#include <catch2/catch.hpp>
+#include <Eigen/LU>
+#include <random>
+
+#include "scalar/autodiff.hpp"
+#include "support/tolerances.hpp"
+#include "transverse/first_subsystem.hpp"
+#include "transverse/second_subsystem.hpp"
+#include "transverse/transverse.hpp"
+
+using namespace skateproof;
+using skateproof::test::close;
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+struct Point {
+  FcParams<double> p;
+  double a1, a2, eta;
+};
+
+// Special points (α components at 0, π/2, π, 3π/2) for the paper's set, both μ and signs,
+// then seeded random parameter sets and points.
+std::vector<Point> points() {
+  std::vector<Point> v;
+  const double special[] = {0.0, kPi / 2, kPi, 3 * kPi / 2};
+  for (double mu : {0.0, 1.0})
+    for (double s : {1.0, -1.0})
+      for (double a1 : special)
+        for (double a2 : special)
+          for (double eta : {-1.0, 0.0, 0.7})
+            v.push_back({{0.15 * s, 2.0, 0.8 * s, 0.64, mu}, a1, a2, eta});
+  std::mt19937_64 rng(37);
+  std::uniform_real_distribution<double> ua(0.0, 2 * kPi), ue(-1.5, 1.5), up(0.05, 2.5);
+  for (int i = 0; i < 200; ++i) {
+    const double mu = (i % 2) ? 1.0 : 0.0;
+    v.push_back({{ue(rng), up(rng), ue(rng), up(rng), mu}, ua(rng), ua(rng), ue(rng)});
+  }
+  return v;
+}
+
+using AD3 = AD<3, double>;
+
+FcParams<AD3> lift(const FcParams<double>& p) {
+  return {AD3(p.eps1), AD3(p.eps2), AD3(p.eps3), AD3(p.eps4), AD3(p.mu)};
+}
+
+}  // namespace
+
+TEST_CASE("∂f_c/∂α of (37) matches autodiff", "[transverse]") {
+  for (const auto& pt : points()) {
+    const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1);
+    const Vec4<AD3> f = f_c(lift(pt.p), a1, a2);
+    const Mat42<double> d = df_c_dalpha(pt.p, pt.a1, pt.a2);
+    const Vec4<double> fd = f_c(pt.p, pt.a1, pt.a2);
+    for (int i = 0; i < 4; ++i) {
+      CHECK(close(f(i).value(), fd(i)));  // cross-scalar: value part equals the double result
+      CHECK(close(d(i, 0), f(i).derivatives()(0)));
+      CHECK(close(d(i, 1), f(i).derivatives()(1)));
+    }
+  }
+}
+
+TEST_CASE("∂Ψ/∂f_c and ∂Ψ/∂η̄ of (36) match autodiff", "[transverse]") {
+  using AD5 = AD<5, double>;
+  for (const auto& pt : points()) {
+    const Vec4<double> fc = f_c(pt.p, pt.a1, pt.a2);
+    Vec4<AD5> fca;
+    for (int i = 0; i < 4; ++i) fca(i) = ad_variable<5, double>(fc(i), i);
+    const AD5 eta = ad_variable<5, double>(pt.eta, 4);
+    const Vec4<AD5> r = Psi(fca, eta);
+    const Mat4<double> j = dPsi_dfc(fc, pt.eta);
+    const Vec4<double> je = dPsi_deta(fc, pt.eta);
+    for (int i = 0; i < 4; ++i) {
+      for (int k = 0; k < 4; ++k) CHECK(close(j(i, k), r(i).derivatives()(k)));
+      CHECK(close(je(i), r(i).derivatives()(4)));
+    }
+  }
+}
+
+TEST_CASE("transverse(): chain rule for f_g and x4* matches autodiff of (35)", "[transverse]") {
+  for (const auto& pt : points()) {
+    const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1),
+              eta = ad_variable<3, double>(pt.eta, 2);
+    const Vec4<AD3> f = Psi(f_c(lift(pt.p), a1, a2), eta);
+    const TransverseValue<double> tv = transverse(pt.p, pt.a1, pt.a2, pt.eta);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(close(tv.f_g(i), f(i).value()));
+      CHECK(close(tv.df_g_dalpha(i, 0), f(i).derivatives()(0)));
+      CHECK(close(tv.df_g_dalpha(i, 1), f(i).derivatives()(1)));
+      CHECK(close(tv.df_g_deta(i), f(i).derivatives()(2)));
+    }
+    const AD3 x4 = f(3) + eta;  // x4* = f4 + η̄_r
+    CHECK(close(tv.x4_star, x4.value()));
+    CHECK(close(tv.dx4_dalpha(0), x4.derivatives()(0)));
+    CHECK(close(tv.dx4_dalpha(1), x4.derivatives()(1)));
+    CHECK(close(tv.dx4_deta, x4.derivatives()(2)));
+  }
+}
+
+TEST_CASE("h (39): dh/dβ matches autodiff and det H_ξ = ε5ε6/2", "[transverse]") {
+  std::mt19937_64 rng(39);
+  std::uniform_real_distribution<double> ub(-10.0, 10.0), ue(-2.0, 2.0);
+  for (int i = 0; i < 500; ++i) {
+    const HParams<double> hp{ue(rng), ue(rng)};
+    const double beta = (i < 4) ? i * kPi / 2 : ub(rng);
+    const AD<1, double> b = ad_variable<1, double>(beta, 0);
+    const Vec3<AD<1, double>> ha =
+        h_fn(HParams<AD<1, double>>{AD<1, double>(hp.eps5), AD<1, double>(hp.eps6)}, b);
+    const Vec3<double> dh = dh_dbeta(hp, beta);
+    for (int k = 0; k < 3; ++k) CHECK(close(dh(k), ha(k).derivatives()(0)));
+    const double det = det3(H_xi(h_fn(hp, beta), dh));
+    CHECK(close(det, hp.eps5 * hp.eps6 / 2));
+  }
+}
+
+TEST_CASE("det3 agrees with Eigen's LU determinant", "[transverse]") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int i = 0; i < 200; ++i) {
+    Mat3<double> m;
+    for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = u(rng);
+    CHECK(close(det3(m), m.determinant(), 1e-12, 1e-12));
+  }
+}
+
+TEST_CASE("z_g = e iff g̃ = f_g (15); z_ξ = 0 iff ξ = h (30)", "[transverse]") {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3<double> f(u(rng), u(rng), u(rng)), g(u(rng), u(rng), u(rng));
+    const Vec3<double> z0 = z_g(f, f);
+    for (int k = 0; k < 3; ++k) CHECK(std::fabs(z0(k)) <= 1e-15);
+    // z_g • f_g = g̃, so z_g determines g̃: z_g = e forces g̃ = f_g.
+    const Vec3<double> back = se2_compose(z_g(g, f), f);
+    for (int k = 0; k < 3; ++k) CHECK(close(back(k), g(k)));
+    const Vec3<double> zx0 = z_xi(f, f);
+    for (int k = 0; k < 3; ++k) CHECK(std::fabs(zx0(k)) <= 1e-15);
+    const Vec3<double> backx = chained_compose(z_xi(g, f), f);
+    for (int k = 0; k < 3; ++k) CHECK(close(backx(k), g(k)));
+  }
+}
+
+TEST_CASE("(27): ξ = (x̃4, x̃5 − x4* x̃6, x̃6)", "[transverse]") {
+  std::mt19937_64 rng(27);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3<double> x(u(rng), u(rng), u(rng)), xs(u(rng), u(rng), u(rng));
+    const Vec3<double> v = xi(x, xs);
+    CHECK(close(v(0), x(0) - xs(0)));
+    CHECK(close(v(1), (x(1) - xs(1)) - xs(0) * (x(2) - xs(2))));
+    CHECK(close(v(2), x(2) - xs(2)));
+  }
+}
