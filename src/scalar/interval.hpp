@@ -1,0 +1,164 @@
+// Rigorous interval scalar for the certifier: Boost.Numeric.Interval<double> with
+// directed rounding and proven elementary functions (issue 3, part 1).
+#pragma once
+
+// Only the Boost sub-headers we need: boost/numeric/interval.hpp would pull in
+// transc.hpp, whose sin/cos/atan rely on glibc honouring the rounding mode, which it
+// does not (its enclosures miss the true value).
+#include <boost/numeric/interval/interval.hpp>
+#include <boost/numeric/interval/rounding.hpp>
+#include <boost/numeric/interval/rounded_arith.hpp>
+#include <boost/numeric/interval/hw_rounding.hpp>
+#include <boost/numeric/interval/checking.hpp>
+#include <boost/numeric/interval/policies.hpp>
+#include <boost/numeric/interval/arith.hpp>
+#include <boost/numeric/interval/arith2.hpp>
+#include <boost/numeric/interval/utility.hpp>
+#include <boost/numeric/interval/compare/explicit.hpp>
+
+#include <cmath>
+
+namespace skateproof {
+
+namespace bni = boost::numeric::interval_lib;
+
+#if defined(__x86_64__) && defined(__SSE2__)
+/// Rounding control for SSE doubles: reads and writes MXCSR only. glibc's fesetround
+/// also reloads the x87 control word and costs about 25 ns here, which doubled the cost
+/// of every interval operation (bench_interval). Doubles never use the x87 unit on
+/// x86-64. Ordering: the asm statements are volatile with a memory clobber, and
+/// Boost's force_rounding passes every result through a volatile, so no rounded
+/// operation can move across a mode switch.
+struct SseRoundingControl {
+  using rounding_mode = unsigned int;
+  static void set_rounding_mode(rounding_mode mode) {
+    __asm__ __volatile__("ldmxcsr %0" : : "m"(mode) : "memory");
+  }
+  static void get_rounding_mode(rounding_mode& mode) {
+    __asm__ __volatile__("stmxcsr %0" : "=m"(mode) : : "memory");
+  }
+  static void downward() { set_rounding_bits(0x2000u); }
+  static void upward() { set_rounding_bits(0x4000u); }
+  static void to_nearest() { set_rounding_bits(0x0000u); }
+  static void toward_zero() { set_rounding_bits(0x6000u); }
+  static double to_int(const double& x) { return std::nearbyint(x); }  // current mode
+  static double force_rounding(const double& r) {
+    volatile double r_ = r;
+    return r_;
+  }
+
+ private:
+  static void set_rounding_bits(unsigned int bits) {
+    rounding_mode mode;
+    get_rounding_mode(mode);
+    set_rounding_mode((mode & ~0x6000u) | bits);
+  }
+};
+#else
+using SseRoundingControl = bni::rounding_control<double>;
+#endif
+
+/// Rounding policy of Interval. It lives in namespace skateproof so that argument-
+/// dependent lookup finds skateproof::sin etc. for Interval (the namespaces of template
+/// arguments are associated namespaces). rounded_arith_opp keeps the rounding mode
+/// upward and obtains downward results by negation; save_state sets the mode at the
+/// start of every operation and restores the caller's mode at the end, so code outside
+/// interval operations always runs in round-to-nearest. bench_interval measures opp
+/// against rounded_arith_std: opp is faster (one mode switch instead of two); both are
+/// sound.
+struct IntervalRounding
+    : bni::save_state<bni::rounded_arith_opp<double, SseRoundingControl>> {};
+
+/// Checking policy: creating an empty interval (sqrt of a certainly negative interval,
+/// division by [0,0], lower > upper) or an interval from NaN throws instead of
+/// propagating a silent NaN bound into a certificate.
+struct IntervalChecking
+    : bni::checking_no_empty<double, bni::checking_catch_nan<double>> {};
+
+/// The certifier's scalar.
+using Interval =
+    boost::numeric::interval<double, bni::policies<IntervalRounding, IntervalChecking>>;
+
+// Comparison operators between intervals are deliberately absent (deleted): Boost's
+// defaults throw when the answer is undecided, and a silently "certain" operator<
+// would make std::max, Eigen pivoting and the like return non-enclosures. Formula code
+// states what it means with Boost's explicit comparisons: cerlt/cerle/cergt/cerge
+// (certainly) and poslt/posle/posgt/posge (possibly), found by ADL.
+bool operator<(const Interval&, const Interval&) = delete;
+bool operator<=(const Interval&, const Interval&) = delete;
+bool operator>(const Interval&, const Interval&) = delete;
+bool operator>=(const Interval&, const Interval&) = delete;
+bool operator==(const Interval&, const Interval&) = delete;
+bool operator!=(const Interval&, const Interval&) = delete;
+bool operator<(const Interval&, double) = delete;
+bool operator<=(const Interval&, double) = delete;
+bool operator>(const Interval&, double) = delete;
+bool operator>=(const Interval&, double) = delete;
+bool operator==(const Interval&, double) = delete;
+bool operator!=(const Interval&, double) = delete;
+bool operator<(double, const Interval&) = delete;
+bool operator<=(double, const Interval&) = delete;
+bool operator>(double, const Interval&) = delete;
+bool operator>=(double, const Interval&) = delete;
+bool operator==(double, const Interval&) = delete;
+bool operator!=(double, const Interval&) = delete;
+
+// ---- Constants: enclosures computed with MPFR from exact integers, never literals.
+
+/// Enclosure of π, [RNDD(π), RNDU(π)] at 53 bits (one ulp wide).
+Interval interval_pi();
+/// Enclosure of 2π (exact doubling of interval_pi()).
+Interval interval_two_pi();
+/// Enclosure of π/2 (exact halving of interval_pi()).
+Interval interval_half_pi();
+/// Enclosure of the rational p/q, [RNDD(p/q), RNDU(p/q)]; throws
+/// std::invalid_argument if q == 0.
+Interval interval_ratio(long p, long q);
+
+// ---- Elementary functions, found by ADL. Each returns an enclosure of the exact
+// image of its argument interval (for sqrt and pow_three_halves: of the argument's
+// intersection with [0, +inf); a certainly negative argument throws).
+
+/// sin over any interval: endpoint enclosures from a proven Taylor evaluation (|x| <=
+/// 2^20) or MPFR, plus ±1 when the interval may contain an extremum.
+Interval sin(const Interval& x);
+/// cos over any interval, as sin.
+Interval cos(const Interval& x);
+/// atan over any interval (monotone; endpoint enclosures proven as for sin).
+Interval atan(const Interval& x);
+/// tanh over any interval (monotone; endpoints from MPFR, about 2 µs per call).
+Interval tanh(const Interval& x);
+/// sqrt: IEEE sqrt is correctly rounded in every rounding mode, so Boost's sqrt
+/// under IntervalRounding is a proven enclosure (tested against MPFR).
+Interval sqrt(const Interval& x);
+/// x², tight for intervals containing 0 (unlike x*x).
+Interval sqr(const Interval& x);
+/// x^(3/2) = x·sqrt(x), monotone on [0, +inf).
+Interval pow_three_halves(const Interval& x);
+/// x^(3/2) for double: the same formula, so templated code can call it for any T.
+inline double pow_three_halves(double x) { return x * std::sqrt(x); }
+/// sqr for double, for templated code.
+inline double sqr(double x) { return x * x; }
+
+/// Checks at run time that directed rounding works (1/3, sqrt 2 and an inexact sum are
+/// bracketed strictly, verified with exact MPFR arithmetic; elementary functions bracket
+/// MPFR values; the caller's rounding mode is restored). certify refuses to run when it
+/// returns false.
+bool rounding_self_test();
+
+namespace interval_detail {
+// Point enclosures, exposed for tests and benchmarks. The *_fast variants return false
+// (leaving *out untouched) when they cannot give a tight result; they are always sound.
+bool sin_point_fast(double x, Interval* out);
+bool cos_point_fast(double x, Interval* out);
+bool atan_point_fast(double x, Interval* out);
+Interval sin_point_mpfr(double x);
+Interval cos_point_mpfr(double x);
+Interval atan_point_mpfr(double x);
+/// Point enclosures as used by sin/cos/atan (fast path, else MPFR).
+Interval sin_point(double x);
+Interval cos_point(double x);
+Interval atan_point(double x);
+}  // namespace interval_detail
+
+}  // namespace skateproof

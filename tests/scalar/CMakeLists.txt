@@ -1,0 +1,4 @@
+# Interval tests depend on hardware rounding modes: label "interval" so that a valgrind
+# pass can exclude them (ctest -LE interval); valgrind does not honour rounding modes.
+skateproof_test(scalar_test SOURCES interval_test.cpp interval_eigen_test.cpp
+                LIBS skateproof::scalar PkgConfig::MPFR LABELS interval)
