@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# The main job: set up, build, and certify the paper's parameter set (Sec. V).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh build
+exec ./build/src/cli/skateproof certify data/params/paper-section5.toml

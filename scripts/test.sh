@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Set up, build, run every test; then the whole suite once more under AddressSanitizer + UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+# CI builds with warnings as errors; a user's build warns but does not stop.
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
+
+bash scripts/setup.sh build -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
+(cd build && ctest -j"$jobs" --output-on-failure)
+
+# Sanitizer pass: everything but the Coq kernel checks (no C++ runs there) and the
+# benchmarks. Intervals are fine under ASan/UBSan (they keep the rounding mode; valgrind does not).
+bash scripts/setup.sh build-asan -DSKATEPROOF_SANITIZE="address;undefined" \
+  -DSKATEPROOF_BUILD_BENCHMARKS=OFF -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest -j"$jobs" --output-on-failure -LE coq)
