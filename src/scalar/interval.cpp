@@ -177,7 +177,8 @@ Fast horner(const Fast& s, const std::array<Bounds, N>& c, double rem) {
 
 // Fast enclosure of sin (phase 0) or cos (phase 1) at x, and the quadrant index
 // q = floor(x / (π/2)). Returns false when |x| > kFastLimit or when x is so close to a
-// multiple of π/2 that the reduced argument is not known to a relative 2^-45.
+// multiple of π/2 that the reduced argument is not known to 4 ulps (relative 2^-50),
+// which keeps point enclosures a few ulps wide; the MPFR path then takes over.
 bool trig_point_fast(double x, int phase, Interval* value, long* quadrant) {
   if (!(std::fabs(x) <= kFastLimit)) return false;
   const Tables& t = tables();
@@ -197,7 +198,7 @@ bool trig_point_fast(double x, int phase, Interval* value, long* quadrant) {
     return false;
   }
   const double mag = r.lower() >= 0.0 ? r.lower() : -r.upper();  // r does not contain 0
-  if (r.upper() - r.lower() > 0x1p-45 * mag) return false;
+  if (r.upper() - r.lower() > 0x1p-50 * mag) return false;
   const Fast s = square(r);
   const int m = static_cast<int>(((k % 4) + 4 + phase) % 4);  // cos x = sin(x + π/2)
   Fast v;
@@ -257,7 +258,7 @@ Interval trig(const Interval& x, int phase) {
                                   : interval_detail::cos_point_mpfr(a);
     return Interval(std::fmax(v.lower(), -1.0), std::fmin(v.upper(), 1.0));
   }
-  if (!(b - a < 6.0)) return whole;  // also infinite ends; 6 < 2π
+  if (!(b - a < 6.28)) return whole;  // also infinite ends; 6.28 < 2π
   const bool fb = trig_point_fast(b, phase, &vb, &qb);
   long m;  // qa mod 4
   long d;  // qb - qa
