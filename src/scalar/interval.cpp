@@ -16,6 +16,7 @@
 #include <array>
 #include <cfenv>
 #include <cmath>
+#include <ios>
 #include <stdexcept>
 
 namespace skateproof {
@@ -391,6 +392,13 @@ Interval pow_three_halves(const Interval& x) {
   if (x.upper() < 0.0) return boost::numeric::sqrt(x);  // empty: throws
   const Interval y(std::fmax(x.lower(), 0.0), x.upper());
   return y * boost::numeric::sqrt(y);
+}
+
+std::ostream& operator<<(std::ostream& os, const Interval& x) {
+  const std::streamsize old = os.precision(17);
+  os << '[' << x.lower() << ", " << x.upper() << ']';
+  os.precision(old);
+  return os;
 }
 
 namespace {

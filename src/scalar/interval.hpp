@@ -17,6 +17,7 @@
 #include <boost/numeric/interval/compare/explicit.hpp>
 
 #include <cmath>
+#include <ostream>
 
 namespace skateproof {
 
@@ -139,6 +140,9 @@ Interval pow_three_halves(const Interval& x);
 inline double pow_three_halves(double x) { return x * std::sqrt(x); }
 /// sqr for double, for templated code.
 inline double sqr(double x) { return x * x; }
+
+/// Prints [lower, upper] with 17 significant digits (enough to read back the doubles).
+std::ostream& operator<<(std::ostream& os, const Interval& x);
 
 /// Checks at run time that directed rounding works (1/3, sqrt 2 and an inexact sum are
 /// bracketed strictly, verified with exact MPFR arithmetic; elementary functions bracket
