@@ -162,9 +162,12 @@ TEST_CASE("AutoDiffScalar over Interval: value and derivatives enclose the truth
     for (int s = 0; s < 3; ++s) {
       const double px = pick(xi, g);
       const double py = pick(yi, g);
-      Mp X(200), Y(200), a(200), b(200), c(200), v(200), dx(200), dy(200);
+      Mp X(200), Y(200), a(200), b(200), c(200), v(200), dx(200), dy(200), p32(200), sy(200);
       mpfr_set_d(X.v, px, MPFR_RNDN);
       mpfr_set_d(Y.v, py, MPFR_RNDN);
+      mpfr_sqrt(p32.v, X.v, MPFR_RNDN);
+      mpfr_mul(p32.v, p32.v, X.v, MPFR_RNDN);  // x^(3/2)
+      mpfr_sqrt(sy.v, Y.v, MPFR_RNDN);
       // value
       mpfr_sin(a.v, X.v, MPFR_RNDN);
       mpfr_cos(b.v, Y.v, MPFR_RNDN);
@@ -172,10 +175,7 @@ TEST_CASE("AutoDiffScalar over Interval: value and derivatives enclose the truth
       mpfr_mul(c.v, X.v, Y.v, MPFR_RNDN);
       mpfr_atan(a.v, c.v, MPFR_RNDN);
       mpfr_add(v.v, v.v, a.v, MPFR_RNDN);
-      mpfr_sqrt(a.v, X.v, MPFR_RNDN);
-      mpfr_mul(a.v, a.v, X.v, MPFR_RNDN);  // x^(3/2)
-      mpfr_sqrt(b.v, Y.v, MPFR_RNDN);
-      mpfr_mul(b.v, a.v, b.v, MPFR_RNDN);
+      mpfr_mul(b.v, p32.v, sy.v, MPFR_RNDN);
       mpfr_add(v.v, v.v, b.v, MPFR_RNDN);
       if (!contains(f.value(), v.v)) ++bad;
       // 1/(1 + x²y²) into c
@@ -201,10 +201,7 @@ TEST_CASE("AutoDiffScalar over Interval: value and derivatives enclose the truth
       mpfr_neg(dy.v, dy.v, MPFR_RNDN);
       mpfr_mul(a.v, X.v, c.v, MPFR_RNDN);
       mpfr_add(dy.v, dy.v, a.v, MPFR_RNDN);
-      mpfr_sqrt(a.v, X.v, MPFR_RNDN);
-      mpfr_mul(a.v, a.v, X.v, MPFR_RNDN);
-      mpfr_sqrt(b.v, Y.v, MPFR_RNDN);
-      mpfr_div(a.v, a.v, b.v, MPFR_RNDN);
+      mpfr_div(a.v, p32.v, sy.v, MPFR_RNDN);
       mpfr_div_2ui(a.v, a.v, 1, MPFR_RNDN);
       mpfr_add(dy.v, dy.v, a.v, MPFR_RNDN);
       if (!contains(f.derivatives()(1), dy.v)) ++bad;
