@@ -1,0 +1,20 @@
+// Why the build sets -frounding-math: this file is compiled WITHOUT it (see
+// tests/scalar/CMakeLists.txt). g++ then evaluates Interval(1)/Interval(3) at compile
+// time in round-to-nearest, so both bounds become RN(1/3): a degenerate interval that
+// misses 1/3. Interval code must never be built without -frounding-math.
+#include <catch2/catch.hpp>
+
+#include "scalar/interval.hpp"
+
+TEST_CASE("without -frounding-math, constant intervals are folded unsoundly", "[interval]") {
+  const skateproof::Interval third = skateproof::Interval(1.0) / skateproof::Interval(3.0);
+  const bool degenerate = !(third.lower() < third.upper());
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__)
+  // Reproduced with g++ 12.2 at -O1 and -O2 (Debian 12).
+  CHECK(degenerate);
+#else
+  if (degenerate) WARN("this compiler folds intervals without -frounding-math");
+#endif
+  // The library itself is built with the flag: its run-time self-test still passes.
+  CHECK(skateproof::rounding_self_test());
+}
