@@ -20,7 +20,10 @@ struct NumTraits<skateproof::Interval> : GenericNumTraits<skateproof::Interval> 
   using Real = skateproof::Interval;
   using NonInteger = skateproof::Interval;
   using Nested = skateproof::Interval;
-  using Literal = skateproof::Interval;
+  // double, not Interval: Boost's unconstrained interval(const T1&) makes every type
+  // "convertible" to Interval, and Eigen promotes scalar operands of AutoDiffScalar<...
+  // Interval> matrices via this Literal (a matrix operand would be taken for a scalar).
+  using Literal = double;
   enum {
     IsComplex = 0,
     IsInteger = 0,
@@ -48,6 +51,21 @@ struct ScalarBinaryOpTraits<skateproof::Interval, double, BinaryOp> {
 template <typename BinaryOp>
 struct ScalarBinaryOpTraits<double, skateproof::Interval, BinaryOp> {
   using ReturnType = skateproof::Interval;
+};
+
+/// AutoDiffScalar over Interval (unsupported/Eigen/AutoDiff) times double, for
+/// matrices of it (`0.5 * M`): with Literal = double Eigen promotes literals to double.
+template <typename DerType>
+class AutoDiffScalar;
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>, double,
+                            BinaryOp> {
+  using ReturnType = AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>;
+};
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>,
+                            BinaryOp> {
+  using ReturnType = AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>;
 };
 
 namespace internal {

@@ -220,12 +220,28 @@ TEST_CASE("Matrix of AutoDiffScalar<Interval>: determinant and its gradient", "[
   Eigen::Matrix<AD2, 2, 2> m;
   m << cos(a), -sin(b), sin(a), cos(b);
   const AD2 d = m.determinant();
+  // Products of AD matrices, and scaling by int and double literals, compile and agree.
+  const Eigen::Matrix<AD2, 2, 2> mm = m * m.transpose();
+  const Eigen::Matrix<AD2, 2, 2> m2 = 0.5 * (m * 2) + m * 1.5;
+  // mm = m mᵀ has mm(0,0) = cos²a + sin²b; m2 = 2.5 m.
   std::mt19937_64 g(kSeed + 2);
   long bad = 0;
   for (int s = 0; s < 200; ++s) {
     Mp e(200), t(200);
     mpfr_set_d(e.v, pick(ai, g), MPFR_RNDN);
     mpfr_set_d(t.v, pick(bi, g), MPFR_RNDN);
+    {
+      Mp sa(200), sb(200);
+      mpfr_cos(sa.v, e.v, MPFR_RNDN);
+      mpfr_sqr(sa.v, sa.v, MPFR_RNDN);
+      mpfr_sin(sb.v, t.v, MPFR_RNDN);
+      mpfr_mul_d(sb.v, sb.v, -2.5, MPFR_RNDN);
+      if (!contains(m2(0, 1).value(), sb.v)) ++bad;
+      mpfr_sin(sb.v, t.v, MPFR_RNDN);
+      mpfr_sqr(sb.v, sb.v, MPFR_RNDN);
+      mpfr_add(sa.v, sa.v, sb.v, MPFR_RNDN);
+      if (!contains(mm(0, 0).value(), sa.v)) ++bad;
+    }
     mpfr_sub(e.v, e.v, t.v, MPFR_RNDN);
     mpfr_cos(t.v, e.v, MPFR_RNDN);
     if (!contains(d.value(), t.v)) ++bad;
