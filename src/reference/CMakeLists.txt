@@ -1,0 +1,1 @@
+skateproof_layer(reference SOURCES reference.cpp DEPS skateproof::lie skateproof::model tomlplusplus::tomlplusplus)

@@ -1,0 +1,2 @@
+skateproof_test(control_test SOURCES controller_test.cpp LIBS skateproof::control skateproof::sim)
+target_compile_definitions(control_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

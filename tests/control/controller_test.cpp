@@ -1,0 +1,165 @@
+// Properties of the controller of Secs. IV–V along the flows they are stated for.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "control/controller.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/scenario.hpp"
+
+namespace {
+
+using namespace skateproof;
+using A1 = AD<1, double>;
+
+// (23) and (34) are algebraic identities once ẋ* is exact: a directional derivative by
+// autodiff reproduces them to rounding. |z|² terms are O(1)–O(10²) and the expressions
+// involve B⁻¹ with det H̄_g ≥ 0.003 (μ = 1), so rounding is amplified by ≲ 10³–10⁴:
+// 1e-9 relative (with an absolute floor of 1e-9) leaves a wide margin and still catches any
+// missing term (a wrong sign or dropped ẋ* term gives O(1) relative errors).
+constexpr double kIdentityRel = 1e-9;
+constexpr double kIdentityAbs = 1e-9;
+
+Scenario section5() {
+  return load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-nominal.toml");
+}
+
+ClState<double> random_state(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ClState<double> s;
+  for (int i = 0; i < kStateDim; ++i) s(i) = u(rng);
+  s(idx::x3) *= 3;
+  s(idx::thr) *= 3;
+  s(idx::a1) *= 3.14;
+  s(idx::a2) *= 3.14;
+  s(idx::beta) *= 3.14;
+  s(idx::x5) *= 2;
+  return s;
+}
+
+ClState<A1> seeded(const ClState<double>& s, const ClState<double>& ds) {
+  ClState<A1> a;
+  for (int i = 0; i < kStateDim; ++i) a(i) = A1(s(i), Eigen::Matrix<double, 1, 1>(ds(i)));
+  return a;
+}
+
+Vec3<A1> seeded(const Vec3<double>& v, const Vec3<double>& dv) {
+  Vec3<A1> a;
+  for (int i = 0; i < 3; ++i) a(i) = A1(v(i), Eigen::Matrix<double, 1, 1>(dv(i)));
+  return a;
+}
+
+// The flow of (11) (x4 = x4*, x5 = x5*), with the reference (12) and the filters.
+ClState<double> flow_11(const ControlConfig& c, const Mode& m, const ClState<double>& s,
+                        const Vec3<double>& ur) {
+  const Step1Result<double> r = step1(c, m, s, ur);
+  ClState<double> d = drift(c, s, ur, r);
+  const double x5s = r.v_g(0);
+  d(idx::x1) = std::cos(s(idx::x3)) * x5s;
+  d(idx::x2) = std::sin(s(idx::x3)) * x5s;
+  d(idx::x3) = r.tv.x4_star * x5s;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("(23): d/dt|z_g|^2 = -2 z_g' K_g z_g along (11), for (22) and (24)", "[control]") {
+  const Scenario sc = section5();
+  std::mt19937 rng(23);
+  for (int law : {22, 24}) {
+    ControlConfig c = sc.control;
+    c.step1 = law;
+    c.K_g << 1.0, 0.2, 0.0, 0.2, 2.0, 0.1, 0.0, 0.1, 0.5;  // a non-diagonal positive definite gain
+    for (int k = 0; k < 200; ++k) {
+      const ClState<double> s = random_state(rng);
+      const double t = 40.0 * k / 200.0 + 0.013;
+      const int piece = sc.reference.piece_index(t);
+      const Vec3<double> ur = sc.reference.u_r_piece(piece, t);
+      const Vec3<double> urd = sc.reference.u_r_dot_piece(piece, t);
+      const Mode m = mode_for(c, ur(0));
+      const ClState<double> ds = flow_11(c, m, s, ur);
+      const Step1Result<A1> ra = step1(c, m, seeded(s, ds), seeded(ur, urd));
+      const A1 n2 = ra.z_g.squaredNorm();
+      Vec3<double> z;
+      for (int i = 0; i < 3; ++i) z(i) = ra.z_g(i).value();
+      const double expected = -2.0 * z.dot(c.K_g * z);
+      const double got = n2.derivatives()(0);
+      INFO("law " << law << " t " << t);
+      REQUIRE(std::fabs(got - expected) <= kIdentityAbs + kIdentityRel * std::fabs(expected));
+      if (law == 22) {
+        // (22) gives ż_g = −K_g z_g componentwise.
+        Vec3<double> zd;
+        for (int i = 0; i < 3; ++i) zd(i) = ra.z_g(i).derivatives()(0);
+        REQUIRE((zd + c.K_g * z).norm() <= kIdentityAbs + kIdentityRel * (c.K_g * z).norm());
+      }
+    }
+  }
+}
+
+TEST_CASE("(34): d/dt|z_xi|^2 = -2 z_xi' K_xi z_xi along (10), for (32) and (33)", "[control]") {
+  const Scenario sc = section5();
+  std::mt19937 rng(34);
+  for (int law : {32, 33}) {
+    for (int law1 : {22, 24}) {
+      ControlConfig c = sc.control;
+      c.step2 = law;
+      c.step1 = law1;
+      for (int k = 0; k < 200; ++k) {
+        const ClState<double> s = random_state(rng);
+        const double t = 70.0 * k / 200.0 + 0.011;
+        const int piece = sc.reference.piece_index(t);
+        const Vec3<double> ur = sc.reference.u_r_piece(piece, t);
+        const Vec3<double> urd = sc.reference.u_r_dot_piece(piece, t);
+        const Mode m = mode_for(c, ur(0));
+        const ControlEval e = evaluate_controller(c, m, ur, urd, s, Saturation::kOff);
+        Scenario s2 = sc;
+        s2.control = c;
+        const ClState<double> ds = closed_loop_state_dot(s2, e, s);  // (10), no friction
+        const Vec3<A1> z = z_xi_of_state(c, m, seeded(s, ds), seeded(ur, urd));
+        const A1 n2 = z.squaredNorm();
+        Vec3<double> zv;
+        for (int i = 0; i < 3; ++i) zv(i) = z(i).value();
+        const double expected = -2.0 * zv.dot(c.K_xi * zv);
+        INFO("laws " << law1 << "/" << law << " t " << t);
+        REQUIRE(std::fabs(n2.derivatives()(0) - expected) <=
+                kIdentityAbs + kIdentityRel * std::fabs(expected));
+      }
+    }
+  }
+}
+
+TEST_CASE("x* does not depend on the u-driven states x4, x5, x6, beta", "[control]") {
+  // The paper: ẋ5* "does not involve the control inputs u1 and u2". Full gradient by AD<16>.
+  const Scenario sc = section5();
+  std::mt19937 rng(5);
+  using A16 = AD<kStateDim, double>;
+  for (int k = 0; k < 50; ++k) {
+    const ClState<double> s = random_state(rng);
+    ClState<A16> a;
+    for (int i = 0; i < kStateDim; ++i) a(i) = ad_variable<kStateDim, double>(s(i), i);
+    const Vec3<double> ur = sc.reference.u_r(7.5);
+    Vec3<A16> ua;
+    for (int i = 0; i < 3; ++i) ua(i) = ad_constant<kStateDim, double>(ur(i));
+    const Step1Result<A16> r = step1(sc.control, mode_for(sc.control, ur(0)), a, ua);
+    const Vec3<A16> xs = r.x_star();
+    for (int j = 0; j < 3; ++j)
+      for (int i : {idx::x4, idx::x5, idx::x6, idx::beta}) REQUIRE(xs(j).derivatives()(i) == 0.0);
+    // And it does depend on the others (the seeds reach it).
+    REQUIRE(xs(1).derivatives()(idx::x1) != 0.0);
+  }
+}
+
+TEST_CASE("inverse3 and the weighted laws (24)/(33) solve z'(Bv + q) = -z'Kz", "[control]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 100; ++k) {
+    Mat3<double> B = Mat3<double>::Identity() * 2;
+    for (int i = 0; i < 9; ++i) B(i) += u(rng);
+    const Vec3<double> z(u(rng), u(rng), u(rng)), q(u(rng), u(rng), u(rng));
+    REQUIRE((inverse3(B) * B - Mat3<double>::Identity()).norm() < 1e-12 * B.norm() * inverse3(B).norm());
+    const Eigen::Matrix3d W = Eigen::Vector3d(1, 0.01, 0.01).asDiagonal();
+    const Vec3<double> r = z + q;  // K = I
+    const Vec3<double> v = tf_law<double>(true, B, z, r, W.inverse(), 0.01);
+    REQUIRE(std::fabs(z.dot(B * v + q) + z.dot(z)) < 1e-12 * (1 + z.squaredNorm() + std::fabs(z.dot(q))) * 1e3);
+  }
+}

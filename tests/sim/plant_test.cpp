@@ -1,0 +1,103 @@
+// The physical plant of Secs. II–III against the reduced model (10) and the energy balance.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "scalar/autodiff.hpp"
+#include "sim/plant.hpp"
+
+namespace {
+
+using namespace skateproof;
+
+// The physical accelerations come from a 4×4 LU solve with entries up to m = 50 and 1/l²;
+// the map (8)–(9) and (10) are a few products. Differences are rounding: 1e-10 relative to
+// the size of the derivative (floor 1e-10) is ~10⁵ ulps, far below any modelling slip.
+constexpr double kModelRel = 1e-10;
+
+const PlantParams kPaper{50.0, 0.3, 0.1, 3.0};
+
+Vec7 random_physical(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vec7 s;
+  for (int i = 0; i < 7; ++i) s(i) = 2 * u(rng);
+  s(pidx::phi) = 1.2 * u(rng);  // |φ| < π/2
+  return s;
+}
+
+// d/dt of the map (8)–(9) along the physical flow, by forward-mode autodiff of to_model10's
+// formulas (written again here on AD so the map is differentiated, not re-derived).
+Vec7 mapped_derivative(const PlantParams& p, const Vec7& s, const Vec7& ds) {
+  using A = AD<1, double>;
+  auto v = [&](int i) { return A(s(i), Eigen::Matrix<double, 1, 1>(ds(i))); };
+  const A eta = tan(v(pidx::phi)) / p.l;
+  const A th_dot = eta * v(pidx::v_x);
+  const A x6 = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * th_dot + v(pidx::psi_dot));
+  const A x7 = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * v(pidx::theta) + v(pidx::psi));
+  Vec7 d;
+  d << ds(pidx::x), ds(pidx::y), ds(pidx::theta), eta.derivatives()(0), ds(pidx::v_x),
+      x6.derivatives()(0), x7.derivatives()(0);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("maps (8)-(9) round-trip", "[sim][plant]") {
+  std::mt19937 rng(89);
+  for (int k = 0; k < 100; ++k) {
+    const Vec7 s = random_physical(rng);
+    REQUIRE((from_model10(kPaper, to_model10(kPaper, s)) - s).norm() < 1e-12 * (1 + s.norm()));
+  }
+}
+
+TEST_CASE("physical plant mapped by (8)-(9) gives (10) with u1 (8), u2 (7)", "[sim][plant]") {
+  std::mt19937 rng(10);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double k : {0.0, 25.0}) {
+    for (int n = 0; n < 200; ++n) {
+      const Vec7 s = random_physical(rng);
+      const double phi_dot = 5 * u(rng), tau = 300 * u(rng);
+      const Vec7 ds = physical_rhs(kPaper, k, s, phi_dot, tau);
+      const Vec7 lhs = mapped_derivative(kPaper, s, ds);
+      const double c = std::cos(s(pidx::phi));
+      const double eta = std::tan(s(pidx::phi)) / kPaper.l;
+      const double u1 = phi_dot / (kPaper.l * c * c);                       // (8)
+      const double u2 = -1 / kPaper.m / (1 + kPaper.J / kPaper.m * eta * eta) *
+                        (tau + kPaper.J * phi_dot / (kPaper.l * c * c) * s(pidx::v_x));  // (7)
+      const Vec7 rhs = model10_rhs(kPaper, k, to_model10(kPaper, s), u1, u2);
+      INFO("k = " << k);
+      REQUIRE((lhs - rhs).norm() <= kModelRel * (1 + rhs.norm()));
+    }
+  }
+}
+
+namespace {
+// dE/dt along the physical flow with friction k, by autodiff of (2); also returns E.
+std::pair<double, double> energy_and_rate(double k, const Vec7& s, double phi_dot, double tau) {
+  using A = AD<1, double>;
+  const Vec7 ds = physical_rhs(kPaper, k, s, phi_dot, tau);
+  auto v = [&](int i) { return A(s(i), Eigen::Matrix<double, 1, 1>(ds(i))); };
+  const A th_dot = tan(v(pidx::phi)) / kPaper.l * v(pidx::v_x);
+  const A w = th_dot + v(pidx::psi_dot);
+  const A E = 0.5 * kPaper.m * v(pidx::v_x) * v(pidx::v_x) + 0.5 * kPaper.J * th_dot * th_dot +
+              0.5 * kPaper.Jb * w * w;
+  return {E.value(), E.derivatives()(0)};
+}
+}  // namespace
+
+TEST_CASE("energy (2): dE/dt = tau_psi psi_dot + F v_x; constraints do no work", "[sim][plant]") {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double k : {0.0, 25.0}) {
+    for (int n = 0; n < 200; ++n) {
+      const Vec7 s = random_physical(rng);
+      const double phi_dot = 5 * u(rng), tau = 300 * u(rng);
+      const auto [E, rate] = energy_and_rate(k, s, phi_dot, tau);
+      REQUIRE(std::fabs(E - kinetic_energy(kPaper, s)) < 1e-12 * (1 + E));
+      const double F = friction_force(k, std::cos(s(pidx::phi)), s(pidx::v_x));
+      const double power = tau * s(pidx::psi_dot) + F * s(pidx::v_x);
+      INFO("k = " << k);
+      REQUIRE(std::fabs(rate - power) <= kModelRel * (1 + std::fabs(power) + E));
+    }
+  }
+}
