@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <ostream>
+#include <type_traits>
 
 namespace skateproof {
 
@@ -85,24 +86,31 @@ using Interval =
 // would make std::max, Eigen pivoting and the like return non-enclosures. Formula code
 // states what it means with Boost's explicit comparisons: cerlt/cerle/cergt/cerge
 // (certainly) and poslt/posle/posgt/posge (possibly), found by ADL.
-bool operator<(const Interval&, const Interval&) = delete;
-bool operator<=(const Interval&, const Interval&) = delete;
-bool operator>(const Interval&, const Interval&) = delete;
-bool operator>=(const Interval&, const Interval&) = delete;
-bool operator==(const Interval&, const Interval&) = delete;
-bool operator!=(const Interval&, const Interval&) = delete;
-bool operator<(const Interval&, double) = delete;
-bool operator<=(const Interval&, double) = delete;
-bool operator>(const Interval&, double) = delete;
-bool operator>=(const Interval&, double) = delete;
-bool operator==(const Interval&, double) = delete;
-bool operator!=(const Interval&, double) = delete;
-bool operator<(double, const Interval&) = delete;
-bool operator<=(double, const Interval&) = delete;
-bool operator>(double, const Interval&) = delete;
-bool operator>=(double, const Interval&) = delete;
-bool operator==(double, const Interval&) = delete;
-bool operator!=(double, const Interval&) = delete;
+// Constrained templates, not plain functions: Boost's interval has an unconstrained
+// template constructor interval(const T1&), so a plain `operator<(const Interval&, double)`
+// would be a viable candidate for ANY operands (std::fpos, std::strong_ordering, ...) and
+// make unrelated comparisons in code that sees this namespace ambiguous.
+template <typename A, typename B>
+concept IntervalOperand = std::is_same_v<A, Interval> &&
+                          (std::is_same_v<B, Interval> || std::is_arithmetic_v<B>);
+template <typename A, typename B>
+  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
+bool operator<(const A&, const B&) = delete;
+template <typename A, typename B>
+  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
+bool operator<=(const A&, const B&) = delete;
+template <typename A, typename B>
+  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
+bool operator>(const A&, const B&) = delete;
+template <typename A, typename B>
+  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
+bool operator>=(const A&, const B&) = delete;
+template <typename A, typename B>
+  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
+bool operator==(const A&, const B&) = delete;
+template <typename A, typename B>
+  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
+bool operator!=(const A&, const B&) = delete;
 
 // ---- Constants: enclosures computed with MPFR from exact integers, never literals.
 
