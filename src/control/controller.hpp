@@ -74,10 +74,22 @@ struct Step1Result {
   Vec3<T> x_star() const { return Vec3<T>(tv.x4_star, v_g(0), x6_star); }
 };
 
+/// Sec. V: η* = θ̇_r u_r1/(u_r1² + reg), the input of the η̄_r filter.
+template <typename T>
+T eta_star(const ControlConfig& c, const Vec3<T>& u_r) {
+  return u_r(2) * u_r(0) / (u_r(0) * u_r(0) + T(c.eta_reg));
+}
+
+/// Sec. V: θ̄̇ = A tanh(B(θ − θ̄)), the filtered θ used in (26).
+template <typename T>
+T theta_bar_dot(const ControlConfig& c, const ClState<T>& s) {
+  using std::tanh;
+  return T(c.theta_A) * tanh(T(c.theta_B) * (s(idx::x3) - s(idx::theta_bar)));
+}
+
 template <typename T>
 Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>& s,
                      const Vec3<T>& u_r) {
-  using std::tanh;
   Step1Result<T> r;
   r.tv = transverse(fc_params<T>(c, mode), s(idx::a1), s(idx::a2), s(idx::eta));
   r.g = Vec3<T>(s(idx::x1), s(idx::x2), s(idx::x3));
@@ -89,8 +101,8 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
   r.B_g = B_g(r.z_g, r.tv);
   const Vec3<T> rhs = c.K_g.template cast<T>() * r.z_g + r.q_g;
   r.v_g = tf_law<T>(c.step1 == 24, r.B_g, r.z_g, rhs, c.W_g.inverse(), c.eps_g);
-  r.eta_star = u_r(2) * u_r(0) / (u_r(0) * u_r(0) + T(c.eta_reg));
-  r.theta_bar_dot = T(c.theta_A) * tanh(T(c.theta_B) * (s(idx::x3) - s(idx::theta_bar)));
+  r.eta_star = eta_star(c, u_r);
+  r.theta_bar_dot = theta_bar_dot(c, s);
   const double m = c.plant.m, J = c.plant.J, Jb = c.plant.Jb;
   // (9): x7 = −(Jb/m)((1 + J/Jb) θ + ψ).
   r.psi = -(m / Jb) * s(idx::x7) - (1 + J / Jb) * s(idx::x3);
@@ -104,7 +116,7 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
 /// (tests/control: "x* does not depend on the u-driven states"), so ẋ* = ∇x*·drift + ∂x*/∂t.
 template <typename T>
 ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r,
-                 const Step1Result<T>& r) {
+                 const T& alpha1_dot, const T& alpha2_dot) {
   using std::cos;
   using std::sin;
   ClState<T> d = ClState<T>::Constant(T(0));
@@ -116,12 +128,18 @@ ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r
   d(idx::xr) = gr_dot(0);
   d(idx::yr) = gr_dot(1);
   d(idx::thr) = gr_dot(2);
-  d(idx::a1) = r.v_g(1);
-  d(idx::a2) = r.v_g(2);
+  d(idx::a1) = alpha1_dot;
+  d(idx::a2) = alpha2_dot;
   d(idx::eta) = s(idx::eta_dot);
-  d(idx::eta_dot) = -T(c.eta_a) * s(idx::eta_dot) - T(c.eta_b) * (s(idx::eta) - r.eta_star);
-  d(idx::theta_bar) = r.theta_bar_dot;
+  d(idx::eta_dot) = -T(c.eta_a) * s(idx::eta_dot) - T(c.eta_b) * (s(idx::eta) - eta_star(c, u_r));
+  d(idx::theta_bar) = theta_bar_dot(c, s);
   return d;
+}
+
+template <typename T>
+ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r,
+                 const Step1Result<T>& r) {
+  return drift(c, s, u_r, r.v_g(1), r.v_g(2));
 }
 
 /// Step 2 (Sec. IV.C) from x = (x4, x5, x6), x* and ẋ*, β.

@@ -2,6 +2,7 @@
 /// scenario tolerance, and the convergence reached (final pose change under 100× tighter
 /// tolerances). Usage: skateproof_bench_sim [SCENARIO.toml ...] (defaults: data/scenarios).
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -20,10 +21,12 @@ int main(int argc, char** argv) {
       const Scenario sc = load_scenario(f);
       SimOptions o;
       o.record = false;
-      double best = 1e300;
+      double best = 1e300, best_cpu = 1e300;
       SimResult r;
-      for (int rep = 0; rep < 3; ++rep) {  // best of 3 wall times
+      for (int rep = 0; rep < 3; ++rep) {  // best of 3 wall and CPU times
+        const std::clock_t c0 = std::clock();
         r = simulate(sc, o);
+        best_cpu = std::min(best_cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
         best = std::min(best, r.stats.seconds);
       }
       o.tol_scale = 0.01;
@@ -31,9 +34,9 @@ int main(int argc, char** argv) {
       const double dpos = std::hypot(r.final_s(idx::x1) - t.final_s(idx::x1),
                                      r.final_s(idx::x2) - t.final_s(idx::x2));
       const double dth = std::fabs(r.final_s(idx::x3) - t.final_s(idx::x3));
-      std::printf("%s: %.3f s wall (best of 3), %ld steps, %ld rhs, sat on/off %d/%d; "
+      std::printf("%s: %.3f s wall, %.3f s CPU (best of 3), %ld steps, %ld rhs, sat on/off %d/%d; "
                   "final pose change at 100x tighter tol: %.3g m, %.3g rad (%.3f s)\n",
-                  f.c_str(), best, r.stats.steps, r.stats.rhs_evals, r.stats.sat_on,
+                  f.c_str(), best, best_cpu, r.stats.steps, r.stats.rhs_evals, r.stats.sat_on,
                   r.stats.sat_off, dpos, dth, t.stats.seconds);
     }
   } catch (const InputError& e) {

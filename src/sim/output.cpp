@@ -92,7 +92,7 @@ bool write_plots(const std::string& dir, const std::string& title) {
   {
     std::ofstream gp(script);
     gp << "# gnuplot script written by skateproof simulate; run from this folder.\n"
-       << "set datafile separator ','\nset key autotitle columnhead\nset grid\n";
+       << "set datafile separator ','\nset key autotitle columnhead\nset grid\nset termoption noenhanced\n";
     for (const Fig& f : figs) {
       for (const char* term : {"pngcairo size 900,600", "svg size 900,600"}) {
         const bool png = term[0] == 'p';

@@ -1,6 +1,7 @@
 // Properties of the controller of Secs. IV–V along the flows they are stated for.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <boost/numeric/odeint.hpp>
 #include <random>
 
 #include "control/controller.hpp"
@@ -161,5 +162,82 @@ TEST_CASE("inverse3 and the weighted laws (24)/(33) solve z'(Bv + q) = -z'Kz", "
     const Vec3<double> r = z + q;  // K = I
     const Vec3<double> v = tf_law<double>(true, B, z, r, W.inverse(), 0.01);
     REQUIRE(std::fabs(z.dot(B * v + q) + z.dot(z)) < 1e-12 * (1 + z.squaredNorm() + std::fabs(z.dot(q))) * 1e3);
+  }
+}
+
+TEST_CASE("(42) along the full closed loop (10): the printed factor 1 must be 2", "[control]") {
+  // Derivation: ż_g = B_g v_g + q_g + R̄(z_g3) A_g Δ with Δ = H_g(x4)(x5, α̇) − H_g(x4*)(x5*, α̇),
+  // so d/dt|z_g|² = 2 z_g'ż_g = −2 z_g'K_g z_g + 2 z_g' R̄(z_g3) A_g Δ. The paper prints the
+  // last term without the 2.
+  const Scenario sc = section5();
+  std::mt19937 rng(42);
+  int paper_fails = 0;
+  for (int law : {22, 24}) {
+    ControlConfig c = sc.control;
+    c.step1 = law;
+    for (int k = 0; k < 200; ++k) {
+      const ClState<double> s = random_state(rng);
+      const double t = 70.0 * k / 200.0 + 0.017;
+      const int piece = sc.reference.piece_index(t);
+      const Vec3<double> ur = sc.reference.u_r_piece(piece, t);
+      const Vec3<double> urd = sc.reference.u_r_dot_piece(piece, t);
+      const Mode m = mode_for(c, ur(0));
+      const ControlEval e = evaluate_controller(c, m, ur, urd, s, Saturation::kOff);
+      Scenario s2 = sc;
+      s2.control = c;
+      const ClState<double> ds = closed_loop_state_dot(s2, e, s);
+      const Step1Result<A1> ra = step1(c, m, seeded(s, ds), seeded(ur, urd));
+      const double got = ra.z_g.squaredNorm().derivatives()(0);
+      const Step1Result<double>& r = e.s1;
+      const Vec3<double> v_actual(s(idx::x5), r.v_g(1), r.v_g(2));
+      const Vec3<double> delta = H_g(s(idx::x4), r.tv.f_g, r.tv.df_g_dalpha) * v_actual -
+                                 H_g_bar(r.tv) * r.v_g;
+      const double cross = r.z_g.dot(rot_bar(r.z_g(2)) * A_g(r.tv.f_g) * delta);
+      const double base = -2.0 * r.z_g.dot(c.K_g * r.z_g);
+      const double scale = std::fabs(base) + std::fabs(cross);
+      INFO("law " << law << " t " << t);
+      REQUIRE(std::fabs(got - (base + 2 * cross)) <= kIdentityAbs + kIdentityRel * scale);
+      if (std::fabs(got - (base + cross)) > 1e-3 * scale) ++paper_fails;
+    }
+  }
+  REQUIRE(paper_fails > 300);  // the printed (42) is off at nearly every random state
+}
+
+TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}|z_g(5)|", "[control]") {
+  // K_g = I: d/dt|z_g|² = −2|z_g|² on the flow of (11), for (22) and (24). Integrated over the
+  // chart piece [5, 9) (one mode, μ = 1) by dopri5 at 1e-12: the relative error of |z_g| is
+  // integration error, measured below 1e-11; 1e-8 leaves margin.
+  namespace ode = boost::numeric::odeint;
+  const Scenario sc = section5();
+  for (int law : {22, 24}) {
+    ControlConfig c = sc.control;
+    c.step1 = law;
+    c.K_g = Eigen::Matrix3d::Identity();
+    const int piece = sc.reference.piece_index(6.0);
+    const Mode m = mode_for(c, sc.reference.u_r(6.0)(0));
+    using V = std::array<double, kStateDim>;
+    auto rhs = [&](const V& y, V& dy, double t) {
+      const ClState<double> s = Eigen::Map<const ClState<double>>(y.data());
+      const ClState<double> d = flow_11(c, m, s, sc.reference.u_r_piece(piece, t));
+      for (int i = 0; i < kStateDim; ++i) dy[i] = d(i);
+    };
+    V y;
+    for (int i = 0; i < kStateDim; ++i) y[i] = sc.initial(i);
+    y[idx::xr] = 0.3;  // a pose error and a filter state away from zero
+    y[idx::eta] = 0.4;
+    auto zg_norm = [&](const V& yy, double t) {
+      const ClState<double> s = Eigen::Map<const ClState<double>>(yy.data());
+      return step1(c, m, s, sc.reference.u_r_piece(piece, t)).z_g.norm();
+    };
+    const double z0 = zg_norm(y, 5.0);
+    double t = 5.0;
+    for (double t1 : {5.5, 6.0, 7.0, 8.0, 8.9}) {
+      ode::integrate_adaptive(ode::make_controlled(1e-12, 1e-12, ode::runge_kutta_dopri5<V>()),
+                              rhs, y, t, t1, 1e-4);
+      t = t1;
+      const double expected = z0 * std::exp(-(t - 5.0));
+      INFO("law " << law << " t " << t);
+      REQUIRE(std::fabs(zg_norm(y, t) - expected) <= 1e-8 * expected);
+    }
   }
 }
