@@ -62,6 +62,30 @@ ClState<double> flow_11(const ControlConfig& c, const Mode& m, const ClState<dou
   return d;
 }
 
+// A closed-loop point at time t: reference, mode, controller and the full derivative along
+// (10) without friction or saturation.
+struct LoopPoint {
+  Vec3<double> ur, urd;
+  Mode m;
+  ControlEval e;
+  ClState<double> ds;
+};
+
+LoopPoint loop_point(const Scenario& sc, const ControlConfig& c, const ClState<double>& s,
+                     double t) {
+  LoopPoint p;
+  const int piece = sc.reference.piece_index(t);
+  p.ur = sc.reference.u_r_piece(piece, t);
+  p.urd = sc.reference.u_r_dot_piece(piece, t);
+  p.m = mode_for(c, p.ur(0));
+  p.e = evaluate_controller(c, p.m, p.ur, p.urd, s, Saturation::kOff);
+  Scenario s2 = sc;
+  s2.control = c;
+  s2.friction_k = 0;
+  p.ds = closed_loop_state_dot(s2, p.e, s);
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("(23): d/dt|z_g|^2 = -2 z_g' K_g z_g along (11), for (22) and (24)", "[control]") {
@@ -108,15 +132,8 @@ TEST_CASE("(34): d/dt|z_xi|^2 = -2 z_xi' K_xi z_xi along (10), for (32) and (33)
       for (int k = 0; k < 200; ++k) {
         const ClState<double> s = random_state(rng);
         const double t = 70.0 * k / 200.0 + 0.011;
-        const int piece = sc.reference.piece_index(t);
-        const Vec3<double> ur = sc.reference.u_r_piece(piece, t);
-        const Vec3<double> urd = sc.reference.u_r_dot_piece(piece, t);
-        const Mode m = mode_for(c, ur(0));
-        const ControlEval e = evaluate_controller(c, m, ur, urd, s, Saturation::kOff);
-        Scenario s2 = sc;
-        s2.control = c;
-        const ClState<double> ds = closed_loop_state_dot(s2, e, s);  // (10), no friction
-        const Vec3<A1> z = z_xi_of_state(c, m, seeded(s, ds), seeded(ur, urd));
+        const LoopPoint p = loop_point(sc, c, s, t);
+        const Vec3<A1> z = z_xi_of_state(c, p.m, seeded(s, p.ds), seeded(p.ur, p.urd));
         const A1 n2 = z.squaredNorm();
         Vec3<double> zv;
         for (int i = 0; i < 3; ++i) zv(i) = z(i).value();
@@ -178,17 +195,10 @@ TEST_CASE("(42) along the full closed loop (10): the printed factor 1 must be 2"
     for (int k = 0; k < 200; ++k) {
       const ClState<double> s = random_state(rng);
       const double t = 70.0 * k / 200.0 + 0.017;
-      const int piece = sc.reference.piece_index(t);
-      const Vec3<double> ur = sc.reference.u_r_piece(piece, t);
-      const Vec3<double> urd = sc.reference.u_r_dot_piece(piece, t);
-      const Mode m = mode_for(c, ur(0));
-      const ControlEval e = evaluate_controller(c, m, ur, urd, s, Saturation::kOff);
-      Scenario s2 = sc;
-      s2.control = c;
-      const ClState<double> ds = closed_loop_state_dot(s2, e, s);
-      const Step1Result<A1> ra = step1(c, m, seeded(s, ds), seeded(ur, urd));
+      const LoopPoint p = loop_point(sc, c, s, t);
+      const Step1Result<A1> ra = step1(c, p.m, seeded(s, p.ds), seeded(p.ur, p.urd));
       const double got = ra.z_g.squaredNorm().derivatives()(0);
-      const Step1Result<double>& r = e.s1;
+      const Step1Result<double>& r = p.e.s1;
       const Vec3<double> v_actual(s(idx::x5), r.v_g(1), r.v_g(2));
       const Vec3<double> delta = H_g(s(idx::x4), r.tv.f_g, r.tv.df_g_dalpha) * v_actual -
                                  H_g_bar(r.tv) * r.v_g;
