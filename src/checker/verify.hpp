@@ -1,0 +1,31 @@
+#pragma once
+/// The independent certificate checker (issue 4): `skateproof verify-certificate FILE`.
+#include <cstddef>
+#include <string>
+
+namespace skateproof::checker {
+
+struct VerifyOptions {
+  std::string params_file;           // optional: also require this file's FNV-1a 64 (staleness)
+  int max_depth = 16;                // bisections allowed inside one box
+  std::size_t max_evaluations = 4096;  // box evaluations allowed per certificate box
+  unsigned threads = 0;              // 0: oneTBB default; 1: serial
+};
+
+struct VerifyReport {
+  int exit_code = 2;      // 0 valid, 1 invalid, 2 unreadable / bad input
+  std::string reason;     // first failure, one line (empty when valid)
+  std::size_t cases = 0, boxes = 0, evaluations = 0, bisected_boxes = 0;
+  double L = 0;           // the certified min |det H̄_g| over all cases (when valid)
+  std::size_t bytes = 0;
+};
+
+/// Checks a certificate given as text, in the order: syntax, parameter hashes, cases,
+/// coverage, order, claimed minima, then every box's bound (the costly step, in parallel;
+/// the reported failure is the first in file order regardless of threads).
+VerifyReport verify_certificate_text(const std::string& text, const VerifyOptions& options);
+
+/// Reads FILE (exit 2 when unreadable) and checks it.
+VerifyReport verify_certificate_file(const std::string& path, const VerifyOptions& options);
+
+}  // namespace skateproof::checker
