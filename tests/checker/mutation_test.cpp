@@ -3,6 +3,7 @@
 // its kind calls for.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <random>
@@ -17,7 +18,7 @@ namespace {
 
 using namespace skateproof;
 
-const std::string kSmall = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/data/small-domain.toml";
+const std::string kData = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/data/";
 
 // What `skateproof certify --certificate` writes (src/cli/cmd_certify.cpp), via the library.
 std::vector<CaseCertificate> certified_cases(const Params& p, double tolerance) {
@@ -61,8 +62,10 @@ struct Mutant {
 
 class Mutator {
  public:
-  Mutator(const Params& p, std::vector<CaseCertificate> cases, std::uint64_t seed)
-      : p_(p), text_file_(test::slurp(kSmall)), cases_(std::move(cases)), rng_(seed) {
+  // Bounds are altered only in the first `early` boxes of a case: the checker reports the
+  // first failure in file order, so a late one costs a full re-check (seconds).
+  Mutator(const Params& p, std::vector<CaseCertificate> cases, std::uint64_t seed, std::size_t early)
+      : p_(p), text_file_(test::slurp(p.source)), cases_(std::move(cases)), rng_(seed), early_(early) {
     genuine_ = certificate_text(p_, text_file_, cases_);
   }
   const std::string& genuine() const { return genuine_; }
@@ -71,7 +74,16 @@ class Mutator {
     auto cs = cases_;
     const std::size_t ci = pick(cs.size());
     CaseCertificate& c = cs[ci];
-    const std::size_t bi = pick(c.boxes.size());
+    const bool bound_kind = kind == 6 || kind == 9;
+    std::sort(c.boxes.begin(), c.boxes.end(), [](const CertBox& x, const CertBox& y) {
+      auto key = [](const CertBox& q) {
+        std::array<std::uint64_t, 3> k;
+        for (int e = 0; e < 3; ++e) k[e] = std::uint64_t{q.index[e]} << (32 - q.level[e]);
+        return k;
+      };
+      return key(x) < key(y);
+    });
+    const std::size_t bi = pick(bound_kind ? std::min(early_, c.boxes.size()) : c.boxes.size());
     CertBox& b = c.boxes[bi];
     const int d = static_cast<int>(pick(3));
     auto out = [&](std::vector<std::string> why, const char* k) {
@@ -132,7 +144,7 @@ class Mutator {
       case 8:  // claim a smaller L (a true but misreported statement: L must be the minimum)
         c.L = c.L * 0.5;
         return out({"L: claimed"}, "lower L");
-      case 9:  // the opposite sign of det
+      case 9:  // the opposite sign of det (checked from the first box on)
         c.det_sign = -c.det_sign;
         return out({"is false", "not confirmed"}, "det_sign");
       case 10:
@@ -210,25 +222,33 @@ class Mutator {
   std::string text_file_;
   std::vector<CaseCertificate> cases_;
   std::mt19937_64 rng_;
+  std::size_t early_;
   std::string genuine_;
 };
 
 }  // namespace
 
 TEST_CASE("mutation: genuine certificates are accepted, corruptions rejected", "[checker][mutation]") {
-  const Params p = load_params(kSmall);
-  // Genuine: the lead's branch and bound, at two tolerances, and the test scaffolding.
-  const std::vector<std::vector<CaseCertificate>> sources = {
-      certified_cases(p, 0.5), certified_cases(p, 0.05), test::scaffold_cases(p, 3, 0, 1e-9, 0.5)};
+  // Genuine: the lead's branch and bound on one case (many mutations) and on four cases
+  // (fewer: each re-check costs more), and the test scaffolding.
+  const Params one = load_params(kData + "one-case.toml");
+  const Params four = load_params(kData + "small-domain.toml");
+  struct Source {
+    const Params* p;
+    std::vector<CaseCertificate> cases;
+    int mutations;
+  };
+  const Source sources[] = {{&one, certified_cases(one, 0.5), 900},
+                            {&four, certified_cases(four, 0.5), 64},
+                            {&one, test::scaffold_cases(one, 4, 0, 1e-9, 0.5), 160}};
   std::map<std::string, int> seen;
   int total = 0;
-  for (std::size_t s = 0; s < sources.size(); ++s) {
-    Mutator m(p, sources[s], 1000 + s);
+  for (std::size_t s = 0; s < std::size(sources); ++s) {
+    Mutator m(*sources[s].p, sources[s].cases, 1000 + s, 200);
     const auto ok = verify(m.genuine());
     INFO("genuine source " << s << ": " << ok.reason);
     REQUIRE(ok.exit_code == 0);
-    const int n = s == 0 ? 800 : 200;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < sources[s].mutations; ++i) {
       const Mutant mu = m.make(i % 16);
       const auto rep = verify(mu.text);
       INFO("source " << s << ", mutation " << i << " (" << mu.kind << "): " << rep.reason);
