@@ -132,43 +132,31 @@ struct DetHg::Impl {
     sin_cos(c[1], s2, c2);
     const Dual pm = det_expr<Dual>(Dual{s1, {c1, z, z}}, Dual{c1, {-s1, z, z}}, Dual{s2, {z, c2, z}},
                                    Dual{c2, {z, -s2, z}}, Dual{c[2], {z, z, one}}, k);
-    // Value, gradient and Hessian over the box.
+    // With δ = x − m ∈ [−r, r] and ξ in the box:
+    //   mean value: det(x) = det(m) + ∇det(ξ)·δ,
+    //   Taylor:     det(x) = det(m) + ∇det(m)·δ + ½ δᵀ ∇²det(ξ) δ.
+    // The mean-value form (first-order duals over the box) is tried first: it is ~5× cheaper
+    // and enough for most cells; the Taylor form only where it falls short of the target.
     sin_cos(x[0], s1, c1);
     sin_cos(x[1], s2, c2);
-    const Jet2 jb = det_expr<Jet2>(Jet2{s1, {c1, z, z}, {-s1, z, z, z, z, z}},
-                                   Jet2{c1, {-s1, z, z}, {-c1, z, z, z, z, z}},
-                                   Jet2{s2, {z, c2, z}, {z, z, z, -s2, z, z}},
-                                   Jet2{c2, {z, -s2, z}, {z, z, z, -c2, z, z}},
-                                   Jet2{x[2], {z, z, one}, {z, z, z, z, z, z}}, k);
-
-    // With δ = x − m ∈ [−r, r] and ξ in the box:
-    //   Taylor:     det(x) = det(m) + ∇det(m)·δ + ½ δᵀ ∇²det(ξ) δ,
-    //   mean value: det(x) = det(m) + ∇det(ξ)·δ.
+    const Dual gb = det_expr<Dual>(Dual{s1, {c1, z, z}}, Dual{c1, {-s1, z, z}}, Dual{s2, {z, c2, z}},
+                                   Dual{c2, {z, -s2, z}}, Dual{x[2], {z, z, one}}, k);
     std::array<Ball, 3> dl;
     for (int d = 0; d < 3; ++d) dl[d] = zero_pm(r[d]);
-    Ball taylor = pm.v, mv = pm.v;
-    const Ball half(0.5);
+    Ball mv = pm.v;
     BoxBound out;
     out.evaluations = 1;
     // Split where the mean-value term is largest; where no term is finite, the widest side.
     double spread = -1, width = -1;
     bool finite = true;
     for (int i = 0; i < 3; ++i) {
-      taylor = taylor + pm.d[i] * dl[i];
-      const Ball term = jb.g[i] * dl[i];
+      const Ball term = gb.d[i] * dl[i];
       mv = mv + term;
       const double sd = upper_abs_d(term);
       finite = finite && std::isfinite(sd);
       if (sd > spread) {
         spread = sd;
         out.widest = i;
-      }
-      for (int j = i; j < 3; ++j) {
-        const Ball& hij = jb.h[kH[i][j]];
-        if (i == j)
-          taylor = taylor + half * (hij * sqr(dl[i]));  // δ_i² ∈ [0, r_i²]
-        else
-          taylor = taylor + hij * (dl[i] * dl[j]);      // two symmetric terms, each ½
       }
     }
     if (!finite)
@@ -177,8 +165,28 @@ struct DetHg::Impl {
           width = b.hi[d] - b.lo[d];
           out.widest = d;
         }
-    out.lower = std::max({lower_of(taylor, sign), lower_of(mv, sign), lower_of(jb.v, sign)});
-    const std::array<Ball, 3>& grad_box = jb.g;
+    out.lower = std::max(lower_of(mv, sign), lower_of(gb.v, sign));
+    if (out.lower < target) {
+      const Jet2 jb = det_expr<Jet2>(Jet2{s1, {c1, z, z}, {-s1, z, z, z, z, z}},
+                                     Jet2{c1, {-s1, z, z}, {-c1, z, z, z, z, z}},
+                                     Jet2{s2, {z, c2, z}, {z, z, z, -s2, z, z}},
+                                     Jet2{c2, {z, -s2, z}, {z, z, z, -c2, z, z}},
+                                     Jet2{x[2], {z, z, one}, {z, z, z, z, z, z}}, k);
+      Ball taylor = pm.v;
+      const Ball half(0.5);
+      for (int i = 0; i < 3; ++i) {
+        taylor = taylor + pm.d[i] * dl[i];
+        for (int j = i; j < 3; ++j) {
+          const Ball& hij = jb.h[kH[i][j]];
+          if (i == j)
+            taylor = taylor + half * (hij * sqr(dl[i]));  // δ_i² ∈ [0, r_i²]
+          else
+            taylor = taylor + hij * (dl[i] * dl[j]);      // two symmetric terms, each ½
+        }
+      }
+      out.lower = std::max(out.lower, lower_of(taylor, sign));
+    }
+    const std::array<Ball, 3>& grad_box = gb.d;
 
     if (out.lower < target) {
       // Where sign·∂det/∂x_d > 0 (< 0) on the box, the minimum of sign·det lies on the

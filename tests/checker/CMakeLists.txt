@@ -1,6 +1,16 @@
 # The checker's tests. They may use the writer and the certifier (to make genuine
-# certificates); the checker library itself never does.
+# certificates); the checker library itself never does. The writer's source is compiled
+# into checker_test directly so that the format tests do not depend on the rest of the
+# certify layer.
 skateproof_test(checker_test
-  SOURCES det_hg_test.cpp format_test.cpp coverage_test.cpp mutation_test.cpp
-  LIBS skateproof::checker skateproof::certify skateproof::model)
+  SOURCES det_hg_test.cpp format_test.cpp coverage_test.cpp
+          ${PROJECT_SOURCE_DIR}/src/certify/certificate.cpp
+  LIBS skateproof::checker skateproof::model)
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Issue 4 §3 on genuine certificates from the lead's branch and bound (~45 s).
+skateproof_test(checker_mutation_test
+  SOURCES mutation_test.cpp
+  LIBS skateproof::checker skateproof::certify skateproof::model
+  LABELS slow)
+target_compile_definitions(checker_mutation_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
