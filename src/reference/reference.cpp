@@ -172,7 +172,9 @@ Reference load_reference(const std::string& path) {
   Reference ref;
   ref.source = path;
   for (std::size_t i = 0; i < arr->size(); ++i) {
-    const std::string key = "piece[" + std::to_string(i) + "]";
+    std::string key = "piece[";  // appended, not "lit" + string: avoids GCC 12's -Wrestrict false positive
+    key += std::to_string(i);
+    key += ']';
     const toml::table* t = arr->get(i)->as_table();
     if (!t) fail(path, key, "expected a table");
     tomlcheck::reject_unknown(path, *t, key, {"t0", "t1", "u1", "u2", "u3"});
@@ -183,7 +185,8 @@ Reference load_reference(const std::string& path) {
     if (i > 0 && p.t0 != ref.pieces.back().t1)
       fail(path, key + ".t0", "must equal the previous piece's t1 (pieces are contiguous)");
     for (int c = 0; c < 3; ++c) {
-      const std::string name = "u" + std::to_string(c + 1);
+      std::string name = "u";
+      name += static_cast<char>('1' + c);
       const toml::node& un = tomlcheck::require(path, *t, key, name);
       const toml::array* ua = un.as_array();
       if (!ua) fail(path, key + "." + name, "expected an array of terms ([] for zero)");
