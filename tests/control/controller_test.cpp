@@ -251,3 +251,23 @@ TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}
     }
   }
 }
+
+TEST_CASE("autodiff x6*-dot equals the closed form of Sec. IV.C", "[control]") {
+  // ẋ6* = −(Jb/m)(1 + J/Jb) θ̄̈ + k7 (Jb/m) ψ̇, with θ̄̈ = A B (1 − tanh²(B(θ − θ̄)))(θ̇ − θ̄̇),
+  // θ̇ = x4 x5 and ψ̇ = −(m/Jb) x6 − (1 + J/Jb) θ̇ from (9). Rounding only: 1e-12 relative.
+  const Scenario sc = section5();
+  const ControlConfig& c = sc.control;
+  const double m = c.plant.m, J = c.plant.J, Jb = c.plant.Jb;
+  std::mt19937 rng(26);
+  for (int k = 0; k < 100; ++k) {
+    const ClState<double> s = random_state(rng);
+    const LoopPoint p = loop_point(sc, c, s, 0.37 * k);
+    const double th_dot = s(idx::x4) * s(idx::x5);
+    const double th = std::tanh(c.theta_B * (s(idx::x3) - s(idx::theta_bar)));
+    const double thb_dot = c.theta_A * th;
+    const double thb_ddot = c.theta_A * c.theta_B * (1 - th * th) * (th_dot - thb_dot);
+    const double psi_dot = -(m / Jb) * s(idx::x6) - (1 + J / Jb) * th_dot;
+    const double expected = -(Jb / m) * (1 + J / Jb) * thb_ddot + c.k7 * (Jb / m) * psi_dot;
+    REQUIRE(std::fabs(p.e.x_star_dot(2) - expected) <= 1e-12 * (1 + std::fabs(expected)));
+  }
+}
