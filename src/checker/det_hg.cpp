@@ -126,12 +126,11 @@ struct DetHg::Impl {
       x[d] = widen(c[d], r[d]);
     }
     const Ball z, one(1.0);
-    // Value and gradient at the exact centre m (tight: point balls).
-    Ball s1, c1, s2, c2;
-    sin_cos(c[0], s1, c1);
-    sin_cos(c[1], s2, c2);
-    const Dual pm = det_expr<Dual>(Dual{s1, {c1, z, z}}, Dual{c1, {-s1, z, z}}, Dual{s2, {z, c2, z}},
-                                   Dual{c2, {z, -s2, z}}, Dual{c[2], {z, z, one}}, k);
+    // Trigonometry at the exact centre m (tight: point balls) and over the box.
+    Ball s1m, c1m, s2m, c2m, s1, c1, s2, c2;
+    sin_cos(c[0], s1m, c1m);
+    sin_cos(c[1], s2m, c2m);
+    const Ball det_m = det_expr<Ball>(s1m, c1m, s2m, c2m, c[2], k);
     // With δ = x − m ∈ [−r, r] and ξ in the box:
     //   mean value: det(x) = det(m) + ∇det(ξ)·δ,
     //   Taylor:     det(x) = det(m) + ∇det(m)·δ + ½ δᵀ ∇²det(ξ) δ.
@@ -143,7 +142,7 @@ struct DetHg::Impl {
                                    Dual{c2, {z, -s2, z}}, Dual{x[2], {z, z, one}}, k);
     std::array<Ball, 3> dl;
     for (int d = 0; d < 3; ++d) dl[d] = zero_pm(r[d]);
-    Ball mv = pm.v;
+    Ball mv = det_m;
     BoxBound out;
     out.evaluations = 1;
     // Split where the mean-value term is largest; where no term is finite, the widest side.
@@ -172,7 +171,10 @@ struct DetHg::Impl {
                                      Jet2{s2, {z, c2, z}, {z, z, z, -s2, z, z}},
                                      Jet2{c2, {z, -s2, z}, {z, z, z, -c2, z, z}},
                                      Jet2{x[2], {z, z, one}, {z, z, z, z, z, z}}, k);
-      Ball taylor = pm.v;
+      const Dual pm = det_expr<Dual>(Dual{s1m, {c1m, z, z}}, Dual{c1m, {-s1m, z, z}},
+                                     Dual{s2m, {z, c2m, z}}, Dual{c2m, {z, -s2m, z}},
+                                     Dual{c[2], {z, z, one}}, k);  // ∇det(m)
+      Ball taylor = det_m;
       const Ball half(0.5);
       for (int i = 0; i < 3; ++i) {
         taylor = taylor + pm.d[i] * dl[i];
