@@ -9,8 +9,10 @@ skateproof_test(checker_test
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Issue 4 §3 on genuine certificates from the lead's branch and bound (~45 s).
-skateproof_test(checker_mutation_test
-  SOURCES mutation_test.cpp
-  LIBS skateproof::checker skateproof::certify skateproof::model
-  LABELS slow)
-target_compile_definitions(checker_mutation_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET skateproof::certify)
+  skateproof_test(checker_mutation_test
+    SOURCES mutation_test.cpp
+    LIBS skateproof::checker skateproof::certify skateproof::model
+    LABELS slow)
+  target_compile_definitions(checker_mutation_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
