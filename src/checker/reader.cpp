@@ -234,8 +234,12 @@ Certificate parse_certificate(std::string_view text) {
     expect_word(in, t[10], "U");
     r.U = parse_hex(in, t[11], "case U");
     expect_word(in, t[12], "boxes");
-    // Each box line has at least 20 bytes: a count beyond the file's size is a lie.
-    const std::uint64_t nboxes = parse_uint(in, t[13], text.size() / 20 + 1, "boxes");
+    const std::uint64_t nboxes = parse_uint(in, t[13], std::uint64_t{1} << 40, "boxes");
+    // A box line has at least 16 bytes: a larger count than the rest of the file can hold
+    // means it was cut (and must not drive a huge allocation).
+    if (nboxes > (text.size() - in.pos()) / 16)
+      in.fail("truncated: case declares " + std::to_string(nboxes) +
+              " boxes, more than the rest of the file holds");
     r.cells.reserve(nboxes);
     for (std::uint64_t b = 0; b < nboxes; ++b) {
       const std::string_view l = in.next("a box line");
