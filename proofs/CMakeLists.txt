@@ -1,0 +1,31 @@
+# Kernel-checked proofs (issue 5): for every committed development proofs/coq/<set>/ of a
+# shipped parameter set data/params/<set>.toml, two tests (label coq):
+#   coq_fresh_<set>: `skateproof export-coq` regenerated from the parameter file equals the
+#                    committed files (fails when the parameter file or the generator changed);
+#   coq_check_<set>: coqc (through coq_makefile, 2 jobs) checks the committed development.
+find_program(SKATEPROOF_COQC coqc)
+find_program(SKATEPROOF_COQ_MAKEFILE coq_makefile)
+if(NOT SKATEPROOF_COQC OR NOT SKATEPROOF_COQ_MAKEFILE)
+  message(STATUS "coqc/coq_makefile not found: the Coq proof tests are not registered")
+  return()
+endif()
+
+file(GLOB _coq_projects CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coq/*/_CoqProject)
+foreach(_proj ${_coq_projects})
+  get_filename_component(_dir ${_proj} DIRECTORY)
+  get_filename_component(_set ${_dir} NAME)
+  set(_params ${PROJECT_SOURCE_DIR}/data/params/${_set}.toml)
+  add_test(NAME coq_check_${_set}
+           COMMAND ${CMAKE_COMMAND} -DSRC=${_dir} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/coq/${_set}
+                   -DCOQ_MAKEFILE=${SKATEPROOF_COQ_MAKEFILE} -DMAKE=${CMAKE_MAKE_PROGRAM}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/coq/check_coq.cmake)
+  # The paper's set takes about a minute on 2 cores; the timeout leaves room for a slow runner.
+  set_tests_properties(coq_check_${_set} PROPERTIES LABELS coq TIMEOUT 600 PROCESSORS 2)
+  if(TARGET skateproof)
+    add_test(NAME coq_fresh_${_set}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DPARAMS=${_params}
+                     -DCOMMITTED=${_dir} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/coq-fresh/${_set}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/coq/check_fresh.cmake)
+    set_tests_properties(coq_fresh_${_set} PROPERTIES LABELS coq TIMEOUT 120)
+  endif()
+endforeach()

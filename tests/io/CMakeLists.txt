@@ -1,0 +1,2 @@
+skateproof_test(io_test SOURCES coq_export_test.cpp LIBS skateproof::io skateproof::model LABELS io)
+target_compile_definitions(io_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
