@@ -19,7 +19,7 @@ Vec3<T> chained_inverse(const Vec3<T>& a) {
 
 template <typename T>
 Vec3<T> chained_identity() {
-  return Vec3<T>::Constant(T(0));
+  return Vec3<T>::Constant(lit<T>(0));
 }
 
 }  // namespace skateproof

@@ -4,6 +4,8 @@
 /// branch on T.
 #include <Eigen/Core>
 
+#include "scalar/autodiff.hpp"
+
 namespace skateproof {
 
 template <typename T>
@@ -14,6 +16,15 @@ template <typename T>
 using Mat2 = Eigen::Matrix<T, 2, 2>;
 template <typename T>
 using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+/// The 3×3 identity, built from lit<T> so that every scalar (also nested autodiff, which
+/// Eigen's Identity() cannot build from an int) works.
+template <typename T>
+Mat3<T> identity3() {
+  Mat3<T> m = Mat3<T>::Constant(lit<T>(0));
+  m(0, 0) = m(1, 1) = m(2, 2) = lit<T>(1);
+  return m;
+}
 
 /// R(θ) of (3).
 template <typename T>
@@ -29,7 +40,7 @@ Mat2<T> rot(const T& theta) {
 /// R̄(θ) = diag(R(θ), 1) of (3).
 template <typename T>
 Mat3<T> rot_bar(const T& theta) {
-  Mat3<T> r = Mat3<T>::Identity();
+  Mat3<T> r = identity3<T>();
   r.template topLeftCorner<2, 2>() = rot(theta);
   return r;
 }
@@ -55,7 +66,7 @@ Vec3<T> se2_inverse(const Vec3<T>& g) {
 /// The neutral element e = (0, 0, 0).
 template <typename T>
 Vec3<T> se2_identity() {
-  return Vec3<T>::Constant(T(0));
+  return Vec3<T>::Constant(lit<T>(0));
 }
 
 }  // namespace skateproof

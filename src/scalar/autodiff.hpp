@@ -9,6 +9,27 @@ namespace skateproof {
 template <int N, typename T = double>
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<T, N, 1>>;
 
+/// A numeric literal as a T: T(x) for double and Interval; for autodiff (also nested, for
+/// second derivatives) the literal with zero derivatives, which T(x) cannot build when T's
+/// value type is not constructible from double in one step.
+template <typename T>
+struct Literal {
+  static T make(double x) { return T(x); }
+};
+template <typename DerType>
+struct Literal<Eigen::AutoDiffScalar<DerType>> {
+  using Der = typename Eigen::internal::remove_all<DerType>::type;
+  using Value = typename Der::Scalar;
+  static Eigen::AutoDiffScalar<DerType> make(double x) {
+    return Eigen::AutoDiffScalar<DerType>(Literal<Value>::make(x),
+                                          Der::Constant(Literal<Value>::make(0.0)));
+  }
+};
+template <typename T>
+T lit(double x) {
+  return Literal<T>::make(x);
+}
+
 /// Seeds an independent variable: value x, derivative e_i.
 template <int N, typename T>
 AD<N, T> ad_variable(const T& x, int i) {

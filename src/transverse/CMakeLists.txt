@@ -1,1 +1,1 @@
-skateproof_layer(transverse SOURCES instantiate.cpp DEPS skateproof::lie)
+skateproof_layer(transverse SOURCES instantiate.cpp DEPS skateproof::lie skateproof::scalar)

@@ -27,7 +27,7 @@ Vec3<T> z_g(const Vec3<T>& g_tilde, const Vec3<T>& f_g) {
 /// Eq. (17).
 template <typename T>
 Mat3<T> A_g(const Vec3<T>& f_g) {
-  Mat3<T> a = Mat3<T>::Identity();
+  Mat3<T> a = identity3<T>();
   a(0, 2) = f_g(1);
   a(1, 2) = -f_g(0);
   return a;
@@ -59,6 +59,34 @@ Mat3<T> H_g_bar(const TransverseValue<T>& tv) {
 template <typename T>
 T det_H_g_bar(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
   return det3(H_g_bar(transverse(p, a1, a2, eta)));
+}
+
+/// Numerator of the closed form of det H̄_g (below): it depends on α only, not on η̄_r or μ.
+/// N(α) = ε1ε2ε3ε4/4 + (ε1²ε2ε4/3) s1 s2 − (ε1²ε2²ε3/12) c1 s1 c2, s_i = sin α_i, c_i = cos α_i.
+template <typename T>
+T det_H_g_bar_numerator(const FcParams<T>& p, const T& a1, const T& a2) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
+  return p.eps1 * p.eps2 * p.eps3 * p.eps4 / lit<T>(4) +
+         p.eps1 * p.eps1 * p.eps2 * p.eps4 / lit<T>(3) * s1 * s2 -
+         p.eps1 * p.eps1 * p.eps2 * p.eps2 * p.eps3 / lit<T>(12) * c1 * s1 * c2;
+}
+
+/// Closed form det H̄_g(α, η̄_r) = N(α) / (1 + w²)^{3/2}, w = f_c3 + η̄_r f_c1, of (19) with
+/// (35)–(37). Found while writing the Coq development and proven there from the paper's
+/// definitions (proofs/coq/paper-section5/Skateproof.v); tested against det_H_g_bar at random
+/// points (tests/transverse). So the sign of det H̄_g is the sign of N(α): it does not depend
+/// on η̄_r or μ, as Sec. IV.E says of the rank of H_g. The certifier bounds this form, whose
+/// interval enclosures lack the heavy cancellation of the 3×3 determinant; the independent
+/// checker and Coq re-verify the bounds against the determinant itself.
+template <typename T>
+T det_H_g_bar_closed(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  using std::sqrt;
+  const Vec4<T> fc = f_c(p, a1, a2);
+  const T w = fc(2) + eta * fc(0);
+  const T d = lit<T>(1) + w * w;
+  return det_H_g_bar_numerator(p, a1, a2) / (d * sqrt(d));
 }
 
 /// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.

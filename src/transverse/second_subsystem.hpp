@@ -29,7 +29,7 @@ Vec3<T> z_xi(const Vec3<T>& xi_v, const Vec3<T>& h) {
 /// Eq. (31): A_ξ = [[1,0,0],[−h3, 1, z_ξ1],[0,0,1]].
 template <typename T>
 Mat3<T> A_xi(const Vec3<T>& zxi, const Vec3<T>& h) {
-  Mat3<T> a = Mat3<T>::Identity();
+  Mat3<T> a = identity3<T>();
   a(1, 0) = -h(2);
   a(1, 2) = zxi(0);
   return a;
@@ -41,12 +41,12 @@ Mat3<T> A_xi(const Vec3<T>& zxi, const Vec3<T>& h) {
 /// (tests/transverse/second_subsystem_test.cpp, "(31)").
 template <typename T>
 Mat3<T> H_xi(const Vec3<T>& h, const Vec3<T>& dh) {
-  Mat3<T> m = Mat3<T>::Zero();
-  m(0, 0) = T(1);
+  Mat3<T> m = Mat3<T>::Constant(lit<T>(0));
+  m(0, 0) = lit<T>(1);
   m(0, 2) = -dh(0);
   m(1, 1) = h(0);
   m(1, 2) = -dh(1);
-  m(2, 1) = T(1);
+  m(2, 1) = lit<T>(1);
   m(2, 2) = -dh(2);
   return m;
 }

@@ -4,6 +4,8 @@
 /// Written once, templated on the scalar T (double, Interval, AD<N, T>).
 #include <Eigen/Core>
 
+#include "scalar/autodiff.hpp"
+
 #include "lie/se2.hpp"
 
 namespace skateproof {
@@ -33,8 +35,8 @@ Vec4<T> f_c(const FcParams<T>& p, const T& a1, const T& a2) {
   Vec4<T> f;
   f(0) = p.eps1 * (s1 + p.mu) + p.eps3 * (s2 + p.mu);
   f(1) = p.eps2 * c1;
-  f(2) = p.eps1 * p.eps2 / T(4) * sin(T(2) * a1) - p.eps4 * c2;
-  f(3) = p.eps1 * p.eps1 * p.eps2 / T(6) * (s1 * s1) * c1 - p.eps3 * p.eps4 / T(4) * sin(T(2) * a2) -
+  f(2) = p.eps1 * p.eps2 / lit<T>(4) * sin(lit<T>(2) * a1) - p.eps4 * c2;
+  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * (s1 * s1) * c1 - p.eps3 * p.eps4 / lit<T>(4) * sin(lit<T>(2) * a2) -
          p.eps1 * p.eps4 * s1 * c2;
   return f;
 }
@@ -49,12 +51,12 @@ Mat42<T> df_c_dalpha(const FcParams<T>& p, const T& a1, const T& a2) {
   d(0, 0) = p.eps1 * c1;
   d(0, 1) = p.eps3 * c2;
   d(1, 0) = -p.eps2 * s1;
-  d(1, 1) = T(0);
-  d(2, 0) = p.eps1 * p.eps2 / T(2) * cos(T(2) * a1);
+  d(1, 1) = lit<T>(0);
+  d(2, 0) = p.eps1 * p.eps2 / lit<T>(2) * cos(lit<T>(2) * a1);
   d(2, 1) = p.eps4 * s2;
-  d(3, 0) = p.eps1 * p.eps1 * p.eps2 / T(6) * (T(2) * s1 * c1 * c1 - s1 * s1 * s1) -
+  d(3, 0) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * (lit<T>(2) * s1 * c1 * c1 - s1 * s1 * s1) -
             p.eps1 * p.eps4 * c1 * c2;
-  d(3, 1) = -p.eps3 * p.eps4 / T(2) * cos(T(2) * a2) + p.eps1 * p.eps4 * s1 * s2;
+  d(3, 1) = -p.eps3 * p.eps4 / lit<T>(2) * cos(lit<T>(2) * a2) + p.eps1 * p.eps4 * s1 * s2;
   return d;
 }
 
@@ -66,10 +68,10 @@ Vec4<T> Psi(const Vec4<T>& fc, const T& eta) {
   using std::atan;
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
-  const T d = T(1) + w * w;
+  const T d = lit<T>(1) + w * w;
   Vec4<T> r;
   r(0) = fc(0);
-  r(1) = fc(3) + eta * fc(0) * fc(0) / T(2);
+  r(1) = fc(3) + eta * fc(0) * fc(0) / lit<T>(2);
   r(2) = atan(w);
   r(3) = (fc(1) + eta) / (d * sqrt(d)) - eta;
   return r;
@@ -80,19 +82,19 @@ template <typename T>
 Mat4<T> dPsi_dfc(const Vec4<T>& fc, const T& eta) {
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
-  const T d = T(1) + w * w;
+  const T d = lit<T>(1) + w * w;
   const T d32 = d * sqrt(d);   // (1 + w²)^{3/2}
   const T d52 = d32 * d;       // (1 + w²)^{5/2}
   const T num = fc(1) + eta;
-  Mat4<T> j = Mat4<T>::Constant(T(0));
-  j(0, 0) = T(1);
+  Mat4<T> j = Mat4<T>::Constant(lit<T>(0));
+  j(0, 0) = lit<T>(1);
   j(1, 0) = eta * fc(0);
-  j(1, 3) = T(1);
+  j(1, 3) = lit<T>(1);
   j(2, 0) = eta / d;
-  j(2, 2) = T(1) / d;
-  j(3, 0) = -T(3) * num * w * eta / d52;
-  j(3, 1) = T(1) / d32;
-  j(3, 2) = -T(3) * num * w / d52;
+  j(2, 2) = lit<T>(1) / d;
+  j(3, 0) = -lit<T>(3) * num * w * eta / d52;
+  j(3, 1) = lit<T>(1) / d32;
+  j(3, 2) = -lit<T>(3) * num * w / d52;
   return j;
 }
 
@@ -101,14 +103,14 @@ template <typename T>
 Vec4<T> dPsi_deta(const Vec4<T>& fc, const T& eta) {
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
-  const T d = T(1) + w * w;
+  const T d = lit<T>(1) + w * w;
   const T d32 = d * sqrt(d);
   const T num = fc(1) + eta;
   Vec4<T> r;
-  r(0) = T(0);
-  r(1) = fc(0) * fc(0) / T(2);
+  r(0) = lit<T>(0);
+  r(1) = fc(0) * fc(0) / lit<T>(2);
   r(2) = fc(0) / d;
-  r(3) = T(1) / d32 - T(3) * num * w * fc(0) / (d32 * d) - T(1);
+  r(3) = lit<T>(1) / d32 - lit<T>(3) * num * w * fc(0) / (d32 * d) - lit<T>(1);
   return r;
 }
 
@@ -130,7 +132,16 @@ TransverseValue<T> transverse(const FcParams<T>& p, const T& a1, const T& a2, co
   const Vec4<T> fc = f_c(p, a1, a2);
   const Vec4<T> f = Psi(fc, eta);
   const Mat4<T> jp = dPsi_dfc(fc, eta);
-  const Mat42<T> df_da = jp * df_c_dalpha(p, a1, a2);
+  const Mat42<T> dfc_da = df_c_dalpha(p, a1, a2);
+  // ∂f/∂α = ∂Ψ/∂f_c · ∂f_c/∂α, summed by hand: Eigen's product starts its sums from
+  // Scalar(0), which nested autodiff (second derivatives in the certifier) cannot build.
+  Mat42<T> df_da;
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 2; ++k) {
+      T acc = jp(i, 0) * dfc_da(0, k);
+      for (int j = 1; j < 4; ++j) acc += jp(i, j) * dfc_da(j, k);
+      df_da(i, k) = acc;
+    }
   const Vec4<T> df_de = dPsi_deta(fc, eta);
   TransverseValue<T> v;
   v.f_g = f.template head<3>();
@@ -138,7 +149,7 @@ TransverseValue<T> transverse(const FcParams<T>& p, const T& a1, const T& a2, co
   v.df_g_dalpha = df_da.template topRows<3>();
   v.df_g_deta = df_de.template head<3>();
   v.dx4_dalpha = df_da.row(3);
-  v.dx4_deta = df_de(3) + T(1);
+  v.dx4_deta = df_de(3) + lit<T>(1);
   return v;
 }
 
@@ -155,7 +166,7 @@ template <typename T>
 Vec3<T> h_fn(const HParams<T>& p, const T& beta) {
   using std::cos;
   using std::sin;
-  return Vec3<T>(p.eps5 * sin(beta), p.eps5 * p.eps6 / T(4) * sin(T(2) * beta), p.eps6 * cos(beta));
+  return Vec3<T>(p.eps5 * sin(beta), p.eps5 * p.eps6 / lit<T>(4) * sin(lit<T>(2) * beta), p.eps6 * cos(beta));
 }
 
 /// dh/dβ of (39), by hand.
@@ -163,7 +174,7 @@ template <typename T>
 Vec3<T> dh_dbeta(const HParams<T>& p, const T& beta) {
   using std::cos;
   using std::sin;
-  return Vec3<T>(p.eps5 * cos(beta), p.eps5 * p.eps6 / T(2) * cos(T(2) * beta),
+  return Vec3<T>(p.eps5 * cos(beta), p.eps5 * p.eps6 / lit<T>(2) * cos(lit<T>(2) * beta),
                  -p.eps6 * sin(beta));
 }
 

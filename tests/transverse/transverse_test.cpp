@@ -155,3 +155,14 @@ TEST_CASE("(27): ξ = (x̃4, x̃5 − x4* x̃6, x̃6)", "[transverse]") {
     CHECK(close(v(2), x(2) - xs(2)));
   }
 }
+
+TEST_CASE("closed form det H̄_g = N(α)/(1 + w²)^{3/2} agrees with the determinant (19)",
+          "[transverse]") {
+  // The identity is proven in Coq (proofs/coq); this checks that the C++ transcriptions of
+  // both sides agree, at the special and random points, to the double tolerance.
+  for (const auto& pt : points()) {
+    const double d = det_H_g_bar(pt.p, pt.a1, pt.a2, pt.eta);
+    const double c = det_H_g_bar_closed(pt.p, pt.a1, pt.a2, pt.eta);
+    CHECK(close(d, c, 1e-10, 1e-13));
+  }
+}

@@ -1,0 +1,349 @@
+#include "certify/certify.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "transverse/first_subsystem.hpp"
+#include "transverse/second_subsystem.hpp"
+
+namespace skateproof::certify {
+namespace {
+
+template <typename T>
+FcParams<T> lift(const FcParams<double>& p) {
+  return FcParams<T>{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4), lit<T>(p.mu)};
+}
+
+// sign · det H̄_g(α, η̄): hypothesis 1 of Prop. 4.1, (19), through its closed form
+// (first_subsystem.hpp; proven in Coq, re-checked on the determinant by the checker).
+struct SignedDet {
+  FcParams<double> p;
+  double s;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    return lit<T>(s) * det_H_g_bar_closed(lift<T>(p), x[0], x[1], x[2]);
+  }
+};
+
+// −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
+struct NegFgSq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    return -(tv.f_g(0) * tv.f_g(0) + tv.f_g(1) * tv.f_g(1) + tv.f_g(2) * tv.f_g(2));
+  }
+};
+struct NegX4Sq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    return -(tv.x4_star * tv.x4_star);
+  }
+};
+
+// −‖adj H̄_g‖_F². With L ≤ |det H̄_g|: ‖H̄_g⁻¹‖₂ ≤ ‖H̄_g⁻¹‖_F = ‖adj H̄_g‖_F / |det H̄_g|
+// ≤ sup ‖adj H̄_g‖_F / L.
+struct NegAdjSq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const Mat3<T> h = H_g_bar(transverse(lift<T>(p), x[0], x[1], x[2]));
+    T adj2 = lit<T>(0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
+        const T c = h(r0, c0) * h(r1, c1) - h(r0, c1) * h(r1, c0);
+        adj2 += c * c;
+      }
+    return -adj2;
+  }
+};
+
+// −‖∂f_g/∂η̄‖²: ∂f_g/∂t = ∂f_g/∂η̄ · η̄̇_r (35).
+struct NegDfDetaSq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    return -(tv.df_g_deta(0) * tv.df_g_deta(0) + tv.df_g_deta(1) * tv.df_g_deta(1) +
+             tv.df_g_deta(2) * tv.df_g_deta(2));
+  }
+};
+
+// ± det H_ξ(β) (31) and −|h(β)|² (39).
+struct DetHxi {
+  HParams<double> hp;
+  double s;
+  template <typename T>
+  T operator()(const std::array<T, 1>& b) const {
+    const HParams<T> q{lit<T>(hp.eps5), lit<T>(hp.eps6)};
+    return lit<T>(s) * det3(H_xi(h_fn(q, b[0]), dh_dbeta(q, b[0])));
+  }
+};
+struct NegHSq {
+  HParams<double> hp;
+  template <typename T>
+  T operator()(const std::array<T, 1>& b) const {
+    const Vec3<T> h = h_fn(HParams<T>{lit<T>(hp.eps5), lit<T>(hp.eps6)}, b[0]);
+    return -(h(0) * h(0) + h(1) * h(1) + h(2) * h(2));
+  }
+};
+
+// Proven upper bound of sqrt(x) for x ≥ 0 given as a double.
+double sqrt_up(double x) { return sqrt(Interval(std::max(0.0, x))).upper(); }
+
+BoxDomain<3> torus_domain(const Params& prm) {
+  BoxDomain<3> d;
+  d.axis[0] = Axis{Interval(0.0), interval_two_pi()};
+  d.axis[1] = d.axis[0];
+  d.axis[2] = Axis{Interval(prm.domain.eta_lo), Interval(prm.domain.eta_hi)};
+  return d;
+}
+
+EngineOptions engine_options(const CertifyOptions& o, const Params& prm, double tol) {
+  EngineOptions e;
+  e.tolerance = tol;
+  e.max_boxes = o.max_boxes;
+  e.max_seconds = o.max_seconds;
+  e.form = o.form;
+  const bool flat = prm.domain.eta_lo == prm.domain.eta_hi;
+  e.init_levels = {3, 3, flat ? 0 : 1};
+  return e;
+}
+
+// Upper bound of sup G over the domain from minimising −G (tolerance only affects tightness).
+template <typename Fn>
+double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o,
+                  const Params& prm) {
+  EngineOptions e = engine_options(o, prm, 0.01);
+  e.max_boxes = std::min<std::uint64_t>(o.max_boxes, 200'000);
+  e.max_seconds = std::min(o.max_seconds, 20.0);
+  const auto r = minimize<3>(fn, dom, e);
+  return -r.L;
+}
+
+CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult c;
+  c.mu = mu;
+  c.eps_sign = eps_sign;
+  const auto& tr = prm.transverse;
+  const FcParams<double> p{eps_sign * tr.eps1, tr.eps2, eps_sign * tr.eps3, tr.eps4, double(mu)};
+  const BoxDomain<3> dom = torus_domain(prm);
+
+  // The sign to prove: that of det at the domain's centre (if undecided there, try +).
+  const std::array<Interval, 3> centre{interval_pi(), interval_pi(),
+                                       Interval(0.5 * (prm.domain.eta_lo + prm.domain.eta_hi))};
+  const Interval d0 = SignedDet{p, 1.0}(centre);
+  const double s = cerlt(d0, 0.0) ? -1.0 : 1.0;
+
+  EngineOptions e = engine_options(o, prm, o.tolerance);
+  e.stop_when_negative = true;
+  const SignedDet fn{p, s};
+  EngineResult<3> r = minimize<3>(fn, dom, e);
+  c.boxes = r.boxes;
+  c.stop = r.stop;
+  c.U = r.U;
+  c.U_point = r.u_point;
+  if (r.stop == Stop::kNegative) {
+    // Two points where det H̄_g has opposite signs, each re-verified by an interval
+    // evaluation at the point: det H̄_g is not invertible somewhere between them.
+    auto at = [&](const std::array<double, 3>& q) {
+      return SignedDet{p, 1.0}(std::array<Interval, 3>{Interval(q[0]), Interval(q[1]), Interval(q[2])});
+    };
+    const Interval vn = at(r.u_point), vp = at(r.max_point);
+    Witness w;
+    bool ok = false;
+    if (cerlt(vn, 0.0) && cergt(vp, 0.0)) {
+      w.negative = r.u_point, w.positive = r.max_point, ok = true;
+    } else if (cergt(vn, 0.0) && cerlt(vp, 0.0)) {
+      w.positive = r.u_point, w.negative = r.max_point, ok = true;
+    }
+    if (ok) {
+      c.verdict = Verdict::kViolated;
+      c.witness = w;
+    }
+    c.U = 0;
+  } else if (r.L > 0) {
+    c.verdict = Verdict::kCertified;
+    c.sign = int(s);
+    c.L = r.L;
+    c.leaves = std::move(r.leaves);
+  } else {
+    for (const auto& l : r.leaves)
+      if (!(l.lower > 0)) ++c.remaining_boxes;
+  }
+
+  if (o.constants && c.verdict == Verdict::kCertified) {
+    c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
+    c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
+    c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
+    c.inv_Hg_norm_upper =
+        (Interval(sqrt_up(sup_of_neg(NegAdjSq{p}, dom, o, prm))) / Interval(c.L)).upper();
+    c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
+  }
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::kCertified: return "certified";
+    case Verdict::kViolated: return "violated";
+    default: return "undecided";
+  }
+}
+
+int exit_code(Verdict v) {
+  switch (v) {
+    case Verdict::kCertified: return 0;
+    case Verdict::kViolated: return 1;
+    default: return 3;
+  }
+}
+
+CertifyResult certify(const Params& prm, const CertifyOptions& o) {
+  if (!rounding_self_test())
+    throw std::runtime_error(
+        "directed rounding does not work on this machine or build: refusing to certify");
+  const auto t0 = std::chrono::steady_clock::now();
+  CertifyResult res;
+  struct Spec {
+    int mu, sign;
+  };
+  std::vector<Spec> specs;
+  for (int mu : prm.transverse.mu) {
+    specs.push_back({mu, 1});
+    if (prm.transverse.sign_switch) specs.push_back({mu, -1});
+  }
+  res.cases.resize(specs.size());
+  std::atomic<std::size_t> done{0};
+  {
+    std::optional<tbb::global_control> gc;
+    if (o.threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+    tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
+      res.cases[i] = run_case(prm, specs[i].mu, specs[i].sign, o);
+      if (o.progress) o.progress(++done, specs.size());
+    });
+  }
+
+  // Hypothesis 2: det H_ξ(β) over T (paper: ≡ ε5ε6/2), and ε_h = max |h|.
+  const HParams<double> hp{prm.transverse.eps5, prm.transverse.eps6};
+  BoxDomain<1> bd;
+  bd.axis[0] = Axis{Interval(0.0), interval_two_pi()};
+  EngineOptions e1;
+  e1.tolerance = 1e-4;
+  e1.init_level = 4;
+  e1.max_boxes = o.max_boxes;
+  e1.max_seconds = o.max_seconds;
+  e1.form = o.form;
+  const auto lo = minimize<1>(DetHxi{hp, 1.0}, bd, e1);
+  const auto hi = minimize<1>(DetHxi{hp, -1.0}, bd, e1);
+  res.det_Hxi_lower = lo.L;
+  res.det_Hxi_upper = -hi.L;
+  const Interval half = Interval(hp.eps5) * Interval(hp.eps6) / Interval(2.0);
+  res.det_Hxi_contains_half_eps5_eps6 =
+      res.det_Hxi_lower <= half.lower() && half.upper() <= res.det_Hxi_upper;
+  EngineOptions e2 = e1;
+  e2.tolerance = 0.01;
+  res.eps_h_upper = sqrt_up(-minimize<1>(NegHSq{hp}, bd, e2).L);
+  res.boxes = lo.boxes + hi.boxes;
+
+  bool all_cert = true, any_viol = false;
+  for (const auto& c : res.cases) {
+    res.boxes += c.boxes;
+    all_cert = all_cert && c.verdict == Verdict::kCertified;
+    any_viol = any_viol || c.verdict == Verdict::kViolated;
+    res.eps_f_upper = std::max({res.eps_f_upper, c.f_g_sup, c.x4_star_sup});
+    res.inv_Hg_norm_upper = std::max(res.inv_Hg_norm_upper, c.inv_Hg_norm_upper);
+    res.dfg_deta_norm_upper = std::max(res.dfg_deta_norm_upper, c.dfg_deta_norm_upper);
+  }
+  // Hypothesis 2 fails when det H_ξ may vanish.
+  const bool hxi_ok = res.det_Hxi_lower > 0 || res.det_Hxi_upper < 0;
+  res.verdict = any_viol ? Verdict::kViolated
+                         : (all_cert && hxi_ok ? Verdict::kCertified : Verdict::kUndecided);
+  res.condition_38 = condition_38(prm.transverse.eps1, prm.transverse.eps2, prm.transverse.eps3,
+                                  prm.transverse.eps4);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+namespace {
+
+nlohmann::json point_json(const std::array<double, 3>& q) { return {q[0], q[1], q[2]}; }
+
+nlohmann::json det_json(const std::vector<const CaseResult*>& cs) {
+  double L = std::numeric_limits<double>::infinity(), U = L, maxu = 0;
+  int sign = 0;
+  bool first = true, certified = true;
+  nlohmann::json witness = nullptr;
+  for (const CaseResult* c : cs) {
+    U = std::min(U, c->U);
+    maxu = std::max(maxu, c->max_abs_upper);
+    if (c->verdict != Verdict::kCertified) certified = false;
+    L = std::min(L, c->verdict == Verdict::kCertified ? c->L : 0.0);
+    if (first) sign = c->sign, first = false;
+    else if (sign != c->sign) sign = 0;
+    if (c->witness && witness.is_null())
+      witness = {{"positive", point_json(c->witness->positive)},
+                 {"negative", point_json(c->witness->negative)}};
+  }
+  if (!certified) sign = 0;
+  return {{"min_abs_lower", L}, {"min_abs_upper", U}, {"sign", sign},
+          {"max_abs_upper", maxu}, {"witness", witness}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
+  std::vector<const CaseResult*> all;
+  for (const auto& c : r.cases) all.push_back(&c);
+  nlohmann::json j;
+  j["verdict"] = to_string(r.verdict);
+  j["params"] = prm.source;
+  j["condition_38"] = r.condition_38;
+  j["det_Hg"] = det_json(all);
+  j["det_Hxi"] = {{"value_lower", r.det_Hxi_lower},
+                  {"value_upper", r.det_Hxi_upper},
+                  {"half_eps5_eps6", prm.transverse.eps5 * prm.transverse.eps6 / 2},
+                  {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
+  j["eps_f_upper"] = r.eps_f_upper;
+  j["eps_h_upper"] = r.eps_h_upper;
+  j["inv_Hg_norm_upper"] = r.inv_Hg_norm_upper;
+  j["dfg_deta_norm_upper"] = r.dfg_deta_norm_upper;
+  j["boxes"] = r.boxes;
+  j["seconds"] = r.seconds;
+  j["cases"] = nlohmann::json::array();
+  for (const auto& c : r.cases) {
+    nlohmann::json cj;
+    cj["mu"] = c.mu;
+    cj["eps_sign"] = c.eps_sign;
+    cj["eps1"] = c.eps_sign * prm.transverse.eps1;
+    cj["eps3"] = c.eps_sign * prm.transverse.eps3;
+    cj["verdict"] = to_string(c.verdict);
+    cj["det_Hg"] = det_json({&c});
+    cj["det_Hg"]["min_abs_upper_at"] = point_json(c.U_point);
+    cj["eps_f_upper"] = std::max(c.f_g_sup, c.x4_star_sup);
+    cj["f_g_sup_upper"] = c.f_g_sup;
+    cj["x4_star_sup_upper"] = c.x4_star_sup;
+    cj["inv_Hg_norm_upper"] = c.inv_Hg_norm_upper;
+    cj["dfg_deta_norm_upper"] = c.dfg_deta_norm_upper;
+    cj["boxes"] = c.boxes;
+    cj["leaves"] = c.leaves.size();
+    cj["remaining_boxes"] = c.remaining_boxes;
+    cj["seconds"] = c.seconds;
+    j["cases"].push_back(cj);
+  }
+  return j;
+}
+
+}  // namespace skateproof::certify

@@ -1,0 +1,193 @@
+// The certifier: soundness (L never above a dense-sampled minimum), verdicts on sets that
+// satisfy or violate (38), transverse or not, a sign change too small for a coarse grid, and
+// determinism across thread counts.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "certify/certify.hpp"
+#include "certify/engine.hpp"
+#include "transverse/first_subsystem.hpp"
+
+using namespace skateproof;
+using namespace skateproof::certify;
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+struct Det {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const FcParams<T> q{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
+                        lit<T>(p.mu)};
+    return det_H_g_bar(q, x[0], x[1], x[2]);
+  }
+};
+
+BoxDomain<3> domain(double lo, double hi) {
+  BoxDomain<3> d;
+  d.axis[0] = Axis{Interval(0.0), interval_two_pi()};
+  d.axis[1] = d.axis[0];
+  d.axis[2] = Axis{Interval(lo), Interval(hi)};
+  return d;
+}
+
+// Dense grid minimum of det in double: an upper bound of the true minimum (up to rounding).
+double sampled_min(const FcParams<double>& p, double lo, double hi, int n) {
+  double m = INFINITY;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k <= 8; ++k)
+        m = std::min(m, det_H_g_bar(p, 2 * kPi * i / n, 2 * kPi * j / n, lo + (hi - lo) * k / 8));
+  return m;
+}
+
+Params make_params(double e1, double e2, double e3, double e4, double lo, double hi) {
+  Params p;
+  p.source = "test";
+  p.plant = {50, 0.3, 0.1, 3};
+  p.transverse = {e1, e2, e3, e4, 0.6, 0.6, {0, 1}, true};
+  p.domain = {lo, hi};
+  return p;
+}
+
+CertifyOptions small_budget() {
+  CertifyOptions o;
+  o.tolerance = 0.5;
+  o.max_boxes = 60'000;
+  o.max_seconds = 1e9;  // boxes decide, so the test is deterministic
+  o.constants = false;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("L is never above a dense-sampled minimum (random sets, every form)", "[certify]") {
+  std::mt19937_64 rng(2018);
+  std::uniform_real_distribution<double> ue(0.1, 1.0), us(-1.0, 1.0);
+  for (int t = 0; t < 6; ++t) {
+    const FcParams<double> p{ue(rng) * (us(rng) < 0 ? -1 : 1), 2 * ue(rng), ue(rng), ue(rng),
+                             double(t % 2)};
+    const double lo = -ue(rng), hi = ue(rng);
+    const double smin = sampled_min(p, lo, hi, 60);
+    for (Form f : {Form::kNatural, Form::kMeanValue, Form::kBest}) {
+      EngineOptions e;
+      e.tolerance = 0.01;
+      e.max_boxes = 4000;
+      e.max_seconds = 1e9;
+      e.form = f;
+      e.init_levels = {3, 3, 1};
+      const auto r = minimize<3>(Det{p}, domain(lo, hi), e);
+      INFO("set " << t << " form " << int(f) << " L=" << r.L << " sampled min=" << smin);
+      CHECK(r.L <= smin);
+      // U is a proven value at u_point: the double evaluation there lies below it (up to
+      // the few ulps the double evaluation itself may be off, 1e-15 relative to O(1) terms).
+      CHECK(det_H_g_bar(p, r.u_point[0], r.u_point[1], r.u_point[2]) <= r.U + 1e-15);
+      // Every leaf bound is below the sampled values inside the leaf: check at leaf centres.
+      const BoxDomain<3> dom = domain(lo, hi);
+      for (size_t i = 0; i < r.leaves.size(); i += 7) {
+        std::array<double, 3> m;
+        for (int d = 0; d < 3; ++d) m[d] = median(dom.extent(r.leaves[i].cell, d));
+        CHECK(r.leaves[i].lower <= det_H_g_bar(p, m[0], m[1], m[2]));
+      }
+    }
+  }
+}
+
+TEST_CASE("verdicts: (38) holds and transverse", "[certify]") {
+  // η̄_r ≡ 0 (a flat range) keeps the test fast: sampled min of det = 0.025 for all cases.
+  const Params p = make_params(0.5, 1.0, 1.0, 0.6, 0.0, 0.0);
+  REQUIRE(condition_38(0.5, 1.0, 1.0, 0.6));
+  const CertifyResult r = certify::certify(p, small_budget());
+  CHECK(r.verdict == Verdict::kCertified);
+  for (const auto& c : r.cases) {
+    CHECK(c.verdict == Verdict::kCertified);
+    CHECK(c.sign == 1);
+    CHECK(c.L > 0);
+    CHECK(c.L <= c.U);
+  }
+  CHECK(r.det_Hxi_contains_half_eps5_eps6);
+}
+
+TEST_CASE("verdicts: (38) fails but the set is still transverse", "[certify]") {
+  // |ε4| = 0.1 < |ε2| / (2(3/|ε1| − 4/|ε3|)) = 0.15, yet det H̄_g > 0 everywhere: (38) is
+  // sufficient, not necessary (sampled min ≈ 4e-4 over η̄ ∈ [−1, 1]; here η̄_r ≡ 0).
+  REQUIRE_FALSE(condition_38(0.15, 2.0, 0.3, 0.1));
+  const Params p = make_params(0.15, 2.0, 0.3, 0.1, 0.0, 0.0);
+  const CertifyResult r = certify::certify(p, small_budget());
+  CHECK(r.verdict == Verdict::kCertified);
+  CHECK_FALSE(r.condition_38);
+}
+
+TEST_CASE("verdicts: a violated set yields a verified witness", "[certify]") {
+  // ε3 = ε1 violates (38) and det H̄_g changes sign (sampled range ≈ [−0.0024, 0.0168]).
+  const Params p = make_params(0.15, 2.0, 0.15, 0.64, -1.0, 1.0);
+  const CertifyResult r = certify::certify(p, small_budget());
+  CHECK(r.verdict == Verdict::kViolated);
+  CHECK(exit_code(r.verdict) == 1);
+  for (const auto& c : r.cases) {
+    REQUIRE(c.verdict == Verdict::kViolated);
+    REQUIRE(c.witness);
+    const FcParams<double> fp{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.15, 0.64, double(c.mu)};
+    const auto& w = *c.witness;
+    CHECK(det_H_g_bar(fp, w.positive[0], w.positive[1], w.positive[2]) > 0);
+    CHECK(det_H_g_bar(fp, w.negative[0], w.negative[1], w.negative[2]) < 0);
+  }
+}
+
+TEST_CASE("a sign change too small for a coarse grid is still found", "[certify]") {
+  // ε4 = 0.05: det H̄_g dips to about −4.7e-5 against a maximum of 6e-3; an 8×8×3 grid at
+  // cell centres sees only positive values (its minimum is about 7e-4).
+  const FcParams<double> fp{0.15, 2.0, 0.8, 0.05, 0.0};
+  double coarse = INFINITY;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (double e : {-1.0, 0.0, 1.0})
+        coarse = std::min(coarse,
+                          det_H_g_bar(fp, 2 * kPi * (i + 0.5) / 8, 2 * kPi * (j + 0.5) / 8, e));
+  REQUIRE(coarse > 0);
+  Params p = make_params(0.15, 2.0, 0.8, 0.05, -1.0, 1.0);
+  p.transverse.mu = {0};
+  p.transverse.sign_switch = false;
+  const CertifyResult r = certify::certify(p, small_budget());
+  CHECK(r.verdict == Verdict::kViolated);
+}
+
+TEST_CASE("the margin depends on the eta_bar range", "[certify]") {
+  // For (0.5, 1, 1, 0.6), μ = 1: sampled min of det is 0.0242 for η̄ ∈ [−0.05, 0.05] but
+  // 0.0057 for [−0.6, 0.6]. Both certify; each L lies below its own sampled minimum, and the
+  // wide range's proven point value U lies below the narrow range's sampled minimum.
+  auto run = [](double lo, double hi) {
+    Params p = make_params(0.5, 1.0, 1.0, 0.6, lo, hi);
+    p.transverse.mu = {1};
+    p.transverse.sign_switch = false;
+    return certify::certify(p, small_budget());
+  };
+  const auto rn = run(-0.05, 0.05), rw = run(-0.6, 0.6);
+  REQUIRE(rn.verdict == Verdict::kCertified);
+  REQUIRE(rw.verdict == Verdict::kCertified);
+  const double smin_narrow = sampled_min({0.5, 1.0, 1.0, 0.6, 1.0}, -0.05, 0.05, 60);
+  const double smin_wide = sampled_min({0.5, 1.0, 1.0, 0.6, 1.0}, -0.6, 0.6, 60);
+  REQUIRE(smin_wide < 0.5 * smin_narrow);
+  CHECK(rn.cases[0].L <= smin_narrow);
+  CHECK(rw.cases[0].L <= smin_wide);
+  CHECK(rw.cases[0].U < smin_narrow);
+}
+
+TEST_CASE("results do not depend on the thread count", "[certify]") {
+  const Params p = make_params(0.5, 1.0, 1.0, 0.6, -0.2, 0.2);
+  CertifyOptions o1 = small_budget(), o2 = small_budget();
+  o1.threads = 1;
+  o2.threads = 2;
+  const auto r1 = certify::certify(p, o1);
+  const auto r2 = certify::certify(p, o2);
+  REQUIRE(r1.cases.size() == r2.cases.size());
+  for (size_t i = 0; i < r1.cases.size(); ++i) {
+    CHECK(r1.cases[i].L == r2.cases[i].L);
+    CHECK(r1.cases[i].U == r2.cases[i].U);
+    CHECK(r1.cases[i].boxes == r2.cases[i].boxes);
+    CHECK(r1.cases[i].leaves.size() == r2.cases[i].leaves.size());
+  }
+}
