@@ -1,3 +1,17 @@
+# Certificates (issue 4): every committed proofs/certificates/<set>.cert is re-verified by the
+# independent checker against data/params/<set>.toml; the test fails when the certificate is
+# invalid or stale (the parameter file changed since it was written).
+file(GLOB _certs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/certificates/*.cert)
+if(TARGET skateproof)
+  foreach(_cert ${_certs})
+    get_filename_component(_set ${_cert} NAME_WE)
+    add_test(NAME certificate_${_set}
+             COMMAND skateproof verify-certificate ${_cert}
+                     --params ${PROJECT_SOURCE_DIR}/data/params/${_set}.toml)
+    set_tests_properties(certificate_${_set} PROPERTIES LABELS certificate TIMEOUT 600)
+  endforeach()
+endif()
+
 # Kernel-checked proofs (issue 5): for every committed development proofs/coq/<set>/ of a
 # shipped parameter set data/params/<set>.toml, two tests (label coq):
 #   coq_fresh_<set>: `skateproof export-coq` regenerated from the parameter file equals the

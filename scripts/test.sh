@@ -10,9 +10,10 @@ werror=OFF
 bash scripts/setup.sh build -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
 (cd build && ctest -j"$jobs" --output-on-failure)
 
-# Sanitizer pass: everything but the Coq kernel checks (no C++ runs there) and the
-# benchmarks. Intervals are fine under ASan/UBSan (they keep the rounding mode; valgrind does not).
+# Sanitizer pass: everything but the Coq kernel checks (no C++ runs there), the re-verification
+# of committed certificates and the mutation campaign (the same code as checker_test, 10x slower
+# under ASan), and the benchmarks. Intervals are fine under ASan/UBSan (they keep the rounding mode; valgrind does not).
 bash scripts/setup.sh build-asan -DSKATEPROOF_SANITIZE="address;undefined" \
   -DSKATEPROOF_BUILD_BENCHMARKS=OFF -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest -j"$jobs" --output-on-failure -LE coq)
+  ctest -j"$jobs" --output-on-failure -LE "coq|certificate|slow")

@@ -203,6 +203,25 @@ const char* to_string(Verdict v) {
   }
 }
 
+std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& r, double slack) {
+  std::vector<skateproof::CaseCertificate> out;
+  const Interval keep = Interval(1.0) - Interval(slack);
+  for (const auto& c : r.cases) {
+    if (c.verdict != Verdict::kCertified) continue;
+    skateproof::CaseCertificate k{c.mu, c.eps_sign, c.sign, 0, c.U, {}};
+    k.boxes.reserve(c.leaves.size());
+    double L = std::numeric_limits<double>::infinity();
+    for (const auto& l : c.leaves) {
+      const double b = (Interval(l.lower) * keep).lower();  // l.lower > 0: a weaker bound
+      k.boxes.push_back(skateproof::CertBox{l.cell.level, l.cell.index, b});
+      L = std::min(L, b);
+    }
+    k.L = L;
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
 int exit_code(Verdict v) {
   switch (v) {
     case Verdict::kCertified: return 0;

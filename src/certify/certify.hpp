@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "certify/certificate.hpp"
 #include "certify/engine.hpp"
 #include "model/params.hpp"
 
@@ -74,6 +75,12 @@ CertifyResult certify(const Params& params, const CertifyOptions& options);
 
 /// The JSON object of DESIGN.md.
 nlohmann::json to_json(const CertifyResult& r, const Params& params);
+
+/// The certificate cases (certify/certificate.hpp) of a certified result: the partition of
+/// each case with its proven bounds, each weakened by the relative `slack` (rounded down, so
+/// still proven) so that the independent checker, whose enclosure of the raw determinant is
+/// looser than the certifier's, can confirm every box; L is the minimum of the bounds.
+std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& r, double slack);
 
 /// Exit code of DESIGN.md: 0 certified, 1 violated, 3 undecided.
 int exit_code(Verdict v);

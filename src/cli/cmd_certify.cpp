@@ -90,6 +90,7 @@ void register_certify(CLI::App& app) {
     std::uint64_t max_boxes = 5'000'000;
     int threads = 0;
     std::string form = "best";
+    double certificate_slack = 1e-3;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
@@ -108,6 +109,10 @@ void register_certify(CLI::App& app) {
   sub->add_flag("--no-constants", o->no_constants, "skip the Appendix suprema");
   sub->add_option("--certificate", o->certificate,
                   "write a proof certificate (proofs/FORMAT.md) when certified");
+  sub->add_option("--certificate-slack", o->certificate_slack,
+                  "relative amount by which certificate bounds are weakened, so that the "
+                  "independent checker (a looser enclosure) can confirm them")
+      ->check(CLI::Range(0.0, 0.5));
   cli::on_run(sub, [o]() {
     const Params p = load_params(o->file);
     CertifyOptions co;
@@ -136,14 +141,8 @@ void register_certify(CLI::App& app) {
         std::cerr << "certify: not certified, so no certificate was written to "
                   << o->certificate << "\n";
       } else {
-        std::vector<CaseCertificate> cc;
-        for (const auto& c : r.cases) {
-          CaseCertificate k{c.mu, c.eps_sign, c.sign, c.L, c.U, {}};
-          k.boxes.reserve(c.leaves.size());
-          for (const auto& l : c.leaves) k.boxes.push_back(CertBox{l.cell.level, l.cell.index, l.lower});
-          cc.push_back(std::move(k));
-        }
-        write_certificate(o->certificate, p, read_text(o->file), cc);
+        write_certificate(o->certificate, p, read_text(o->file),
+                          certificate_cases(r, o->certificate_slack));
       }
     }
     if (o->json)
