@@ -290,6 +290,7 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   const bool hxi_ok = res.det_Hxi_lower > 0 || res.det_Hxi_upper < 0;
   res.verdict = any_viol ? Verdict::kViolated
                          : (all_cert && hxi_ok ? Verdict::kCertified : Verdict::kUndecided);
+  res.constants = o.constants && res.verdict == Verdict::kCertified;
   res.condition_38 = condition_38(prm.transverse.eps1, prm.transverse.eps2, prm.transverse.eps3,
                                   prm.transverse.eps4);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -300,7 +301,10 @@ namespace {
 
 nlohmann::json point_json(const std::array<double, 3>& q) { return {q[0], q[1], q[2]}; }
 
-nlohmann::json det_json(const std::vector<const CaseResult*>& cs) {
+// A proven upper bound, or null when it was not computed (never a 0 that reads as a bound).
+nlohmann::json bound(bool computed, double x) { return computed ? nlohmann::json(x) : nlohmann::json(); }
+
+nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants) {
   double L = std::numeric_limits<double>::infinity(), U = L, maxu = 0;
   int sign = 0;
   bool first = true, certified = true;
@@ -318,7 +322,7 @@ nlohmann::json det_json(const std::vector<const CaseResult*>& cs) {
   }
   if (!certified) sign = 0;
   return {{"min_abs_lower", L}, {"min_abs_upper", U}, {"sign", sign},
-          {"max_abs_upper", maxu}, {"witness", witness}};
+          {"max_abs_upper", bound(constants, maxu)}, {"witness", witness}};
 }
 
 }  // namespace
@@ -330,15 +334,16 @@ nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
   j["verdict"] = to_string(r.verdict);
   j["params"] = prm.source;
   j["condition_38"] = r.condition_38;
-  j["det_Hg"] = det_json(all);
+  const bool k = r.constants;
+  j["det_Hg"] = det_json(all, k);
   j["det_Hxi"] = {{"value_lower", r.det_Hxi_lower},
                   {"value_upper", r.det_Hxi_upper},
                   {"half_eps5_eps6", prm.transverse.eps5 * prm.transverse.eps6 / 2},
                   {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
-  j["eps_f_upper"] = r.eps_f_upper;
+  j["eps_f_upper"] = bound(k, r.eps_f_upper);
   j["eps_h_upper"] = r.eps_h_upper;
-  j["inv_Hg_norm_upper"] = r.inv_Hg_norm_upper;
-  j["dfg_deta_norm_upper"] = r.dfg_deta_norm_upper;
+  j["inv_Hg_norm_upper"] = bound(k, r.inv_Hg_norm_upper);
+  j["dfg_deta_norm_upper"] = bound(k, r.dfg_deta_norm_upper);
   j["boxes"] = r.boxes;
   j["seconds"] = r.seconds;
   j["cases"] = nlohmann::json::array();
@@ -349,13 +354,13 @@ nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
     cj["eps1"] = c.eps_sign * prm.transverse.eps1;
     cj["eps3"] = c.eps_sign * prm.transverse.eps3;
     cj["verdict"] = to_string(c.verdict);
-    cj["det_Hg"] = det_json({&c});
+    cj["det_Hg"] = det_json({&c}, k);
     cj["det_Hg"]["min_abs_upper_at"] = point_json(c.U_point);
-    cj["eps_f_upper"] = std::max(c.f_g_sup, c.x4_star_sup);
-    cj["f_g_sup_upper"] = c.f_g_sup;
-    cj["x4_star_sup_upper"] = c.x4_star_sup;
-    cj["inv_Hg_norm_upper"] = c.inv_Hg_norm_upper;
-    cj["dfg_deta_norm_upper"] = c.dfg_deta_norm_upper;
+    cj["eps_f_upper"] = bound(k, std::max(c.f_g_sup, c.x4_star_sup));
+    cj["f_g_sup_upper"] = bound(k, c.f_g_sup);
+    cj["x4_star_sup_upper"] = bound(k, c.x4_star_sup);
+    cj["inv_Hg_norm_upper"] = bound(k, c.inv_Hg_norm_upper);
+    cj["dfg_deta_norm_upper"] = bound(k, c.dfg_deta_norm_upper);
     cj["boxes"] = c.boxes;
     cj["leaves"] = c.leaves.size();
     cj["remaining_boxes"] = c.remaining_boxes;

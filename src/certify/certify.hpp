@@ -64,6 +64,7 @@ struct CertifyResult {
   double inv_Hg_norm_upper = 0;
   double dfg_deta_norm_upper = 0;
   bool condition_38 = false;
+  bool constants = false;  // whether the suprema above (and max |det|) were computed
   std::uint64_t boxes = 0;
   double seconds = 0;
 };
