@@ -1,0 +1,68 @@
+# The project's own CI gate (issue 8): `skateproof check` over data/params, in CTest.
+# Every shipped set must pass; the sets in data/params/invalid/ must fail with the exact
+# exit code (1 violated / below margin, 2 malformed), so CI proves the gate can fail.
+if(NOT TARGET skateproof)
+  return()
+endif()
+set(_data ${PROJECT_SOURCE_DIR}/data)
+set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+file(GLOB _shipped CONFIGURE_DEPENDS ${_data}/params/*.toml)
+# gate:pass certifies afresh (~0.1 s a set); gate:ci is the gate exactly as CI runs it, which
+# verifies the committed certificate with the independent checker (tens of seconds, the same
+# work as proofs/' certificate_<set> test, hence the same label 'certificate').
+foreach(f IN LISTS _shipped)
+  get_filename_component(stem ${f} NAME_WE)
+  add_test(NAME gate:pass:${stem} COMMAND skateproof check --certify ${f})
+  set_tests_properties(gate:pass:${stem} PROPERTIES LABELS gate TIMEOUT 60)
+  add_test(NAME gate:ci:${stem} COMMAND skateproof check ${f})
+  set_tests_properties(gate:ci:${stem} PROPERTIES LABELS certificate TIMEOUT 600)
+endforeach()
+
+# name, file, expected exit code, regex the one-line reason must match
+function(gate_must_fail name file code match)
+  add_test(NAME gate:fail:${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} "-DCMD=$<TARGET_FILE:skateproof>|check|${file}"
+                   "-DMATCH=${match}" -P ${_expect})
+  set_tests_properties(gate:fail:${name} PROPERTIES LABELS gate TIMEOUT 60)
+endfunction()
+gate_must_fail(sign-change ${_data}/params/invalid/sign-change.toml 1
+               "sign-change.toml: FAIL: transversality violated.*case mu=.*det H_g_bar > 0 at.*< 0 at")
+gate_must_fail(margin-too-high ${_data}/params/invalid/margin-too-high.toml 1
+               "margin-too-high.toml: FAIL: .*below min_margin 0.01")
+gate_must_fail(malformed ${_data}/params/invalid/malformed.toml 2
+               "malformed.toml: transverse.eps4: expected a number")
+
+# JUnit: a good and a bad set together give exit 1 and one <failure> in the XML.
+add_test(NAME gate:junit
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1
+                 "-DCMD=$<TARGET_FILE:skateproof>|check|--certify|${_data}/params/paper-section5.toml|${_data}/params/invalid/sign-change.toml|--junit|${CMAKE_CURRENT_BINARY_DIR}/gate-junit.xml"
+                 -DFILE=${CMAKE_CURRENT_BINARY_DIR}/gate-junit.xml
+                 "-DFILE_MATCH=tests=\"2\" failures=\"1\".*<system-out>.*paper-section5.toml: ok.*<failure message=\".*sign-change.toml: FAIL"
+                 -P ${_expect})
+set_tests_properties(gate:junit PROPERTIES LABELS gate TIMEOUT 60)
+
+# Tables: regenerate the small grid's table and compare with the committed one.
+# Run with 1 and 2 threads: the table must not depend on the thread count.
+foreach(n 1 2)
+  add_test(NAME table:small:threads${n}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DGRID=${_data}/grids/small.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tables${n} -DTHREADS=${n}
+                   -DEXPECTED=${_data}/tables/small.csv
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/table_compare.cmake)
+  set_tests_properties(table:small:threads${n} PROPERTIES LABELS "gate;table" TIMEOUT 60)
+endforeach()
+# A malformed grid is bad input: exit 2 and one line.
+add_test(NAME table:bad-grid
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=2
+                 "-DCMD=$<TARGET_FILE:skateproof>|table|${CMAKE_CURRENT_SOURCE_DIR}/bad-grid.toml|--out|${CMAKE_CURRENT_BINARY_DIR}"
+                 "-DMATCH=bad-grid.toml: grid.eps2.count: expected an integer" -P ${_expect})
+set_tests_properties(table:bad-grid PROPERTIES LABELS "gate;table" TIMEOUT 60)
+
+# Certificates: a stale one (params file edited) is not used, the set is certified instead;
+# a tampered one (claimed L changed) fails the gate with exit 1.
+add_test(NAME gate:certificate-stale-or-tampered
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cert-work -DEXPECT_SCRIPT=${_expect}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/certificate_cases.cmake)
+set_tests_properties(gate:certificate-stale-or-tampered PROPERTIES LABELS gate TIMEOUT 60)
