@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -43,10 +44,13 @@ io::TableRow row_of(const Params& p, const certify::CertifyOptions& co) {
     row.U = U;
     if (co.constants) row.max_abs_upper = M;
   } else {
-    // U: the smallest |det| proven at a point, over the cases that found one.
+    // U: the smallest |det| proven at a point (0 for a proven sign change).
     std::optional<double> U;
-    for (const auto& c : r.cases)
-      if (c.verdict == certify::Verdict::kViolated) U = 0.0;  // a sign change: min |det| = 0
+    for (const auto& c : r.cases) {
+      const double u = c.verdict == certify::Verdict::kViolated ? 0.0 : c.U;
+      if (std::isfinite(u) && (u > 0 || c.verdict == certify::Verdict::kViolated))
+        U = U ? std::min(*U, u) : u;
+    }
     row.U = U;
   }
   return row;
