@@ -20,7 +20,10 @@ set(SKATEPROOF_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -frounding-math -ffp-contract=off)
 if(SKATEPROOF_SANITIZE)
   list(JOIN SKATEPROOF_SANITIZE "," _san)
-  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12 reports false -Wmaybe-uninitialized positives inside libstdc++ (<regex>,
+  # std::function) when sanitizers are on; the plain build keeps the warning.
+  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${_san})
 endif()
 
