@@ -186,11 +186,20 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
     }
     Interval mv = point_value(ctr, out);
     double best = -1;
+    bool finite = true;
     for (int d = 0; d < D; ++d) {
       const Interval term = fa.derivatives()(d) * (x[d] - Interval(ctr[d]));
       mv += term;
       // Split where the mean-value form loses most: |∂F/∂x_d| · width_d.
+      finite = finite && std::isfinite(width(term));
       if (width(term) > best) best = width(term), split = d;
+    }
+    if (!finite) {  // an unbounded derivative: split the relatively widest dimension
+      best = -1;
+      for (int d = 0; d < D; ++d) {
+        const double rel = width(x[d]) / std::max(width(dom.axis[d].hi - dom.axis[d].lo), 1e-300);
+        if (rel > best) best = rel, split = d;
+      }
     }
     lower = mv.lower();
     out.node = Node{c, lower, split};

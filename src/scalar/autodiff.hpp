@@ -55,7 +55,15 @@ inline auto atan(const AutoDiffScalar<DerType>& x) {
   using std::atan;
   using Scalar = typename internal::traits<typename internal::remove_all<DerType>::type>::Scalar;
   const Scalar v = x.value();
-  return MakeAutoDiffScalar(atan(v), x.derivatives() * (Scalar(1) / (Scalar(1) + v * v)));
+  return MakeAutoDiffScalar(atan(v), x.derivatives() * (Scalar(1) / (Scalar(1) + numext::abs2(v))));
+}
+
+/// x² for AutoDiffScalar: the value by numext::abs2 (for Interval: sqr, never below 0, unlike
+/// x·x of an interval containing 0), the derivative 2x dx.
+template <typename DerType>
+inline auto sqr(const AutoDiffScalar<DerType>& x) {
+  using Scalar = typename internal::traits<typename internal::remove_all<DerType>::type>::Scalar;
+  return MakeAutoDiffScalar(numext::abs2(x.value()), x.derivatives() * (Scalar(2) * x.value()));
 }
 
 }  // namespace Eigen

@@ -85,7 +85,7 @@ T det_H_g_bar_closed(const FcParams<T>& p, const T& a1, const T& a2, const T& et
   using std::sqrt;
   const Vec4<T> fc = f_c(p, a1, a2);
   const T w = fc(2) + eta * fc(0);
-  const T d = lit<T>(1) + w * w;
+  const T d = lit<T>(1) + sqr(w);  // sqr: an interval square is ≥ 0
   return det_H_g_bar_numerator(p, a1, a2) / (d * sqrt(d));
 }
 

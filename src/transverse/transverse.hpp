@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "scalar/autodiff.hpp"
+#include "scalar/interval.hpp"  // sqr for double and Interval
 
 #include "lie/se2.hpp"
 
@@ -36,7 +37,7 @@ Vec4<T> f_c(const FcParams<T>& p, const T& a1, const T& a2) {
   f(0) = p.eps1 * (s1 + p.mu) + p.eps3 * (s2 + p.mu);
   f(1) = p.eps2 * c1;
   f(2) = p.eps1 * p.eps2 / lit<T>(4) * sin(lit<T>(2) * a1) - p.eps4 * c2;
-  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * (s1 * s1) * c1 - p.eps3 * p.eps4 / lit<T>(4) * sin(lit<T>(2) * a2) -
+  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * sqr(s1) * c1 - p.eps3 * p.eps4 / lit<T>(4) * sin(lit<T>(2) * a2) -
          p.eps1 * p.eps4 * s1 * c2;
   return f;
 }
@@ -68,7 +69,7 @@ Vec4<T> Psi(const Vec4<T>& fc, const T& eta) {
   using std::atan;
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
-  const T d = lit<T>(1) + w * w;
+  const T d = lit<T>(1) + sqr(w);
   Vec4<T> r;
   r(0) = fc(0);
   r(1) = fc(3) + eta * fc(0) * fc(0) / lit<T>(2);
@@ -82,7 +83,7 @@ template <typename T>
 Mat4<T> dPsi_dfc(const Vec4<T>& fc, const T& eta) {
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
-  const T d = lit<T>(1) + w * w;
+  const T d = lit<T>(1) + sqr(w);
   const T d32 = d * sqrt(d);   // (1 + w²)^{3/2}
   const T d52 = d32 * d;       // (1 + w²)^{5/2}
   const T num = fc(1) + eta;
@@ -103,7 +104,7 @@ template <typename T>
 Vec4<T> dPsi_deta(const Vec4<T>& fc, const T& eta) {
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
-  const T d = lit<T>(1) + w * w;
+  const T d = lit<T>(1) + sqr(w);
   const T d32 = d * sqrt(d);
   const T num = fc(1) + eta;
   Vec4<T> r;
