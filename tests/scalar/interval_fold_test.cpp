@@ -9,8 +9,10 @@
 TEST_CASE("without -frounding-math, constant intervals are folded unsoundly", "[interval]") {
   const skateproof::Interval third = skateproof::Interval(1.0) / skateproof::Interval(3.0);
   const bool degenerate = !(third.lower() < third.upper());
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__)
-  // Reproduced with g++ 12.2 at -O1 and -O2 (Debian 12).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__) && \
+    !defined(__SANITIZE_ADDRESS__)
+  // Reproduced with g++ 12.2 at -O1 and -O2 (Debian 12). Under AddressSanitizer the
+  // instrumentation keeps g++ from folding the division, so there it is only reported.
   CHECK(degenerate);
 #else
   if (degenerate) WARN("this compiler folds intervals without -frounding-math");
