@@ -17,7 +17,7 @@ find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
 find_library(FLINT_LIBRARY NAMES flint REQUIRED)
 
 skateproof_layer(checker
-  SOURCES reader.cpp coverage.cpp det_hg.cpp verify.cpp
+  SOURCES reader.cpp coverage.cpp det_hg.cpp det_closed.cpp verify.cpp
   DEPS CGAL::CGAL ${ARB_LIBRARY} ${FLINT_LIBRARY} PkgConfig::MPFR PkgConfig::GMP TBB::tbb)
 target_include_directories(skateproof_checker SYSTEM PRIVATE ${ARB_INCLUDE_DIR})
 

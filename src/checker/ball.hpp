@@ -4,6 +4,9 @@
 #include <arb.h>
 
 #include <array>
+#include <cstddef>
+#include <limits>
+#include <utility>
 
 namespace skateproof::checker {
 
@@ -98,107 +101,287 @@ inline Ball abs_upper(const Ball& a) {
   return r;
 }
 
-/// f and its gradient in (α1, α2, η̄): forward-mode first derivatives over balls.
-struct Dual {
-  Ball v;
-  std::array<Ball, 3> d;
-};
+/// Ball with centre `c` and radius |r| added.
+inline Ball widen(Ball c, const Ball& r) {
+  arb_add_error(c.get(), r.get());
+  return c;
+}
 
-inline Dual operator+(const Dual& a, const Dual& b) {
-  return {a.v + b.v, {a.d[0] + b.d[0], a.d[1] + b.d[1], a.d[2] + b.d[2]}};
+/// 0 ± |r|.
+inline Ball zero_pm(const Ball& r) {
+  Ball z;
+  arb_add_error(z.get(), r.get());
+  return z;
 }
-inline Dual operator-(const Dual& a, const Dual& b) {
-  return {a.v - b.v, {a.d[0] - b.d[0], a.d[1] - b.d[1], a.d[2] - b.d[2]}};
+
+/// Rounded-down double lower bound of sign·x (−∞ when x is not finite).
+inline double lower_of(const Ball& x, int sign) {
+  const Ball y = sign > 0 ? x : -x;
+  if (!arb_is_finite(y.get())) return -std::numeric_limits<double>::infinity();
+  arf_t lo;
+  arf_init(lo);
+  arb_get_lbound_arf(lo, y.get(), kPrec);
+  const double d = arf_get_d(lo, ARF_RND_FLOOR);
+  arf_clear(lo);
+  return d;
 }
-inline Dual operator-(const Dual& a) { return {-a.v, {-a.d[0], -a.d[1], -a.d[2]}}; }
+
+/// Rounded-up double upper bound of sign·x (+∞ when x is not finite).
+inline double upper_of(const Ball& x, int sign) { return -lower_of(x, -sign); }
+
+/// Rounded-up double upper bound of |x|.
+inline double upper_abs_d(const Ball& x) {
+  if (!arb_is_finite(x.get())) return std::numeric_limits<double>::infinity();
+  arf_t u;
+  arf_init(u);
+  arb_get_abs_ubound_arf(u, x.get(), kPrec);
+  const double d = arf_get_d(u, ARF_RND_CEIL);
+  arf_clear(u);
+  return d;
+}
+
+/// min { a·b : a ∈ A, b ∈ B } rounded down, as an exact ball: the interval product's lower
+/// end, which a ball product (midpoint ± radius) overestimates when A or B is off-centre.
+inline Ball lower_prod(const Ball& a, const Ball& b) {
+  Ball r;
+  if (!arb_is_finite(a.get()) || !arb_is_finite(b.get())) {
+    arb_indeterminate(r.get());
+    return r;
+  }
+  arf_t e[4], p, m;
+  for (auto& x : e) arf_init(x);
+  arf_init(p);
+  arf_init(m);
+  arb_get_lbound_arf(e[0], a.get(), kPrec);
+  arb_get_ubound_arf(e[1], a.get(), kPrec);
+  arb_get_lbound_arf(e[2], b.get(), kPrec);
+  arb_get_ubound_arf(e[3], b.get(), kPrec);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 2; j < 4; ++j) {
+      arf_mul(p, e[i], e[j], kPrec, ARF_RND_FLOOR);
+      if ((i == 0 && j == 2) || arf_cmp(p, m) < 0) arf_set(m, p);
+    }
+  arb_set_arf(r.get(), m);
+  for (auto& x : e) arf_clear(x);
+  arf_clear(p);
+  arf_clear(m);
+  return r;
+}
+
+/// x^(−3/2) for a ball of positive reals (1/D³ with x = D² = 1 + w² in (36)): monotone,
+/// so rsqrt then a cube of a positive ball is close to the exact range.
+inline Ball rpow32(const Ball& x) {
+  Ball r;
+  arb_rsqrt(r.get(), x.get(), kPrec);
+  return r * r * r;
+}
+
+/// An exact interval [a, b] (a ≤ b doubles) as a ball containing it.
+inline Ball interval(double a, double b) {
+  arf_t lo, hi;
+  arf_init(lo);
+  arf_init(hi);
+  arf_set_d(lo, a);
+  arf_set_d(hi, b);
+  Ball r;
+  arb_set_interval_arf(r.get(), lo, hi, kPrec);
+  arf_clear(lo);
+  arf_clear(hi);
+  return r;
+}
+
+/// f and its gradient in n variables ((α1, α2, η̄) for the raw determinant, (α1, α2) for the
+/// closed form): forward-mode first derivatives over balls.
+template <std::size_t n>
+struct DualN {
+  Ball v;
+  std::array<Ball, n> d;
+};
+using Dual = DualN<3>;
+
+// Linear operations act on the value and every derivative alike.
+template <std::size_t n, class Op>
+DualN<n> zip(const DualN<n>& a, const DualN<n>& b, Op op) {
+  DualN<n> r{op(a.v, b.v), {}};
+  for (std::size_t i = 0; i < n; ++i) r.d[i] = op(a.d[i], b.d[i]);
+  return r;
+}
+template <std::size_t n>
+DualN<n> operator+(const DualN<n>& a, const DualN<n>& b) {
+  return zip(a, b, [](const Ball& x, const Ball& y) { return x + y; });
+}
+template <std::size_t n>
+DualN<n> operator-(const DualN<n>& a, const DualN<n>& b) {
+  return zip(a, b, [](const Ball& x, const Ball& y) { return x - y; });
+}
+template <std::size_t n>
+DualN<n> operator-(const DualN<n>& a) {
+  DualN<n> r{-a.v, {}};
+  for (std::size_t i = 0; i < n; ++i) r.d[i] = -a.d[i];
+  return r;
+}
 // (ab)' = a'b + ab'
-inline Dual operator*(const Dual& a, const Dual& b) {
-  return {a.v * b.v,
-          {a.d[0] * b.v + a.v * b.d[0], a.d[1] * b.v + a.v * b.d[1], a.d[2] * b.v + a.v * b.d[2]}};
+template <std::size_t n>
+DualN<n> operator*(const DualN<n>& a, const DualN<n>& b) {
+  DualN<n> r{a.v * b.v, {}};
+  for (std::size_t i = 0; i < n; ++i) r.d[i] = a.d[i] * b.v + a.v * b.d[i];
+  return r;
 }
-inline Dual operator*(const Ball& k, const Dual& a) { return {k * a.v, {k * a.d[0], k * a.d[1], k * a.d[2]}}; }
-inline Dual operator+(const Ball& k, const Dual& a) { return {k + a.v, a.d}; }
+template <std::size_t n>
+DualN<n> operator*(const Ball& k, const DualN<n>& a) {
+  DualN<n> r{k * a.v, {}};
+  for (std::size_t i = 0; i < n; ++i) r.d[i] = k * a.d[i];
+  return r;
+}
+template <std::size_t n>
+DualN<n> operator+(const Ball& k, const DualN<n>& a) {
+  return {k + a.v, a.d};
+}
+// u = φ(a): u' = φ'(a) a'
+template <std::size_t n>
+DualN<n> chain(const DualN<n>& a, Ball f, const Ball& f1) {
+  DualN<n> r{std::move(f), {}};
+  for (std::size_t i = 0; i < n; ++i) r.d[i] = f1 * a.d[i];
+  return r;
+}
 // (a²)' = 2a a'
-inline Dual sqr(const Dual& a) {
-  const Ball t = Ball(2.0) * a.v;
-  return {sqr(a.v), {t * a.d[0], t * a.d[1], t * a.d[2]}};
+template <std::size_t n>
+DualN<n> sqr(const DualN<n>& a) {
+  return chain(a, sqr(a.v), Ball(2.0) * a.v);
 }
-inline Dual at_least_one(const Dual& a) { return {at_least_one(a.v), a.d}; }
+template <std::size_t n>
+DualN<n> at_least_one(const DualN<n>& a) {
+  return {at_least_one(a.v), a.d};
+}
 // (a/b)' = (a' − (a/b) b')/b
-inline Dual operator/(const Dual& a, const Dual& b) {
-  Ball q = a.v / b.v;
-  return {q,
-          {(a.d[0] - q * b.d[0]) / b.v, (a.d[1] - q * b.d[1]) / b.v, (a.d[2] - q * b.d[2]) / b.v}};
+template <std::size_t n>
+DualN<n> operator/(const DualN<n>& a, const DualN<n>& b) {
+  DualN<n> r{a.v / b.v, {}};
+  for (std::size_t i = 0; i < n; ++i) r.d[i] = (a.d[i] - r.v * b.d[i]) / b.v;
+  return r;
 }
 // (√a)' = a'/(2√a)
-inline Dual sqrt(const Dual& a) {
+template <std::size_t n>
+DualN<n> sqrt(const DualN<n>& a) {
   Ball r = sqrt(a.v);
-  Ball two_r = Ball(2.0) * r;
-  return {r, {a.d[0] / two_r, a.d[1] / two_r, a.d[2] / two_r}};
+  const Ball two_r = Ball(2.0) * r;
+  return chain(a, std::move(r), Ball(1.0) / two_r);
+}
+// φ = x^(−3/2): φ' = −(3/2) φ / x
+template <std::size_t n>
+DualN<n> rpow32(const DualN<n>& a) {
+  Ball f = rpow32(a.v);
+  const Ball f1 = Ball(-1.5) * (f / a.v);
+  return chain(a, std::move(f), f1);
 }
 
-/// f, its gradient and Hessian in (α1, α2, η̄): second-order forward mode over balls, for
-/// the Taylor form. h holds H00 H01 H02 H11 H12 H22.
-struct Jet2 {
+/// f, its gradient and Hessian in n variables: second-order forward mode over balls, for
+/// the Taylor form. h holds the upper triangle row by row (n = 3: H00 H01 H02 H11 H12 H22).
+template <std::size_t n>
+struct JetN {
+  static constexpr std::size_t m = n * (n + 1) / 2;
   Ball v;
-  std::array<Ball, 3> g;
-  std::array<Ball, 6> h;
+  std::array<Ball, n> g;
+  std::array<Ball, m> h;
 };
+using Jet2 = JetN<3>;
+
+/// Index tables of the upper triangle: hi[k], hj[k] for entry k; at[i][j] the entry of (i, j).
+template <std::size_t n>
+struct HessIndex {
+  std::array<int, n * (n + 1) / 2> hi{}, hj{};
+  std::array<std::array<int, n>, n> at{};
+  constexpr HessIndex() {
+    int k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i; j < n; ++j, ++k) {
+        hi[static_cast<std::size_t>(k)] = static_cast<int>(i);
+        hj[static_cast<std::size_t>(k)] = static_cast<int>(j);
+        at[i][j] = at[j][i] = k;
+      }
+  }
+};
+template <std::size_t n>
+inline constexpr HessIndex<n> kHess{};
 
 inline constexpr int kH[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
-inline constexpr int kHi[6] = {0, 0, 0, 1, 1, 2}, kHj[6] = {0, 1, 2, 1, 2, 2};
 
-inline Jet2 operator+(const Jet2& a, const Jet2& b) {
-  Jet2 r{a.v + b.v, {}, {}};
-  for (int i = 0; i < 3; ++i) r.g[i] = a.g[i] + b.g[i];
-  for (int i = 0; i < 6; ++i) r.h[i] = a.h[i] + b.h[i];
+template <std::size_t n, class Op>
+JetN<n> zip(const JetN<n>& a, const JetN<n>& b, Op op) {
+  JetN<n> r{op(a.v, b.v), {}, {}};
+  for (std::size_t i = 0; i < n; ++i) r.g[i] = op(a.g[i], b.g[i]);
+  for (std::size_t i = 0; i < JetN<n>::m; ++i) r.h[i] = op(a.h[i], b.h[i]);
   return r;
 }
-inline Jet2 operator-(const Jet2& a, const Jet2& b) {
-  Jet2 r{a.v - b.v, {}, {}};
-  for (int i = 0; i < 3; ++i) r.g[i] = a.g[i] - b.g[i];
-  for (int i = 0; i < 6; ++i) r.h[i] = a.h[i] - b.h[i];
-  return r;
+template <std::size_t n>
+JetN<n> operator+(const JetN<n>& a, const JetN<n>& b) {
+  return zip(a, b, [](const Ball& x, const Ball& y) { return x + y; });
 }
-inline Jet2 operator+(const Ball& k, const Jet2& a) { return {k + a.v, a.g, a.h}; }
-inline Jet2 operator*(const Ball& k, const Jet2& a) {
-  Jet2 r{k * a.v, {}, {}};
-  for (int i = 0; i < 3; ++i) r.g[i] = k * a.g[i];
-  for (int i = 0; i < 6; ++i) r.h[i] = k * a.h[i];
+template <std::size_t n>
+JetN<n> operator-(const JetN<n>& a, const JetN<n>& b) {
+  return zip(a, b, [](const Ball& x, const Ball& y) { return x - y; });
+}
+template <std::size_t n>
+JetN<n> operator+(const Ball& k, const JetN<n>& a) {
+  return {k + a.v, a.g, a.h};
+}
+template <std::size_t n>
+JetN<n> operator*(const Ball& k, const JetN<n>& a) {
+  JetN<n> r{k * a.v, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) r.g[i] = k * a.g[i];
+  for (std::size_t i = 0; i < JetN<n>::m; ++i) r.h[i] = k * a.h[i];
   return r;
 }
 // (ab)_ij = a_ij b + a_i b_j + a_j b_i + a b_ij
-inline Jet2 operator*(const Jet2& a, const Jet2& b) {
-  Jet2 r{a.v * b.v, {}, {}};
-  for (int i = 0; i < 3; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
-  for (int k = 0; k < 6; ++k) {
-    const int i = kHi[k], j = kHj[k];
+template <std::size_t n>
+JetN<n> operator*(const JetN<n>& a, const JetN<n>& b) {
+  JetN<n> r{a.v * b.v, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
+  for (std::size_t k = 0; k < JetN<n>::m; ++k) {
+    const auto i = static_cast<std::size_t>(kHess<n>.hi[k]), j = static_cast<std::size_t>(kHess<n>.hj[k]);
     r.h[k] = a.h[k] * b.v + a.v * b.h[k] + a.g[i] * b.g[j] + a.g[j] * b.g[i];
   }
   return r;
 }
 // u = φ(a): u_i = φ' a_i, u_ij = φ'' a_i a_j + φ' a_ij
-inline Jet2 chain(const Jet2& a, Ball f, const Ball& f1, const Ball& f2) {
-  Jet2 r{std::move(f), {}, {}};
-  for (int i = 0; i < 3; ++i) r.g[i] = f1 * a.g[i];
-  for (int k = 0; k < 6; ++k) r.h[k] = f2 * (a.g[kHi[k]] * a.g[kHj[k]]) + f1 * a.h[k];
+template <std::size_t n>
+JetN<n> chain(const JetN<n>& a, Ball f, const Ball& f1, const Ball& f2) {
+  JetN<n> r{std::move(f), {}, {}};
+  for (std::size_t i = 0; i < n; ++i) r.g[i] = f1 * a.g[i];
+  for (std::size_t k = 0; k < JetN<n>::m; ++k) {
+    const auto i = static_cast<std::size_t>(kHess<n>.hi[k]), j = static_cast<std::size_t>(kHess<n>.hj[k]);
+    r.h[k] = f2 * (a.g[i] * a.g[j]) + f1 * a.h[k];
+  }
   return r;
 }
-inline Jet2 sqr(const Jet2& a) {
+template <std::size_t n>
+JetN<n> sqr(const JetN<n>& a) {
   return chain(a, sqr(a.v), Ball(2.0) * a.v, Ball(2.0));
 }
 // φ = 1/x: φ' = −φ², φ'' = 2φ³
-inline Jet2 operator/(const Jet2& a, const Jet2& b) {
+template <std::size_t n>
+JetN<n> operator/(const JetN<n>& a, const JetN<n>& b) {
   const Ball f = Ball(1.0) / b.v;
   const Ball f2 = sqr(f);
   return a * chain(b, f, -f2, Ball(2.0) * f2 * f);
 }
 // φ = √x: φ' = 1/(2φ), φ'' = −φ'/(2x)
-inline Jet2 sqrt(const Jet2& a) {
+template <std::size_t n>
+JetN<n> sqrt(const JetN<n>& a) {
   const Ball f = sqrt(a.v);
   const Ball f1 = Ball(1.0) / (Ball(2.0) * f);
   return chain(a, f, f1, -f1 / (Ball(2.0) * a.v));
 }
-inline Jet2 at_least_one(const Jet2& a) { return {at_least_one(a.v), a.g, a.h}; }
+// φ = x^(−3/2): φ' = −(3/2) φ/x, φ'' = (15/4) φ/x²
+template <std::size_t n>
+JetN<n> rpow32(const JetN<n>& a) {
+  const Ball f = rpow32(a.v);
+  const Ball q = f / a.v;
+  return chain(a, f, Ball(-1.5) * q, Ball(3.75) * (q / a.v));
+}
+template <std::size_t n>
+JetN<n> at_least_one(const JetN<n>& a) {
+  return {at_least_one(a.v), a.g, a.h};
+}
 
 }  // namespace skateproof::checker

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "checker/ball.hpp"
 
@@ -55,40 +54,6 @@ S det_expr(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta, con
               (fc2 + eta) * (fc1_1 * f2_2 - fc1_2 * f2_1);
   const S d2 = k.one + sqr(w);
   return n / at_least_one(d2 * sqrt(d2));  // D³ ≥ 1
-}
-
-// Ball with centre `c` and radius |r| added.
-Ball widen(Ball c, const Ball& r) {
-  arb_add_error(c.get(), r.get());
-  return c;
-}
-
-Ball zero_pm(const Ball& r) {
-  Ball z;  // 0 ± |r|
-  arb_add_error(z.get(), r.get());
-  return z;
-}
-
-// Rounded-down double lower bound of sign·x (−∞ when x is not finite).
-double lower_of(const Ball& x, int sign) {
-  Ball y = sign > 0 ? x : -x;
-  if (!arb_is_finite(y.get())) return -std::numeric_limits<double>::infinity();
-  arf_t lo;
-  arf_init(lo);
-  arb_get_lbound_arf(lo, y.get(), kPrec);
-  const double d = arf_get_d(lo, ARF_RND_FLOOR);
-  arf_clear(lo);
-  return d;
-}
-
-double upper_abs_d(const Ball& x) {
-  if (!arb_is_finite(x.get())) return std::numeric_limits<double>::infinity();
-  arf_t u;
-  arf_init(u);
-  arb_get_abs_ubound_arf(u, x.get(), kPrec);
-  const double d = arf_get_d(u, ARF_RND_CEIL);
-  arf_clear(u);
-  return d;
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
-/// The checker's own transcription of det H̄_g (18)–(19) with f = Ψ(f_c(α), η̄) (35)–(37),
-/// evaluated in Arb ball arithmetic. Independent of src/transverse by design (DESIGN.md).
+/// The checker's transcription of the raw 3×3 determinant det H̄_g (18)–(19) with
+/// f = Ψ(f_c(α), η̄) (35)–(37), evaluated in Arb ball arithmetic. Independent of
+/// src/transverse by design (DESIGN.md). verify.cpp bounds boxes through the closed form
+/// (det_closed.hpp); this transcription cross-checks it in tests/checker (det_closed_test).
 #include <array>
 #include <cstddef>
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "checker/coverage.hpp"
-#include "checker/det_hg.hpp"
+#include "checker/det_closed.hpp"
 #include "checker/reader.hpp"
 
 namespace skateproof::checker {
@@ -154,12 +154,13 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     return rep;
   }
 
-  // Every box's bound, by the second transcription in Arb (check (b) of issue 4).
-  std::vector<std::unique_ptr<DetHg>> dets;
+  // Every box's bound, from the checker's own transcription of the closed form of det H̄_g
+  // (Coq det_Hg_bar_Nd, Nd_Nc) in Arb (check (b) of issue 4; det_closed.hpp).
+  std::vector<std::unique_ptr<DetClosed>> dets;
   std::vector<std::pair<std::size_t, std::size_t>> work;  // (case, box) in file order
   for (std::size_t i = 0; i < c.cases.size(); ++i) {
     const CaseRecord& r = c.cases[i];
-    dets.push_back(std::make_unique<DetHg>(
+    dets.push_back(std::make_unique<DetClosed>(
         CaseParams{c.eps[0], c.eps[1], c.eps[2], c.eps[3], r.mu, r.eps_sign, c.eta_lo, c.eta_hi}));
     for (std::size_t b = 0; b < r.cells.size(); ++b) work.emplace_back(i, b);
   }
@@ -172,13 +173,10 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const CaseRecord& r = c.cases[i];
     const Cell& cell = r.cells[b];
     const UnitBox box = unit_box(cell);
-    std::size_t n = 0;
-    double best = std::numeric_limits<double>::infinity();
-    const bool ok = confirm_bound(*dets[i], box, r.det_sign, cell.bound, o.max_depth,
-                                  o.max_evaluations, n, best);
-    evaluations += n;
-    if (n > 1) ++bisected;
-    if (ok) return;
+    const Confirmation k = dets[i]->confirm(box, r.det_sign, cell.bound, o.max_depth, o.max_evaluations);
+    evaluations += k.evaluations;
+    if (k.splits > 0) ++bisected;
+    if (k.confirmed) return;
     std::string why = case_name(r, i) + ": " + describe(cell, b) + ": bound: claimed " +
                       hex_double(cell.bound);
     std::array<double, 3> centre;
@@ -187,9 +185,13 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const double at_centre = r.det_sign > 0 ? v[1] : -v[0];  // upper bound of sign·det there
     if (at_centre < cell.bound)
       why += " is false: sign*det(H_g_bar) <= " + hex_double(at_centre) + " at the box centre";
+    else if (k.refuted)
+      why += " is false: sign*det(H_g_bar) <= " + hex_double(k.value) + " at unit point (" +
+             hex_double(k.point[0]) + ", " + hex_double(k.point[1]) + ", " +
+             hex_double(k.point[2]) + ")";
     else
-      why += " not confirmed (weakest sub-box lower bound " + hex_double(best) + " after " +
-             std::to_string(n) + " evaluations)";
+      why += " not confirmed (weakest lower bound " + hex_double(k.best) + " after " +
+             std::to_string(k.evaluations) + " evaluations)";
     reasons[w] = why;
     std::size_t cur = first_fail.load();
     while (w < cur && !first_fail.compare_exchange_weak(cur, w)) {

@@ -7,8 +7,8 @@ namespace skateproof::checker {
 
 struct VerifyOptions {
   std::string params_file;           // optional: also require this file's FNV-1a 64 (staleness)
-  int max_depth = 16;                // bisections allowed inside one box
-  std::size_t max_evaluations = 4096;  // box evaluations allowed per certificate box
+  int max_depth = 40;                // bisections in α allowed inside one box
+  std::size_t max_evaluations = 4096;  // face evaluations (α box, η̄ end) per certificate box
   unsigned threads = 0;              // 0: oneTBB default; 1: serial
 };
 
@@ -21,7 +21,8 @@ struct VerifyReport {
 };
 
 /// Checks a certificate given as text, in the order: syntax, parameter hashes, cases,
-/// coverage, order, claimed minima, then every box's bound (the costly step, in parallel;
+/// coverage, order, claimed minima, then every box's bound (closed form of det H̄_g,
+/// det_closed.hpp: the costly step, in parallel;
 /// the reported failure is the first in file order regardless of threads).
 VerifyReport verify_certificate_text(const std::string& text, const VerifyOptions& options);
 
