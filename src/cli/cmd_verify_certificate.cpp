@@ -38,7 +38,8 @@ void register_verify_certificate(CLI::App& app) {
     std::snprintf(l, sizeof l, "%a (%.9g)", rep.L, rep.L);
     std::cout << o->file << ": valid: " << rep.cases << " cases, " << rep.boxes
               << " boxes, |det H_g_bar| >= " << l << " on the whole domain; " << rep.evaluations
-              << " box evaluations (" << rep.bisected_boxes << " boxes bisected), " << secs
+              << " evaluations of an alpha box at an eta_bar end (" << rep.bisected_boxes
+              << " boxes bisected), " << secs
               << " s\n";
     return 0;
   });
