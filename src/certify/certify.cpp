@@ -30,6 +30,19 @@ struct SignedDet {
   }
 };
 
+// sign · det H̄_g(α, η_lo) and sign · det H̄_g(α, η_hi) over α ∈ T²: where both are
+// positive, s·N(α) > 0 and their minimum is min over η̄ ∈ [η_lo, η_hi] of s·det H̄_g(α, η̄)
+// (det_H_g_bar_closed_ends), so a 2-D search bounds the whole 3-D domain.
+struct SignedDetEnds {
+  FcParams<double> p;
+  double s, eta_lo, eta_hi;
+  template <typename T>
+  std::array<T, 2> operator()(const std::array<T, 2>& a) const {
+    const auto d = det_H_g_bar_closed_ends(lift<T>(p), a[0], a[1], lit<T>(eta_lo), lit<T>(eta_hi));
+    return {lit<T>(s) * d[0], lit<T>(s) * d[1]};
+  }
+};
+
 // −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
 struct NegFgSq {
   FcParams<double> p;
@@ -144,38 +157,57 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
   const Interval d0 = SignedDet{p, 1.0}(centre);
   const double s = cerlt(d0, 0.0) ? -1.0 : 1.0;
 
+  // Hypothesis 1 over α ∈ T² only, with η̄ at the ends of its range (SignedDetEnds).
+  BoxDomain<2> dom2;
+  dom2.axis = {dom.axis[0], dom.axis[1]};
   EngineOptions e = engine_options(o, prm, o.tolerance);
+  e.init_levels = {3, 3};
   e.stop_when_negative = true;
-  const SignedDet fn{p, s};
-  EngineResult<3> r = minimize<3>(fn, dom, e);
+  const double eta_lo = prm.domain.eta_lo, eta_hi = prm.domain.eta_hi;
+  EngineResult<2> r = minimize<2>(SignedDetEnds{p, s, eta_lo, eta_hi}, dom2, e);
   c.boxes = r.boxes;
   c.stop = r.stop;
-  c.U = r.U;
-  c.U_point = r.u_point;
+  // det H̄_g at (α, η_lo) and (α, η_hi), rigorous.
+  auto at_ends = [&](const std::array<double, 2>& q) {
+    return SignedDetEnds{p, 1.0, eta_lo, eta_hi}(std::array<Interval, 2>{Interval(q[0]), Interval(q[1])});
+  };
+  {
+    // U: the end with the smaller |det| at the point found.
+    const auto v = at_ends(r.u_point);
+    const bool hi_smaller = (Interval(s) * v[1]).upper() < (Interval(s) * v[0]).upper();
+    c.U = r.U;
+    c.U_point = {r.u_point[0], r.u_point[1], hi_smaller ? eta_hi : eta_lo};
+  }
   if (r.stop == Stop::kNegative) {
     // Two points where det H̄_g has opposite signs, each re-verified by an interval
     // evaluation at the point: det H̄_g is not invertible somewhere between them.
-    auto at = [&](const std::array<double, 3>& q) {
-      return SignedDet{p, 1.0}(std::array<Interval, 3>{Interval(q[0]), Interval(q[1]), Interval(q[2])});
-    };
-    const Interval vn = at(r.u_point), vp = at(r.max_point);
-    Witness w;
-    bool ok = false;
-    if (cerlt(vn, 0.0) && cergt(vp, 0.0)) {
-      w.negative = r.u_point, w.positive = r.max_point, ok = true;
-    } else if (cergt(vn, 0.0) && cerlt(vp, 0.0)) {
-      w.positive = r.u_point, w.negative = r.max_point, ok = true;
+    std::optional<std::array<double, 3>> pos, neg;
+    for (const auto& q : {r.u_point, r.max_point}) {
+      const auto v = at_ends(q);
+      for (int k = 0; k < 2; ++k) {
+        const std::array<double, 3> pt{q[0], q[1], k == 0 ? eta_lo : eta_hi};
+        if (!pos && cergt(v[k], 0.0)) pos = pt;
+        if (!neg && cerlt(v[k], 0.0)) neg = pt;
+      }
     }
-    if (ok) {
+    if (pos && neg) {
       c.verdict = Verdict::kViolated;
-      c.witness = w;
+      c.witness = Witness{*pos, *neg};
     }
     c.U = 0;
   } else if (r.L > 0) {
     c.verdict = Verdict::kCertified;
     c.sign = int(s);
     c.L = r.L;
-    c.leaves = std::move(r.leaves);
+    // Each α cell with the whole η̄ range (level 0): the bound holds on cell × [η_lo, η_hi].
+    c.leaves.reserve(r.leaves.size());
+    for (const auto& l : r.leaves) {
+      Leaf<3> l3;
+      l3.cell.level = {l.cell.level[0], l.cell.level[1], 0};
+      l3.cell.index = {l.cell.index[0], l.cell.index[1], 0};
+      l3.lower = l.lower;
+      c.leaves.push_back(l3);
+    }
   } else {
     for (const auto& l : r.leaves)
       if (!(l.lower > 0)) ++c.remaining_boxes;
@@ -260,7 +292,7 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   BoxDomain<1> bd;
   bd.axis[0] = Axis{Interval(0.0), interval_two_pi()};
   EngineOptions e1;
-  e1.tolerance = 1e-4;
+  e1.tolerance = std::min(o.tolerance, 1e-3);
   e1.init_level = 4;
   e1.max_boxes = o.max_boxes;
   e1.max_seconds = o.max_seconds;

@@ -19,6 +19,9 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <tuple>
+#include <type_traits>
 #include <queue>
 
 #include <tbb/parallel_for.h>
@@ -93,11 +96,26 @@ struct EngineResult {
   std::vector<Leaf<D>> leaves;  // the final partition with its proven bounds
 };
 
-/// F must provide `template <class T> T operator()(const std::array<T, D>&) const`.
+/// The components of a value of F: F may return one scalar, or std::array<T, K> when the
+/// quantity minimised is min_k F_k (each component gets its own enclosure; the box's bound is
+/// the smallest of theirs, which is a proven lower bound of min_k F_k).
+template <typename T>
+std::array<T, 1> components(const T& v) {
+  return {v};
+}
+template <typename T, std::size_t K>
+const std::array<T, K>& components(const std::array<T, K>& v) {
+  return v;
+}
+
+/// F must provide `template <class T> R operator()(const std::array<T, D>&) const` with R = T
+/// or std::array<T, K>; the engine minimises F (or min_k F_k).
 template <int D, typename F>
 EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptions& opt) {
   using ADI = AD<D, Interval>;
   using AD2 = Eigen::AutoDiffScalar<Eigen::Matrix<ADI, D, 1>>;  // second derivatives
+  constexpr std::size_t K =
+      std::tuple_size_v<std::decay_t<decltype(components(fn(std::array<Interval, D>{})))>>;
   struct Node {
     Cell<D> cell;
     double lower;
@@ -116,22 +134,26 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
   EngineResult<D> res;
   const auto t0 = std::chrono::steady_clock::now();
 
-  // What one box evaluation learns: the node, and the rigorous values at the points it
-  // evaluated (merged into U in a fixed order, so parallel evaluation stays deterministic).
+  // What one box evaluation learns: the node, and the rigorous values of min_k F_k at the
+  // points it evaluated (merged into U in a fixed order, so parallel evaluation stays
+  // deterministic).
   struct PointRec {
     std::array<double, D> q;
     double lo, up;
   };
   struct Out {
     Node node;
-    std::array<PointRec, 2> pts;
+    std::array<PointRec, 2 * K> pts;
     int npts = 0;
   };
-  auto point_value = [&](const std::array<double, D>& q, Out& out) -> Interval {
+  auto point_value = [&](const std::array<double, D>& q, Out& out) {
     std::array<Interval, D> qi;
     for (int d = 0; d < D; ++d) qi[d] = Interval(q[d]);
-    const Interval fq = fn(qi);
-    out.pts[out.npts++] = PointRec{q, fq.lower(), fq.upper()};
+    const auto fq = components(fn(qi));
+    // min_k F_k(q) ∈ [min_k lo_k, min_k up_k].
+    double lo = fq[0].lower(), up = fq[0].upper();
+    for (std::size_t k = 1; k < K; ++k) lo = std::min(lo, fq[k].lower()), up = std::min(up, fq[k].upper());
+    out.pts[out.npts++] = PointRec{q, lo, up};
     return fq;
   };
   auto merge = [&](const Out& out) {
@@ -144,6 +166,10 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
   };
 
   auto evaluate = [&](const Cell<D>& c, double target) -> Out {
+    // Upward rounding for the whole evaluation, so its interval operations need no mode
+    // switch (interval.hpp). The doubles computed here (centres, split choices) are
+    // heuristics whose rounding does not matter; every bound is an Interval.
+    const UpwardRoundingScope upward;
     Out out;
     std::array<Interval, D> x;
     std::array<ADI, D> xa;
@@ -153,10 +179,11 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       m[d] = median(x[d]);
       xa[d] = ad_variable<D, Interval>(x[d], d);
     }
-    double lower;
     int split = 0;
     if (opt.form == Form::kNatural) {
-      lower = fn(x).lower();
+      const auto v = components(fn(x));
+      double lower = v[0].lower();
+      for (std::size_t k = 1; k < K; ++k) lower = std::min(lower, v[k].lower());
       point_value(m, out);
       double best = -1;
       for (int d = 0; d < D; ++d)
@@ -164,94 +191,113 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       out.node = Node{c, lower, split};
       return out;
     }
-    const ADI fa = fn(xa);  // value: natural extension F(X); derivatives: ∇F(X)
-    // Mean-value form F(c) + ∇F(X)·(X − c). kMeanValue centres it at the midpoint; kBest at
-    // Baumann's centre c_d = (g⁺ lo − g⁻ hi)/(g⁺ − g⁻), which maximises the lower bound and
-    // is the low (high) end of the box where F is certainly increasing (decreasing) in x_d,
-    // so a minimum on the boundary of the domain converges quadratically too.
-    std::array<double, D> ctr = m;
-    if (opt.form != Form::kMeanValue) {
-      for (int d = 0; d < D; ++d) {
-        const Interval& g = fa.derivatives()(d);
-        const double lo = x[d].lower(), hi = x[d].upper();
-        if (g.lower() >= 0) {
-          ctr[d] = lo;
-        } else if (g.upper() <= 0) {
-          ctr[d] = hi;
-        } else {
-          const double cd = (g.upper() * lo - g.lower() * hi) / (g.upper() - g.lower());
-          ctr[d] = std::isfinite(cd) ? std::clamp(cd, lo, hi) : m[d];
+    // Values: natural extensions F_k(X); derivatives: ∇F_k(X).
+    const auto fa_all = components(fn(xa));
+    std::array<double, K> lo_k;
+    std::array<int, K> split_k;
+    for (std::size_t k = 0; k < K; ++k) {
+      const ADI& fa = fa_all[k];
+      // Mean-value form F(c) + ∇F(X)·(X − c). kMeanValue centres it at the midpoint; kBest at
+      // Baumann's centre c_d = (g⁺ lo − g⁻ hi)/(g⁺ − g⁻), which maximises the lower bound and
+      // is the low (high) end of the box where F is certainly increasing (decreasing) in x_d,
+      // so a minimum on the boundary of the domain converges quadratically too.
+      std::array<double, D> ctr = m;
+      if (opt.form != Form::kMeanValue) {
+        for (int d = 0; d < D; ++d) {
+          const Interval& g = fa.derivatives()(d);
+          const double lo = x[d].lower(), hi = x[d].upper();
+          if (g.lower() >= 0) {
+            ctr[d] = lo;
+          } else if (g.upper() <= 0) {
+            ctr[d] = hi;
+          } else {
+            const double cd = (g.upper() * lo - g.lower() * hi) / (g.upper() - g.lower());
+            ctr[d] = std::isfinite(cd) ? std::clamp(cd, lo, hi) : m[d];
+          }
         }
       }
-    }
-    Interval mv = point_value(ctr, out);
-    double best = -1;
-    bool finite = true;
-    for (int d = 0; d < D; ++d) {
-      const Interval term = fa.derivatives()(d) * (x[d] - Interval(ctr[d]));
-      mv += term;
-      // Split where the mean-value form loses most: |∂F/∂x_d| · width_d.
-      finite = finite && std::isfinite(width(term));
-      if (width(term) > best) best = width(term), split = d;
-    }
-    if (!finite) {  // an unbounded derivative: split the relatively widest dimension
-      best = -1;
+      Interval mv = point_value(ctr, out)[k];
+      double best = -1;
+      bool finite = true;
+      int sp = 0;
       for (int d = 0; d < D; ++d) {
-        const double rel = width(x[d]) / std::max(width(dom.axis[d].hi - dom.axis[d].lo), 1e-300);
-        if (rel > best) best = rel, split = d;
+        const Interval term = fa.derivatives()(d) * (x[d] - Interval(ctr[d]));
+        mv += term;
+        // Split where the mean-value form loses most: |∂F/∂x_d| · width_d.
+        finite = finite && std::isfinite(width(term));
+        if (width(term) > best) best = width(term), sp = d;
+      }
+      if (!finite) {  // an unbounded derivative: split the relatively widest dimension
+        best = -1;
+        for (int d = 0; d < D; ++d) {
+          const double rel =
+              width(x[d]) / std::max(width(dom.axis[d].hi - dom.axis[d].lo), 1e-300);
+          if (rel > best) best = rel, sp = d;
+        }
+      }
+      lo_k[k] = mv.lower();
+      if (opt.form != Form::kMeanValue) lo_k[k] = std::max(lo_k[k], fa.value().lower());
+      split_k[k] = sp;
+    }
+
+    if (opt.form == Form::kTaylor2) {
+      // Second-order Taylor form, for each component not yet at the target. Where ∂F/∂x_d
+      // has a certain sign on X, min_X F lies on the face x_d = lo_d (or hi_d): collapse that
+      // dimension to the face (sound: F is monotone there). On the reduced box X', with c its
+      // midpoint:
+      //   F(X') ⊆ F(c) + ∇F(c)·(X' − c) + ½ (X' − c)ᵀ ∇²F(X) (X' − c),
+      // with F(c), ∇F(c) rigorous at the point and ∇²F(X) from nested autodiff over the box.
+      std::array<AD2, D> x2;
+      for (int d = 0; d < D; ++d) {
+        Eigen::Matrix<ADI, D, 1> der;
+        for (int k = 0; k < D; ++k)
+          der(k) = ad_constant<D, Interval>(Interval(k == d ? 1.0 : 0.0));
+        x2[d] = AD2(ad_variable<D, Interval>(x[d], d), der);
+      }
+      std::optional<std::decay_t<decltype(components(fn(x2)))>> f2_all;
+      for (std::size_t k = 0; k < K; ++k) {
+        if (lo_k[k] >= target) continue;
+        if (!f2_all) f2_all = components(fn(x2));
+        const AD2& f2 = (*f2_all)[k];
+        const ADI& fa = fa_all[k];
+        std::array<Interval, D> xr = x;
+        std::array<double, D> cr;
+        for (int d = 0; d < D; ++d) {
+          const Interval& g = fa.derivatives()(d);
+          if (g.lower() >= 0) xr[d] = Interval(x[d].lower());
+          else if (g.upper() <= 0) xr[d] = Interval(x[d].upper());
+          cr[d] = median(xr[d]);
+        }
+        std::array<ADI, D> ca;
+        for (int d = 0; d < D; ++d) ca[d] = ad_variable<D, Interval>(Interval(cr[d]), d);
+        const ADI fc = components(fn(ca))[k];
+        point_value(cr, out);
+        Interval t2 = fc.value();
+        std::array<Interval, D> dx;
+        for (int d = 0; d < D; ++d) {
+          dx[d] = xr[d] - Interval(cr[d]);
+          t2 += fc.derivatives()(d) * dx[d];
+        }
+        double best2 = -1;
+        int split2 = split_k[k];
+        for (int i = 0; i < D; ++i) {
+          const Interval hii = f2.derivatives()(i).derivatives()(i);
+          Interval row = Interval(0.5) * hii * sqr(dx[i]);
+          for (int j = i + 1; j < D; ++j)
+            row += f2.derivatives()(i).derivatives()(j) * dx[i] * dx[j];
+          t2 += row;
+          // Split the dimension whose Hessian row loses most (by width of x_i's terms).
+          const double wi = width(f2.derivatives()(i).derivatives()(i)) * width(x[i]) * width(x[i]);
+          if (wi > best2) best2 = wi, split2 = i;
+        }
+        if (t2.lower() > lo_k[k]) lo_k[k] = t2.lower(), split_k[k] = split2;
       }
     }
-    lower = mv.lower();
-    out.node = Node{c, lower, split};
-    if (opt.form == Form::kMeanValue) return out;
-    lower = std::max(lower, fa.value().lower());
-    out.node.lower = lower;
-    if (opt.form == Form::kBest || lower >= target) return out;
-
-    // Second-order Taylor form. Where ∂F/∂x_d has a certain sign on X, min_X F lies on the
-    // face x_d = lo_d (or hi_d): collapse that dimension to the face (sound: F is monotone
-    // there). On the reduced box X', with c its midpoint:
-    //   F(X') ⊆ F(c) + ∇F(c)·(X' − c) + ½ (X' − c)ᵀ ∇²F(X) (X' − c),
-    // with F(c), ∇F(c) rigorous at the point and ∇²F(X) from nested autodiff over the box.
-    std::array<Interval, D> xr = x;
-    std::array<double, D> cr;
-    for (int d = 0; d < D; ++d) {
-      const Interval& g = fa.derivatives()(d);
-      if (g.lower() >= 0) xr[d] = Interval(x[d].lower());
-      else if (g.upper() <= 0) xr[d] = Interval(x[d].upper());
-      cr[d] = median(xr[d]);
-    }
-    std::array<AD2, D> x2;
-    for (int d = 0; d < D; ++d) {
-      Eigen::Matrix<ADI, D, 1> der;
-      for (int k = 0; k < D; ++k)
-        der(k) = ad_constant<D, Interval>(Interval(k == d ? 1.0 : 0.0));
-      x2[d] = AD2(ad_variable<D, Interval>(x[d], d), der);
-    }
-    const AD2 f2 = fn(x2);
-    std::array<ADI, D> ca;
-    for (int d = 0; d < D; ++d) ca[d] = ad_variable<D, Interval>(Interval(cr[d]), d);
-    const ADI fc = fn(ca);
-    point_value(cr, out);
-    Interval t2 = fc.value();
-    std::array<Interval, D> dx;
-    for (int d = 0; d < D; ++d) {
-      dx[d] = xr[d] - Interval(cr[d]);
-      t2 += fc.derivatives()(d) * dx[d];
-    }
-    double best2 = -1;
-    int split2 = split;
-    for (int i = 0; i < D; ++i) {
-      const Interval hii = f2.derivatives()(i).derivatives()(i);
-      Interval row = Interval(0.5) * hii * sqr(dx[i]);
-      for (int j = i + 1; j < D; ++j)
-        row += f2.derivatives()(i).derivatives()(j) * dx[i] * dx[j];
-      t2 += row;
-      // Split the dimension whose Hessian row loses most (by width of x_i's terms).
-      const double wi = width(f2.derivatives()(i).derivatives()(i)) * width(x[i]) * width(x[i]);
-      if (wi > best2) best2 = wi, split2 = i;
-    }
-    if (t2.lower() > lower) out.node = Node{c, t2.lower(), split2};
+    // The box's bound on min_k F_k; split where the weakest component loses most.
+    std::size_t kmin = 0;
+    for (std::size_t k = 1; k < K; ++k)
+      if (lo_k[k] < lo_k[kmin]) kmin = k;
+    out.node = Node{c, lo_k[kmin], split_k[kmin]};
     return out;
   };
 

@@ -183,7 +183,9 @@ Fast horner(const Fast& s, const std::array<Bounds, N>& c, double rem) {
 bool trig_point_fast(double x, int phase, Interval* value, long* quadrant) {
   if (!(std::fabs(x) <= kFastLimit)) return false;
   const Tables& t = tables();
-  const double kd = std::nearbyint(x * t.two_over_pi);  // round-to-nearest here
+  // Any integer k is sound (r is enclosed below); std::round, unlike nearbyint, does not
+  // depend on the rounding mode, which is upward inside an IntervalRounding scope.
+  const double kd = std::round(x * t.two_over_pi);
   const long k = static_cast<long>(kd);
   IntervalRounding rnd;
   const Fast kk(kd);

@@ -17,6 +17,7 @@
 #include <boost/numeric/interval/compare/explicit.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <ostream>
 #include <type_traits>
 
@@ -63,13 +64,73 @@ using SseRoundingControl = bni::rounding_control<double>;
 /// Rounding policy of Interval. It lives in namespace skateproof so that argument-
 /// dependent lookup finds skateproof::sin etc. for Interval (the namespaces of template
 /// arguments are associated namespaces). rounded_arith_opp keeps the rounding mode
-/// upward and obtains downward results by negation; save_state sets the mode at the
-/// start of every operation and restores the caller's mode at the end, so code outside
-/// interval operations always runs in round-to-nearest. bench_interval measures opp
-/// against rounded_arith_std: opp is faster (one mode switch instead of two); both are
-/// sound.
+/// upward and obtains downward results by negation; bench_interval measures opp against
+/// rounded_arith_std: opp is faster (one mode switch instead of two); both are sound.
+#if defined(__x86_64__) && defined(__SSE2__)
+namespace interval_detail {
+/// Depth of UpwardRoundingScope on this thread (MXCSR is per thread, so is this).
+inline thread_local int upward_scope_depth = 0;
+}  // namespace interval_detail
+
+/// Every operation sets the mode upward and restores the caller's mode at its end, except
+/// inside an UpwardRoundingScope (below), where the mode is known to be upward and
+/// operations touch MXCSR not at all. Boost's save_state reads and writes MXCSR on every
+/// operation, and those accesses (stmxcsr stalls too) were 40 % and then 29 % of the
+/// certifier's time (perf on bench_certify).
+struct IntervalRounding : bni::rounded_arith_opp<double, SseRoundingControl> {
+  IntervalRounding() {
+    if (interval_detail::upward_scope_depth > 0) return;
+    get_rounding_mode(saved_);
+    set_rounding_mode((saved_ & ~kMask) | kUp);
+    restore_ = true;
+  }
+  ~IntervalRounding() {
+    if (restore_) set_rounding_mode(saved_);
+  }
+  IntervalRounding(const IntervalRounding&) = delete;
+  IntervalRounding& operator=(const IntervalRounding&) = delete;
+  using unprotected_rounding =
+      bni::detail::save_state_unprotected<bni::rounded_arith_opp<double, SseRoundingControl>>;
+  static constexpr unsigned int kMask = 0x6000u, kUp = 0x4000u;  // MXCSR rounding control
+
+ private:
+  unsigned int saved_ = 0;
+  bool restore_ = false;
+};
+
+/// Runs a scope in upward rounding, the mode every Interval operation needs, so that they
+/// need no mode switch. Sound because nothing in such a scope changes the mode for good:
+/// Interval operations that switch it (rounded_arith_opp's downward or to-nearest steps)
+/// switch it back to upward, and MPFR, Eigen and the formulas do not touch it. The
+/// destructor checks that the mode is still upward and aborts otherwise. Doubles computed
+/// in the scope are rounded upward: use it only where they are heuristics (the
+/// certifier's box evaluations: centres, split choices), never results.
+class UpwardRoundingScope {
+ public:
+  UpwardRoundingScope() {
+    if (interval_detail::upward_scope_depth++ > 0) return;
+    SseRoundingControl::get_rounding_mode(saved_);
+    SseRoundingControl::set_rounding_mode((saved_ & ~IntervalRounding::kMask) | IntervalRounding::kUp);
+  }
+  ~UpwardRoundingScope() {
+    if (--interval_detail::upward_scope_depth > 0) return;
+    unsigned int now;
+    SseRoundingControl::get_rounding_mode(now);
+    if ((now & IntervalRounding::kMask) != IntervalRounding::kUp) std::abort();
+    SseRoundingControl::set_rounding_mode(saved_);
+  }
+  UpwardRoundingScope(const UpwardRoundingScope&) = delete;
+  UpwardRoundingScope& operator=(const UpwardRoundingScope&) = delete;
+
+ private:
+  unsigned int saved_ = 0;
+};
+#else
 struct IntervalRounding
     : bni::save_state<bni::rounded_arith_opp<double, SseRoundingControl>> {};
+/// Elsewhere a no-op: every operation sets and restores the mode itself.
+struct UpwardRoundingScope {};
+#endif
 
 /// Checking policy: creating an empty interval (sqrt of a certainly negative interval,
 /// division by [0,0], lower > upper) or an interval from NaN throws instead of

@@ -1,6 +1,8 @@
 #pragma once
 /// Sec. IV.B, control of the first subsystem (11): pose error g̃, p_g (14), z_g (15), A_g (17),
 /// H_g and H̄_g (18)–(19), B_g and q_g (21). Templated on the scalar.
+#include <array>
+
 #include "lie/se2.hpp"
 #include "transverse/transverse.hpp"
 
@@ -64,13 +66,14 @@ T det_H_g_bar(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
 /// Numerator of the closed form of det H̄_g (below): it depends on α only, not on η̄_r or μ.
 /// N(α) = ε1ε2ε3ε4/4 + (ε1²ε2ε4/3) s1 s2 − (ε1²ε2²ε3/12) c1 s1 c2, s_i = sin α_i, c_i = cos α_i.
 template <typename T>
-T det_H_g_bar_numerator(const FcParams<T>& p, const T& a1, const T& a2) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
+T det_H_g_bar_numerator(const FcParams<T>& p, const FcTrig<T>& t) {
   return p.eps1 * p.eps2 * p.eps3 * p.eps4 / lit<T>(4) +
-         p.eps1 * p.eps1 * p.eps2 * p.eps4 / lit<T>(3) * s1 * s2 -
-         p.eps1 * p.eps1 * p.eps2 * p.eps2 * p.eps3 / lit<T>(12) * c1 * s1 * c2;
+         p.eps1 * p.eps1 * p.eps2 * p.eps4 / lit<T>(3) * t.s1 * t.s2 -
+         p.eps1 * p.eps1 * p.eps2 * p.eps2 * p.eps3 / lit<T>(12) * t.c1 * t.s1 * t.c2;
+}
+template <typename T>
+T det_H_g_bar_numerator(const FcParams<T>& p, const T& a1, const T& a2) {
+  return det_H_g_bar_numerator(p, fc_trig(a1, a2));
 }
 
 /// Closed form det H̄_g(α, η̄_r) = N(α) / (1 + w²)^{3/2}, w = f_c3 + η̄_r f_c1, of (19) with
@@ -83,10 +86,28 @@ T det_H_g_bar_numerator(const FcParams<T>& p, const T& a1, const T& a2) {
 template <typename T>
 T det_H_g_bar_closed(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
   using std::sqrt;
-  const Vec4<T> fc = f_c(p, a1, a2);
+  const FcTrig<T> t = fc_trig(a1, a2);
+  const Vec4<T> fc = f_c(p, t);
   const T w = fc(2) + eta * fc(0);
   const T d = lit<T>(1) + sqr(w);  // sqr: an interval square is ≥ 0
-  return det_H_g_bar_numerator(p, a1, a2) / (d * sqrt(d));
+  return det_H_g_bar_numerator(p, t) / (d * sqrt(d));
+}
+
+/// det H̄_g(α, ·) at the two ends of an η̄_r range [η_lo, η_hi], from the closed form above,
+/// with f_c and N(α) computed once. For fixed α, w = f_c3 + η̄_r f_c1 is affine in η̄_r, so
+/// |w| and (1 + w²)^{3/2} are convex in η̄_r and largest at an end: where s·N(α) > 0,
+///   min_{η̄ ∈ [η_lo, η_hi]} s·det H̄_g(α, η̄) = min(s·det H̄_g(α, η_lo), s·det H̄_g(α, η_hi)).
+/// The certifier therefore searches over α only.
+template <typename T>
+std::array<T, 2> det_H_g_bar_closed_ends(const FcParams<T>& p, const T& a1, const T& a2,
+                                         const T& eta_lo, const T& eta_hi) {
+  using std::sqrt;
+  const FcTrig<T> t = fc_trig(a1, a2);
+  const Vec4<T> fc = f_c(p, t);
+  const T n = det_H_g_bar_numerator(p, t);
+  const T d_lo = lit<T>(1) + sqr(T(fc(2) + eta_lo * fc(0)));
+  const T d_hi = lit<T>(1) + sqr(T(fc(2) + eta_hi * fc(0)));
+  return {n / (d_lo * sqrt(d_lo)), n / (d_hi * sqrt(d_hi))};
 }
 
 /// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.

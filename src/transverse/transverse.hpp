@@ -27,19 +27,37 @@ struct FcParams {
   T eps1, eps2, eps3, eps4, mu;
 };
 
+/// The trigonometric values (37) uses: sin and cos of α1 and α2, sin 2α1 and sin 2α2, so that
+/// formulas evaluated together (f_c, N(α) of the closed-form det H̄_g) compute them once.
+/// sin 2α is not formed as 2 sin α cos α: for intervals that would be a wider enclosure.
+template <typename T>
+struct FcTrig {
+  T s1, c1, s2, c2, s2a1, s2a2;
+};
+
+template <typename T>
+FcTrig<T> fc_trig(const T& a1, const T& a2) {
+  using std::cos;
+  using std::sin;
+  return FcTrig<T>{sin(a1), cos(a1), sin(a2), cos(a2), sin(lit<T>(2) * a1), sin(lit<T>(2) * a2)};
+}
+
+/// Eq. (37), from the trigonometric values of α.
+template <typename T>
+Vec4<T> f_c(const FcParams<T>& p, const FcTrig<T>& t) {
+  Vec4<T> f;
+  f(0) = p.eps1 * (t.s1 + p.mu) + p.eps3 * (t.s2 + p.mu);
+  f(1) = p.eps2 * t.c1;
+  f(2) = p.eps1 * p.eps2 / lit<T>(4) * t.s2a1 - p.eps4 * t.c2;
+  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * sqr(t.s1) * t.c1 - p.eps3 * p.eps4 / lit<T>(4) * t.s2a2 -
+         p.eps1 * p.eps4 * t.s1 * t.c2;
+  return f;
+}
+
 /// Eq. (37).
 template <typename T>
 Vec4<T> f_c(const FcParams<T>& p, const T& a1, const T& a2) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
-  Vec4<T> f;
-  f(0) = p.eps1 * (s1 + p.mu) + p.eps3 * (s2 + p.mu);
-  f(1) = p.eps2 * c1;
-  f(2) = p.eps1 * p.eps2 / lit<T>(4) * sin(lit<T>(2) * a1) - p.eps4 * c2;
-  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * sqr(s1) * c1 - p.eps3 * p.eps4 / lit<T>(4) * sin(lit<T>(2) * a2) -
-         p.eps1 * p.eps4 * s1 * c2;
-  return f;
+  return f_c(p, fc_trig(a1, a2));
 }
 
 /// ∂f_c/∂α of (37), by hand; checked against autodiff in tests/transverse.

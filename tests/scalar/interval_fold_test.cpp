@@ -6,8 +6,16 @@
 
 #include "scalar/interval.hpp"
 
+namespace {
+// flatten: inline every call, as the optimiser may do in any caller; then g++ sees the
+// constants through the rounding code.
+[[gnu::flatten]] skateproof::Interval one_third() {
+  return skateproof::Interval(1.0) / skateproof::Interval(3.0);
+}
+}  // namespace
+
 TEST_CASE("without -frounding-math, constant intervals are folded unsoundly", "[interval]") {
-  const skateproof::Interval third = skateproof::Interval(1.0) / skateproof::Interval(3.0);
+  const skateproof::Interval third = one_third();
   const bool degenerate = !(third.lower() < third.upper());
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__) && \
     !defined(__SANITIZE_ADDRESS__)

@@ -523,3 +523,50 @@ TEST_CASE("elementary functions are thread-safe", "[interval]") {
   CHECK(results[1] == results[3]);
   REQUIRE(std::fegetround() == FE_TONEAREST);
 }
+
+TEST_CASE("UpwardRoundingScope: the same enclosures, and the caller's mode restored",
+          "[interval]") {
+  // Inside the scope, operations skip their mode switches (interval.hpp); every result must
+  // be bit-identical to the one computed with the switches, and the mode must come back.
+  std::mt19937_64 rng(71);
+  std::uniform_real_distribution<double> u(-8.0, 8.0), w(0.0, 0.5);
+  auto draw = [&] {
+    const double a = u(rng);
+    return Interval(a, a + w(rng));
+  };
+  auto ops = [](const Interval& x, const Interval& y) {
+    const Interval pos = Interval(1.0) + sqr(y);
+    return std::vector<Interval>{x + y, x - y, x * y, x / pos, sqrt(pos), sqr(x),
+                                 sin(x), cos(y), atan(x), pow_three_halves(pos),
+                                 median(x) * Interval(3.0) / Interval(7.0)};
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const Interval x = draw(), y = draw();
+    const std::vector<Interval> outside = ops(x, y);
+    std::vector<Interval> inside;
+    {
+      const skateproof::UpwardRoundingScope scope;
+      const skateproof::UpwardRoundingScope nested;
+      inside = ops(x, y);
+    }
+    for (std::size_t k = 0; k < outside.size(); ++k) {
+      CHECK(inside[k].lower() == outside[k].lower());
+      CHECK(inside[k].upper() == outside[k].upper());
+    }
+  }
+#if defined(__x86_64__) && defined(__SSE2__)
+  // fegetround reads the x87 control word; SSE doubles round by MXCSR.
+  auto mxcsr_rc = [] {
+    unsigned int m;
+    skateproof::SseRoundingControl::get_rounding_mode(m);
+    return m & 0x6000u;
+  };
+  CHECK(mxcsr_rc() == 0x0000u);  // to nearest
+  {
+    const skateproof::UpwardRoundingScope scope;
+    CHECK(mxcsr_rc() == 0x4000u);  // upward
+    CHECK(skateproof::rounding_self_test());
+  }
+  CHECK(mxcsr_rc() == 0x0000u);
+#endif
+}

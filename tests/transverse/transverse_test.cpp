@@ -166,3 +166,22 @@ TEST_CASE("closed form det H̄_g = N(α)/(1 + w²)^{3/2} agrees with the determi
     CHECK(close(d, c, 1e-10, 1e-13));
   }
 }
+
+TEST_CASE("det H̄_g over an η̄ range is smallest in modulus at an end of the range",
+          "[transverse]") {
+  // det_H_g_bar_closed_ends underlies the certifier's search over α alone: for fixed α,
+  // |det H̄_g| = |N(α)|/(1 + w²)^{3/2} with w affine in η̄, so its minimum over [η_lo, η_hi]
+  // is at η_lo or η_hi. Checked on 201 η̄ per point; 1e-12 relative covers the rounding of
+  // the O(1) terms (the sampled values include the ends themselves).
+  for (const auto& pt : points()) {
+    const double lo = pt.eta - 0.8, hi = pt.eta + 0.5;
+    const auto ends = det_H_g_bar_closed_ends(pt.p, pt.a1, pt.a2, lo, hi);
+    CHECK(close(ends[0], det_H_g_bar(pt.p, pt.a1, pt.a2, lo), 1e-10, 1e-13));
+    CHECK(close(ends[1], det_H_g_bar(pt.p, pt.a1, pt.a2, hi), 1e-10, 1e-13));
+    const double m = std::min(std::fabs(ends[0]), std::fabs(ends[1]));
+    for (int i = 0; i <= 200; ++i) {
+      const double eta = lo + (hi - lo) * i / 200.0;
+      CHECK(std::fabs(det_H_g_bar_closed(pt.p, pt.a1, pt.a2, eta)) >= m * (1 - 1e-12));
+    }
+  }
+}
