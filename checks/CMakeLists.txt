@@ -66,3 +66,19 @@ add_test(NAME gate:certificate-stale-or-tampered
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cert-work -DEXPECT_SCRIPT=${_expect}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/certificate_cases.cmake)
 set_tests_properties(gate:certificate-stale-or-tampered PROPERTIES LABELS gate TIMEOUT 60)
+
+# Maps (issue 8 part 2): regenerate the small slice's map with 1 and 2 threads and compare its
+# cells with the committed CSV exactly; a malformed slice is bad input (exit 2, one line).
+foreach(n 1 2)
+  add_test(NAME map:small:threads${n}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DSLICE=${_data}/maps/small.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/maps${n}/small -DTHREADS=${n}
+                   -DEXPECTED=${_data}/maps/small.csv
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/map_compare.cmake)
+  set_tests_properties(map:small:threads${n} PROPERTIES LABELS "gate;map" TIMEOUT 120)
+endforeach()
+add_test(NAME map:bad-slice
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=2
+                 "-DCMD=$<TARGET_FILE:skateproof>|map|${CMAKE_CURRENT_SOURCE_DIR}/bad-slice.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad-slice|--no-plot"
+                 "-DMATCH=bad-slice.toml: refine.max_depth: expected an integer in \\[1, 20\\]" -P ${_expect})
+set_tests_properties(map:bad-slice PROPERTIES LABELS "gate;map" TIMEOUT 60)

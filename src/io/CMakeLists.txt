@@ -1,3 +1,11 @@
 skateproof_layer(io SOURCES coq_export.cpp grid.cpp table_io.cpp DEPS skateproof::model skateproof::transverse)
 target_sources(skateproof_io PRIVATE bounds.cpp)
 target_link_libraries(skateproof_io PUBLIC skateproof::scalar skateproof::reference nlohmann_json::nlohmann_json)
+# `skateproof map` (issue 8 part 2): the 4-D branch and bound is certify/engine.hpp (header only).
+target_sources(skateproof_io PRIVATE map.cpp)
+target_link_libraries(skateproof_io PUBLIC TBB::tbb)
+if(SKATEPROOF_BUILD_BENCHMARKS)
+  add_executable(bench_map bench_map.cpp)
+  target_link_libraries(bench_map PRIVATE skateproof::io skateproof::certify TBB::tbb)
+  target_compile_definitions(bench_map PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

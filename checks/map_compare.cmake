@@ -1,0 +1,27 @@
+# cmake -DEXE=<skateproof> -DSLICE=<slice.toml> -DOUT=<prefix> -DTHREADS=<n> -DEXPECTED=<committed.csv> -P map_compare.cmake
+# Regenerates the map of SLICE (CSV only) and compares its cells with the committed CSV
+# exactly, ignoring only the '#' header lines (they name the output path).
+get_filename_component(_dir "${OUT}" DIRECTORY)
+file(MAKE_DIRECTORY "${_dir}")
+file(REMOVE "${OUT}.csv")
+execute_process(COMMAND "${EXE}" map "${SLICE}" --out "${OUT}" --threads ${THREADS} --no-plot
+                RESULT_VARIABLE _rc)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "skateproof map exited ${_rc}")
+endif()
+function(strip_csv path outvar)
+  file(STRINGS "${path}" _lines)
+  set(_res "")
+  foreach(l IN LISTS _lines)
+    if(NOT l MATCHES "^#")
+      string(APPEND _res "${l}\n")
+    endif()
+  endforeach()
+  set(${outvar} "${_res}" PARENT_SCOPE)
+endfunction()
+strip_csv("${OUT}.csv" _got)
+strip_csv("${EXPECTED}" _want)
+if(NOT _got STREQUAL _want)
+  message(FATAL_ERROR "map differs from ${EXPECTED}:\n--- got\n${_got}--- expected\n${_want}")
+endif()
+message("map matches ${EXPECTED}")
