@@ -1,11 +1,13 @@
 // Throughput of `skateproof map` (issue 8 part 2): cells classified per second on N threads,
-// against the table's unit of work, certify() of one parameter set (at the leaves' centres).
+// against the table's unit of work, certify() of one parameter set, on a uniform grid of the slice.
 //   bench_map [SLICE.toml] [--threads N] [--sets K]
 // Prints figures; not a timed test.
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -49,17 +51,19 @@ int main(int argc, char** argv) {
   std::printf("  %.1f cells/s; table-equivalent %.1f sets/s (cells/s x %zu mu values)\n", cps,
               cps * double(s.mu.size()), s.mu.size());
 
-  // The table's unit of work at the leaves' centres: certify() of one set, as `skateproof
-  // table` runs it (no constants, 20000 boxes per case).
-  const std::size_t k = std::min(sets, m.leaves.size());
+  // The table's unit of work over the same slice: certify() of one set, as `skateproof table`
+  // runs it (no constants, 20000 boxes per case), at the centres of a uniform g × g grid.
+  const std::size_t g = std::max<std::size_t>(1, std::size_t(std::lround(std::sqrt(double(sets)))));
+  const std::size_t k = g * g;
   certify::CertifyOptions co;
   co.constants = false;
   co.max_boxes = 20000;
   co.max_seconds = 1e9;
   std::vector<Params> ps(k);
   for (std::size_t i = 0; i < k; ++i) {
-    const auto& c = m.leaves[i * m.leaves.size() / k];
-    const auto e = io::slice_eps(s, 0.5 * (c.x_lo + c.x_hi), 0.5 * (c.y_lo + c.y_hi));
+    const double x = s.x.lo + (s.x.hi - s.x.lo) * (double(i / g) + 0.5) / double(g);
+    const double y = s.y.lo + (s.y.hi - s.y.lo) * (double(i % g) + 0.5) / double(g);
+    const auto e = io::slice_eps(s, x, y);
     ps[i].transverse = TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
     ps[i].domain = s.domain;
   }
@@ -67,8 +71,8 @@ int main(int argc, char** argv) {
   tbb::parallel_for(std::size_t(0), k, [&](std::size_t i) { (void)certify::certify(ps[i], co); });
   const double s2 = std::chrono::duration<double>(clock::now() - t1).count();
   std::printf(
-      "  certify() of %zu leaf centres (all %zu mu values each): %.1f sets/s = %.1f "
-      "table rows/s\n",
-      k, s.mu.size(), double(k) / s2, double(k * s.mu.size()) / s2);
+      "  certify() at the centres of a %zu x %zu grid of the slice (all %zu mu values each): "
+      "%.1f sets/s = %.1f table rows/s\n",
+      g, g, s.mu.size(), double(k) / s2, double(k * s.mu.size()) / s2);
   return 0;
 }
