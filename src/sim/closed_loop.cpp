@@ -83,6 +83,7 @@ Sample make_sample(const Scenario& sc, const Regime& r, const SimVector& y, doub
   m.g_tilde = e.s1.g_tilde;
   m.z_g = e.s1.z_g;
   m.z_xi = e.s2.z_xi;
+  m.x_star = e.x_star;
   m.u1 = e.u1;
   m.u2 = e.u2;
   m.beta_dot = e.beta_dot;
@@ -172,6 +173,11 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
         const double tc = stepper.current_time();
         if (tc + stepper.current_time_step() > b)
           stepper.initialize(stepper.current_state(), tc, b - tc);
+        if ((opt.max_steps > 0 && res.stats.steps >= opt.max_steps) ||
+            (opt.cancel && opt.cancel->load(std::memory_order_relaxed))) {
+          res.stats.stopped = true;
+          break;
+        }
         const auto [ta, tb_raw] = stepper.do_step(rhs);
         ++res.stats.steps;
         const bool at_end = b - tb_raw <= 1e-12 * std::max(1.0, std::fabs(b));
@@ -207,8 +213,10 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
           restart = true;
         }
       }
+      if (res.stats.stopped) break;
       if (init && t < b) continue;  // saturation event: new regime, same bound
     }
+    if (res.stats.stopped) break;
     t = b;
   }
   res.stats.rhs_evals = rhs_evals;

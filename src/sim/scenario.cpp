@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "reference/toml_check.hpp"
+#include "sim/scenario_toml.hpp"
 
 namespace skateproof {
 namespace {
@@ -67,43 +68,25 @@ int choice(const std::string& file, const toml::table& t, const std::string& pre
   return static_cast<int>(v);
 }
 
-std::string resolve(const std::string& scenario, const std::string& rel) {
-  const std::filesystem::path p(rel);
-  if (p.is_absolute()) return rel;
-  return (std::filesystem::path(scenario).parent_path() / p).lexically_normal().string();
-}
-
 }  // namespace
 
-Scenario load_scenario(const std::string& path) {
-  const toml::table root = tomlcheck::parse(path);
-  tomlcheck::reject_unknown(path, root, "",
-                            {"description", "params", "reference", "t_end", "plant", "control",
-                             "switching", "filters", "initial", "integrator", "output"});
-  if (const toml::node* d = root.get("description"))
-    if (!d->as_string()) fail(path, "description", "expected a string");
-  Scenario sc;
-  sc.source = path;
-  sc.params_path = resolve(path, tomlcheck::require_string(path, root, "", "params"));
-  sc.reference_path = resolve(path, tomlcheck::require_string(path, root, "", "reference"));
+std::string resolve_path(const std::string& file, const std::string& rel) {
+  const std::filesystem::path p(rel);
+  if (p.is_absolute()) return rel;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
 
-  // [plant]
-  const toml::table& pl = tomlcheck::require_table(path, root, "", "plant");
-  tomlcheck::reject_unknown(path, pl, "plant", {"model", "friction_k", "tau_max"});
-  const std::string model = tomlcheck::require_string(path, pl, "plant", "model");
-  if (model == "physical") {
-    sc.plant = PlantKind::kPhysical;
-  } else if (model == "nominal") {
-    sc.plant = PlantKind::kNominal;
-  } else {
-    fail(path, "plant.model", "expected \"physical\" or \"nominal\"");
-  }
-  sc.friction_k = tomlcheck::require_number(path, pl, "plant", "friction_k");
-  if (sc.friction_k < 0) fail(path, "plant.friction_k", "must be non-negative");
-  ControlConfig& c = sc.control;
-  if (pl.get("tau_max"))
-    c.tau_max = positive(path, "plant.tau_max", tomlcheck::require_number(path, pl, "plant", "tau_max"));
+void apply_params(const Params& p, ControlConfig& c) {
+  c.plant = p.plant;
+  c.eps1 = p.transverse.eps1;
+  c.eps2 = p.transverse.eps2;
+  c.eps3 = p.transverse.eps3;
+  c.eps4 = p.transverse.eps4;
+  c.eps5 = p.transverse.eps5;
+  c.eps6 = p.transverse.eps6;
+}
 
+void parse_controller(const std::string& path, const toml::table& root, ControlConfig& c) {
   // [control]
   const toml::table& ct = tomlcheck::require_table(path, root, "", "control");
   tomlcheck::reject_unknown(path, ct, "control",
@@ -142,7 +125,43 @@ Scenario load_scenario(const std::string& path) {
   c.eta_b = pos(fl, "filters", "eta_stiffness");
   c.theta_A = pos(fl, "filters", "theta_gain");
   c.theta_B = pos(fl, "filters", "theta_rate");
+}
 
+Scenario load_scenario(const std::string& path) {
+  const toml::table root = tomlcheck::parse(path);
+  tomlcheck::reject_unknown(path, root, "",
+                            {"description", "params", "reference", "t_end", "plant", "control",
+                             "switching", "filters", "initial", "integrator", "output"});
+  if (const toml::node* d = root.get("description"))
+    if (!d->as_string()) fail(path, "description", "expected a string");
+  Scenario sc;
+  sc.source = path;
+  sc.params_path = resolve_path(path, tomlcheck::require_string(path, root, "", "params"));
+  sc.reference_path = resolve_path(path, tomlcheck::require_string(path, root, "", "reference"));
+
+  // [plant]
+  const toml::table& pl = tomlcheck::require_table(path, root, "", "plant");
+  tomlcheck::reject_unknown(path, pl, "plant", {"model", "friction_k", "tau_max"});
+  const std::string model = tomlcheck::require_string(path, pl, "plant", "model");
+  if (model == "physical") {
+    sc.plant = PlantKind::kPhysical;
+  } else if (model == "nominal") {
+    sc.plant = PlantKind::kNominal;
+  } else {
+    fail(path, "plant.model", "expected \"physical\" or \"nominal\"");
+  }
+  sc.friction_k = tomlcheck::require_number(path, pl, "plant", "friction_k");
+  if (sc.friction_k < 0) fail(path, "plant.friction_k", "must be non-negative");
+  ControlConfig& c = sc.control;
+  if (pl.get("tau_max"))
+    c.tau_max = positive(path, "plant.tau_max", tomlcheck::require_number(path, pl, "plant", "tau_max"));
+
+  parse_controller(path, root, c);
+
+  auto pos = [&](const toml::table& t, const char* table, const char* name) {
+    return positive(path, std::string(table) + "." + name,
+                    tomlcheck::require_number(path, t, table, name));
+  };
   // [integrator], [output], t_end
   const toml::table& in = tomlcheck::require_table(path, root, "", "integrator");
   tomlcheck::reject_unknown(path, in, "integrator", {"abs_tol", "rel_tol", "dt0"});
@@ -170,13 +189,7 @@ Scenario load_scenario(const std::string& path) {
   // Parameter file and chart (after our own keys, so our errors come first).
   sc.params = load_params(sc.params_path);
   sc.reference = load_reference(sc.reference_path);
-  c.plant = sc.params.plant;
-  c.eps1 = sc.params.transverse.eps1;
-  c.eps2 = sc.params.transverse.eps2;
-  c.eps3 = sc.params.transverse.eps3;
-  c.eps4 = sc.params.transverse.eps4;
-  c.eps5 = sc.params.transverse.eps5;
-  c.eps6 = sc.params.transverse.eps6;
+  apply_params(sc.params, c);
   sc.t_start = sc.reference.t_begin();
   if (!(sc.t_end > sc.t_start)) fail(path, "t_end", "must be greater than the chart's first t0");
   if (sc.t_end > sc.reference.t_end())
