@@ -78,9 +78,10 @@ CertifyResult certify(const Params& params, const CertifyOptions& options);
 nlohmann::json to_json(const CertifyResult& r, const Params& params);
 
 /// The certificate cases (certify/certificate.hpp) of a certified result: the partition of
-/// each case with its proven bounds, each weakened by the relative `slack` (rounded down, so
-/// still proven) so that the independent checker, whose enclosure of the raw determinant is
-/// looser than the certifier's, can confirm every box; L is the minimum of the bounds.
+/// each case (α cells, each with the whole η̄ range) with its proven bounds, each weakened by
+/// the relative `slack` (rounded down, so still proven) so that the independent checker, a
+/// different enclosure in a different arithmetic, can confirm every box (it confirms bounds
+/// within 1e-10 of a box's true minimum); L is the minimum of the bounds.
 std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& r, double slack);
 
 /// Exit code of DESIGN.md: 0 certified, 1 violated, 3 undecided.

@@ -90,7 +90,7 @@ void register_certify(CLI::App& app) {
     std::uint64_t max_boxes = 5'000'000;
     int threads = 0;
     std::string form = "best";
-    double certificate_slack = 1e-3;
+    double certificate_slack = 1e-9;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
