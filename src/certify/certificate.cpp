@@ -51,7 +51,10 @@ std::string param_lines(const Params& p) {
   put("transverse.eps5", hex(t.eps5));
   put("transverse.eps6", hex(t.eps6));
   std::string mu;
-  for (int m : t.mu) mu += (mu.empty() ? "" : " ") + std::to_string(m);
+  for (int m : t.mu) {  // not `(… ? "" : " ") + …`: a false -Wrestrict in g++ 12 -O3
+    if (!mu.empty()) mu += ' ';
+    mu += std::to_string(m);
+  }
   put("transverse.mu", mu);
   put("transverse.sign_switch", t.sign_switch ? "1" : "0");
   put("domain.eta_bar", hex(p.domain.eta_lo) + " " + hex(p.domain.eta_hi));

@@ -338,7 +338,14 @@ std::string decimal(const CoqBound& L) {
 std::string coq_bound(const CoqBound& L) {
   std::string den = "1";
   for (int i = 0; i < L.exp10; ++i) den += "0";
-  return "(" + std::to_string(L.mantissa) + " / " + den + ")";
+  // Appended piecewise: g++ 12 -O3 warns falsely (-Wrestrict, GCC PR 105651) on
+  // "literal" + std::string chains.
+  std::string r = "(";
+  r += std::to_string(L.mantissa);
+  r += " / ";
+  r += den;
+  r += ")";
+  return r;
 }
 
 std::string case_file(const CoqCase& c, const std::string& set_name) {
