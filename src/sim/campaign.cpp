@@ -363,6 +363,7 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
   SimOptions o;
   o.max_steps = c.max_steps;
   o.cancel = cancel;
+  o.record_from = c.t_end - c.tail;
   const SimResult res = simulate(sc, o);
   if (res.stats.stopped && cancel && cancel->load()) return std::nullopt;
   RunRecord r;

@@ -156,10 +156,11 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
                                  const std::atomic<bool>* cancel = nullptr);
 
 /// Relative and absolute slack above a predicted bound before an observation counts as a
-/// violation: the integration error (tolerances ≤ 1e-8, contracting loop) is far below it,
-/// and bench_campaign measures the change of the observed limsups under 100× tighter
-/// tolerances.
-inline constexpr double kSlackRel = 1e-6, kSlackAbs = 1e-6;
+/// violation: it must dominate the integration error of the tail maxima. bench_campaign
+/// measures their change under 100× tighter tolerances: ≤ 2.2e-5 on the Sec. V campaign
+/// at 1e-8 (z_g, g̃; x̃5 changes by up to 4e-4 only because the samples miss the peaks of a
+/// fast oscillation, which lowers a maximum and cannot create a violation).
+inline constexpr double kSlackRel = 1e-4, kSlackAbs = 1e-4;
 bool exceeds(double observed, double upper);
 
 /// Whether run r violates a claimed bound (a non-finite run violates every claimed bound).

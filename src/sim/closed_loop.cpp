@@ -133,25 +133,28 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
                                         ode::runge_kutta_dopri5<SimVector>());
   double dt = sc.dt0;
   double next_sample = sc.t_start;
+  long n_samples = 0;  // sample instants passed (recorded or before record_from)
   long rhs_evals = 0;
   Regime reg;
   auto emit_until = [&](double t_hi, bool inclusive) {
     if (!opt.record) return;
     while (next_sample < t_hi || (inclusive && next_sample <= t_hi)) {
-      SimVector ys;
-      if (next_sample == stepper.current_time()) {
-        ys = stepper.current_state();
-      } else {
-        stepper.calc_state(next_sample, ys);
+      if (next_sample >= opt.record_from) {
+        SimVector ys;
+        if (next_sample == stepper.current_time()) {
+          ys = stepper.current_state();
+        } else {
+          stepper.calc_state(next_sample, ys);
+        }
+        res.samples.push_back(make_sample(sc, reg, ys, next_sample));
       }
-      res.samples.push_back(make_sample(sc, reg, ys, next_sample));
-      next_sample = sc.t_start + sc.sample * double(res.samples.size());
+      next_sample = sc.t_start + sc.sample * double(++n_samples);
     }
   };
   if (opt.record) {
     reg = regime_between(sc, t, bounds.front(), sat);
-    res.samples.push_back(make_sample(sc, reg, y, t));
-    next_sample = sc.t_start + sc.sample;
+    if (t >= opt.record_from) res.samples.push_back(make_sample(sc, reg, y, t));
+    next_sample = sc.t_start + sc.sample * double(++n_samples);
   }
 
   for (std::size_t bi = 0; bi < bounds.size(); ++bi) {

@@ -63,6 +63,7 @@ struct SimStats {
 struct SimOptions {
   double tol_scale = 1.0;   // multiplies abs_tol and rel_tol
   bool record = true;       // keep samples every sc.sample seconds
+  double record_from = -1e300;  // keep only the samples at t >= record_from
   double t_end = -1;        // < 0: the scenario's t_end
   long max_steps = 0;       // > 0: stop (stats.stopped) after this many steps
   const std::atomic<bool>* cancel = nullptr;  // checked every step; set: stop (stats.stopped)
