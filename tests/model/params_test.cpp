@@ -35,7 +35,10 @@ std::string write_tmp(const std::string& text) {
   static int n = 0;
   const auto dir = std::filesystem::temp_directory_path() / "skateproof_params_test";
   std::filesystem::create_directories(dir);
-  const auto path = dir / ("p" + std::to_string(n++) + ".toml");
+  std::string name = "p";  // appended: g++ 12 -O3 warns falsely on "p" + std::string
+  name += std::to_string(n++);
+  name += ".toml";
+  const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
 }
@@ -53,7 +56,8 @@ std::string error_of(const std::string& text) {
     load_params(path);
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    CHECK(msg.rfind(path + ": ", 0) == 0);       // starts with the file
+    CHECK(msg.compare(0, path.size(), path) == 0);  // starts with the file,
+    CHECK(msg.compare(path.size(), 2, ": ") == 0);   // then ": "
     CHECK(msg.find('\n') == std::string::npos);  // one line
     return msg.substr(path.size() + 2);
   }
