@@ -292,7 +292,7 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   BoxDomain<1> bd;
   bd.axis[0] = Axis{Interval(0.0), interval_two_pi()};
   EngineOptions e1;
-  e1.tolerance = std::min(o.tolerance, 1e-3);
+  e1.tolerance = o.tolerance;  // the wanted relative gap, as for det H̄_g
   e1.init_level = 4;
   e1.max_boxes = o.max_boxes;
   e1.max_seconds = o.max_seconds;

@@ -195,28 +195,34 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
     const auto fa_all = components(fn(xa));
     std::array<double, K> lo_k;
     std::array<int, K> split_k;
-    for (std::size_t k = 0; k < K; ++k) {
-      const ADI& fa = fa_all[k];
-      // Mean-value form F(c) + ∇F(X)·(X − c). kMeanValue centres it at the midpoint; kBest at
-      // Baumann's centre c_d = (g⁺ lo − g⁻ hi)/(g⁺ − g⁻), which maximises the lower bound and
-      // is the low (high) end of the box where F is certainly increasing (decreasing) in x_d,
-      // so a minimum on the boundary of the domain converges quadratically too.
-      std::array<double, D> ctr = m;
-      if (opt.form != Form::kMeanValue) {
-        for (int d = 0; d < D; ++d) {
-          const Interval& g = fa.derivatives()(d);
-          const double lo = x[d].lower(), hi = x[d].upper();
-          if (g.lower() >= 0) {
-            ctr[d] = lo;
-          } else if (g.upper() <= 0) {
-            ctr[d] = hi;
-          } else {
-            const double cd = (g.upper() * lo - g.lower() * hi) / (g.upper() - g.lower());
-            ctr[d] = std::isfinite(cd) ? std::clamp(cd, lo, hi) : m[d];
-          }
+    // One centre for all components (one rigorous point evaluation gives every F_k(c)):
+    // Baumann's for the component whose natural bound is lowest, the one that decides.
+    std::size_t kc = 0;
+    for (std::size_t k = 1; k < K; ++k)
+      if (fa_all[k].value().lower() < fa_all[kc].value().lower()) kc = k;
+    // Mean-value form F(c) + ∇F(X)·(X − c). kMeanValue centres it at the midpoint; kBest at
+    // Baumann's centre c_d = (g⁺ lo − g⁻ hi)/(g⁺ − g⁻), which maximises the lower bound and
+    // is the low (high) end of the box where F is certainly increasing (decreasing) in x_d,
+    // so a minimum on the boundary of the domain converges quadratically too.
+    std::array<double, D> ctr = m;
+    if (opt.form != Form::kMeanValue) {
+      for (int d = 0; d < D; ++d) {
+        const Interval& g = fa_all[kc].derivatives()(d);
+        const double lo = x[d].lower(), hi = x[d].upper();
+        if (g.lower() >= 0) {
+          ctr[d] = lo;
+        } else if (g.upper() <= 0) {
+          ctr[d] = hi;
+        } else {
+          const double cd = (g.upper() * lo - g.lower() * hi) / (g.upper() - g.lower());
+          ctr[d] = std::isfinite(cd) ? std::clamp(cd, lo, hi) : m[d];
         }
       }
-      Interval mv = point_value(ctr, out)[k];
+    }
+    const auto f_ctr = point_value(ctr, out);
+    for (std::size_t k = 0; k < K; ++k) {
+      const ADI& fa = fa_all[k];
+      Interval mv = f_ctr[k];
       double best = -1;
       bool finite = true;
       int sp = 0;
