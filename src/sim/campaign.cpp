@@ -743,7 +743,7 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
       gp << "set terminal " << term << "\nset output 'hist_" << kQuantityNames[q]
          << (png ? ".png" : ".svg") << "'\nset title '" << kQuantityNames[q] << ": "
          << summary.at("ok").get<long>() << " runs, " << meta.at("regime").get<std::string>()
-         << " regime'\nset xlabel '"
+         << " regime' noenhanced\nset xrange [0:*]\nset xlabel '"
          << (ratio ? std::string("tail max / predicted limsup bound")
                    : std::string("tail max (no bound predicted)"))
          << "'\nset ylabel 'runs'\nset boxwidth " << hi / double(counts.size()) * 0.9 << "\n"
