@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "certify/appendix_constants.hpp"
 #include "certify/certify.hpp"
 #include "cli/command.hpp"
 #include "io/bounds.hpp"
@@ -90,14 +91,7 @@ void register_bounds(CLI::App& app) {
                 << " for " << p.source << " (run `skateproof certify`): no Appendix constants\n";
       return certify::exit_code(cr.verdict);
     }
-    bounds::CertifiedConstants k;
-    k.eps_f = cr.eps_f_upper;
-    k.eps_h = cr.eps_h_upper;
-    k.inv_Hg_norm = cr.inv_Hg_norm_upper;
-    k.dfg_deta_norm = cr.dfg_deta_norm_upper;
-    for (const auto& c : cr.cases) k.f_g_sup = std::max(k.f_g_sup, c.f_g_sup);
-    k.eta_lo = p.domain.eta_lo;
-    k.eta_hi = p.domain.eta_hi;
+    const bounds::CertifiedConstants k = certify::appendix_constants(cr, p);
     const bounds::BoundsResult r = bounds::compute(k, in);
     if (o->json) {
       nlohmann::json j = bounds::to_json(r, k, in);

@@ -7,23 +7,16 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "reference/toml_check.hpp"
+
 namespace skateproof::io {
 namespace {
 
 constexpr std::size_t kMaxSets = 1'000'000;
 
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw InputError(file + ": " + key + ": " + what);
-}
-
-double number(const std::string& file, const std::string& key, const toml::node& n) {
-  double x = 0;
-  if (const auto* f = n.as_floating_point()) x = f->get();
-  else if (const auto* i = n.as_integer()) x = static_cast<double>(i->get());
-  else fail(file, key, "expected a number");
-  if (!std::isfinite(x)) fail(file, key, "must be finite");
-  return x;
-}
+// The shared `FILE: KEY: problem` helpers (reference/toml_check.hpp).
+using tomlcheck::fail;
+using tomlcheck::number;
 
 // A number, a list of numbers, or {start, stop, count} (count ≥ 1 points, both ends included).
 std::vector<double> axis(const std::string& file, const std::string& key, const toml::node& n) {

@@ -14,33 +14,17 @@
 #include <stdexcept>
 
 #include "certify/engine.hpp"
+#include "reference/toml_check.hpp"
 #include "scalar/interval.hpp"
 #include "transverse/first_subsystem.hpp"
 
 namespace skateproof::io {
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw InputError(file + ": " + key + ": " + what);
-}
-
-double number(const std::string& file, const std::string& key, const toml::node& n) {
-  double x = 0;
-  if (const auto* f = n.as_floating_point())
-    x = f->get();
-  else if (const auto* i = n.as_integer())
-    x = static_cast<double>(i->get());
-  else
-    fail(file, key, "expected a number");
-  if (!std::isfinite(x)) fail(file, key, "must be finite");
-  return x;
-}
-
-long long integer(const std::string& file, const std::string& key, const toml::node& n) {
-  const auto* i = n.as_integer();
-  if (!i) fail(file, key, "expected an integer");
-  return i->get();
-}
+// The shared `FILE: KEY: problem` helpers (reference/toml_check.hpp).
+using tomlcheck::fail;
+using tomlcheck::integer;
+using tomlcheck::number;
 
 std::array<double, 2> pair(const std::string& file, const std::string& key, const toml::node& n,
                            const char* what) {

@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 
+#include "certify/appendix_constants.hpp"
 #include "certify/certify.hpp"
 #include "reference/toml_check.hpp"
 #include "sim/scenario_toml.hpp"
@@ -242,14 +243,7 @@ Predicted predict(const Campaign& c, int threads) {
     fail(c.source, "params",
          std::string("hypothesis 1 of Prop. 4.1 is ") + certify::to_string(cr.verdict) +
              " for " + c.params_path + ": no Appendix bounds");
-  bounds::CertifiedConstants k;
-  k.eps_f = cr.eps_f_upper;
-  k.eps_h = cr.eps_h_upper;
-  k.inv_Hg_norm = cr.inv_Hg_norm_upper;
-  k.dfg_deta_norm = cr.dfg_deta_norm_upper;
-  for (const auto& cs : cr.cases) k.f_g_sup = std::max(k.f_g_sup, cs.f_g_sup);
-  k.eta_lo = c.params.domain.eta_lo;
-  k.eta_hi = c.params.domain.eta_hi;
+  const bounds::CertifiedConstants k = certify::appendix_constants(cr, c.params);
   return predicted_from(bounds::compute(k, in), c.nominal());
 }
 
