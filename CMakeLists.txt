@@ -68,4 +68,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/skateproofConfigVer
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
-install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skateproof FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY src/skateproof DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh build
-exec ./build/src/cli/skateproof certify data/params/paper-section5.toml
+exec ./build/src/skateproof/cli/skateproof certify data/params/paper-section5.toml

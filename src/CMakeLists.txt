@@ -1,7 +1,11 @@
-# One target per layer (skateproof::<layer>); each links only what it needs.
-# The layer's own CMakeLists.txt defines it; a layer not yet written is skipped.
-# skateproof_layer(NAME [SOURCES ...] [DEPS ...]) builds a layer library: INTERFACE when
-# it has no sources.
+# The library, one target per layer (skateproof::<layer>), each linking only what it needs.
+# Dependencies run one way (docs/architecture.md):
+#   io (domain-free formats and files)
+#   scalar -> lie -> transverse -> model -> reference -> control      the paper's objects
+#   certify, appendix, checker, coq, sim                               what is done with them
+#   cli                                                                the `skateproof` program
+# skateproof_layer(NAME [SOURCES ...] [DEPS ...]) builds a layer library: INTERFACE when it has
+# no sources. Includes read "skateproof/<layer>/<file>.hpp".
 function(skateproof_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
   set(tgt skateproof_${name})
@@ -9,13 +13,13 @@ function(skateproof_layer name)
     add_library(${tgt} STATIC ${L_SOURCES})
     target_link_libraries(${tgt} PUBLIC ${L_DEPS})
     target_include_directories(${tgt} PUBLIC
-      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/skateproof>)
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   else()
     add_library(${tgt} INTERFACE)
     target_link_libraries(${tgt} INTERFACE ${L_DEPS})
     target_include_directories(${tgt} INTERFACE
-      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/skateproof>)
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     set_target_properties(${tgt} PROPERTIES EXPORT_NAME ${name})
   endif()
   target_compile_features(${tgt} INTERFACE cxx_std_20)
@@ -23,8 +27,9 @@ function(skateproof_layer name)
   install(TARGETS ${tgt} EXPORT skateproofTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-foreach(layer scalar lie transverse model reference control certify checker sim io cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim cli)
+  add_subdirectory(skateproof/${layer})
 endforeach()
+if(SKATEPROOF_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -11,7 +11,7 @@ function(skateproof_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(layer scalar lie transverse model reference control certify checker sim io cli)
+foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

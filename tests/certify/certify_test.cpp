@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "certify/certify.hpp"
-#include "certify/engine.hpp"
-#include "transverse/first_subsystem.hpp"
+#include "skateproof/certify/certify.hpp"
+#include "skateproof/certify/engine.hpp"
+#include "skateproof/transverse/first_subsystem.hpp"
 
 using namespace skateproof;
 using namespace skateproof::certify;

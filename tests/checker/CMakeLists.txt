@@ -4,7 +4,7 @@
 # certify layer.
 skateproof_test(checker_test
   SOURCES det_hg_test.cpp det_closed_test.cpp format_test.cpp coverage_test.cpp
-          ${PROJECT_SOURCE_DIR}/src/certify/certificate.cpp
+          ${PROJECT_SOURCE_DIR}/src/skateproof/certify/certificate.cpp
   LIBS skateproof::checker skateproof::model)
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,7 +1,7 @@
 // Exact coverage and canonical order of dyadic cells (checker/coverage.hpp).
 #include <catch2/catch.hpp>
 
-#include "checker/coverage.hpp"
+#include "skateproof/checker/coverage.hpp"
 
 namespace {
 

@@ -12,11 +12,11 @@
 #include <queue>
 #include <random>
 
-#include "certify/certificate.hpp"
-#include "checker/det_closed.hpp"
-#include "checker/det_hg.hpp"
-#include "checker/verify.hpp"
-#include "model/params.hpp"
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/checker/det_closed.hpp"
+#include "skateproof/checker/det_hg.hpp"
+#include "skateproof/checker/verify.hpp"
+#include "skateproof/model/params.hpp"
 #include "scaffold.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "checker/det_hg.hpp"
+#include "skateproof/checker/det_hg.hpp"
 
 namespace {
 

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "certify/certificate.hpp"
-#include "checker/reader.hpp"
-#include "checker/verify.hpp"
-#include "model/params.hpp"
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/checker/reader.hpp"
+#include "skateproof/checker/verify.hpp"
+#include "skateproof/model/params.hpp"
 #include "scaffold.hpp"
 
 namespace {

@@ -8,10 +8,10 @@
 #include <map>
 #include <random>
 
-#include "certify/certificate.hpp"
-#include "certify/certify.hpp"
-#include "checker/verify.hpp"
-#include "model/params.hpp"
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/certify/certify.hpp"
+#include "skateproof/checker/verify.hpp"
+#include "skateproof/model/params.hpp"
 #include "scaffold.hpp"
 
 namespace {
@@ -20,7 +20,7 @@ using namespace skateproof;
 
 const std::string kData = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/data/";
 
-// What `skateproof certify --certificate` writes (src/cli/cmd_certify.cpp), via the library.
+// What `skateproof certify --certificate` writes (src/skateproof/cli/cmd_certify.cpp), via the library.
 std::vector<CaseCertificate> certified_cases(const Params& p, double tolerance) {
   certify::CertifyOptions co;
   co.tolerance = tolerance;

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "certify/certificate.hpp"
-#include "checker/det_hg.hpp"
-#include "model/params.hpp"
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/checker/det_hg.hpp"
+#include "skateproof/model/params.hpp"
 
 namespace skateproof::test {
 

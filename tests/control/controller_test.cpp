@@ -4,9 +4,9 @@
 #include <boost/numeric/odeint.hpp>
 #include <random>
 
-#include "control/controller.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/scenario.hpp"
+#include "skateproof/control/controller.hpp"
+#include "skateproof/sim/closed_loop.hpp"
+#include "skateproof/sim/scenario.hpp"
 
 namespace {
 

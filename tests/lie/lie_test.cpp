@@ -4,9 +4,9 @@
 #include <Eigen/LU>
 #include <random>
 
-#include "lie/chained.hpp"
-#include "lie/se2.hpp"
-#include "scalar/autodiff.hpp"
+#include "skateproof/lie/chained.hpp"
+#include "skateproof/lie/se2.hpp"
+#include "skateproof/scalar/autodiff.hpp"
 #include "support/tolerances.hpp"
 
 using namespace skateproof;

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <regex>
 
-#include "model/params.hpp"
+#include "skateproof/model/params.hpp"
 
 using namespace skateproof;
 

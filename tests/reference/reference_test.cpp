@@ -6,8 +6,8 @@
 #include <numbers>
 #include <string>
 
-#include "model/params.hpp"
-#include "reference/reference.hpp"
+#include "skateproof/model/params.hpp"
+#include "skateproof/reference/reference.hpp"
 
 namespace {
 

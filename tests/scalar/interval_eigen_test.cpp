@@ -1,6 +1,6 @@
 // Interval as an Eigen scalar: fixed-size matrix arithmetic and AutoDiffScalar over
 // intervals enclose the exact values (computed with MPFR) at sampled points.
-#include "scalar/interval_eigen.hpp"
+#include "skateproof/scalar/interval_eigen.hpp"
 
 #include <mpfr.h>
 

@@ -4,7 +4,7 @@
 // misses 1/3. Interval code must never be built without -frounding-math.
 #include <catch2/catch.hpp>
 
-#include "scalar/interval.hpp"
+#include "skateproof/scalar/interval.hpp"
 
 namespace {
 // flatten: inline every call, as the optimiser may do in any caller; then g++ sees the

@@ -1,7 +1,7 @@
 // Tests of skateproof::Interval in the manner of Arb's: every elementary function
 // against MPFR at 153 bits (100 bits more than double) on random and adversarial
 // intervals; containment must hold at every sample point, zero misses.
-#include "scalar/interval.hpp"
+#include "skateproof/scalar/interval.hpp"
 
 #include <mpfr.h>
 

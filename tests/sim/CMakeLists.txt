@@ -1,9 +1,4 @@
 skateproof_test(sim_test SOURCES plant_test.cpp closed_loop_test.cpp report_test.cpp
                 LIBS skateproof::sim)
 target_compile_definitions(sim_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-skateproof_test(campaign_test SOURCES campaign_test.cpp LIBS skateproof::sim)
-target_compile_definitions(campaign_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Runs certify for the predicted bounds (seconds in Release): excluded from the ASan pass.
-skateproof_test(campaign_bounds_test SOURCES campaign_bounds_test.cpp LIBS skateproof::sim
-                LABELS slow)
-target_compile_definitions(campaign_bounds_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(campaign)

@@ -3,8 +3,8 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
-#include "sim/closed_loop.hpp"
-#include "sim/scenario.hpp"
+#include "skateproof/sim/closed_loop.hpp"
+#include "skateproof/sim/scenario.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "scalar/autodiff.hpp"
-#include "sim/plant.hpp"
+#include "skateproof/scalar/autodiff.hpp"
+#include "skateproof/sim/plant.hpp"
 
 namespace {
 

@@ -3,9 +3,9 @@
 #include <fstream>
 #include <string>
 
-#include "sim/closed_loop.hpp"
-#include "sim/report.hpp"
-#include "sim/scenario.hpp"
+#include "skateproof/sim/closed_loop.hpp"
+#include "skateproof/sim/report.hpp"
+#include "skateproof/sim/scenario.hpp"
 
 namespace {
 

@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "scalar/autodiff.hpp"
+#include "skateproof/scalar/autodiff.hpp"
 #include "support/tolerances.hpp"
-#include "transverse/first_subsystem.hpp"
-#include "transverse/second_subsystem.hpp"
+#include "skateproof/transverse/first_subsystem.hpp"
+#include "skateproof/transverse/second_subsystem.hpp"
 
 using namespace skateproof;
 using skateproof::test::close;

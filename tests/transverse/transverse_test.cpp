@@ -4,11 +4,11 @@
 #include <Eigen/LU>
 #include <random>
 
-#include "scalar/autodiff.hpp"
+#include "skateproof/scalar/autodiff.hpp"
 #include "support/tolerances.hpp"
-#include "transverse/first_subsystem.hpp"
-#include "transverse/second_subsystem.hpp"
-#include "transverse/transverse.hpp"
+#include "skateproof/transverse/first_subsystem.hpp"
+#include "skateproof/transverse/second_subsystem.hpp"
+#include "skateproof/transverse/transverse.hpp"
 
 using namespace skateproof;
 using skateproof::test::close;

@@ -1,0 +1,12 @@
+# Benchmark programs: each prints its figures; none is a timed test.
+function(skateproof_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_definitions(${name} PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+skateproof_bench(bench_interval skateproof::scalar)
+skateproof_bench(bench_certify skateproof::certify)
+skateproof_bench(bench_map skateproof::certify TBB::tbb)
+skateproof_bench(bench_verify skateproof::checker)
+skateproof_bench(bench_sim skateproof::sim)
+skateproof_bench(bench_campaign skateproof::campaign)

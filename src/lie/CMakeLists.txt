@@ -1,1 +1,0 @@
-skateproof_layer(lie DEPS Eigen3::Eigen)

@@ -1,1 +1,0 @@
-skateproof_layer(model SOURCES params.cpp DEPS tomlplusplus::tomlplusplus)

@@ -1,1 +1,0 @@
-skateproof_layer(reference SOURCES reference.cpp DEPS skateproof::lie skateproof::model tomlplusplus::tomlplusplus)

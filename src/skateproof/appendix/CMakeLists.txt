@@ -1,0 +1,3 @@
+# The Appendix's constants and predicted limsups, in interval arithmetic.
+skateproof_layer(appendix SOURCES bounds.cpp
+                 DEPS skateproof::certify skateproof::scalar skateproof::model skateproof::io)

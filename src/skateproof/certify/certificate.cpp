@@ -1,0 +1,160 @@
+#include "skateproof/certify/certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "skateproof/model/params.hpp"
+
+namespace skateproof {
+namespace {
+
+constexpr unsigned kMaxLevel = 32;  // proofs/FORMAT.md: levels ≤ 32, so cells scale to 2^32
+
+// %a is exact and round-trips (C11 7.21.6.1); the checker insists on this spelling.
+std::string hex(double x) {
+  if (!std::isfinite(x)) throw std::invalid_argument("certificate: non-finite value");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
+
+std::string hex64(std::uint64_t h) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// The `param` lines in their fixed order; their bytes are what params_values_fnv1a64 hashes.
+std::string param_lines(const Params& p) {
+  std::string s;
+  auto put = [&](const char* key, const std::string& value) {
+    s += "param ";
+    s += key;
+    s += ' ';
+    s += value;
+    s += '\n';
+  };
+  put("plant.m", hex(p.plant.m));
+  put("plant.l", hex(p.plant.l));
+  put("plant.J", hex(p.plant.J));
+  put("plant.Jb", hex(p.plant.Jb));
+  const auto& t = p.transverse;
+  put("transverse.eps1", hex(t.eps1));
+  put("transverse.eps2", hex(t.eps2));
+  put("transverse.eps3", hex(t.eps3));
+  put("transverse.eps4", hex(t.eps4));
+  put("transverse.eps5", hex(t.eps5));
+  put("transverse.eps6", hex(t.eps6));
+  std::string mu;
+  for (int m : t.mu) {  // not `(… ? "" : " ") + …`: a false -Wrestrict in g++ 12 -O3
+    if (!mu.empty()) mu += ' ';
+    mu += std::to_string(m);
+  }
+  put("transverse.mu", mu);
+  put("transverse.sign_switch", t.sign_switch ? "1" : "0");
+  put("domain.eta_bar", hex(p.domain.eta_lo) + " " + hex(p.domain.eta_hi));
+  put("gate.min_margin", hex(p.min_margin));
+  return s;
+}
+
+// Lower corner scaled to 2^32 per dimension: the canonical order of FORMAT.md.
+std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint8_t, std::uint8_t, std::uint8_t>
+order_key(const CertBox& b) {
+  auto k = [&](int d) { return std::uint64_t{b.index[d]} << (kMaxLevel - b.level[d]); };
+  return {k(0), k(1), k(2), b.level[0], b.level[1], b.level[2]};
+}
+
+void check_box(const CertBox& b) {
+  for (int d = 0; d < 3; ++d) {
+    if (b.level[d] > kMaxLevel) throw std::invalid_argument("certificate: cell level > 32");
+    if (std::uint64_t{b.index[d]} >= (std::uint64_t{1} << b.level[d]))
+      throw std::invalid_argument("certificate: cell index >= 2^level");
+  }
+}
+
+}  // namespace
+
+std::uint64_t certificate_fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string certificate_text(const Params& params, const std::string& params_file_text,
+                             const std::vector<CaseCertificate>& cases) {
+  const std::string plines = param_lines(params);
+  std::string s;
+  s.reserve(64 * 1024);
+  s += "skateproof-certificate 1\n";
+  s += "claim det_Hg_bar_bounded_away_from_zero\n";
+  s += "params_file_fnv1a64 " + hex64(certificate_fnv1a64(params_file_text)) + "\n";
+  s += "params_values_fnv1a64 " + hex64(certificate_fnv1a64(plines)) + "\n";
+  s += plines;
+  s += "domain alpha1 0 2pi alpha2 0 2pi eta_bar " + hex(params.domain.eta_lo) + " " +
+       hex(params.domain.eta_hi) + "\n";
+  double result = cases.empty() ? 0.0 : cases.front().L;
+  for (const auto& c : cases) result = std::min(result, c.L);
+  s += "result L " + hex(result) + "\n";
+  s += "cases " + std::to_string(cases.size()) + "\n";
+  std::vector<CertBox> boxes;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseCertificate& c = cases[i];
+    if (c.mu != 0 && c.mu != 1) throw std::invalid_argument("certificate: mu must be 0 or 1");
+    if ((c.eps_sign != 1 && c.eps_sign != -1) || (c.det_sign != 1 && c.det_sign != -1))
+      throw std::invalid_argument("certificate: signs must be +1 or -1");
+    s += "case " + std::to_string(i) + " mu " + std::to_string(c.mu) + " eps_sign " +
+         std::to_string(c.eps_sign) + " det_sign " + std::to_string(c.det_sign) + " L " +
+         hex(c.L) + " U " + hex(c.U) + " boxes " + std::to_string(c.boxes.size()) + "\n";
+    boxes = c.boxes;
+    for (const auto& b : boxes) check_box(b);
+    std::stable_sort(boxes.begin(), boxes.end(), [](const CertBox& a, const CertBox& b) {
+      return order_key(a) < order_key(b);
+    });
+    for (const auto& b : boxes) {
+      for (int d = 0; d < 3; ++d) s += std::to_string(b.level[d]) + ' ';
+      for (int d = 0; d < 3; ++d) s += std::to_string(b.index[d]) + ' ';
+      s += hex(b.bound);
+      s += '\n';
+    }
+  }
+  s += "end\n";
+  return s;
+}
+
+void write_certificate(const std::string& path, const Params& params,
+                       const std::string& params_file_text,
+                       const std::vector<CaseCertificate>& cases) {
+  const std::string text = certificate_text(params, params_file_text, cases);
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  fs::path tmp = target;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": (file): cannot write certificate");
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError(path + ": (file): cannot write certificate");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(path + ": (file): cannot write certificate (" + ec.message() + ")");
+  }
+}
+
+}  // namespace skateproof

@@ -1,0 +1,405 @@
+#include "skateproof/certify/certify.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "skateproof/transverse/first_subsystem.hpp"
+#include "skateproof/transverse/second_subsystem.hpp"
+
+namespace skateproof::certify {
+namespace {
+
+template <typename T>
+FcParams<T> lift(const FcParams<double>& p) {
+  return FcParams<T>{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4), lit<T>(p.mu)};
+}
+
+// sign · det H̄_g(α, η̄): hypothesis 1 of Prop. 4.1, (19), through its closed form
+// (first_subsystem.hpp; proven in Coq, re-checked on the determinant by the checker).
+struct SignedDet {
+  FcParams<double> p;
+  double s;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    return lit<T>(s) * det_H_g_bar_closed(lift<T>(p), x[0], x[1], x[2]);
+  }
+};
+
+// sign · det H̄_g(α, η_lo) and sign · det H̄_g(α, η_hi) over α ∈ T²: where both are
+// positive, s·N(α) > 0 and their minimum is min over η̄ ∈ [η_lo, η_hi] of s·det H̄_g(α, η̄)
+// (det_H_g_bar_closed_ends), so a 2-D search bounds the whole 3-D domain.
+struct SignedDetEnds {
+  FcParams<double> p;
+  double s, eta_lo, eta_hi;
+  template <typename T>
+  std::array<T, 2> operator()(const std::array<T, 2>& a) const {
+    const auto d = det_H_g_bar_closed_ends(lift<T>(p), a[0], a[1], lit<T>(eta_lo), lit<T>(eta_hi));
+    return {lit<T>(s) * d[0], lit<T>(s) * d[1]};
+  }
+};
+
+// −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
+struct NegFgSq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    return -(tv.f_g(0) * tv.f_g(0) + tv.f_g(1) * tv.f_g(1) + tv.f_g(2) * tv.f_g(2));
+  }
+};
+struct NegX4Sq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    return -(tv.x4_star * tv.x4_star);
+  }
+};
+
+// −‖adj H̄_g‖_F². With L ≤ |det H̄_g|: ‖H̄_g⁻¹‖₂ ≤ ‖H̄_g⁻¹‖_F = ‖adj H̄_g‖_F / |det H̄_g|
+// ≤ sup ‖adj H̄_g‖_F / L.
+struct NegAdjSq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const Mat3<T> h = H_g_bar(transverse(lift<T>(p), x[0], x[1], x[2]));
+    T adj2 = lit<T>(0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
+        const T c = h(r0, c0) * h(r1, c1) - h(r0, c1) * h(r1, c0);
+        adj2 += c * c;
+      }
+    return -adj2;
+  }
+};
+
+// −‖∂f_g/∂η̄‖²: ∂f_g/∂t = ∂f_g/∂η̄ · η̄̇_r (35).
+struct NegDfDetaSq {
+  FcParams<double> p;
+  template <typename T>
+  T operator()(const std::array<T, 3>& x) const {
+    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    return -(tv.df_g_deta(0) * tv.df_g_deta(0) + tv.df_g_deta(1) * tv.df_g_deta(1) +
+             tv.df_g_deta(2) * tv.df_g_deta(2));
+  }
+};
+
+// ± det H_ξ(β) (31) and −|h(β)|² (39).
+struct DetHxi {
+  HParams<double> hp;
+  double s;
+  template <typename T>
+  T operator()(const std::array<T, 1>& b) const {
+    const HParams<T> q{lit<T>(hp.eps5), lit<T>(hp.eps6)};
+    return lit<T>(s) * det3(H_xi(h_fn(q, b[0]), dh_dbeta(q, b[0])));
+  }
+};
+struct NegHSq {
+  HParams<double> hp;
+  template <typename T>
+  T operator()(const std::array<T, 1>& b) const {
+    const Vec3<T> h = h_fn(HParams<T>{lit<T>(hp.eps5), lit<T>(hp.eps6)}, b[0]);
+    return -(h(0) * h(0) + h(1) * h(1) + h(2) * h(2));
+  }
+};
+
+// Proven upper bound of sqrt(x) for x ≥ 0 given as a double.
+double sqrt_up(double x) { return sqrt(Interval(std::max(0.0, x))).upper(); }
+
+BoxDomain<3> torus_domain(const Params& prm) {
+  BoxDomain<3> d;
+  d.axis[0] = Axis{Interval(0.0), interval_two_pi()};
+  d.axis[1] = d.axis[0];
+  d.axis[2] = Axis{Interval(prm.domain.eta_lo), Interval(prm.domain.eta_hi)};
+  return d;
+}
+
+EngineOptions engine_options(const CertifyOptions& o, const Params& prm, double tol) {
+  EngineOptions e;
+  e.tolerance = tol;
+  e.max_boxes = o.max_boxes;
+  e.max_seconds = o.max_seconds;
+  e.form = o.form;
+  const bool flat = prm.domain.eta_lo == prm.domain.eta_hi;
+  e.init_levels = {3, 3, flat ? 0 : 1};
+  return e;
+}
+
+// Upper bound of sup G over the domain from minimising −G (tolerance only affects tightness).
+template <typename Fn>
+double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o,
+                  const Params& prm) {
+  EngineOptions e = engine_options(o, prm, 0.01);
+  e.max_boxes = std::min<std::uint64_t>(o.max_boxes, 200'000);
+  e.max_seconds = std::min(o.max_seconds, 20.0);
+  const auto r = minimize<3>(fn, dom, e);
+  return -r.L;
+}
+
+CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult c;
+  c.mu = mu;
+  c.eps_sign = eps_sign;
+  const auto& tr = prm.transverse;
+  const FcParams<double> p{eps_sign * tr.eps1, tr.eps2, eps_sign * tr.eps3, tr.eps4, double(mu)};
+  const BoxDomain<3> dom = torus_domain(prm);
+
+  // The sign to prove: that of det at the domain's centre (if undecided there, try +).
+  const std::array<Interval, 3> centre{interval_pi(), interval_pi(),
+                                       Interval(0.5 * (prm.domain.eta_lo + prm.domain.eta_hi))};
+  const Interval d0 = SignedDet{p, 1.0}(centre);
+  const double s = cerlt(d0, 0.0) ? -1.0 : 1.0;
+
+  // Hypothesis 1 over α ∈ T² only, with η̄ at the ends of its range (SignedDetEnds).
+  BoxDomain<2> dom2;
+  dom2.axis = {dom.axis[0], dom.axis[1]};
+  EngineOptions e = engine_options(o, prm, o.tolerance);
+  e.init_levels = {3, 3};
+  e.stop_when_negative = true;
+  const double eta_lo = prm.domain.eta_lo, eta_hi = prm.domain.eta_hi;
+  EngineResult<2> r = minimize<2>(SignedDetEnds{p, s, eta_lo, eta_hi}, dom2, e);
+  c.boxes = r.boxes;
+  c.stop = r.stop;
+  // det H̄_g at (α, η_lo) and (α, η_hi), rigorous.
+  auto at_ends = [&](const std::array<double, 2>& q) {
+    return SignedDetEnds{p, 1.0, eta_lo, eta_hi}(std::array<Interval, 2>{Interval(q[0]), Interval(q[1])});
+  };
+  {
+    // U: the end with the smaller |det| at the point found.
+    const auto v = at_ends(r.u_point);
+    const bool hi_smaller = (Interval(s) * v[1]).upper() < (Interval(s) * v[0]).upper();
+    c.U = r.U;
+    c.U_point = {r.u_point[0], r.u_point[1], hi_smaller ? eta_hi : eta_lo};
+  }
+  if (r.stop == Stop::kNegative) {
+    // Two points where det H̄_g has opposite signs, each re-verified by an interval
+    // evaluation at the point: det H̄_g is not invertible somewhere between them.
+    std::optional<std::array<double, 3>> pos, neg;
+    for (const auto& q : {r.u_point, r.max_point}) {
+      const auto v = at_ends(q);
+      for (int k = 0; k < 2; ++k) {
+        const std::array<double, 3> pt{q[0], q[1], k == 0 ? eta_lo : eta_hi};
+        if (!pos && cergt(v[k], 0.0)) pos = pt;
+        if (!neg && cerlt(v[k], 0.0)) neg = pt;
+      }
+    }
+    if (pos && neg) {
+      c.verdict = Verdict::kViolated;
+      c.witness = Witness{*pos, *neg};
+    }
+    c.U = 0;
+  } else if (r.L > 0) {
+    c.verdict = Verdict::kCertified;
+    c.sign = int(s);
+    c.L = r.L;
+    // Each α cell with the whole η̄ range (level 0): the bound holds on cell × [η_lo, η_hi].
+    c.leaves.reserve(r.leaves.size());
+    for (const auto& l : r.leaves) {
+      Leaf<3> l3;
+      l3.cell.level = {l.cell.level[0], l.cell.level[1], 0};
+      l3.cell.index = {l.cell.index[0], l.cell.index[1], 0};
+      l3.lower = l.lower;
+      c.leaves.push_back(l3);
+    }
+  } else {
+    for (const auto& l : r.leaves)
+      if (!(l.lower > 0)) ++c.remaining_boxes;
+  }
+
+  if (o.constants && c.verdict == Verdict::kCertified) {
+    c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
+    c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
+    c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
+    c.inv_Hg_norm_upper =
+        (Interval(sqrt_up(sup_of_neg(NegAdjSq{p}, dom, o, prm))) / Interval(c.L)).upper();
+    c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
+  }
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::kCertified: return "certified";
+    case Verdict::kViolated: return "violated";
+    default: return "undecided";
+  }
+}
+
+std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& r, double slack) {
+  std::vector<skateproof::CaseCertificate> out;
+  const Interval keep = Interval(1.0) - Interval(slack);
+  for (const auto& c : r.cases) {
+    if (c.verdict != Verdict::kCertified) continue;
+    skateproof::CaseCertificate k{c.mu, c.eps_sign, c.sign, 0, c.U, {}};
+    k.boxes.reserve(c.leaves.size());
+    double L = std::numeric_limits<double>::infinity();
+    for (const auto& l : c.leaves) {
+      const double b = (Interval(l.lower) * keep).lower();  // l.lower > 0: a weaker bound
+      k.boxes.push_back(skateproof::CertBox{l.cell.level, l.cell.index, b});
+      L = std::min(L, b);
+    }
+    k.L = L;
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
+int exit_code(Verdict v) {
+  switch (v) {
+    case Verdict::kCertified: return 0;
+    case Verdict::kViolated: return 1;
+    default: return 3;
+  }
+}
+
+CertifyResult certify(const Params& prm, const CertifyOptions& o) {
+  if (!rounding_self_test())
+    throw std::runtime_error(
+        "directed rounding does not work on this machine or build: refusing to certify");
+  const auto t0 = std::chrono::steady_clock::now();
+  CertifyResult res;
+  struct Spec {
+    int mu, sign;
+  };
+  std::vector<Spec> specs;
+  for (int mu : prm.transverse.mu) {
+    specs.push_back({mu, 1});
+    if (prm.transverse.sign_switch) specs.push_back({mu, -1});
+  }
+  res.cases.resize(specs.size());
+  std::atomic<std::size_t> done{0};
+  {
+    std::optional<tbb::global_control> gc;
+    if (o.threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+    tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
+      res.cases[i] = run_case(prm, specs[i].mu, specs[i].sign, o);
+      if (o.progress) o.progress(++done, specs.size());
+    });
+  }
+
+  // Hypothesis 2: det H_ξ(β) over T (paper: ≡ ε5ε6/2), and ε_h = max |h|.
+  const HParams<double> hp{prm.transverse.eps5, prm.transverse.eps6};
+  BoxDomain<1> bd;
+  bd.axis[0] = Axis{Interval(0.0), interval_two_pi()};
+  EngineOptions e1;
+  e1.tolerance = o.tolerance;  // the wanted relative gap, as for det H̄_g
+  e1.init_level = 4;
+  e1.max_boxes = o.max_boxes;
+  e1.max_seconds = o.max_seconds;
+  e1.form = o.form;
+  const auto lo = minimize<1>(DetHxi{hp, 1.0}, bd, e1);
+  const auto hi = minimize<1>(DetHxi{hp, -1.0}, bd, e1);
+  res.det_Hxi_lower = lo.L;
+  res.det_Hxi_upper = -hi.L;
+  const Interval half = Interval(hp.eps5) * Interval(hp.eps6) / Interval(2.0);
+  res.det_Hxi_contains_half_eps5_eps6 =
+      res.det_Hxi_lower <= half.lower() && half.upper() <= res.det_Hxi_upper;
+  EngineOptions e2 = e1;
+  e2.tolerance = 0.01;
+  res.eps_h_upper = sqrt_up(-minimize<1>(NegHSq{hp}, bd, e2).L);
+  res.boxes = lo.boxes + hi.boxes;
+
+  bool all_cert = true, any_viol = false;
+  for (const auto& c : res.cases) {
+    res.boxes += c.boxes;
+    all_cert = all_cert && c.verdict == Verdict::kCertified;
+    any_viol = any_viol || c.verdict == Verdict::kViolated;
+    res.eps_f_upper = std::max({res.eps_f_upper, c.f_g_sup, c.x4_star_sup});
+    res.inv_Hg_norm_upper = std::max(res.inv_Hg_norm_upper, c.inv_Hg_norm_upper);
+    res.dfg_deta_norm_upper = std::max(res.dfg_deta_norm_upper, c.dfg_deta_norm_upper);
+  }
+  // Hypothesis 2 fails when det H_ξ may vanish.
+  const bool hxi_ok = res.det_Hxi_lower > 0 || res.det_Hxi_upper < 0;
+  res.verdict = any_viol ? Verdict::kViolated
+                         : (all_cert && hxi_ok ? Verdict::kCertified : Verdict::kUndecided);
+  res.constants = o.constants && res.verdict == Verdict::kCertified;
+  res.condition_38 = condition_38(prm.transverse.eps1, prm.transverse.eps2, prm.transverse.eps3,
+                                  prm.transverse.eps4);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+namespace {
+
+nlohmann::json point_json(const std::array<double, 3>& q) { return {q[0], q[1], q[2]}; }
+
+// A proven upper bound, or null when it was not computed (never a 0 that reads as a bound).
+nlohmann::json bound(bool computed, double x) { return computed ? nlohmann::json(x) : nlohmann::json(); }
+
+nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants) {
+  double L = std::numeric_limits<double>::infinity(), U = L, maxu = 0;
+  int sign = 0;
+  bool first = true, certified = true;
+  nlohmann::json witness = nullptr;
+  for (const CaseResult* c : cs) {
+    U = std::min(U, c->U);
+    maxu = std::max(maxu, c->max_abs_upper);
+    if (c->verdict != Verdict::kCertified) certified = false;
+    L = std::min(L, c->verdict == Verdict::kCertified ? c->L : 0.0);
+    if (first) sign = c->sign, first = false;
+    else if (sign != c->sign) sign = 0;
+    if (c->witness && witness.is_null())
+      witness = {{"positive", point_json(c->witness->positive)},
+                 {"negative", point_json(c->witness->negative)}};
+  }
+  if (!certified) sign = 0;
+  return {{"min_abs_lower", L}, {"min_abs_upper", U}, {"sign", sign},
+          {"max_abs_upper", bound(constants, maxu)}, {"witness", witness}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
+  std::vector<const CaseResult*> all;
+  for (const auto& c : r.cases) all.push_back(&c);
+  nlohmann::json j;
+  j["verdict"] = to_string(r.verdict);
+  j["params"] = prm.source;
+  j["condition_38"] = r.condition_38;
+  const bool k = r.constants;
+  j["det_Hg"] = det_json(all, k);
+  j["det_Hxi"] = {{"value_lower", r.det_Hxi_lower},
+                  {"value_upper", r.det_Hxi_upper},
+                  {"half_eps5_eps6", prm.transverse.eps5 * prm.transverse.eps6 / 2},
+                  {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
+  j["eps_f_upper"] = bound(k, r.eps_f_upper);
+  j["eps_h_upper"] = r.eps_h_upper;
+  j["inv_Hg_norm_upper"] = bound(k, r.inv_Hg_norm_upper);
+  j["dfg_deta_norm_upper"] = bound(k, r.dfg_deta_norm_upper);
+  j["boxes"] = r.boxes;
+  j["seconds"] = r.seconds;
+  j["cases"] = nlohmann::json::array();
+  for (const auto& c : r.cases) {
+    nlohmann::json cj;
+    cj["mu"] = c.mu;
+    cj["eps_sign"] = c.eps_sign;
+    cj["eps1"] = c.eps_sign * prm.transverse.eps1;
+    cj["eps3"] = c.eps_sign * prm.transverse.eps3;
+    cj["verdict"] = to_string(c.verdict);
+    cj["det_Hg"] = det_json({&c}, k);
+    cj["det_Hg"]["min_abs_upper_at"] = point_json(c.U_point);
+    cj["eps_f_upper"] = bound(k, std::max(c.f_g_sup, c.x4_star_sup));
+    cj["f_g_sup_upper"] = bound(k, c.f_g_sup);
+    cj["x4_star_sup_upper"] = bound(k, c.x4_star_sup);
+    cj["inv_Hg_norm_upper"] = bound(k, c.inv_Hg_norm_upper);
+    cj["dfg_deta_norm_upper"] = bound(k, c.dfg_deta_norm_upper);
+    cj["boxes"] = c.boxes;
+    cj["leaves"] = c.leaves.size();
+    cj["remaining_boxes"] = c.remaining_boxes;
+    cj["seconds"] = c.seconds;
+    j["cases"].push_back(cj);
+  }
+  return j;
+}
+
+}  // namespace skateproof::certify

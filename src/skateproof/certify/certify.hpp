@@ -1,0 +1,90 @@
+#pragma once
+/// `certify`: hypotheses 1 and 2 of Prop. 4.1 for a parameter set, per case (μ, sign of
+/// (ε1, ε3)): a proven sign and lower bound L of |det H̄_g| over T² × [η_lo, η_hi], or a
+/// verified witness of a sign change; det H_ξ; and the suprema the Appendix needs.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/certify/engine.hpp"
+#include "skateproof/model/params.hpp"
+
+namespace skateproof::certify {
+
+enum class Verdict { kCertified, kViolated, kUndecided };
+const char* to_string(Verdict v);
+
+struct CertifyOptions {
+  double tolerance = 0.01;           // wanted relative gap (U − L)/U on min |det H̄_g|
+  std::uint64_t max_boxes = 5'000'000;  // per case
+  double max_seconds = 120;          // per case
+  Form form = Form::kBest;
+  bool constants = true;             // also ε_f, ε_h, sup ‖H̄_g⁻¹‖, sup ‖∂f_g/∂η̄‖, max |det|
+  int threads = 0;                   // 0: oneTBB's default
+  /// Called after each case with (cases done, cases in all), from worker threads.
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct Witness {
+  std::array<double, 3> positive, negative;  // (α1, α2, η̄) with det > 0 resp. < 0, proven
+};
+
+struct CaseResult {
+  int mu = 0;
+  int eps_sign = 1;  // +1: (ε1, ε3) of the file; −1: (−ε1, −ε3)
+  Verdict verdict = Verdict::kUndecided;
+  int sign = 0;      // proven sign of det H̄_g when certified, else 0
+  double L = 0;      // proven: |det H̄_g| ≥ L on the domain (certified only)
+  double U = 0;      // smallest |det H̄_g| proven at a point
+  std::array<double, 3> U_point{};
+  double max_abs_upper = 0;  // proven: |det H̄_g| ≤ this (certified, with constants)
+  std::optional<Witness> witness;
+  std::uint64_t boxes = 0;
+  std::uint64_t remaining_boxes = 0;  // undecided: boxes not yet proven
+  double seconds = 0;
+  Stop stop = Stop::kBudget;
+  std::vector<Leaf<3>> leaves;  // the partition, with proven bounds on sign·det
+  // Appendix suprema over the domain (upper bounds, proven), with constants.
+  double f_g_sup = 0, x4_star_sup = 0, inv_Hg_norm_upper = 0, dfg_deta_norm_upper = 0;
+};
+
+struct CertifyResult {
+  Verdict verdict = Verdict::kUndecided;
+  std::vector<CaseResult> cases;
+  double det_Hxi_lower = 0, det_Hxi_upper = 0;  // enclosure of det H_ξ(β) over T
+  bool det_Hxi_contains_half_eps5_eps6 = false;
+  double eps_h_upper = 0;  // proven: max_β |h(β)| ≤ this
+  double eps_f_upper = 0;  // proven: max(sup |f_g|, sup |x4*|) ≤ this, over all cases
+  double inv_Hg_norm_upper = 0;
+  double dfg_deta_norm_upper = 0;
+  bool condition_38 = false;
+  bool constants = false;  // whether the suprema above (and max |det|) were computed
+  std::uint64_t boxes = 0;
+  double seconds = 0;
+};
+
+/// Runs every case of the parameter set (in parallel; the result does not depend on the
+/// thread count unless a seconds budget stops a case). Refuses (throws std::runtime_error)
+/// when directed rounding does not work on this machine.
+CertifyResult certify(const Params& params, const CertifyOptions& options);
+
+/// The JSON object of DESIGN.md.
+nlohmann::json to_json(const CertifyResult& r, const Params& params);
+
+/// The certificate cases (certify/certificate.hpp) of a certified result: the partition of
+/// each case (α cells, each with the whole η̄ range) with its proven bounds, each weakened by
+/// the relative `slack` (rounded down, so still proven) so that the independent checker, a
+/// different enclosure in a different arithmetic, can confirm every box (it confirms bounds
+/// within 1e-10 of a box's true minimum); L is the minimum of the bounds.
+std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& r, double slack);
+
+/// Exit code of DESIGN.md: 0 certified, 1 violated, 3 undecided.
+int exit_code(Verdict v);
+
+}  // namespace skateproof::certify

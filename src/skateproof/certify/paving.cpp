@@ -1,0 +1,568 @@
+#include "skateproof/certify/paving.hpp"
+
+#include <tbb/parallel_for.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "skateproof/certify/engine.hpp"
+#include "skateproof/io/toml_check.hpp"
+#include "skateproof/scalar/interval.hpp"
+#include "skateproof/transverse/first_subsystem.hpp"
+
+namespace skateproof::io {
+namespace {
+
+// The shared `FILE: KEY: problem` helpers (reference/toml_check.hpp).
+using tomlcheck::fail;
+using tomlcheck::integer;
+using tomlcheck::number;
+
+std::array<double, 2> pair(const std::string& file, const std::string& key, const toml::node& n,
+                           const char* what) {
+  const auto* a = n.as_array();
+  if (!a || a->size() != 2) fail(file, key, std::string("expected ") + what);
+  return {number(file, key + "[0]", *a->get(0)), number(file, key + "[1]", *a->get(1))};
+}
+
+// "epsI" or "epsI/epsJ", I, J ∈ 1..4.
+SliceAxis parse_axis(const std::string& file, const std::string& key, const toml::node& n) {
+  const auto* s = n.as_string();
+  const char* kWant = "expected \"epsI\" or \"epsI/epsJ\" with I, J in 1..4";
+  if (!s) fail(file, key, kWant);
+  const std::string t = s->get();
+  auto eps = [&](const std::string& u) {
+    if (u.size() != 4 || u.compare(0, 3, "eps") != 0 || u[3] < '1' || u[3] > '4')
+      fail(file, key, kWant + (" (got \"" + t + "\")"));
+    return u[3] - '0';
+  };
+  SliceAxis a;
+  a.name = t;
+  const auto slash = t.find('/');
+  a.num = eps(t.substr(0, slash));
+  if (slash != std::string::npos) {
+    a.den = eps(t.substr(slash + 1));
+    if (a.den == a.num) fail(file, key, "a ratio of an eps to itself");
+  }
+  return a;
+}
+
+// The slice point's ε1..ε4 for any scalar (double, Interval, autodiff): the fixed values, with
+// the axes' entries replaced (a ratio axis sets ε_num = x·ε_den, ε_den fixed).
+template <typename T>
+std::array<T, 4> eps_at(const Slice& s, const T& x, const T& y) {
+  std::array<T, 4> e;
+  for (int i = 0; i < 4; ++i) e[i] = lit<T>(s.eps[i]);
+  auto set = [&](const SliceAxis& a, const T& v) {
+    e[a.num - 1] = a.den ? T(v * lit<T>(s.eps[a.den - 1])) : v;
+  };
+  set(s.x, x);
+  set(s.y, y);
+  return e;
+}
+
+// Numerator N of det H̄_g (first_subsystem.hpp), μ-free, at (α1, α2) and the slice point.
+template <typename T>
+T numerator(const Slice& s, const T& a1, const T& a2, const T& x, const T& y) {
+  const std::array<T, 4> e = eps_at(s, x, y);
+  return det_H_g_bar_numerator(FcParams<T>{e[0], e[1], e[2], e[3], lit<T>(0)}, a1, a2);
+}
+
+// sign · N over (α1, α2, x, y): the function the 4-D branch and bound minimises.
+struct SignedN {
+  const Slice* s;
+  double sign;
+  template <typename T>
+  T operator()(const std::array<T, 4>& v) const {
+    return lit<T>(sign) * numerator(*s, v[0], v[1], v[2], v[3]);
+  }
+};
+
+// Nominal corner of a dyadic cell: lo + (hi − lo)·t, t = i/2^d exact; t = 1 gives hi exactly,
+// so the outermost cells end on the slice's bounds and neighbours share their edges.
+double corner(const SliceAxis& a, int depth, std::uint64_t i) {
+  const double t = std::ldexp(double(i), -depth);
+  return t == 1.0 ? a.hi : a.lo + (a.hi - a.lo) * t;
+}
+// Rigorous enclosure of the same corner.
+Interval corner_enclosure(const SliceAxis& a, int depth, std::uint64_t i) {
+  const double t = std::ldexp(double(i), -depth);
+  if (t == 1.0) return Interval(a.hi);
+  return Interval(a.lo) + (Interval(a.hi) - Interval(a.lo)) * Interval(t);
+}
+
+constexpr int kAlphaGrid = 32;  // α grid for the witness search (N is a trigonometric
+                                // polynomial of degree 2; local refinement follows)
+
+// Searches (in double) witnesses for "not transverse on the whole cell": α⁺ maximising the
+// smallest N over the cell's corners and centre, α⁻ minimising the largest (N is affine in ε3
+// and in ε4, so for those axes its extremes over the cell are at corners); a grid, then a
+// finer grid around each.
+void witness_alphas(const Slice& s, const MapCell& c, std::array<double, 2>& amax,
+                    std::array<double, 2>& amin) {
+  const std::array<std::array<double, 2>, 5> pts{
+      {{c.x_lo, c.y_lo},
+       {c.x_hi, c.y_lo},
+       {c.x_lo, c.y_hi},
+       {c.x_hi, c.y_hi},
+       {0.5 * (c.x_lo + c.x_hi), 0.5 * (c.y_lo + c.y_hi)}}};
+  auto lo_hi = [&](double a1, double a2) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& p : pts) {
+      const double v = numerator(s, a1, a2, p[0], p[1]);
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    return std::array<double, 2>{lo, hi};
+  };
+  const double h = 2 * std::numbers::pi / kAlphaGrid;
+  double best_pos = -INFINITY, best_neg = INFINITY;
+  for (int i = 0; i < kAlphaGrid; ++i)
+    for (int j = 0; j < kAlphaGrid; ++j) {
+      const auto v = lo_hi(i * h, j * h);
+      if (v[0] > best_pos) best_pos = v[0], amax = {i * h, j * h};
+      if (v[1] < best_neg) best_neg = v[1], amin = {i * h, j * h};
+    }
+  const std::array<double, 2> cmax = amax, cmin = amin;
+  constexpr int kFine = 4;  // ±h in steps of h/4
+  for (int i = -kFine; i <= kFine; ++i)
+    for (int j = -kFine; j <= kFine; ++j) {
+      const std::array<double, 2> p{cmax[0] + i * h / kFine, cmax[1] + j * h / kFine};
+      const std::array<double, 2> q{cmin[0] + i * h / kFine, cmin[1] + j * h / kFine};
+      const double v = lo_hi(p[0], p[1])[0], w = lo_hi(q[0], q[1])[1];
+      if (v > best_pos) best_pos = v, amax = p;
+      if (w < best_neg) best_neg = w, amin = q;
+    }
+}
+
+// Proven enclosure of N(α; ε) over the cell X × Y at the point α: the hull of natural
+// extensions on a 4 × 4 subdivision (each sub-box an outward enclosure; together they cover
+// X × Y), which tames the dependency of the natural extension on one box.
+Interval numerator_on_cell(const Slice& s, const std::array<double, 2>& a, const Interval& X,
+                           const Interval& Y) {
+  constexpr int kSub = 4;
+  auto part = [](const Interval& I, int k) {
+    const Interval w = Interval(I.upper()) - Interval(I.lower());
+    const Interval a0 = Interval(I.lower()) + w * Interval(double(k)) / Interval(double(kSub));
+    const Interval a1 = Interval(I.lower()) + w * Interval(double(k + 1)) / Interval(double(kSub));
+    return Interval(a0.lower(), a1.upper());
+  };
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < kSub; ++i)
+    for (int j = 0; j < kSub; ++j) {
+      const Interval v = numerator(s, Interval(a[0]), Interval(a[1]), part(X, i), part(Y, j));
+      lo = std::min(lo, v.lower()), hi = std::max(hi, v.upper());
+    }
+  return Interval(lo, hi);
+}
+
+// Proven upper bound of |w|, w = f_c3 + η̄ f_c1 (the w of (36) and of det_H_g_bar_closed),
+// over T² × [η_lo, η_hi] × the cell, for one μ and sign of (ε1, ε3): 8 × 8 α boxes.
+double w_sup(const std::array<Interval, 4>& e, int mu, int sg, const Domain& d) {
+  const FcParams<Interval> p{Interval(double(sg)) * e[0], e[1], Interval(double(sg)) * e[2], e[3],
+                             Interval(double(mu))};
+  const Interval eta(d.eta_lo, d.eta_hi);
+  const Interval step = interval_two_pi() / Interval(8.0);
+  double sup = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      const Interval a1 = Interval(double(i), double(i + 1)) * step;
+      const Interval a2 = Interval(double(j), double(j + 1)) * step;
+      const Vec4<Interval> fc = f_c(p, a1, a2);
+      const Interval w = fc(2) + eta * fc(0);
+      sup = std::max({sup, -w.lower(), w.upper()});
+    }
+  return sup;
+}
+
+std::string label(const std::string& axis) {  // "eps3/eps1" → "ε_3/ε_1" (gnuplot enhanced)
+  std::string out;
+  for (std::size_t i = 0; i < axis.size(); ++i) {
+    if (axis.compare(i, 3, "eps") == 0) {
+      out += "ε_";
+      i += 2;
+    } else {
+      out += axis[i];
+    }
+  }
+  return out;
+}
+
+std::string quote(const std::string& s) {  // a gnuplot single-quoted string
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string num(double x, const char* f) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+}  // namespace
+
+const char* to_string(CellStatus s) {
+  switch (s) {
+    case CellStatus::kTransverse:
+      return "transverse";
+    case CellStatus::kNotTransverse:
+      return "not_transverse";
+    default:
+      return "undecided";
+  }
+}
+
+Slice parse_slice(const std::string& text, const std::string& name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
+    fail(name, "(file)", os.str());
+  }
+  for (const auto& [k, v] : root) {
+    const std::string s(k.str());
+    if (s != "slice" && s != "refine") fail(name, s, "unknown key");
+  }
+  const auto* sl = root.get("slice") ? root.get("slice")->as_table() : nullptr;
+  if (!sl) fail(name, "slice", "missing table");
+  const std::set<std::string> keys{"x",       "x_range", "y",         "y_range", "eps1",
+                                   "eps2",    "eps3",    "eps4",      "mu",      "sign_switch",
+                                   "eta_bar", "mark",    "mark_label"};
+  for (const auto& [k, v] : *sl)
+    if (!keys.count(std::string(k.str())))
+      fail(name, "slice." + std::string(k.str()), "unknown key");
+  auto need = [&](const char* k) -> const toml::node& {
+    if (!sl->get(k)) fail(name, std::string("slice.") + k, "missing key");
+    return *sl->get(k);
+  };
+
+  Slice s;
+  s.source = name;
+  s.x = parse_axis(name, "slice.x", need("x"));
+  s.y = parse_axis(name, "slice.y", need("y"));
+  if (s.y.num == s.x.num)
+    fail(name, "slice.y", "sets eps" + std::to_string(s.y.num) + " like slice.x");
+  for (const auto* a : {&s.x, &s.y}) {
+    const std::string key = a == &s.x ? "slice.x" : "slice.y";
+    if (a->den && (a->den == s.x.num || a->den == s.y.num))
+      fail(name, key,
+           "denominator eps" + std::to_string(a->den) + " must be a fixed parameter, not an axis");
+  }
+  for (auto* a : {&s.x, &s.y}) {
+    const std::string key = a == &s.x ? "slice.x_range" : "slice.y_range";
+    const auto r = pair(name, key, need(a == &s.x ? "x_range" : "y_range"), "[lo, hi]");
+    if (!(r[0] < r[1])) fail(name, key, "needs lo < hi");
+    a->lo = r[0], a->hi = r[1];
+  }
+  for (int i = 1; i <= 4; ++i) {
+    const std::string k = "eps" + std::to_string(i), key = "slice." + k;
+    const bool axis = i == s.x.num || i == s.y.num;
+    if (axis) {
+      if (sl->get(k)) fail(name, key, "set by an axis; remove it");
+      continue;
+    }
+    s.eps[i - 1] = number(name, key, need(k.c_str()));
+    if (s.eps[i - 1] == 0) fail(name, key, "must be non-zero");
+  }
+  const toml::node& mu = need("mu");
+  std::vector<const toml::node*> mus;
+  if (const auto* a = mu.as_array()) {
+    for (std::size_t i = 0; i < a->size(); ++i) mus.push_back(a->get(i));
+  } else {
+    mus.push_back(&mu);
+  }
+  if (mus.empty()) fail(name, "slice.mu", "empty list");
+  for (const auto* m : mus) {
+    const auto* i = m->as_integer();
+    if (!i || (i->get() != 0 && i->get() != 1)) fail(name, "slice.mu", "each value must be 0 or 1");
+    s.mu.push_back(int(i->get()));
+  }
+  if (const auto* ss = sl->get("sign_switch")) {
+    if (!ss->as_boolean()) fail(name, "slice.sign_switch", "expected true or false");
+    s.sign_switch = ss->as_boolean()->get();
+  }
+  const auto eb = pair(name, "slice.eta_bar", need("eta_bar"), "[lo, hi]");
+  if (!(eb[0] <= eb[1])) fail(name, "slice.eta_bar", "needs lo <= hi");
+  s.domain = Domain{eb[0], eb[1]};
+  if (const auto* m = sl->get("mark")) s.mark = pair(name, "slice.mark", *m, "[x, y]");
+  if (const auto* ml = sl->get("mark_label")) {
+    if (!ml->as_string()) fail(name, "slice.mark_label", "expected a string");
+    if (!s.mark) fail(name, "slice.mark_label", "needs slice.mark");
+    s.mark_label = ml->as_string()->get();
+  }
+
+  if (const auto* rn = root.get("refine")) {
+    const auto* rt = rn->as_table();
+    if (!rt) fail(name, "refine", "expected a table");
+    for (const auto& [k, v] : *rt) {
+      const std::string kk(k.str());
+      if (kk != "initial_depth" && kk != "max_depth" && kk != "max_boxes")
+        fail(name, "refine." + kk, "unknown key");
+    }
+    if (const auto* n = rt->get("max_depth")) {
+      const long long d = integer(name, "refine.max_depth", *n);
+      if (d < 1 || d > 20) fail(name, "refine.max_depth", "expected an integer in [1, 20]");
+      s.max_depth = int(d);
+    }
+    if (const auto* n = rt->get("initial_depth")) {
+      const long long d = integer(name, "refine.initial_depth", *n);
+      if (d < 0 || d > 10) fail(name, "refine.initial_depth", "expected an integer in [0, 10]");
+      s.initial_depth = int(d);
+    }
+    if (const auto* n = rt->get("max_boxes")) {
+      const long long b = integer(name, "refine.max_boxes", *n);
+      if (b < 1) fail(name, "refine.max_boxes", "must be positive");
+      s.max_boxes = std::uint64_t(b);
+    }
+  }
+  if (s.initial_depth > s.max_depth) fail(name, "refine.initial_depth", "exceeds refine.max_depth");
+  return s;
+}
+
+Slice load_slice(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  if (!in && !in.eof()) fail(path, "(file)", "cannot read file");
+  return parse_slice(os.str(), path);
+}
+
+std::array<double, 4> cell_bounds(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
+  return {corner_enclosure(s.x, depth, ix).lower(), corner_enclosure(s.x, depth, ix + 1ull).upper(),
+          corner_enclosure(s.y, depth, iy).lower(),
+          corner_enclosure(s.y, depth, iy + 1ull).upper()};
+}
+
+std::array<double, 4> slice_eps(const Slice& s, double x, double y) { return eps_at(s, x, y); }
+
+MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
+  MapCell c;
+  c.depth = depth;
+  c.ix = ix;
+  c.iy = iy;
+  c.x_lo = corner(s.x, depth, ix);
+  c.x_hi = corner(s.x, depth, ix + 1ull);
+  c.y_lo = corner(s.y, depth, iy);
+  c.y_hi = corner(s.y, depth, iy + 1ull);
+  const auto b = cell_bounds(s, depth, ix, iy);
+  const Interval X(b[0], b[1]), Y(b[2], b[3]);
+
+  // Not transverse: α⁺, α⁻ searched in double, then N(α⁺) > 0 > N(α⁻) proven over the whole
+  // cell by interval evaluation (α a point).
+  std::array<double, 2> amax{}, amin{};
+  witness_alphas(s, c, amax, amin);
+  const Interval np = numerator_on_cell(s, amax, X, Y);
+  const Interval nn = numerator_on_cell(s, amin, X, Y);
+  if (np.lower() > 0 && nn.upper() < 0) {
+    c.status = CellStatus::kNotTransverse;
+    c.alpha_pos = amax;
+    c.alpha_neg = amin;
+    return c;
+  }
+
+  // Transverse: the sign to prove is that of N(0, 0) = ε1ε2ε3ε4/4; if it is not one sign
+  // over the cell, N(0, 0) = 0 somewhere in it and the cell cannot be transverse.
+  const std::array<Interval, 4> e = eps_at(s, X, Y);
+  const Interval p = e[0] * e[1] * e[2] * e[3];
+  const double sign = p.lower() > 0 ? 1.0 : p.upper() < 0 ? -1.0 : 0.0;
+  if (sign == 0) return c;
+  certify::BoxDomain<4> dom;
+  dom.axis[0] = certify::Axis{Interval(0.0), interval_two_pi()};
+  dom.axis[1] = dom.axis[0];
+  dom.axis[2] = certify::Axis{Interval(X.lower()), Interval(X.upper())};
+  dom.axis[3] = certify::Axis{Interval(Y.lower()), Interval(Y.upper())};
+  certify::EngineOptions eo;
+  eo.tolerance = 0.5;  // margin within a factor 2 of min |N| on the cell: enough for a map
+  eo.max_boxes = s.max_boxes;
+  eo.max_seconds = std::numeric_limits<double>::infinity();  // boxes only: reproducible
+  eo.init_levels = {2, 2, 0, 0};
+  eo.stop_when_negative = true;
+  const certify::EngineResult<4> r = certify::minimize<4>(SignedN{&s, sign}, dom, eo);
+  c.boxes = r.boxes;
+  if (r.stop == certify::Stop::kNegative || !(r.L > 0)) return c;
+  c.status = CellStatus::kTransverse;
+  c.sign = int(sign);
+  c.margin = r.L;
+  // |det H̄_g| = |N|/(1 + w²)^{3/2} ≥ margin/(1 + W²)^{3/2}, W ≥ |w| for every μ and sign.
+  double W = 0;
+  for (int mu : s.mu)
+    for (int sg : {1, -1})
+      if (sg == 1 || s.sign_switch) W = std::max(W, w_sup(e, mu, sg, s.domain));
+  c.det_lower = (Interval(c.margin) / pow_three_halves(Interval(1.0) + sqr(Interval(W)))).lower();
+  return c;
+}
+
+MapResult build_map(const Slice& s) {
+  if (!rounding_self_test())
+    throw std::runtime_error(
+        "directed rounding does not work on this machine or build: refusing to certify");
+  MapResult m;
+  struct Id {
+    std::uint32_t ix, iy;
+  };
+  std::vector<Id> level;
+  const std::uint32_t n0 = 1u << s.initial_depth;
+  for (std::uint32_t i = 0; i < n0; ++i)
+    for (std::uint32_t j = 0; j < n0; ++j) level.push_back({i, j});
+  for (int depth = s.initial_depth; !level.empty(); ++depth) {
+    std::vector<MapCell> out(level.size());
+    tbb::parallel_for(std::size_t(0), level.size(), [&](std::size_t k) {
+      out[k] = classify_cell(s, depth, level[k].ix, level[k].iy);
+    });
+    m.cells_classified += level.size();
+    std::vector<Id> next;
+    for (const MapCell& c : out) {
+      m.boxes += c.boxes;
+      if (c.status == CellStatus::kUndecided && depth < s.max_depth) {
+        for (std::uint32_t a = 0; a < 2; ++a)
+          for (std::uint32_t b = 0; b < 2; ++b) next.push_back({2 * c.ix + a, 2 * c.iy + b});
+      } else {
+        m.leaves.push_back(c);
+      }
+    }
+    level = std::move(next);
+  }
+  // By position: the lower-left corner in units of the finest cells.
+  auto key = [&](const MapCell& c) {
+    const int sh = s.max_depth - c.depth;
+    return std::pair<std::uint64_t, std::uint64_t>(std::uint64_t(c.ix) << sh, std::uint64_t(c.iy)
+                                                                                  << sh);
+  };
+  std::sort(m.leaves.begin(), m.leaves.end(),
+            [&](const MapCell& a, const MapCell& b) { return key(a) < key(b); });
+  return m;
+}
+
+std::string map_csv(const MapResult& m, const std::vector<std::string>& header) {
+  std::ostringstream os;
+  for (const auto& h : header) os << "# " << h << "\n";
+  os << "x_lo,x_hi,y_lo,y_hi,status,depth,sign,margin_N,det_lower,boxes,a1_pos,a2_pos,a1_neg,a2_"
+        "neg\n";
+  for (const MapCell& c : m.leaves) {
+    os << num(c.x_lo, "%.17g") << ',' << num(c.x_hi, "%.17g") << ',' << num(c.y_lo, "%.17g") << ','
+       << num(c.y_hi, "%.17g") << ',' << to_string(c.status) << ',' << c.depth << ',';
+    if (c.status == CellStatus::kTransverse)
+      os << c.sign << ',' << num(c.margin, "%.9g") << ',' << num(c.det_lower, "%.9g");
+    else
+      os << ",,";
+    os << ',' << c.boxes << ',';
+    if (c.status == CellStatus::kNotTransverse)
+      os << num(c.alpha_pos[0], "%.17g") << ',' << num(c.alpha_pos[1], "%.17g") << ','
+         << num(c.alpha_neg[0], "%.17g") << ',' << num(c.alpha_neg[1], "%.17g");
+    else
+      os << ",,,";
+    os << '\n';
+  }
+  return os.str();
+}
+
+std::vector<std::array<double, 4>> condition_38_boundary(const Slice& s, int n) {
+  auto at = [&](double x, double y) {
+    const auto e = slice_eps(s, x, y);
+    return condition_38(e[0], e[1], e[2], e[3]);
+  };
+  auto px = [&](int i) { return i == n ? s.x.hi : s.x.lo + (s.x.hi - s.x.lo) * i / n; };
+  auto py = [&](int j) { return j == n ? s.y.hi : s.y.lo + (s.y.hi - s.y.lo) * j / n; };
+  // Where (38) changes along the segment p → q (values differ at the ends): bisection.
+  auto cross = [&](double x0, double y0, double x1, double y1) {
+    const bool v0 = at(x0, y0);
+    for (int k = 0; k < 40; ++k) {
+      const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
+      if (at(xm, ym) == v0)
+        x0 = xm, y0 = ym;
+      else
+        x1 = xm, y1 = ym;
+    }
+    return std::array<double, 2>{0.5 * (x0 + x1), 0.5 * (y0 + y1)};
+  };
+  std::vector<std::vector<char>> v(n + 1, std::vector<char>(n + 1));
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) v[i][j] = at(px(i), py(j));
+  std::vector<std::array<double, 4>> seg;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      // Corners counter-clockwise from (i, j); edge k joins corner k and k + 1.
+      const int ci[4] = {i, i + 1, i + 1, i}, cj[4] = {j, j, j + 1, j + 1};
+      std::vector<std::array<double, 2>> pts;
+      for (int k = 0; k < 4; ++k) {
+        const int a = k, b = (k + 1) % 4;
+        if (v[ci[a]][cj[a]] != v[ci[b]][cj[b]])
+          pts.push_back(cross(px(ci[a]), py(cj[a]), px(ci[b]), py(cj[b])));
+      }
+      for (std::size_t k = 0; k + 1 < pts.size(); k += 2)
+        seg.push_back({pts[k][0], pts[k][1], pts[k + 1][0], pts[k + 1][1]});
+    }
+  return seg;
+}
+
+std::string map_gnuplot(const Slice& s, const MapResult& m, const std::string& png,
+                        const std::string& png_terminal, const std::string& svg,
+                        const std::string& title) {
+  std::ostringstream g;
+  g << "# written by skateproof map; data inline\n$cells << EOD\n";
+  for (const MapCell& c : m.leaves)
+    g << num(c.x_lo, "%.17g") << ' ' << num(c.x_hi, "%.17g") << ' ' << num(c.y_lo, "%.17g") << ' '
+      << num(c.y_hi, "%.17g") << ' '
+      << (c.status == CellStatus::kTransverse      ? 1
+          : c.status == CellStatus::kNotTransverse ? 2
+                                                   : 0)
+      << '\n';
+  g << "EOD\n$b38 << EOD\n";
+  for (const auto& q : condition_38_boundary(s, 256))
+    g << num(q[0], "%.9g") << ' ' << num(q[1], "%.9g") << '\n'
+      << num(q[2], "%.9g") << ' ' << num(q[3], "%.9g") << "\n\n";
+  g << "EOD\n$c38 << EOD\n";
+  constexpr int kDots = 48;  // where (38) holds, as a sparse grid of dots
+  for (int i = 0; i < kDots; ++i)
+    for (int j = 0; j < kDots; ++j) {
+      const double x = s.x.lo + (s.x.hi - s.x.lo) * (i + 0.5) / kDots;
+      const double y = s.y.lo + (s.y.hi - s.y.lo) * (j + 0.5) / kDots;
+      const auto e = slice_eps(s, x, y);
+      if (condition_38(e[0], e[1], e[2], e[3]))
+        g << num(x, "%.9g") << ' ' << num(y, "%.9g") << '\n';
+    }
+  g << "EOD\n";
+  if (s.mark)
+    g << "$mark << EOD\n"
+      << num((*s.mark)[0], "%.17g") << ' ' << num((*s.mark)[1], "%.17g") << "\nEOD\n";
+  g << "set title " << quote(title) << " noenhanced\n"
+    << "set xlabel " << quote(label(s.x.name)) << "\nset ylabel " << quote(label(s.y.name)) << "\n"
+    << "set xrange [" << num(s.x.lo, "%.17g") << ":" << num(s.x.hi, "%.17g") << "]\n"
+    << "set yrange [" << num(s.y.lo, "%.17g") << ":" << num(s.y.hi, "%.17g") << "]\n"
+    << "set key outside right top box opaque\nset tics out\n";
+  const int d = s.max_depth;
+  g << "plot $cells using (($1+$2)/2):(($3+$4)/2):(($2-$1)/2):(($4-$3)/2):"
+       "($5==1 ? 0x74c476 : $5==2 ? 0xfb6a4a : 0xbdbdbd) with boxxyerror fs solid 1.0 noborder "
+       "lc rgb variable notitle, \\\n"
+    << "  $cells using (($1+$2)/2):(($3+$4)/2):(($2-$1)/2):(($4-$3)/2) with boxxyerror fs empty "
+       "lw 0.3 lc rgb '#636363' notitle, \\\n"
+    << "  NaN with boxes fs solid 1.0 lc rgb '#74c476' title 'transverse (proven, every point)', "
+       "\\\n"
+    << "  NaN with boxes fs solid 1.0 lc rgb '#fb6a4a' title 'not transverse (proven, every "
+       "point)', \\\n"
+    << "  NaN with boxes fs solid 1.0 lc rgb '#bdbdbd' title 'undecided at depth " << d << "', \\\n"
+    << "  $b38 with lines lw 2 lc rgb 'black' title 'boundary of (38)', \\\n"
+    << "  $c38 with points pt 7 ps 0.25 lc rgb 'black' title '(38) holds'";
+  if (s.mark)
+    g << ", \\\n  $mark with points pt 9 ps 2 lc rgb '#08519c' title " << quote(s.mark_label);
+  g << "\n";
+  std::ostringstream out;
+  out << "set terminal " << png_terminal << " size 1400,900 enhanced\nset output " << quote(png)
+      << "\n"
+      << g.str() << "set terminal svg size 1400,900 enhanced background '#ffffff'\nset output "
+      << quote(svg) << "\nreplot\nunset output\n";
+  return out.str();
+}
+
+}  // namespace skateproof::io

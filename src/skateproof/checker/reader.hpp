@@ -1,0 +1,64 @@
+#pragma once
+/// Strict reader of proofs/FORMAT.md. Only syntax is judged here; src/skateproof/checker/verify.cpp
+/// judges meaning. Shares no code with the writer (src/skateproof/certify/certificate.cpp).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skateproof::checker {
+
+/// Cells have level ≤ kMaxLevel per dimension, so they scale to integers below 2^32.
+inline constexpr unsigned kMaxLevel = 32;
+
+struct Cell {
+  std::array<unsigned, 3> level{};
+  std::array<std::uint64_t, 3> index{};  // range k < 2^level is a coverage check, not syntax
+  double bound = 0;
+  std::size_t line = 0;
+};
+
+struct CaseRecord {
+  int mu = 0, eps_sign = 0, det_sign = 0;
+  double L = 0, U = 0;
+  std::vector<Cell> cells;
+  std::size_t line = 0;
+};
+
+struct Certificate {
+  std::uint64_t params_file_hash = 0;      // recorded
+  std::uint64_t params_values_hash = 0;    // recorded
+  std::uint64_t values_hash_computed = 0;  // FNV-1a 64 of the `param` lines as read
+  double m = 0, l = 0, J = 0, Jb = 0;
+  std::array<double, 6> eps{};
+  std::vector<int> mu;
+  bool sign_switch = false;
+  double eta_lo = 0, eta_hi = 0, min_margin = 0;
+  double domain_eta_lo = 0, domain_eta_hi = 0;  // the `domain` line
+  double result_L = 0;
+  std::vector<CaseRecord> cases;
+};
+
+/// Malformed content: the certificate is invalid (exit 1). what() is "line N: format: ...".
+class FormatError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// Not a certificate at all (bad magic or version): bad input (exit 2).
+class NotACertificate : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Certificate parse_certificate(std::string_view text);
+
+/// FNV-1a 64 (the format's hash; the checker's own implementation).
+std::uint64_t fnv1a64(std::string_view bytes);
+
+/// `%a` of x, the spelling the format requires.
+std::string hex_double(double x);
+
+}  // namespace skateproof::checker

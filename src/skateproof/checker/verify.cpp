@@ -1,0 +1,229 @@
+#include "skateproof/checker/verify.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "skateproof/checker/coverage.hpp"
+#include "skateproof/checker/det_closed.hpp"
+#include "skateproof/checker/reader.hpp"
+
+namespace skateproof::checker {
+namespace {
+
+std::string hash_hex(std::uint64_t h) {
+  std::ostringstream os;
+  os << std::hex;
+  os.width(16);
+  os.fill('0');
+  os << h;
+  return os.str();
+}
+
+std::string case_name(const CaseRecord& r, std::size_t i) {
+  return "case " + std::to_string(i) + " (line " + std::to_string(r.line) + ", mu=" +
+         std::to_string(r.mu) + ", eps_sign=" + std::to_string(r.eps_sign) + ")";
+}
+
+std::optional<std::string> read_file(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return path + ": (file): cannot read file";
+  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) return path + ": (file): cannot read file";
+  return std::nullopt;
+}
+
+// Parameters, hashes and the list of cases they call for.
+std::optional<std::string> params_failure(const Certificate& c, const VerifyOptions& o,
+                                          int& exit_code) {
+  if (c.values_hash_computed != c.params_values_hash)
+    return "params: values hash mismatch (recorded " + hash_hex(c.params_values_hash) +
+           ", the param lines hash to " + hash_hex(c.values_hash_computed) + ")";
+  if (!o.params_file.empty()) {
+    std::string text;
+    if (auto e = read_file(o.params_file, text)) {
+      exit_code = 2;
+      return *e;
+    }
+    const std::uint64_t h = fnv1a64(text);
+    if (h != c.params_file_hash)
+      return "params: stale: " + o.params_file + " hashes to " + hash_hex(h) +
+             " but the certificate was made from a file hashing to " + hash_hex(c.params_file_hash);
+  }
+  if (c.domain_eta_lo != c.eta_lo || c.domain_eta_hi != c.eta_hi)
+    return "domain: eta_bar range differs from param domain.eta_bar";
+  if (!(c.eta_lo <= c.eta_hi)) return "params: domain.eta_bar is reversed";
+  for (int i = 0; i < 4; ++i)
+    if (c.eps[i] == 0) return "params: transverse.eps" + std::to_string(i + 1) + " is zero";
+  if (c.mu.empty()) return "params: transverse.mu is empty";
+  for (std::size_t i = 0; i < c.mu.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.mu[i] == c.mu[j]) return "params: transverse.mu has a duplicate value";
+  // The claim is about every (μ, sign) the parameter set asks for, in this order.
+  std::vector<std::pair<int, int>> want;
+  for (int m : c.mu) {
+    want.emplace_back(m, 1);
+    if (c.sign_switch) want.emplace_back(m, -1);
+  }
+  if (c.cases.size() != want.size())
+    return "cases: the parameters call for " + std::to_string(want.size()) +
+           " cases (mu x eps_sign), the certificate has " + std::to_string(c.cases.size());
+  for (std::size_t i = 0; i < want.size(); ++i)
+    if (c.cases[i].mu != want[i].first || c.cases[i].eps_sign != want[i].second)
+      return case_name(c.cases[i], i) + ": cases: expected mu=" + std::to_string(want[i].first) +
+             ", eps_sign=" + std::to_string(want[i].second);
+  return std::nullopt;
+}
+
+std::optional<std::string> structure_failure(const Certificate& c) {
+  double result = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.cases.size(); ++i) {
+    const CaseRecord& r = c.cases[i];
+    const std::string name = case_name(r, i) + ": ";
+    if (auto e = coverage_failure(r.cells)) return name + *e;
+    if (auto e = order_failure(r.cells)) return name + *e;
+    double min_bound = std::numeric_limits<double>::infinity();
+    for (std::size_t b = 0; b < r.cells.size(); ++b) {
+      if (!(r.cells[b].bound > 0))
+        return name + describe(r.cells[b], b) + ": bound: " + hex_double(r.cells[b].bound) +
+               " is not positive";
+      min_bound = std::min(min_bound, r.cells[b].bound);
+    }
+    if (r.L != min_bound)
+      return name + "L: claimed " + hex_double(r.L) + " but the smallest box bound is " +
+             hex_double(min_bound);
+    if (!(r.U >= r.L))
+      return name + "U: " + hex_double(r.U) + " is below L = " + hex_double(r.L) +
+             " (a point value cannot be below a proven lower bound)";
+    result = std::min(result, r.L);
+  }
+  if (c.result_L != result)
+    return "result: claimed L " + hex_double(c.result_L) + " but the smallest case L is " +
+           hex_double(result);
+  return std::nullopt;
+}
+
+UnitBox unit_box(const Cell& cell) {
+  UnitBox b;
+  for (int d = 0; d < 3; ++d) {
+    const double w = std::ldexp(1.0, -static_cast<int>(cell.level[d]));  // exact
+    b.lo[d] = static_cast<double>(cell.index[d]) * w;
+    b.hi[d] = static_cast<double>(cell.index[d] + 1) * w;
+  }
+  return b;
+}
+
+}  // namespace
+
+VerifyReport verify_certificate_text(const std::string& text, const VerifyOptions& o) {
+  VerifyReport rep;
+  rep.bytes = text.size();
+  Certificate c;
+  try {
+    c = parse_certificate(text);
+  } catch (const NotACertificate& e) {
+    rep.exit_code = 2;
+    rep.reason = e.what();
+    return rep;
+  } catch (const FormatError& e) {
+    rep.exit_code = 1;
+    rep.reason = e.what();
+    return rep;
+  }
+  rep.cases = c.cases.size();
+  for (const auto& r : c.cases) rep.boxes += r.cells.size();
+  rep.exit_code = 1;
+  int params_exit = 1;
+  if (auto e = params_failure(c, o, params_exit)) {
+    rep.exit_code = params_exit;
+    rep.reason = *e;
+    return rep;
+  }
+  if (auto e = structure_failure(c)) {
+    rep.reason = *e;
+    return rep;
+  }
+
+  // Every box's bound, from the checker's own transcription of the closed form of det H̄_g
+  // (Coq det_Hg_bar_Nd, Nd_Nc) in Arb (check (b) of issue 4; det_closed.hpp).
+  std::vector<std::unique_ptr<DetClosed>> dets;
+  std::vector<std::pair<std::size_t, std::size_t>> work;  // (case, box) in file order
+  for (std::size_t i = 0; i < c.cases.size(); ++i) {
+    const CaseRecord& r = c.cases[i];
+    dets.push_back(std::make_unique<DetClosed>(
+        CaseParams{c.eps[0], c.eps[1], c.eps[2], c.eps[3], r.mu, r.eps_sign, c.eta_lo, c.eta_hi}));
+    for (std::size_t b = 0; b < r.cells.size(); ++b) work.emplace_back(i, b);
+  }
+  std::atomic<std::size_t> first_fail{work.size()};
+  std::atomic<std::size_t> evaluations{0}, bisected{0};
+  std::vector<std::string> reasons(work.size());
+  auto check = [&](std::size_t w) {
+    if (w > first_fail.load(std::memory_order_relaxed)) return;  // an earlier box already failed
+    const auto [i, b] = work[w];
+    const CaseRecord& r = c.cases[i];
+    const Cell& cell = r.cells[b];
+    const UnitBox box = unit_box(cell);
+    const Confirmation k = dets[i]->confirm(box, r.det_sign, cell.bound, o.max_depth, o.max_evaluations);
+    evaluations += k.evaluations;
+    if (k.splits > 0) ++bisected;
+    if (k.confirmed) return;
+    std::string why = case_name(r, i) + ": " + describe(cell, b) + ": bound: claimed " +
+                      hex_double(cell.bound);
+    std::array<double, 3> centre;
+    for (int d = 0; d < 3; ++d) centre[d] = 0.5 * (box.lo[d] + box.hi[d]);
+    const auto v = dets[i]->at_unit_point(centre);
+    const double at_centre = r.det_sign > 0 ? v[1] : -v[0];  // upper bound of sign·det there
+    if (at_centre < cell.bound)
+      why += " is false: sign*det(H_g_bar) <= " + hex_double(at_centre) + " at the box centre";
+    else if (k.refuted)
+      why += " is false: sign*det(H_g_bar) <= " + hex_double(k.value) + " at unit point (" +
+             hex_double(k.point[0]) + ", " + hex_double(k.point[1]) + ", " +
+             hex_double(k.point[2]) + ")";
+    else
+      why += " not confirmed (weakest lower bound " + hex_double(k.best) + " after " +
+             std::to_string(k.evaluations) + " evaluations)";
+    reasons[w] = why;
+    std::size_t cur = first_fail.load();
+    while (w < cur && !first_fail.compare_exchange_weak(cur, w)) {
+    }
+  };
+  if (o.threads == 1) {
+    for (std::size_t w = 0; w < work.size(); ++w) check(w);
+  } else {
+    std::optional<tbb::global_control> limit;
+    if (o.threads > 1) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+    tbb::parallel_for(std::size_t{0}, work.size(), check);
+  }
+  rep.evaluations = evaluations;
+  rep.bisected_boxes = bisected;
+  if (first_fail < work.size()) {
+    rep.reason = reasons[first_fail];
+    return rep;
+  }
+  rep.exit_code = 0;
+  rep.L = c.result_L;
+  return rep;
+}
+
+VerifyReport verify_certificate_file(const std::string& path, const VerifyOptions& o) {
+  std::string text;
+  if (auto e = read_file(path, text)) {
+    VerifyReport rep;
+    rep.exit_code = 2;
+    rep.reason = "(file): cannot read file";
+    return rep;
+  }
+  return verify_certificate_text(text, o);
+}
+
+}  // namespace skateproof::checker

@@ -1,0 +1,154 @@
+// `skateproof certify PARAMS.toml`: hypotheses 1–2 of Prop. 4.1 (issue 3).
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/certify/certify.hpp"
+#include "skateproof/cli/command.hpp"
+
+namespace {
+
+using namespace skateproof;
+using namespace skateproof::certify;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+void print_human(const CertifyResult& r, const Params& p, bool constants, std::ostream& os) {
+  const auto& t = p.transverse;
+  os << "Parameter set " << p.source << "\n"
+     << "  plant       m = " << p.plant.m << " kg, l = " << p.plant.l << " m, J = " << p.plant.J
+     << " kg m^2, Jb = " << p.plant.Jb << " kg m^2\n"
+     << "  transverse  eps1..eps6 = " << t.eps1 << ", " << t.eps2 << ", " << t.eps3 << ", "
+     << t.eps4 << ", " << t.eps5 << ", " << t.eps6 << "; mu in {";
+  for (size_t i = 0; i < t.mu.size(); ++i) os << (i ? ", " : "") << t.mu[i];
+  os << "}; sign switch " << (t.sign_switch ? "yes" : "no") << "\n"
+     << "  domain      alpha in T^2, eta_bar_r in [" << p.domain.eta_lo << ", "
+     << p.domain.eta_hi << "]\n"
+     << "  condition (38): " << (r.condition_38 ? "satisfied" : "NOT satisfied")
+     << " (sufficient, not necessary: the certificate below decides)\n\n"
+     << "Hypothesis 1 of Prop. 4.1: det H_g_bar(alpha, eta_bar) != 0 (19)\n";
+  for (const auto& c : r.cases) {
+    os << "  mu=" << c.mu << " (eps1, eps3) = (" << c.eps_sign * t.eps1 << ", "
+       << c.eps_sign * t.eps3 << "): ";
+    switch (c.verdict) {
+      case Verdict::kCertified:
+        os << "certified, det " << (c.sign > 0 ? "> 0" : "< 0") << ", min |det| in ["
+           << fmt("%.6g", c.L) << ", " << fmt("%.6g", c.U) << "], gap "
+           << fmt("%.2f", 100 * (c.U - c.L) / c.U) << " %";
+        break;
+      case Verdict::kViolated:
+        os << "VIOLATED: det > 0 at (" << c.witness->positive[0] << ", "
+           << c.witness->positive[1] << ", " << c.witness->positive[2] << "), det < 0 at ("
+           << c.witness->negative[0] << ", " << c.witness->negative[1] << ", "
+           << c.witness->negative[2] << ")";
+        break;
+      default:
+        os << "undecided within the budget (" << c.remaining_boxes << " boxes unresolved)";
+    }
+    os << "  [" << c.boxes << " boxes, " << fmt("%.3f", c.seconds) << " s]\n";
+  }
+  os << "\nHypothesis 2: det H_xi(beta) in [" << fmt("%.9g", r.det_Hxi_lower) << ", "
+     << fmt("%.9g", r.det_Hxi_upper) << "] for all beta; eps5 eps6 / 2 = "
+     << fmt("%.9g", t.eps5 * t.eps6 / 2)
+     << (r.det_Hxi_contains_half_eps5_eps6 ? " (inside)" : " (NOT inside)") << "\n";
+  if (constants && r.verdict == Verdict::kCertified) {
+    os << "\nAppendix constants (proven upper bounds):\n"
+       << "  eps_f <= " << fmt("%.6g", r.eps_f_upper) << "   eps_h <= "
+       << fmt("%.6g", r.eps_h_upper) << "   sup ||H_g_bar^-1||_2 <= "
+       << fmt("%.6g", r.inv_Hg_norm_upper) << "   sup ||d f_g / d eta_bar|| <= "
+       << fmt("%.6g", r.dfg_deta_norm_upper) << "\n";
+  }
+  double L = 1e300;
+  for (const auto& c : r.cases) L = std::min(L, c.L);
+  os << "\nVerdict: " << to_string(r.verdict);
+  if (r.verdict == Verdict::kCertified) os << " (margin: |det H_g_bar| >= " << fmt("%.6g", L) << ")";
+  os << "  [" << r.boxes << " boxes, " << fmt("%.3f", r.seconds) << " s]\n";
+}
+
+}  // namespace
+
+void register_certify(CLI::App& app) {
+  struct Opts {
+    std::string file, certificate;
+    bool json = false, no_constants = false;
+    double tolerance = 0.01, max_seconds = 120;
+    std::uint64_t max_boxes = 5'000'000;
+    int threads = 0;
+    std::string form = "best";
+    double certificate_slack = 1e-9;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "certify", "Prove or refute hypotheses 1-2 of Prop. 4.1 (det H_g_bar, det H_xi != 0)");
+  sub->add_option("PARAMS", o->file, "parameter set (TOML, DESIGN.md)")->required();
+  sub->add_flag("--json", o->json, "print the JSON object of DESIGN.md");
+  sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U")
+      ->check(CLI::Range(1e-9, 1.0));
+  sub->add_option("--max-boxes", o->max_boxes, "box budget per case");
+  sub->add_option("--max-seconds", o->max_seconds, "time budget per case")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--form", o->form, "enclosure: natural, mean-value, best or taylor2")
+      ->check(CLI::IsMember({"natural", "mean-value", "best", "taylor2"}));
+  sub->add_flag("--no-constants", o->no_constants, "skip the Appendix suprema");
+  sub->add_option("--certificate", o->certificate,
+                  "write a proof certificate (proofs/FORMAT.md) when certified");
+  sub->add_option("--certificate-slack", o->certificate_slack,
+                  "relative amount by which certificate bounds are weakened, so that the "
+                  "independent checker (a looser enclosure) can confirm them")
+      ->check(CLI::Range(0.0, 0.5));
+  cli::on_run(sub, [o]() {
+    const Params p = load_params(o->file);
+    CertifyOptions co;
+    co.tolerance = o->tolerance;
+    co.max_boxes = o->max_boxes;
+    co.max_seconds = o->max_seconds;
+    co.threads = o->threads;
+    co.constants = !o->no_constants;
+    co.form = o->form == "natural"      ? Form::kNatural
+              : o->form == "mean-value" ? Form::kMeanValue
+              : o->form == "taylor2"    ? Form::kTaylor2
+                                        : Form::kBest;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::mutex mu;
+    co.progress = [&](std::size_t done, std::size_t total) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (s < 1.0) return;
+      std::lock_guard<std::mutex> lock(mu);
+      std::cerr << "certify: " << done << "/" << total << " cases done, " << fmt("%.1f", s)
+                << " s\n";
+    };
+    const CertifyResult r = certify::certify(p, co);
+    if (!o->certificate.empty()) {
+      if (r.verdict != Verdict::kCertified) {
+        std::cerr << "certify: not certified, so no certificate was written to "
+                  << o->certificate << "\n";
+      } else {
+        write_certificate(o->certificate, p, read_text(o->file),
+                          certificate_cases(r, o->certificate_slack));
+      }
+    }
+    if (o->json)
+      std::cout << to_json(r, p).dump(2) << "\n";
+    else
+      print_human(r, p, co.constants, std::cout);
+    return exit_code(r.verdict);
+  });
+}

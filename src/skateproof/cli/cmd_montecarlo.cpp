@@ -1,0 +1,131 @@
+/// `skateproof montecarlo CAMPAIGN.toml [--threads N] [--shard I/N] [--resume] [--out DIR]`
+/// (issue 7): N closed-loop runs of model (10) against the Appendix bounds, computed
+/// rigorously by `bounds` for the campaign's parameters and reference class. Writes
+/// DIR/runs.rec (append-only, checksummed per line: what --resume and `merge` read),
+/// DIR/runs.csv, DIR/summary.json and histograms. Exit codes: 0 no violation; 1 a claimed
+/// bound is violated (the seed is printed); 2 bad input; 3 runs missing (interrupted) or
+/// stopped by the step budget.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "skateproof/cli/command.hpp"
+#include "skateproof/sim/campaign/campaign.hpp"
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+
+extern "C" void on_signal(int sig) {
+  g_cancel.store(true);
+  std::signal(sig, SIG_DFL);  // a second Ctrl-C kills at once
+}
+
+// Progress on stderr: when stderr is a terminal, or once a run has taken more than 1 s.
+class Progress {
+ public:
+  explicit Progress(long total) : total_(total), tty_(isatty(2) != 0) {}
+  void update(long done, double run_seconds) {
+    if (run_seconds > 1) slow_ = true;
+    if (!tty_ && !slow_) return;
+    const double el = seconds();
+    if (done < total_ && el - last_ < (tty_ ? 0.2 : 10.0)) return;
+    last_ = el;
+    const long fresh = done - first_done_;
+    const double eta = fresh > 0 ? el / double(fresh) * double(total_ - done) : 0;
+    const int w = 30, fill = total_ > 0 ? int(w * done / total_) : w;
+    std::fprintf(stderr, "%s[%.*s%*s] %ld/%ld runs, %.0f s elapsed, ETA %.0f s%s",
+                 tty_ ? "\r" : "", fill, "##############################", w - fill, "", done,
+                 total_, el, eta, tty_ ? "" : "\n");
+    drawn_ = true;
+  }
+  void start(long already) { first_done_ = already; }
+  void finish() {
+    if (drawn_ && tty_) std::fputc('\n', stderr);
+  }
+
+ private:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  long total_, first_done_ = 0;
+  bool tty_, slow_ = false, drawn_ = false;
+  double last_ = -1e9;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+void register_montecarlo(CLI::App& app) {
+  struct Opts {
+    std::string campaign, out = "mc-out", shard = "1/1";
+    int threads = 0;
+    bool resume = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "montecarlo", "Monte-Carlo campaign of closed-loop runs against the Appendix bounds");
+  sub->add_option("CAMPAIGN", o->campaign, "campaign file (TOML, data/campaigns/README.md)")
+      ->required();
+  sub->add_option("--out", o->out, "output folder (default mc-out)");
+  sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--shard", o->shard, "run slice I of N (1 <= I <= N) of the runs; see `merge`");
+  sub->add_flag("--resume", o->resume, "continue the runs recorded in OUT/runs.rec");
+  skateproof::cli::on_run(sub, [o]() -> int {
+    using namespace skateproof;
+    using namespace skateproof::campaign;
+    int si = 0, sn = 0;
+    char extra = 0;
+    if (std::sscanf(o->shard.c_str(), "%d/%d%c", &si, &sn, &extra) != 2 || sn < 1 || si < 1 ||
+        si > sn)
+      throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N");
+    const Campaign c = load_campaign(o->campaign);
+    const Predicted p = predict(c, o->threads);
+    ExecOptions eo;
+    eo.out = o->out;
+    eo.threads = o->threads;
+    eo.shard_i = si;
+    eo.shard_n = sn;
+    eo.resume = o->resume;
+    eo.cancel = &g_cancel;
+    const auto [lo, hi] = shard_range(c.runs, si, sn);
+    Progress bar(hi - lo);
+    bool started = false;
+    eo.progress = [&](long done, long, double secs) {
+      if (!started) {
+        bar.start(done - 1);
+        started = true;
+      }
+      bar.update(done, secs);
+    };
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const ExecResult r = execute(c, p, eo);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    bar.finish();
+    const nlohmann::ordered_json meta = campaign_meta(c, p);
+    nlohmann::ordered_json s = summarize(meta, r.records);
+    if (sn > 1) {  // a slice: `merge` gives the campaign's summary
+      s["shard"] = o->shard;
+      s["shard_runs"] = r.slice_runs;
+    }
+    if (!write_outputs(o->out, meta, r.records, s))
+      std::cerr << "skateproof montecarlo: gnuplot failed; the script is " << o->out
+                << "/histograms.gp\n";
+    const int code = print_summary(s, std::cout);
+    if (r.resumed > 0) std::cout << "resumed: " << r.resumed << " runs were already recorded\n";
+    if (r.interrupted) {
+      std::cout << "interrupted: " << r.records.size() << " of " << r.slice_runs
+                << " runs recorded in " << o->out
+                << "/runs.rec; run the same command with --resume to continue\n";
+      return code == 1 ? 1 : 3;
+    }
+    return code;
+  });
+}

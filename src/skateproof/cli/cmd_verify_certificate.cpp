@@ -1,0 +1,46 @@
+// `skateproof verify-certificate FILE [--params PARAMS.toml]`: the independent checker
+// (issue 4, proofs/FORMAT.md). Exit 0 valid, 1 invalid (first reason: which box, which
+// check), 2 unreadable or bad usage.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "skateproof/checker/verify.hpp"
+#include "skateproof/cli/command.hpp"
+
+void register_verify_certificate(CLI::App& app) {
+  struct Opts {
+    std::string file, params;
+    unsigned threads = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "verify-certificate",
+      "Check a proof certificate independently of the certifier (proofs/FORMAT.md)");
+  sub->add_option("FILE", o->file, "the certificate")->required();
+  sub->add_option("--params", o->params,
+                  "also require that this parameter file is the one the certificate was made "
+                  "from (its FNV-1a 64 hash; detects a stale certificate)");
+  sub->add_option("--threads", o->threads, "worker threads (0: all cores)");
+  skateproof::cli::on_run(sub, [o]() -> int {
+    skateproof::checker::VerifyOptions opt;
+    opt.params_file = o->params;
+    opt.threads = o->threads;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rep = skateproof::checker::verify_certificate_file(o->file, opt);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (rep.exit_code != 0) {
+      std::cerr << o->file << ": " << rep.reason << "\n";
+      return rep.exit_code;
+    }
+    char l[64];
+    std::snprintf(l, sizeof l, "%a (%.9g)", rep.L, rep.L);
+    std::cout << o->file << ": valid: " << rep.cases << " cases, " << rep.boxes
+              << " boxes, |det H_g_bar| >= " << l << " on the whole domain; " << rep.evaluations
+              << " evaluations of an alpha box at an eta_bar end (" << rep.bisected_boxes
+              << " boxes bisected), " << secs
+              << " s\n";
+    return 0;
+  });
+}

@@ -1,0 +1,40 @@
+#include "skateproof/cli/command.hpp"
+
+#include <iostream>
+
+#include "skateproof/model/params.hpp"
+
+namespace skateproof::cli {
+
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+
+void on_run(CLI::App* sub, std::function<int()> body) {
+  sub->callback([body = std::move(body)]() {
+    try {
+      exit_code() = body();
+    } catch (const InputError& e) {
+      std::cerr << e.what() << "\n";
+      exit_code() = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "skateproof: internal error: " << e.what() << "\n";
+      exit_code() = 4;
+    }
+  });
+}
+
+void register_placeholder(CLI::App& app, const std::string& name, const std::string& what,
+                          int issue) {
+  CLI::App* sub = app.add_subcommand(
+      name, what + " [not implemented yet: issue " + std::to_string(issue) + "]");
+  sub->allow_extras();
+  on_run(sub, [name, issue]() {
+    std::cerr << "skateproof " << name << ": not implemented yet (issue " << issue
+              << "); nothing was computed\n";
+    return 2;
+  });
+}
+
+}  // namespace skateproof::cli

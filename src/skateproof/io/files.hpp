@@ -1,0 +1,20 @@
+#pragma once
+/// Whole-file reads and atomic writes: every failure is one InputError `PATH: (file): problem`,
+/// and a failed write leaves no half-written file behind.
+#include <string>
+#include <string_view>
+
+#include "skateproof/io/error.hpp"
+
+namespace skateproof::io {
+
+/// The bytes of a regular file; throws InputError when it is missing, not a regular file, or
+/// larger than max_bytes (a limit against inputs that would exhaust memory).
+std::string read_file(const std::string& path, std::size_t max_bytes = std::size_t(1) << 30);
+
+/// Writes `text` to `path` atomically: a unique temporary file in the same directory, then
+/// rename. The target must be absent or a regular file. Throws InputError on any failure, after
+/// removing the temporary file.
+void write_file_atomic(const std::string& path, std::string_view text);
+
+}  // namespace skateproof::io

@@ -1,0 +1,87 @@
+#pragma once
+/// Validation helpers for the TOML inputs of the reference and scenario files: every problem
+/// becomes one InputError line `FILE: KEY: problem`.
+#include <cmath>
+#include <initializer_list>
+#include <set>
+#include <string>
+#include <toml++/toml.h>
+
+#include "skateproof/io/error.hpp"
+
+namespace skateproof::tomlcheck {
+
+[[noreturn]] inline void fail(const std::string& file, const std::string& key,
+                              const std::string& what) {
+  throw InputError(file + ": " + key + ": " + what);
+}
+
+inline std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+/// Parses a file; a syntax error or an unreadable file is reported as KEY "(file)".
+toml::table parse(const std::string& path);
+
+inline void reject_unknown(const std::string& file, const toml::table& t, const std::string& prefix,
+                           const std::set<std::string>& allowed) {
+  for (const auto& [k, v] : t) {
+    const std::string key(k.str());
+    if (!allowed.count(key)) fail(file, join(prefix, key), "unknown key");
+  }
+}
+
+inline double number(const std::string& file, const std::string& key, const toml::node& n) {
+  double x = 0;
+  if (const auto* f = n.as_floating_point()) {
+    x = f->get();
+  } else if (const auto* i = n.as_integer()) {
+    x = static_cast<double>(i->get());
+  } else {
+    fail(file, key, "expected a number");
+  }
+  if (!std::isfinite(x)) fail(file, key, "must be finite (got NaN or infinity)");
+  return x;
+}
+
+inline const toml::node& require(const std::string& file, const toml::table& t,
+                                 const std::string& prefix, const std::string& name) {
+  const toml::node* n = t.get(name);
+  if (!n) fail(file, join(prefix, name), "missing key");
+  return *n;
+}
+
+inline double require_number(const std::string& file, const toml::table& t,
+                             const std::string& prefix, const std::string& name) {
+  return number(file, join(prefix, name), require(file, t, prefix, name));
+}
+
+inline double optional_number(const std::string& file, const toml::table& t,
+                              const std::string& prefix, const std::string& name, double dflt) {
+  const toml::node* n = t.get(name);
+  return n ? number(file, join(prefix, name), *n) : dflt;
+}
+
+inline long long integer(const std::string& file, const std::string& key, const toml::node& n) {
+  const auto* i = n.as_integer();
+  if (!i) fail(file, key, "expected an integer");
+  return i->get();
+}
+
+inline const toml::table& require_table(const std::string& file, const toml::table& t,
+                                        const std::string& prefix, const std::string& name) {
+  const toml::node& n = require(file, t, prefix, name);
+  const toml::table* tt = n.as_table();
+  if (!tt) fail(file, join(prefix, name), "expected a table");
+  return *tt;
+}
+
+inline std::string require_string(const std::string& file, const toml::table& t,
+                                  const std::string& prefix, const std::string& name) {
+  const toml::node& n = require(file, t, prefix, name);
+  const auto* s = n.as_string();
+  if (!s) fail(file, join(prefix, name), "expected a string");
+  return s->get();
+}
+
+}  // namespace skateproof::tomlcheck

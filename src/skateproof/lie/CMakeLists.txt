@@ -1,0 +1,1 @@
+skateproof_layer(lie DEPS skateproof::scalar Eigen3::Eigen)

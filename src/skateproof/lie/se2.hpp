@@ -1,0 +1,72 @@
+#pragma once
+/// SE(2) as used by the paper (Sec. II): elements g = (x, y, θ) ∈ R² × S¹, templated on the
+/// scalar. Angles are not wrapped: the formulas are smooth in θ and wrapping would need a
+/// branch on T.
+#include <Eigen/Core>
+
+#include "skateproof/scalar/autodiff.hpp"
+
+namespace skateproof {
+
+template <typename T>
+using Vec2 = Eigen::Matrix<T, 2, 1>;
+template <typename T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+using Mat2 = Eigen::Matrix<T, 2, 2>;
+template <typename T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+/// The 3×3 identity, built from lit<T> so that every scalar (also nested autodiff, which
+/// Eigen's Identity() cannot build from an int) works.
+template <typename T>
+Mat3<T> identity3() {
+  Mat3<T> m = Mat3<T>::Constant(lit<T>(0));
+  m(0, 0) = m(1, 1) = m(2, 2) = lit<T>(1);
+  return m;
+}
+
+/// R(θ) of (3).
+template <typename T>
+Mat2<T> rot(const T& theta) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(theta), s = sin(theta);
+  Mat2<T> r;
+  r << c, -s, s, c;
+  return r;
+}
+
+/// R̄(θ) = diag(R(θ), 1) of (3).
+template <typename T>
+Mat3<T> rot_bar(const T& theta) {
+  Mat3<T> r = identity3<T>();
+  r.template topLeftCorner<2, 2>() = rot(theta);
+  return r;
+}
+
+/// The group product (1): a • b = (a_{1,2} + R(a3) b_{1,2}, a3 + b3).
+template <typename T>
+Vec3<T> se2_compose(const Vec3<T>& a, const Vec3<T>& b) {
+  Vec3<T> r;
+  r.template head<2>() = a.template head<2>() + rot(a(2)) * b.template head<2>();
+  r(2) = a(2) + b(2);
+  return r;
+}
+
+/// Inverse in (1): g⁻¹ = (−R(−g3) g_{1,2}, −g3).
+template <typename T>
+Vec3<T> se2_inverse(const Vec3<T>& g) {
+  Vec3<T> r;
+  r.template head<2>() = -(rot(T(-g(2))) * g.template head<2>());
+  r(2) = -g(2);
+  return r;
+}
+
+/// The neutral element e = (0, 0, 0).
+template <typename T>
+Vec3<T> se2_identity() {
+  return Vec3<T>::Constant(lit<T>(0));
+}
+
+}  // namespace skateproof

@@ -1,0 +1,155 @@
+#include "skateproof/model/params.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace skateproof {
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
+  throw InputError(file + ": " + key + ": " + what);
+}
+
+// Rejects keys of `table` not in `allowed`; `prefix` names the table in messages.
+void reject_unknown(const std::string& file, const toml::table& table, const std::string& prefix,
+                    const std::set<std::string>& allowed) {
+  for (const auto& [k, v] : table) {
+    const std::string key(k.str());
+    if (!allowed.count(key)) fail(file, prefix.empty() ? key : prefix + "." + key, "unknown key");
+  }
+}
+
+const toml::table& require_table(const std::string& file, const toml::table& root,
+                                 const std::string& name) {
+  const toml::node* n = root.get(name);
+  if (!n) fail(file, name, "missing table");
+  const toml::table* t = n->as_table();
+  if (!t) fail(file, name, "expected a table");
+  return *t;
+}
+
+double finite_number(const std::string& file, const std::string& key, const toml::node& n) {
+  double x = 0;
+  if (const auto* f = n.as_floating_point()) {
+    x = f->get();
+  } else if (const auto* i = n.as_integer()) {
+    x = static_cast<double>(i->get());
+  } else {
+    fail(file, key, "expected a number");
+  }
+  if (!std::isfinite(x)) fail(file, key, "must be finite (got NaN or infinity)");
+  return x;
+}
+
+double require_number(const std::string& file, const toml::table& t, const std::string& table,
+                      const std::string& name) {
+  const std::string key = table + "." + name;
+  const toml::node* n = t.get(name);
+  if (!n) fail(file, key, "missing key");
+  return finite_number(file, key, *n);
+}
+
+double positive(const std::string& file, const std::string& key, double x) {
+  if (!(x > 0)) fail(file, key, "must be positive");
+  return x;
+}
+
+double nonzero(const std::string& file, const std::string& key, double x) {
+  if (x == 0) fail(file, key, "must be non-zero");
+  return x;
+}
+
+}  // namespace
+
+Params load_params(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
+    fail(path, "(file)", os.str());
+  }
+  reject_unknown(path, root, "", {"plant", "transverse", "domain", "gate"});
+  Params p;
+  p.source = path;
+
+  const toml::table& plant = require_table(path, root, "plant");
+  reject_unknown(path, plant, "plant", {"m", "l", "J", "Jb"});
+  p.plant.m = positive(path, "plant.m", require_number(path, plant, "plant", "m"));
+  p.plant.l = positive(path, "plant.l", require_number(path, plant, "plant", "l"));
+  p.plant.J = positive(path, "plant.J", require_number(path, plant, "plant", "J"));
+  p.plant.Jb = positive(path, "plant.Jb", require_number(path, plant, "plant", "Jb"));
+
+  const toml::table& tr = require_table(path, root, "transverse");
+  reject_unknown(path, tr, "transverse",
+                 {"eps1", "eps2", "eps3", "eps4", "eps5", "eps6", "mu", "sign_switch"});
+  auto eps = [&](const char* name) {
+    const std::string key = std::string("transverse.") + name;
+    return nonzero(path, key, require_number(path, tr, "transverse", name));
+  };
+  p.transverse.eps1 = eps("eps1");
+  p.transverse.eps2 = eps("eps2");
+  p.transverse.eps3 = eps("eps3");
+  p.transverse.eps4 = eps("eps4");
+  p.transverse.eps5 = eps("eps5");
+  p.transverse.eps6 = eps("eps6");
+
+  const toml::node* mu = tr.get("mu");
+  if (!mu) fail(path, "transverse.mu", "missing key");
+  const toml::array* mu_arr = mu->as_array();
+  if (!mu_arr) fail(path, "transverse.mu", "expected an array of 0 and/or 1");
+  if (mu_arr->empty()) fail(path, "transverse.mu", "must not be empty");
+  for (const auto& e : *mu_arr) {
+    const auto* i = e.as_integer();
+    if (!i) fail(path, "transverse.mu", "expected integers 0 or 1");
+    if (i->get() != 0 && i->get() != 1) fail(path, "transverse.mu", "values must be 0 or 1");
+    const int v = static_cast<int>(i->get());
+    for (int seen : p.transverse.mu)
+      if (seen == v) fail(path, "transverse.mu", "duplicate value");
+    p.transverse.mu.push_back(v);
+  }
+  const toml::node* ss = tr.get("sign_switch");
+  if (!ss) fail(path, "transverse.sign_switch", "missing key");
+  const auto* ssb = ss->as_boolean();
+  if (!ssb) fail(path, "transverse.sign_switch", "expected true or false");
+  p.transverse.sign_switch = ssb->get();
+
+  const toml::table& dom = require_table(path, root, "domain");
+  reject_unknown(path, dom, "domain", {"eta_bar"});
+  const toml::node* eb = dom.get("eta_bar");
+  if (!eb) fail(path, "domain.eta_bar", "missing key");
+  const toml::array* eba = eb->as_array();
+  if (!eba || eba->size() != 2) fail(path, "domain.eta_bar", "expected [lo, hi]");
+  p.domain.eta_lo = finite_number(path, "domain.eta_bar", *eba->get(0));
+  p.domain.eta_hi = finite_number(path, "domain.eta_bar", *eba->get(1));
+  if (p.domain.eta_lo > p.domain.eta_hi)
+    fail(path, "domain.eta_bar", "reversed range (lo > hi)");
+
+  if (const toml::node* g = root.get("gate")) {
+    const toml::table* gt = g->as_table();
+    if (!gt) fail(path, "gate", "expected a table");
+    reject_unknown(path, *gt, "gate", {"min_margin"});
+    if (const toml::node* mm = gt->get("min_margin")) {
+      p.min_margin = finite_number(path, "gate.min_margin", *mm);
+      if (p.min_margin < 0) fail(path, "gate.min_margin", "must be non-negative");
+    }
+  }
+  return p;
+}
+
+bool condition_38(double eps1, double eps2, double eps3, double eps4) {
+  const double a1 = std::fabs(eps1), a2 = std::fabs(eps2), a3 = std::fabs(eps3),
+               a4 = std::fabs(eps4);
+  if (a1 == 0 || a2 == 0 || a3 == 0 || a4 == 0) return false;
+  if (!(a3 > 4.0 / 3.0 * a1)) return false;
+  const double den = 2.0 * (3.0 / a1 - 4.0 / a3);
+  if (!(den > 0)) return false;
+  return a4 > a2 / den;
+}
+
+}  // namespace skateproof

@@ -1,0 +1,2 @@
+skateproof_layer(reference SOURCES reference.cpp
+                 DEPS skateproof::lie skateproof::model skateproof::io tomlplusplus::tomlplusplus)

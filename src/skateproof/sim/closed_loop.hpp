@@ -1,0 +1,85 @@
+#pragma once
+/// The closed loop of Sec. V on Boost.Odeint: dense-output Dormand–Prince (runge_kutta_dopri5),
+/// one regime (chart piece, (ε1, ε3, μ) mode, saturation on/off) per integration segment.
+/// Segments end at the chart's breakpoints and at the mode-switching instants (known from the
+/// chart) and where saturation turns on or off (events located on the dense output), so no
+/// step straddles a discontinuity or a kink.
+#include <array>
+#include <atomic>
+#include <vector>
+
+#include "skateproof/control/controller.hpp"
+#include "skateproof/sim/scenario.hpp"
+
+namespace skateproof {
+
+/// The integrated vector: for the physical plant the first 7 entries are
+/// (x, y, θ, φ, v_x, ψ, ψ̇); for the nominal plant they are x1..x7 of (10). The remaining 9 are
+/// the controller's (x_r, y_r, θ_r, α1, α2, β, η̄, η̄̇, θ̄), as in ClState.
+using SimVector = std::array<double, kStateDim>;
+
+struct Regime {
+  int piece = 0;
+  Mode mode;
+  Saturation sat = Saturation::kOff;
+};
+
+/// The regime in force on (t, t_next): piece and mode evaluated at the midpoint.
+Regime regime_between(const Scenario& sc, double t, double t_next, Saturation sat);
+
+/// Closed-loop state in model-(10) coordinates from the integrated vector.
+ClState<double> to_closed_loop(const Scenario& sc, const SimVector& y);
+SimVector from_closed_loop(const Scenario& sc, const ClState<double>& s);
+
+/// Controller at (y, t) in regime r.
+ControlEval control_at(const Scenario& sc, const Regime& r, const SimVector& y, double t);
+
+/// dy/dt of the closed loop in regime r; `eval` (if non-null) receives the controller output.
+void closed_loop_rhs(const Scenario& sc, const Regime& r, const SimVector& y, SimVector& dy,
+                     double t, ControlEval* eval = nullptr);
+
+/// Closed-loop derivative in model-(10) coordinates (DESIGN.md state_dot order), with the
+/// scenario's friction mapped by proofs/friction.md.
+ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
+                                      const ClState<double>& s);
+
+struct Sample {
+  double t = 0;
+  ClState<double> s;         // model-(10) coordinates + controller states
+  double phi = 0, psi = 0;   // physical angles
+  Vec3<double> g_tilde, z_g, z_xi;
+  Vec3<double> x_star;       // (x4*, x5*, x6*): x̃ = (x4, x5, x6) − x* (27)
+  double u1 = 0, u2 = 0, beta_dot = 0, tau_psi = 0, phi_dot = 0, sat_gain = 1;
+  double eps1 = 0, mu = 0;
+};
+
+struct SimStats {
+  long steps = 0, rhs_evals = 0;
+  int segments = 0, chart_breaks = 0, mode_switches = 0, sat_on = 0, sat_off = 0;
+  double seconds = 0;
+  bool stopped = false;      // max_steps reached or cancelled before t_end
+};
+
+struct SimOptions {
+  double tol_scale = 1.0;   // multiplies abs_tol and rel_tol
+  bool record = true;       // keep samples every sc.sample seconds
+  double record_from = -1e300;  // keep only the samples at t >= record_from
+  double t_end = -1;        // < 0: the scenario's t_end
+  long max_steps = 0;       // > 0: stop (stats.stopped) after this many steps
+  const std::atomic<bool>* cancel = nullptr;  // checked every step; set: stop (stats.stopped)
+};
+
+struct SimResult {
+  std::vector<Sample> samples;
+  SimVector final_y{};
+  ClState<double> final_s;
+  double t_final = 0;
+  SimStats stats;
+};
+
+SimResult simulate(const Scenario& sc, const SimOptions& opt = {});
+
+/// The sample of (y, t) in regime r.
+Sample make_sample(const Scenario& sc, const Regime& r, const SimVector& y, double t);
+
+}  // namespace skateproof

@@ -1,0 +1,23 @@
+#pragma once
+/// `skateproof control`: the controller at one closed-loop state, every intermediate quantity
+/// as JSON (keys of DESIGN.md).
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "skateproof/sim/scenario.hpp"
+
+namespace skateproof {
+
+struct ControlQuery {
+  double t = 0;
+  ClState<double> s;  // DESIGN.md order
+};
+
+/// Parses the state JSON of DESIGN.md (keys t, x[7], g_r[3], alpha[2], beta, eta_bar,
+/// eta_bar_dot, theta_bar; nothing else); throws InputError `FILE: KEY: problem`.
+ControlQuery parse_control_query(const std::string& file, const std::string& text);
+
+/// The JSON report at (t, s): mode is the right limit at a breakpoint, saturation min(1, ·).
+nlohmann::ordered_json control_report(const Scenario& sc, const ControlQuery& q);
+
+}  // namespace skateproof

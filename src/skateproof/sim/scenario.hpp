@@ -1,0 +1,35 @@
+#pragma once
+/// A simulation scenario (data/scenarios/*.toml): the parameter file and reference chart it
+/// names, the controller's gains, filters, switching and saturation, the plant, the initial
+/// condition, integrator tolerances and output sampling. Unknown or missing keys, wrong types
+/// and non-finite numbers are errors (`FILE: KEY: problem`, InputError).
+#include <string>
+
+#include "skateproof/control/config.hpp"
+#include "skateproof/control/state.hpp"
+#include "skateproof/model/params.hpp"
+#include "skateproof/reference/reference.hpp"
+#include "skateproof/sim/plant.hpp"
+
+namespace skateproof {
+
+enum class PlantKind { kPhysical, kNominal };
+
+struct Scenario {
+  std::string source;
+  std::string params_path, reference_path;  // resolved against the scenario's folder
+  Params params;
+  Reference reference;
+  ControlConfig control;
+  PlantKind plant = PlantKind::kPhysical;
+  double friction_k = 0;
+  Vec7 initial_physical = Vec7::Zero();   // (x, y, θ, φ, v_x, ψ, ψ̇)
+  ClState<double> initial;                // closed-loop state in model-(10) coordinates
+  double abs_tol = 1e-9, rel_tol = 1e-9, dt0 = 1e-4;
+  double t_start = 0, t_end = 0;
+  double sample = 0.01;
+};
+
+Scenario load_scenario(const std::string& path);
+
+}  // namespace skateproof

@@ -1,0 +1,127 @@
+#pragma once
+/// Sec. IV.B, control of the first subsystem (11): pose error g̃, p_g (14), z_g (15), A_g (17),
+/// H_g and H̄_g (18)–(19), B_g and q_g (21). Templated on the scalar.
+#include <array>
+
+#include "skateproof/lie/se2.hpp"
+#include "skateproof/transverse/transverse.hpp"
+
+namespace skateproof {
+
+/// g̃ = g_r⁻¹ • g (after (12)).
+template <typename T>
+Vec3<T> pose_error(const Vec3<T>& g_r, const Vec3<T>& g) {
+  return se2_compose(se2_inverse(g_r), g);
+}
+
+/// Eq. (14): p_g(g̃, t) = −u_r + (g̃2 u_r3, −g̃1 u_r3, 0).
+template <typename T>
+Vec3<T> p_g(const Vec3<T>& g_tilde, const Vec3<T>& u_r) {
+  return Vec3<T>(-u_r(0) + g_tilde(1) * u_r(2), -u_r(1) - g_tilde(0) * u_r(2), -u_r(2));
+}
+
+/// Eq. (15): z_g = g̃ • f_g⁻¹.
+template <typename T>
+Vec3<T> z_g(const Vec3<T>& g_tilde, const Vec3<T>& f_g) {
+  return se2_compose(g_tilde, se2_inverse(f_g));
+}
+
+/// Eq. (17).
+template <typename T>
+Mat3<T> A_g(const Vec3<T>& f_g) {
+  Mat3<T> a = identity3<T>();
+  a(0, 2) = f_g(1);
+  a(1, 2) = -f_g(0);
+  return a;
+}
+
+/// Eq. (18), rebuilt from (13) and (15) because the OCR garbles it: column 1 is
+/// (cos f_g3, sin f_g3, x4), columns 2–3 are −∂f_g/∂α (row i holds −∂f_gi/∂α; the OCR shows
+/// rows 1 and 2 swapped). Confirmed by differentiating z_g along random motions
+/// (tests/transverse/first_subsystem_test.cpp, "(16)").
+template <typename T>
+Mat3<T> H_g(const T& x4, const Vec3<T>& f_g, const Mat32<T>& df_g_dalpha) {
+  using std::cos;
+  using std::sin;
+  Mat3<T> h;
+  h(0, 0) = cos(f_g(2));
+  h(1, 0) = sin(f_g(2));
+  h(2, 0) = x4;
+  h.template rightCols<2>() = -df_g_dalpha;
+  return h;
+}
+
+/// Eq. (19): H̄_g(α, t) = H_g(x4*(α, t), α, t).
+template <typename T>
+Mat3<T> H_g_bar(const TransverseValue<T>& tv) {
+  return H_g(tv.x4_star, tv.f_g, tv.df_g_dalpha);
+}
+
+/// det H̄_g(α, η̄_r): the quantity hypothesis 1 of Prop. 4.1 bounds away from zero.
+template <typename T>
+T det_H_g_bar(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  return det3(H_g_bar(transverse(p, a1, a2, eta)));
+}
+
+/// Numerator of the closed form of det H̄_g (below): it depends on α only, not on η̄_r or μ.
+/// N(α) = ε1ε2ε3ε4/4 + (ε1²ε2ε4/3) s1 s2 − (ε1²ε2²ε3/12) c1 s1 c2, s_i = sin α_i, c_i = cos α_i.
+template <typename T>
+T det_H_g_bar_numerator(const FcParams<T>& p, const FcTrig<T>& t) {
+  return p.eps1 * p.eps2 * p.eps3 * p.eps4 / lit<T>(4) +
+         p.eps1 * p.eps1 * p.eps2 * p.eps4 / lit<T>(3) * t.s1 * t.s2 -
+         p.eps1 * p.eps1 * p.eps2 * p.eps2 * p.eps3 / lit<T>(12) * t.c1 * t.s1 * t.c2;
+}
+template <typename T>
+T det_H_g_bar_numerator(const FcParams<T>& p, const T& a1, const T& a2) {
+  return det_H_g_bar_numerator(p, fc_trig(a1, a2));
+}
+
+/// Closed form det H̄_g(α, η̄_r) = N(α) / (1 + w²)^{3/2}, w = f_c3 + η̄_r f_c1, of (19) with
+/// (35)–(37). Found while writing the Coq development and proven there from the paper's
+/// definitions (proofs/coq/paper-section5/Skateproof.v); tested against det_H_g_bar at random
+/// points (tests/transverse). So the sign of det H̄_g is the sign of N(α): it does not depend
+/// on η̄_r or μ, as Sec. IV.E says of the rank of H_g. The certifier bounds this form, whose
+/// interval enclosures lack the heavy cancellation of the 3×3 determinant; the independent
+/// checker and Coq re-verify the bounds against the determinant itself.
+template <typename T>
+T det_H_g_bar_closed(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  using std::sqrt;
+  const FcTrig<T> t = fc_trig(a1, a2);
+  const Vec4<T> fc = f_c(p, t);
+  const T w = fc(2) + eta * fc(0);
+  const T d = lit<T>(1) + sqr(w);  // sqr: an interval square is ≥ 0
+  return det_H_g_bar_numerator(p, t) / (d * sqrt(d));
+}
+
+/// det H̄_g(α, ·) at the two ends of an η̄_r range [η_lo, η_hi], from the closed form above,
+/// with f_c and N(α) computed once. For fixed α, w = f_c3 + η̄_r f_c1 is affine in η̄_r, so
+/// |w| and (1 + w²)^{3/2} are convex in η̄_r and largest at an end: where s·N(α) > 0,
+///   min_{η̄ ∈ [η_lo, η_hi]} s·det H̄_g(α, η̄) = min(s·det H̄_g(α, η_lo), s·det H̄_g(α, η_hi)).
+/// The certifier therefore searches over α only.
+template <typename T>
+std::array<T, 2> det_H_g_bar_closed_ends(const FcParams<T>& p, const T& a1, const T& a2,
+                                         const T& eta_lo, const T& eta_hi) {
+  using std::sqrt;
+  const FcTrig<T> t = fc_trig(a1, a2);
+  const Vec4<T> fc = f_c(p, t);
+  const T n = det_H_g_bar_numerator(p, t);
+  const T d_lo = lit<T>(1) + sqr(T(fc(2) + eta_lo * fc(0)));
+  const T d_hi = lit<T>(1) + sqr(T(fc(2) + eta_hi * fc(0)));
+  return {n / (d_lo * sqrt(d_lo)), n / (d_hi * sqrt(d_hi))};
+}
+
+/// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.
+template <typename T>
+Mat3<T> B_g(const Vec3<T>& zg, const TransverseValue<T>& tv) {
+  return rot_bar(zg(2)) * A_g(tv.f_g) * H_g_bar(tv);
+}
+
+/// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r.
+template <typename T>
+Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot,
+            const Vec3<T>& pg) {
+  const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
+  return rot_bar(zg(2)) * A_g(tv.f_g) * (-df_dt + rot_bar(T(-zg(2))) * pg);
+}
+
+}  // namespace skateproof

@@ -1,0 +1,1 @@
+skateproof_test(bounds_test SOURCES bounds_test.cpp LIBS skateproof::appendix skateproof::model LABELS appendix)

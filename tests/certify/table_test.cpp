@@ -1,0 +1,100 @@
+// Grid expansion and table formatting (issue 8): src/skateproof/model/grid.hpp, src/skateproof/certify/table.hpp.
+#include <catch2/catch.hpp>
+#include <sstream>
+
+#include "skateproof/model/grid.hpp"
+#include "skateproof/certify/table.hpp"
+
+using namespace skateproof;
+
+namespace {
+const char* kPlant = "[plant]\nm = 50.0\nl = 0.3\nJ = 0.1\nJb = 3.0\n";
+std::string grid(const std::string& body) { return std::string(kPlant) + "[grid]\n" + body; }
+const char* kRest = "eps5 = 0.6\neps6 = 0.6\nmu = [0, 1]\neta_bar = [-1.0, 1.0]\n";
+}  // namespace
+
+TEST_CASE("grid: product in fixed order, ranges include both ends", "[io][grid]") {
+  const auto sets = io::parse_grid(
+      grid("eps1 = [0.1, 0.2]\neps2 = {start = 1.0, stop = 2.0, count = 3}\neps3 = 0.8\n"
+           "eps4 = 0.64\n" + std::string(kRest)),
+      "g.toml");
+  REQUIRE(sets.size() == 2 * 3 * 2);
+  // eps1 outermost, mu innermost here (single eta range).
+  CHECK(sets[0].transverse.eps1 == 0.1);
+  CHECK(sets[0].transverse.eps2 == 1.0);
+  CHECK(sets[0].transverse.mu == std::vector<int>{0});
+  CHECK(sets[1].transverse.mu == std::vector<int>{1});
+  CHECK(sets[2].transverse.eps2 == 1.5);
+  CHECK(sets[5].transverse.eps2 == 2.0);  // the stop value exactly, not start + 2 * step
+  CHECK(sets[6].transverse.eps1 == 0.2);
+  CHECK(sets[11].source == "g.toml#11");
+  CHECK(sets[0].plant.Jb == 3.0);
+  CHECK(sets[0].domain.eta_lo == -1.0);
+  CHECK(sets[0].domain.eta_hi == 1.0);
+  CHECK_FALSE(sets[0].transverse.sign_switch);
+}
+
+TEST_CASE("grid: list of eta_bar ranges is the innermost axis", "[io][grid]") {
+  const auto sets = io::parse_grid(
+      grid("eps1 = 0.15\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\nmu = 1\n"
+           "sign_switch = true\neta_bar = [[-1, 1], [-0.5, 0.25]]\n"),
+      "g.toml");
+  REQUIRE(sets.size() == 2);
+  CHECK(sets[1].domain.eta_lo == -0.5);
+  CHECK(sets[1].domain.eta_hi == 0.25);
+  CHECK(sets[1].transverse.sign_switch);
+}
+
+TEST_CASE("grid: bad input is one line FILE: KEY: problem", "[io][grid]") {
+  auto msg = [](const std::string& text) {
+    try {
+      io::parse_grid(text, "g.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string e = "eps2 = 2\neps3 = 0.8\neps4 = 0.64\n" + std::string(kRest);
+  CHECK(msg(grid("eps1 = 0\n" + e)) == "g.toml: grid.eps1: must be non-zero");
+  CHECK(msg(grid("eps1 = []\n" + e)) == "g.toml: grid.eps1: empty list");
+  CHECK(msg(grid("eps1 = {start = 1, stop = 2}\n" + e)) == "g.toml: grid.eps1.count: missing key");
+  CHECK(msg(grid("eps1 = 0.1\neps7 = 1\n" + e)) == "g.toml: grid.eps7: unknown key");
+  CHECK(msg(grid("eps1 = \"x\"\n" + e)) == "g.toml: grid.eps1: expected a number");
+  CHECK(msg(grid("eps1 = 0.1\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\n"
+                 "mu = [2]\neta_bar = [-1, 1]\n")) == "g.toml: grid.mu: each value must be 0 or 1");
+  CHECK(msg(grid("eps1 = 0.1\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\n"
+                 "mu = 0\neta_bar = [1, -1]\n")) == "g.toml: grid.eta_bar: needs lo <= hi");
+  CHECK(msg("[grid]\n") == "g.toml: plant: missing table");
+  CHECK(msg(grid("eps1 = {start = 0.1, stop = 1, count = 100000}\n"
+                 "eps2 = {start = 1, stop = 2, count = 100000}\neps3 = 0.8\neps4 = 0.64\n" +
+                 std::string(kRest))) == "g.toml: grid: more than 1000000 sets");
+}
+
+TEST_CASE("table: CSV columns, empty cells for what is not proven, seconds last", "[io][table]") {
+  io::TableRow a;
+  a.params.transverse = {0.15, 2, 0.8, 0.64, 0.6, 0.6, {1}, true};
+  a.params.domain = {-1, 1};
+  a.condition_38 = true;
+  a.verdict = "certified";
+  a.L = 0.00325;
+  a.U = 0.0032912;
+  a.boxes = 1234;
+  a.seconds = 0.05;
+  io::TableRow b = a;
+  b.verdict = "violated";
+  b.condition_38 = false;
+  b.L.reset();
+  b.U = 0.0;
+  std::ostringstream os;
+  io::write_csv(os, {a, b}, {"hello"});
+  CHECK(os.str() ==
+        "# hello\n"
+        "eps1,eps2,eps3,eps4,eps5,eps6,mu,sign_switch,eta_lo,eta_hi,condition_38,verdict,L,U,"
+        "max_abs_det,boxes,seconds\n"
+        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,yes,certified,0.00325,0.0032912,,1234,0.0500\n"
+        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,no,violated,,0,,1234,0.0500\n");
+  std::ostringstream md;
+  io::write_markdown(md, {a}, {"hello"});
+  CHECK(md.str().find("| 0.15 | 2 | 0.8 | 0.64 | 0.6 | 0.6 | 1 | yes | -1 | 1 | yes | certified | "
+                      "0.00325 | 0.0032912 |  | 1234 | 0.0500 |") != std::string::npos);
+}

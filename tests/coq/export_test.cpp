@@ -1,0 +1,97 @@
+// The Coq generator (src/skateproof/coq/export.hpp): exact numbers, the cases, the coverage tree.
+// Whether the proofs check is decided by coqc (proofs/CMakeLists.txt, label coq).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "skateproof/coq/export.hpp"
+
+namespace {
+const std::string kParams = std::string(SKATEPROOF_SOURCE_DIR) + "/data/params/paper-section5.toml";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::size_t count(const std::string& s, const std::string& w) {
+  std::size_t n = 0;
+  for (auto i = s.find(w); i != std::string::npos; i = s.find(w, i + w.size())) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("coq_round_down keeps 3 digits and never rounds up", "[coq]") {
+  const auto b = skateproof::coq_round_down(0.0032909590280785737, 3);
+  CHECK(b.mantissa == 329);
+  CHECK(b.exp10 == 5);
+  CHECK(skateproof::coq_round_down(0.995 * 0.011816, 3).mantissa == 117);
+  for (double x : {1e-7, 0.00327, 0.1, 0.999999, 1.0, 123.456}) {
+    const auto r = skateproof::coq_round_down(x, 3);
+    CHECK(r.value() <= x);
+    CHECK(r.value() > x * (1 - 1e-2));
+  }
+  CHECK_THROWS(skateproof::coq_round_down(0.0, 3));
+}
+
+TEST_CASE("sampled cases of the paper's set", "[coq]") {
+  const auto p = skateproof::load_params(kParams);
+  const auto cases = skateproof::coq_cases_sampled(p, 2, 0.995);
+  REQUIRE(cases.size() == 4);  // μ ∈ {0, 1} × both signs
+  for (const auto& c : cases) {
+    CHECK(c.det_sign == 1);
+    // sampled minima 0.011816 (μ = 0) and 0.003291 (μ = 1) (BRIEF), L just below them
+    const double min = c.mu == 0 ? 0.011816 : 0.003291;
+    CHECK(c.L.value() < min);
+    CHECK(c.L.value() > 0.98 * min);
+  }
+}
+
+TEST_CASE("the development states the file's doubles exactly and covers the square", "[coq]") {
+  const auto p = skateproof::load_params(kParams);
+  const std::string text = read(kParams);
+  const auto cases = skateproof::coq_cases_sampled(p, 2, 0.995);
+  const auto f = skateproof::coq_development(p, text, "paper-section5", cases);
+  const std::string& params = f.at("Params.v");
+  // 0.15 = 5404319552844595 / 2^55 and 0.8 = 3602879701896397 / 2^52, exactly
+  CHECK(std::ldexp(5404319552844595.0, -55) == 0.15);
+  CHECK(std::ldexp(3602879701896397.0, -52) == 0.8);
+  CHECK(count(params, "Definition eps1 := (5404319552844595 / 36028797018963968).") == 1);
+  CHECK(count(params, "Definition eps3 := (3602879701896397 / 4503599627370496).") == 1);
+  CHECK(count(params, "Definition eta_lo := (- 1).") == 1);
+  CHECK(count(params, "params_file_fnv1a64 ") == 1);
+  for (const char* name : {"Case_mu0_pos.v", "Case_mu0_neg.v", "Case_mu1_pos.v", "Case_mu1_neg.v"}) {
+    const std::string& v = f.at(name);
+    CHECK(count(v, "Proof. piece. Qed.") == 2 * 16);     // 4 × 4 pieces at each end of η̄
+    CHECK(count(v, "exact (split_") == 2 * 15);          // a binary tree over 16 leaves
+    CHECK(count(v, "Theorem det_Hg_bar_") == 1);
+  }
+  for (const auto& [name, v] : f) {
+    CHECK(count(v, "Admitted") == 0);
+    CHECK(count(v, "Axiom") == 0);
+  }
+  CHECK(count(f.at("Case_mu1_neg.v"), "Definition E1 := (- eps1).") == 1);
+}
+
+TEST_CASE("the committed development of the paper's set is the generator's output", "[coq]") {
+  const auto p = skateproof::load_params(kParams);
+  const auto f = skateproof::coq_development(p, read(kParams), "paper-section5",
+                                             skateproof::coq_cases_sampled(p, 2, 0.995));
+  for (const auto& [name, v] : f)
+    CHECK(read(std::string(SKATEPROOF_SOURCE_DIR) + "/proofs/coq/paper-section5/" + name) == v);
+}
+
+TEST_CASE("a certificate for another parameter file is rejected", "[coq]") {
+  const auto p = skateproof::load_params(kParams);
+  const std::string path = "coq_export_test_cert.txt";
+  {
+    std::ofstream out(path);
+    out << "skateproof-certificate 1\nparams_file_fnv1a64 0000000000000000\n";
+  }
+  CHECK_THROWS_AS(skateproof::coq_cases_from_certificate(p, read(kParams), path, 2, 0.995),
+                  skateproof::InputError);
+}

@@ -1,0 +1,352 @@
+// Monte-Carlo campaigns (src/skateproof/sim/campaign/campaign.hpp): portable seeds, results independent of the
+// thread count and of the shard split, resume after an interruption, the mapping from the
+// rigorous bounds to the predicted limsups, and one-line input errors.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "skateproof/sim/campaign/campaign.hpp"
+
+namespace fs = std::filesystem;
+using namespace skateproof;
+using namespace skateproof::campaign;
+
+namespace {
+
+const std::string kSrc = SKATEPROOF_SOURCE_DIR;
+
+// A small campaign on the Sec. V parameters: 6 s runs (0.05 s each), no bounds file (no
+// certify), every reference kind.
+std::string small_campaign(const std::string& extra_top = "", long runs = 6) {
+  return extra_top + "description = \"test\"\nparams = \"" + kSrc +
+         "/data/params/paper-section5.toml\"\nseed = 7\nruns = " + std::to_string(runs) +
+         "\nt_end = 6.0\ntail = 2.0\n"
+         "[plant]\nfriction_k = 0.0\n"
+         "[control]\nstep1 = 24\nstep2 = 33\nK_g = [1.0, 1.0, 1.0]\nW_g = [1.0, 0.01, 0.01]\n"
+         "eps_g = 0.01\nK_xi = [5.0, 5.0, 5.0]\nW_xi = [1.0, 1.0, 0.01]\neps_xi = 0.01\nk7 = 10.0\n"
+         "[switching]\nthreshold = 0.1\nmu_low = 0\nmu_high = 1\nsign = true\n"
+         "[filters]\neta_star_reg = 0.01\neta_damping = 2.0\neta_stiffness = 1.0\n"
+         "theta_gain = 3.0\ntheta_rate = 2.0\n"
+         "[integrator]\nabs_tol = 1e-8\nrel_tol = 1e-8\ndt0 = 1e-4\nmax_steps = 1000000\n"
+         "sample = 0.01\n"
+         "[initial]\nx = [-1.0, 1.0]\ny = [-1.0, 1.0]\ntheta = [-1.0, 1.0]\nphi = [-0.2, 0.2]\n"
+         "v_x = 0.0\npsi = 0.0\npsi_dot = 0.0\nalpha1 = [-3.0, 3.0]\nalpha2 = [-3.0, 3.0]\n"
+         "beta = [-3.0, 3.0]\n"
+         "[reference]\npieces = 1\npiece_duration = [0.5, 1.5]\nu_r_max = 1.6\nu_r3_max = 1.0\n"
+         "eta_star_max = 0.89\nkinds = { fixed = 1.0, rotation = 1.0, feasible = 1.0, "
+         "infeasible = 1.0 }\n";
+}
+
+struct TempDir {
+  fs::path p;
+  explicit TempDir(const std::string& name) : p(fs::temp_directory_path() / ("skateproof_" + name)) {
+    fs::remove_all(p);
+    fs::create_directories(p);
+  }
+  ~TempDir() { fs::remove_all(p); }
+  std::string file(const std::string& n, const std::string& text) const {
+    const std::string f = (p / n).string();
+    std::ofstream(f) << text;
+    return f;
+  }
+  std::string dir(const std::string& n) const { return (p / n).string(); }
+};
+
+Predicted no_bounds() {
+  Predicted p;
+  p.upper.fill(INFINITY);
+  return p;
+}
+
+std::string summary_of(const Campaign& c, const std::vector<RunRecord>& r) {
+  return summarize(campaign_meta(c, no_bounds()), r).dump();
+}
+
+}  // namespace
+
+TEST_CASE("seeds: SplitMix64 and mt19937_64 give their published values", "[campaign]") {
+  // SplitMix64 reference (Vigna, splitmix64.c): state 0 → first output 0xe220a8397b1dcdaf.
+  CHECK(splitmix64(0) == 0xe220a8397b1dcdafULL);
+  // The standard fixes mt19937_64's 10000th output from the default seed ([rand.predef]).
+  std::mt19937_64 g;
+  g.discard(9999);
+  CHECK(g() == 9981545732273789042ULL);
+  CHECK(unit_uniform(0) == 0.0);
+  CHECK(unit_uniform(~0ULL) == 1.0 - 0x1.0p-53);  // the largest value is below 1
+  CHECK(unit_uniform(1ULL << 63) == 0.5);
+  CHECK(run_seed(7, 0) != run_seed(7, 1));
+  CHECK(run_seed(7, 1) != run_seed(8, 1));
+}
+
+TEST_CASE("draws respect the reference class and the initial ranges", "[campaign]") {
+  TempDir t("mc_draws");
+  const Campaign c = load_campaign(t.file("c.toml", small_campaign("", 400)));
+  std::array<int, 4> kinds{};
+  for (long i = 0; i < c.runs; ++i) {
+    const RunSpec r = draw_run(c, i);
+    REQUIRE(r.pieces.size() == 2);
+    CHECK(r.pieces.back().t1 == c.t_end);
+    CHECK(r.pieces.back().t0 <= c.t_end - 2 * c.tail);
+    for (std::size_t k = 0; k < r.initial.size(); ++k) {
+      CHECK(r.initial[k] >= c.initial[k].lo);
+      CHECK(r.initial[k] <= c.initial[k].hi);
+    }
+    for (std::size_t k = 0; k < r.pieces.size(); ++k) {
+      Reference ref;
+      ref.pieces = r.pieces;
+      const Vec3<double> u = ref.u_r_piece(int(k), r.pieces[k].t0);
+      CHECK(u.norm() <= c.reference.u_r_max * (1 + 1e-15));
+      CHECK(std::fabs(u(2)) <= c.reference.u_r3_max);
+      CHECK(std::fabs(u(2) * u(0) / (u(0) * u(0) + c.control.eta_reg)) <=
+            c.reference.eta_star_max * (1 + 1e-15));
+      const char kind = r.kinds[k];
+      if (kind == 'Z') CHECK(u.norm() == 0);
+      if (kind == 'R') CHECK((u(0) == 0 && u(1) == 0));
+      if (kind == 'F') CHECK(u(1) == 0);
+      if (kind == 'I') CHECK(u(1) != 0);
+      for (std::size_t j = 0; j < 4; ++j) kinds[j] += kind == kRefKindLetters[j];
+    }
+  }
+  for (int n : kinds) CHECK(n > 100);  // 800 pieces, weights 1:1:1:1
+}
+
+TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[campaign]") {
+  TempDir t("mc_threads");
+  const Campaign c = load_campaign(t.file("c.toml", small_campaign()));
+  const Predicted p = no_bounds();
+  ExecOptions o1;
+  o1.out = t.dir("t1");
+  o1.threads = 1;
+  ExecOptions o2 = o1;
+  o2.out = t.dir("t2");
+  o2.threads = 2;
+  const ExecResult r1 = execute(c, p, o1), r2 = execute(c, p, o2);
+  REQUIRE(r1.records.size() == 6);
+  CHECK(r1.records == r2.records);
+  const std::string s1 = summary_of(c, r1.records);
+  CHECK(s1 == summary_of(c, r2.records));
+  for (const RunRecord& r : r1.records) CHECK(r.status == RunStatus::kOk);
+
+  // Shards 1/3, 2/3, 3/3 (different thread counts), merged from their files.
+  std::vector<std::string> files;
+  for (int i = 1; i <= 3; ++i) {
+    ExecOptions o = o1;
+    o.out = t.dir("s" + std::to_string(i));
+    o.shard_i = i;
+    o.shard_n = 3;
+    o.threads = 1 + i % 2;
+    const ExecResult r = execute(c, p, o);
+    CHECK(r.slice_runs == 2);
+    files.push_back(o.out + "/runs.rec");
+  }
+  const Merged m = merge_record_files({files[2], files[0], files[1]});
+  CHECK(m.records == r1.records);
+  CHECK(summarize(m.meta, m.records).dump() == s1);
+
+  // The files written by write_outputs are byte-identical too.
+  write_outputs(o1.out, campaign_meta(c, p), r1.records, summarize(campaign_meta(c, p), r1.records));
+  const std::string mo = t.dir("merged");
+  fs::create_directories(mo);
+  write_merged_records(mo, m);
+  write_outputs(mo, m.meta, m.records, summarize(m.meta, m.records));
+  auto slurp = [](const std::string& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  CHECK(slurp(o1.out + "/summary.json") == slurp(mo + "/summary.json"));
+  CHECK(slurp(o1.out + "/runs.csv") == slurp(mo + "/runs.csv"));
+
+  SECTION("merge refuses overlapping, missing and mismatched shards") {
+    CHECK_THROWS_WITH(merge_record_files({files[0], files[1]}),
+                      files[0] + ": shard: 2 of 6 runs missing (first: run 4): a shard is "
+                                 "absent or unfinished");
+    CHECK_THROWS_WITH(merge_record_files({files[0], files[1], files[2], files[1]}),
+                      files[1] + ": shard: run 2 is also in " + files[1] + " (overlapping shards)");
+    const Campaign other = load_campaign(t.file("d.toml", small_campaign("# changed\n")));
+    ExecOptions o = o1;
+    o.out = t.dir("other");
+    o.shard_i = 3;
+    o.shard_n = 3;
+    execute(other, p, o);
+    CHECK_THROWS_WITH(merge_record_files({files[0], files[1], o.out + "/runs.rec"}),
+                      Catch::StartsWith(o.out + "/runs.rec: hash: another campaign than " + files[0]));
+  }
+}
+
+TEST_CASE("resume after an interruption gives the uninterrupted result", "[campaign]") {
+  TempDir t("mc_resume");
+  const Campaign c = load_campaign(t.file("c.toml", small_campaign()));
+  const Predicted p = no_bounds();
+  ExecOptions full;
+  full.out = t.dir("full");
+  full.threads = 2;
+  const ExecResult ref = execute(c, p, full);
+
+  std::atomic<bool> cancel{false};
+  ExecOptions o;
+  o.out = t.dir("part");
+  o.threads = 1;
+  o.cancel = &cancel;
+  o.progress = [&](long done, long, double) {
+    if (done == 2) cancel = true;  // "Ctrl-C" after the second run
+  };
+  const ExecResult part = execute(c, p, o);
+  CHECK(part.interrupted);
+  CHECK(part.records.size() == 2);
+  const std::string rec = o.out + "/runs.rec";
+  CHECK(read_record_file(rec).records.size() == 2);
+  // A kill in the middle of a write leaves a torn last line: detected, dropped on resume.
+  { std::ofstream(rec, std::ios::app) << "R 5 0123 ok 0x1p-1"; }
+  CHECK(read_record_file(rec).torn_tail);
+  CHECK_THROWS_WITH(merge_record_files({rec}), Catch::StartsWith(rec + ": (file): last record torn"));
+
+  ExecOptions again = o;
+  again.cancel = nullptr;
+  again.progress = nullptr;
+  CHECK_THROWS_WITH(execute(c, p, again),
+                    rec + ": (file): exists; use --resume to continue it, or another --out");
+  again.resume = true;
+  const ExecResult done = execute(c, p, again);
+  CHECK(done.resumed == 2);
+  CHECK_FALSE(done.interrupted);
+  CHECK(done.records == ref.records);
+  CHECK(summary_of(c, done.records) == summary_of(c, ref.records));
+  const RecordFile rf = read_record_file(rec);
+  CHECK_FALSE(rf.torn_tail);
+  CHECK(rf.records.size() == 6);
+
+  SECTION("resume refuses another campaign's or another shard's file") {
+    const Campaign other = load_campaign(t.file("d.toml", small_campaign("# changed\n")));
+    CHECK_THROWS_WITH(execute(other, p, again), Catch::StartsWith(rec + ": hash: written for another campaign"));
+    ExecOptions sh = again;
+    sh.shard_n = 2;
+    CHECK_THROWS_WITH(execute(c, p, sh), rec + ": shard: written for shard 1/1");
+  }
+  SECTION("a damaged record in the middle is an error, not dropped") {
+    std::ifstream in(rec);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const std::size_t k = text.find("\nR ") + 3;
+    text[k] = text[k] == '1' ? '2' : '1';  // change a run index: the checksum no longer matches
+    std::ofstream(rec) << text;
+    CHECK_THROWS_WITH(read_record_file(rec),
+                      rec + ": line 3: damaged record (checksum); only the last line may be torn");
+  }
+}
+
+TEST_CASE("predicted bounds from hand-computed Appendix constants", "[campaign]") {
+  // Step (22), K_g = I (λ = ‖K_g‖ = 1), ε_f = 1, sup|f_g| = 0.5, ε_h = 1e-3, N_H = 2, D = 1,
+  // M = 0.5, M3 = 0.25, |η̄̇| ≤ 0.25 (proofs/appendix-bounds.md):
+  //   ‖B_g⁻¹‖ ≤ N_H(1+ε_f) = 4;  c1 = 4(1 + 2·0.25) = 6;  c0 = 4·2·(0.25 + 0.5 + 0.25) = 8;
+  //   c = 8;  ε̄_h = 1/(8·2) = 1/16 (factor 62.5, proven);
+  //   (49): x̃4 ≤ 1e-3, x̃5 ≤ 2e-3;
+  //   (50): z_g ≤ 2(1e-3·2·2.001 + 8e-3)/(1 − 16e-3) = 0.024004/0.984;  g̃ ≤ that + 0.5.
+  bounds::CertifiedConstants k;
+  k.eps_f = 1;
+  k.f_g_sup = 0.5;
+  k.eps_h = 1e-3;
+  k.inv_Hg_norm = 2;
+  k.dfg_deta_norm = 1;
+  k.eta_lo = -1;
+  k.eta_hi = 1;
+  bounds::BoundsInput in;
+  in.source = "hand";
+  in.reference = {0.5, 0.25, 0.5, 0.25};
+  in.gains.step1 = 22;
+  in.gains.K_g = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  in.gains.W_g = in.gains.K_g;
+  const bounds::BoundsResult r = bounds::compute(k, in);
+  const Predicted p = predicted_from(r, true);
+  // Interval upper ends: above the exact value, by at most a few ulps of the 10 operations.
+  const auto near_above = [](double upper, double exact) {
+    return upper >= exact * (1 - 1e-15) && upper <= exact * (1 + 1e-13);
+  };
+  CHECK(p.regime == "proven");
+  CHECK(near_above(1 / p.factor, 1 / 62.5));
+  CHECK(near_above(p.upper[0], 1e-3));
+  CHECK(near_above(p.upper[1], 2e-3));
+  CHECK(near_above(p.upper[2], 0.024004 / 0.984));
+  CHECK(near_above(p.upper[3], 0.024004 / 0.984 + 0.5));
+  for (bool b : p.claimed) CHECK(b);
+  const Predicted rob = predicted_from(r, false);  // friction or saturation: nothing claimed
+  for (bool b : rob.claimed) CHECK_FALSE(b);
+  CHECK(rob.upper == p.upper);
+
+  k.eps_h = 0.1;  // above ε̄_h = 1/16: outside, only (49)
+  const Predicted out = predicted_from(bounds::compute(k, in), true);
+  CHECK(out.regime == "outside");
+  CHECK(near_above(out.upper[0], 0.1));
+  CHECK(near_above(out.upper[1], 0.2));
+  CHECK(std::isinf(out.upper[2]));
+  CHECK(std::isinf(out.upper[3]));
+  CHECK((out.claimed == std::array<bool, 4>{true, true, false, false}));
+
+  // Violations: claimed bounds only, above the slack, and every non-finite run.
+  RunRecord ok;
+  ok.observed = {p.upper[0], p.upper[1], p.upper[2], p.upper[3]};
+  CHECK_FALSE(violates(ok, p));
+  RunRecord bad = ok;
+  bad.observed[2] = p.upper[2] * 1.01;
+  CHECK(violates(bad, p));
+  CHECK_FALSE(violates(bad, rob));
+  CHECK_FALSE(violates(bad, out));
+  RunRecord nf;
+  nf.status = RunStatus::kNonFinite;
+  CHECK(violates(nf, p));
+  CHECK_FALSE(violates(nf, rob));
+}
+
+TEST_CASE("bad campaign input: one line FILE: KEY: problem", "[campaign]") {
+  TempDir t("mc_bad");
+  auto err = [&](const std::string& text) -> std::string {
+    const std::string f = t.file("bad.toml", text);
+    try {
+      load_campaign(f);
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      return m.substr(0, f.size() + 2) == f + ": " ? m.substr(f.size() + 2) : "wrong file: " + m;
+    }
+    return "no error";
+  };
+  const std::string good = small_campaign();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const std::size_t k = s.find(from);
+    REQUIRE(k != std::string::npos);
+    return s.replace(k, from.size(), to);
+  };
+  CHECK(err(good) == "no error");
+  CHECK(err(small_campaign("colour = 1\n")) == "colour: unknown key");
+  CHECK(err(replace("runs = 6", "runs = \"six\"")) == "runs: expected an integer");
+  CHECK(err(replace("runs = 6", "runs = 0")) == "runs: must be at least 1");
+  CHECK(err(replace("tail = 2.0", "tail = 7.0")) == "tail: must be shorter than t_end");
+  CHECK(err(replace("x = [-1.0, 1.0]", "x = [1.0, -1.0]")) == "initial.x: needs lo <= hi");
+  CHECK(err(replace("x = [-1.0, 1.0]", "x = [-1.0, 1.0, 2.0]")) == "initial.x: expected a number or [lo, hi]");
+  CHECK(err(replace("phi = [-0.2, 0.2]", "phi = [-0.2, 1.6]")) ==
+        "initial.phi: must lie in (-1.5, 1.5) rad (|phi| < pi/2)");
+  CHECK(err(replace("v_x = 0.0\n", "")) == "initial.v_x: missing key");
+  CHECK(err(replace("v_x = 0.0", "v_x = 0.0\nomega = 1.0")) == "initial.omega: unknown key");
+  CHECK(err(replace("piece_duration = [0.5, 1.5]", "piece_duration = [0.5, 2.5]")) ==
+        "reference.piece_duration: pieces * piece_duration[1] must not exceed t_end - 2 tail "
+        "(the final piece must cover a settling tail and the measured tail)");
+  CHECK(err(replace("u_r3_max = 1.0", "u_r3_max = 2.0")) == "reference.u_r3_max: exceeds u_r_max");
+  CHECK(err(replace("fixed = 1.0", "fixd = 1.0")) == "reference.kinds.fixd: unknown key");
+  CHECK(err(replace("eps_g = 0.01", "eps_g = -0.01")) == "control.eps_g: must be positive");
+  CHECK(err(replace("max_steps = 1000000", "max_steps = 1.5")) == "integrator.max_steps: expected an integer");
+  const std::string bounds = kSrc + "/data/bounds/paper-section5.toml";
+  const std::string with_bounds = "bounds = \"" + bounds + "\"\n";
+  CHECK(err(small_campaign(with_bounds)) == "no error");
+  {
+    std::string s = small_campaign(with_bounds);
+    s.replace(s.find("u_r_max = 1.6"), 13, "u_r_max = 1.7");
+    CHECK(err(s) == "reference.u_r_max: exceeds u_r_max of " + bounds);
+    s = small_campaign(with_bounds);
+    s.replace(s.find("K_g = [1.0, 1.0, 1.0]"), 21, "K_g = [2.0, 1.0, 1.0]");
+    CHECK(err(s) == "control.K_g: differs from " + bounds);
+    s = small_campaign(with_bounds);
+    s.replace(s.find("eta_star_max = 0.89"), 19, "eta_star_max = 0.9");
+    CHECK(err(s) == "reference.eta_star_max: exceeds eta_bar_max of " + bounds);
+  }
+}
