@@ -12,6 +12,10 @@ if(TARGET skateproof)
   endforeach()
 endif()
 
+# The exact transversality region, every epsilon at once (proofs/theorems/, label coq). It
+# does its own find_program, so it comes before the early return() below.
+add_subdirectory(theorems)
+
 # Kernel-checked proofs (issue 5): for every committed development proofs/coq/<set>/ of a
 # shipped parameter set data/params/<set>.toml, two tests (label coq):
 #   coq_fresh_<set>: `skateproof export-coq` regenerated from the parameter file equals the
