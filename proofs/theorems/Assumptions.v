@@ -5,6 +5,7 @@ From SkateproofTheorems Require Import Region.
 Print Assumptions transverse_iff_region.
 Print Assumptions transverse_all_eta_iff_region.
 Print Assumptions det_Hg_bar_sign.
+Print Assumptions region_inf_det_pos.
 Print Assumptions cond38_region.
 Print Assumptions cond38_not_necessary.
 Print Assumptions paper_set_transverse.

@@ -98,35 +98,67 @@ Proof.
      apply (zmin_poly (Rabs x) (Rabs z) Ha (Rabs_pos z))]; exact H.
 Qed.
 
-(* (<=) of the main theorem, core: on the region g < 9 x^2 z^2 on all of [0, 1]. *)
-Lemma g_lt x z u : region x z -> 0 <= u <= 1 -> g x z u < 9 * x ^ 2 * z ^ 2.
+Lemma sq_pos t : t <> 0 -> 0 < t ^ 2.
+Proof. intros H. rewrite <- Rsqr_pow2. now apply Rsqr_pos_lt. Qed.
+
+(* (<=) of the main theorem, core. The maximum of g on [0, 1]: g(1) = 16 z^2 when
+   x^2 <= 16 z^2, else g(u* ) = (16 z^2 + x^2)^2 / (4 x^2) at u* = (16 z^2 + x^2) / (2 x^2). *)
+Definition gmax x z :=
+  if Rle_dec (x ^ 2) (16 * z ^ 2) then 16 * z ^ 2 else (16 * z ^ 2 + x ^ 2) ^ 2 / (4 * x ^ 2).
+
+Lemma g_le_gmax x z u : x <> 0 -> 0 <= u <= 1 -> g x z u <= gmax x z.
 Proof.
-  intros Hr Hu. pose proof (zmin_pos x (proj1 Hr)) as Hz0.
+  intros Hx Hu. pose proof (sq_pos x Hx) as Hx2. unfold g, gmax.
+  destruct (Rle_dec (x ^ 2) (16 * z ^ 2)) as [H | H].
+  - assert (x ^ 2 * u <= x ^ 2 * 1) by (apply Rmult_le_compat_l; lra).
+    assert (0 <= (1 - u) * (16 * z ^ 2 - x ^ 2 * u)) by (apply Rmult_le_pos; lra).
+    nra.
+  - set (K := 16 * z ^ 2 + x ^ 2).
+    assert (E : 4 * x ^ 2 * (u * (16 * z ^ 2 + x ^ 2 * (1 - u)))
+                = K ^ 2 - (2 * x ^ 2 * u - K) ^ 2) by (unfold K; ring).
+    apply (Rmult_le_reg_l (4 * x ^ 2)); [lra |].
+    replace (4 * x ^ 2 * (K ^ 2 / (4 * x ^ 2))) with (K ^ 2) by (field; lra).
+    rewrite E. pose proof (pow2_ge_0 (2 * x ^ 2 * u - K)). lra.
+Qed.
+
+Lemma gmax_nonneg x z : 0 <= gmax x z.
+Proof.
+  unfold gmax. destruct (Rle_dec (x ^ 2) (16 * z ^ 2)).
+  - pose proof (pow2_ge_0 z). lra.
+  - assert (0 < x ^ 2) by (pose proof (pow2_ge_0 z); lra).
+    apply Rmult_le_pos; [apply pow2_ge_0 | left; apply Rinv_0_lt_compat; lra].
+Qed.
+
+(* On the region the maximum of g stays below 9 x^2 z^2. *)
+Lemma gmax_lt x z : region x z -> gmax x z < 9 * x ^ 2 * z ^ 2.
+Proof.
+  intros Hr. pose proof (zmin_pos x (proj1 Hr)) as Hz0.
   pose proof (proj1 Hr) as Ha.
   assert (Hb0 : 0 < Rabs z) by (destruct Hr; lra).
   apply region_poly in Hr as [_ H].
-  unfold g. rewrite <- (pow2_abs x), <- (pow2_abs z) in *.
+  unfold gmax. rewrite <- (pow2_abs x), <- (pow2_abs z) in *.
   set (a := Rabs x) in *. set (b := Rabs z) in *. clearbody a b.
-  destruct H as [H | H].
-  - (* the maximum of g on [0, 1] is g(1) = 16 z^2 *)
-    assert (a ^ 2 * u <= a ^ 2 * 1)
-      by (apply Rmult_le_compat_l; [apply pow2_ge_0 | lra]).
-    assert (0 <= (1 - u) * (16 * b ^ 2 - a ^ 2 * u)) by (apply Rmult_le_pos; lra).
-    assert (16 / 9 < a ^ 2) by nra.
+  assert (0 < a ^ 2) by nra.
+  destruct (Rle_dec (a ^ 2) (16 * b ^ 2)) as [H16 | H16].
+  - assert (16 / 9 < a ^ 2) by nra.
     assert (0 < b ^ 2) by (apply pow_lt; lra).
-    assert (16 * b ^ 2 < 9 * a ^ 2 * b ^ 2) by nra.
     nra.
-  - (* the maximum is (16 z^2 + x^2)^2 / (4 x^2), at u* = (16 z^2 + x^2) / (2 x^2) *)
+  - destruct H as [H | H]; [contradiction |].
     set (K := 16 * b ^ 2 + a ^ 2) in *.
-    assert (E : 4 * a ^ 2 * (u * (16 * b ^ 2 + a ^ 2 * (1 - u)))
-                = K ^ 2 - (2 * a ^ 2 * u - K) ^ 2) by (unfold K; ring).
     assert (0 < K) by (unfold K; nra).
     assert (K ^ 2 < (6 * a ^ 2 * b) ^ 2) by nra.
-    assert (0 < a ^ 2) by nra.
     apply (Rmult_lt_reg_l (4 * a ^ 2)); [lra |].
-    rewrite E. pose proof (pow2_ge_0 (2 * a ^ 2 * u - K)).
-    replace (4 * a ^ 2 * (9 * a ^ 2 * b ^ 2)) with ((6 * a ^ 2 * b) ^ 2) by ring.
-    lra.
+    replace (4 * a ^ 2 * (K ^ 2 / (4 * a ^ 2))) with (K ^ 2) by (field; lra).
+    replace (4 * a ^ 2 * (9 * a ^ 2 * b ^ 2)) with ((6 * a ^ 2 * b) ^ 2) by ring. lra.
+Qed.
+
+Lemma sq_le_bound p c : 0 <= c -> p ^ 2 <= c ^ 2 -> - c <= p <= c.
+Proof.
+  intros Hc H. split.
+  - destruct (Rle_lt_dec (- c) p) as [Hp | Hp]; [exact Hp | exfalso].
+    assert (0 < (- c - p) * (c - p)) by (apply Rmult_lt_0_compat; lra). nra.
+  - destruct (Rle_lt_dec p c) as [Hp | Hp]; [exact Hp | exfalso].
+    assert (0 < (p - c) * (p + c)) by (apply Rmult_lt_0_compat; lra). nra.
 Qed.
 
 Lemma sq_bound p c : 0 <= c -> p ^ 2 < c ^ 2 -> - c < p < c.
@@ -138,23 +170,38 @@ Proof.
     assert (0 <= (p - c) * (p + c)) by (apply Rmult_le_pos; lra). nra.
 Qed.
 
+Lemma region_x_nonzero x z : region x z -> x <> 0.
+Proof. intros [Ha _] E. rewrite E, Rabs_R0 in Ha. lra. Qed.
+
+(* Cauchy-Schwarz in a2 (cs2), then the maximum of g in u = s1^2 (g_le_gmax): the square of
+   the alpha-dependent part of M is at most gmax, on all of T^2. *)
+Lemma P_bound x z s1 c1 s2 c2 : x <> 0 -> s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 ->
+  (4 * z * s1 * s2 - x * s1 * c1 * c2) ^ 2 <= gmax x z.
+Proof.
+  intros Hx H1 H2.
+  pose proof (cs2 (4 * z * s1) (- (x * s1 * c1)) s2 c2 H2) as CS.
+  assert (Hu : 0 <= s1 ^ 2 <= 1) by nra.
+  pose proof (g_le_gmax x z (s1 ^ 2) Hx Hu) as G.
+  unfold g in G. replace (1 - s1 ^ 2) with (c1 ^ 2) in G by lra.
+  assert (E : (4 * z * s1) ^ 2 + (- (x * s1 * c1)) ^ 2
+              = s1 ^ 2 * (16 * z ^ 2 + x ^ 2 * c1 ^ 2)) by ring.
+  replace (4 * z * s1 * s2 - x * s1 * c1 * c2) with (4 * z * s1 * s2 + - (x * s1 * c1) * c2)
+    by ring.
+  lra.
+Qed.
+
 (* (<=) of the main theorem: M has the sign of x z on the region, for every alpha. *)
 Lemma M_sign x z s1 c1 s2 c2 : region x z -> s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 ->
   0 < x * z * M x z s1 c1 s2 c2.
 Proof.
   intros Hr H1 H2.
-  pose proof (cs2 (4 * z * s1) (- (x * s1 * c1)) s2 c2 H2) as CS.
-  assert (Hu : 0 <= s1 ^ 2 <= 1) by nra.
-  pose proof (g_lt x z (s1 ^ 2) Hr Hu) as G.
-  unfold g in G. replace (1 - s1 ^ 2) with (c1 ^ 2) in G by lra.
-  set (P := 4 * z * s1 * s2 + - (x * s1 * c1) * c2).
-  assert (HP : P ^ 2 < (3 * x * z) ^ 2).
-  { unfold P. replace (4 * z * s1 * s2 + - (x * s1 * c1) * c2)
-      with (4 * z * s1 * s2 + - (x * s1 * c1) * c2) by ring. nra. }
+  pose proof (Rle_lt_trans _ _ _ (P_bound x z s1 c1 s2 c2 (region_x_nonzero x z Hr) H1 H2)
+                (gmax_lt x z Hr)) as HP.
+  set (P := 4 * z * s1 * s2 - x * s1 * c1 * c2) in *.
   replace (x * z * M x z s1 c1 s2 c2) with (x * z * (3 * (x * z) + P)) by (unfold M, P; ring).
   assert (HP9 : P ^ 2 < (3 * Rabs (x * z)) ^ 2)
     by (replace ((3 * Rabs (x * z)) ^ 2) with (9 * Rabs (x * z) ^ 2) by ring;
-        rewrite pow2_abs; replace (9 * (x * z) ^ 2) with ((3 * x * z) ^ 2) by ring; exact HP).
+        rewrite pow2_abs; replace (9 * (x * z) ^ 2) with (9 * x ^ 2 * z ^ 2) by ring; exact HP).
   clearbody P. generalize dependent (x * z). intros q HP9.
   destruct (sq_bound P (3 * Rabs q)) as [Hl Hh]; [pose proof (Rabs_pos q); lra | exact HP9 |].
   destruct (Rlt_le_dec 0 q) as [Hq0 | Hq0].
@@ -267,16 +314,13 @@ Lemma Nc_M e1 e2 e3 e4 a1 a2 : e1 <> 0 -> e2 <> 0 ->
   = e1 ^ 3 * e2 ^ 2 / 12 * M (e3 / e1) (e4 / (e1 * e2)) (sin a1) (cos a1) (sin a2) (cos a2).
 Proof. intros H1 H2. unfold Nc, M. field. auto. Qed.
 
-Lemma sq_pos t : t <> 0 -> 0 < t ^ 2.
-Proof. intros H. rewrite <- Rsqr_pow2. now apply Rsqr_pos_lt. Qed.
-
 Lemma sin2_cos2_pow t : sin t ^ 2 + cos t ^ 2 = 1.
 Proof. rewrite <- !Rsqr_pow2. apply sin2_cos2. Qed.
 
 (* The main theorem. For nonzero e1..e4, every mu and every eta_bar:
      (for all alpha in T^2, det H_g_bar(alpha, eta_bar) <> 0) <-> region (e3/e1) (e4/(e1 e2)).
-   (<=): det_Hg_bar_Nc, Nc_M, then M_sign (Cauchy-Schwarz cs2 in a2, then g_lt, the
-         quadratic in u = sin^2 a1 on [0, 1]).
+   (<=): det_Hg_bar_Nc, Nc_M, then M_sign: P_bound (Cauchy-Schwarz cs2 in a2, then
+         g_le_gmax, the quadratic in u = sin^2 a1 on [0, 1]) and gmax_lt.
    (=>): by contraposition (region is decidable, Rlt_dec): not_region_witness gives u with
          g(u) >= 9 x^2 z^2, M_zero turns it into an explicit alpha (acos, angle_of) with
          M = 0, hence det = 0 there. *)
@@ -365,6 +409,108 @@ Corollary det_Hg_bar_neg e1 e2 e3 e4 mu :
 Proof.
   intros H1 H2 Hr Hp a1 a2 eta.
   pose proof (det_Hg_bar_sign e1 e2 e3 e4 mu H1 H2 Hr a1 a2 eta). nra.
+Qed.
+
+(* --- Hypothesis 1 of Prop. 4.1 for every set of the region: inf |det H_g_bar| > 0 over
+   T^2 x [-B, B], any bound B on |eta_bar_r| (Sec. IV.E asks eta_bar_r bounded). --- *)
+
+(* A uniform margin: |M| >= 3 |x z| - sqrt (gmax x z) on all of T^2 (> 0 on the region). *)
+Lemma M_margin x z s1 c1 s2 c2 : region x z -> s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 ->
+  3 * Rabs (x * z) - sqrt (gmax x z) <= Rabs (M x z s1 c1 s2 c2).
+Proof.
+  intros Hr H1 H2.
+  set (c := sqrt (gmax x z)).
+  assert (Hc0 : 0 <= c) by apply sqrt_pos.
+  assert (Hc2 : c ^ 2 = gmax x z) by (apply pow2_sqrt, gmax_nonneg).
+  pose proof (P_bound x z s1 c1 s2 c2 (region_x_nonzero x z Hr) H1 H2) as HP.
+  rewrite <- Hc2 in HP.
+  set (P := 4 * z * s1 * s2 - x * s1 * c1 * c2) in *.
+  destruct (sq_le_bound P c Hc0 HP) as [Hl Hh].
+  replace (M x z s1 c1 s2 c2) with (3 * (x * z) + P) by (unfold M, P; ring).
+  destruct (Rle_lt_dec 0 (x * z)) as [Hq | Hq].
+  - rewrite (Rabs_pos_eq (x * z)) by lra.
+    apply (Rle_trans _ (3 * (x * z) + P)); [lra | apply Rle_abs].
+  - rewrite (Rabs_left (x * z)) by lra.
+    apply (Rle_trans _ (- (3 * (x * z) + P))); [lra |].
+    rewrite <- Rabs_Ropp. apply Rle_abs.
+Qed.
+
+Lemma abs_mul_bounded a t : -1 <= t <= 1 -> Rabs (a * t) <= Rabs a.
+Proof.
+  intros Ht. rewrite Rabs_mult. rewrite <- (Rmult_1_r (Rabs a)) at 2.
+  apply Rmult_le_compat_l; [apply Rabs_pos | apply Rabs_le; lra].
+Qed.
+
+(* |w| <= W on T^2 x [-B, B]: w = f_c3 + eta f_c1 of (36)-(37). *)
+Lemma w_bound e1 e2 e3 e4 mu B a1 a2 eta : Rabs eta <= B ->
+  Rabs (w e1 e2 e3 e4 mu a1 a2 eta)
+  <= Rabs (e1 * e2 / 4) + Rabs e4 + B * ((Rabs e1 + Rabs e3) * (1 + Rabs mu)).
+Proof.
+  intros HB. unfold w, fc3, fc1.
+  assert (Hs : forall t, Rabs (sin t + mu) <= 1 + Rabs mu).
+  { intros t. eapply Rle_trans; [apply Rabs_triang |].
+    pose proof (SIN_bound t). apply Rplus_le_compat_r, Rabs_le. lra. }
+  eapply Rle_trans; [apply Rabs_triang |].
+  apply Rplus_le_compat.
+  - unfold Rminus. eapply Rle_trans; [apply Rabs_triang |].
+    apply Rplus_le_compat; [apply abs_mul_bounded, SIN_bound |].
+    rewrite Rabs_Ropp. apply abs_mul_bounded, COS_bound.
+  - rewrite Rabs_mult. apply Rmult_le_compat; [apply Rabs_pos | apply Rabs_pos | exact HB |].
+    eapply Rle_trans; [apply Rabs_triang |]. rewrite !Rabs_mult.
+    pose proof (Hs a1). pose proof (Hs a2).
+    pose proof (Rabs_pos e1). pose proof (Rabs_pos e3).
+    assert (Rabs e1 * Rabs (sin a1 + mu) <= Rabs e1 * (1 + Rabs mu))
+      by (apply Rmult_le_compat_l; lra).
+    assert (Rabs e3 * Rabs (sin a2 + mu) <= Rabs e3 * (1 + Rabs mu))
+      by (apply Rmult_le_compat_l; lra).
+    lra.
+Qed.
+
+(* Hypothesis 1 of Prop. 4.1, uniformly: on the region, for every bound B on |eta_bar_r|,
+   inf over T^2 x [-B, B] of |det H_g_bar| >= L > 0, with L explicit:
+   |e1^3 e2^2| / 12 (3 |x z| - sqrt (gmax x z)) / den W, W the bound of w_bound. *)
+Theorem region_inf_det_pos e1 e2 e3 e4 mu B :
+  e1 <> 0 -> e2 <> 0 -> region (e3 / e1) (e4 / (e1 * e2)) -> 0 <= B ->
+  exists L, 0 < L /\ forall a1 a2 eta, Rabs eta <= B ->
+    L <= Rabs (det_Hg_bar e1 e2 e3 e4 mu a1 a2 eta).
+Proof.
+  intros H1 H2 Hr HB.
+  set (x := e3 / e1) in *. set (z := e4 / (e1 * e2)) in *.
+  set (W := Rabs (e1 * e2 / 4) + Rabs e4 + B * ((Rabs e1 + Rabs e3) * (1 + Rabs mu))).
+  set (m := 3 * Rabs (x * z) - sqrt (gmax x z)).
+  set (k := Rabs (e1 ^ 3 * e2 ^ 2 / 12)).
+  assert (Hm : 0 < m).
+  { unfold m. pose proof (gmax_lt x z Hr) as G. pose proof (gmax_nonneg x z).
+    assert (E : 9 * x ^ 2 * z ^ 2 = (3 * Rabs (x * z)) ^ 2)
+      by (replace ((3 * Rabs (x * z)) ^ 2) with (9 * Rabs (x * z) ^ 2) by ring;
+          rewrite pow2_abs; ring).
+    rewrite E, <- (pow2_sqrt (gmax x z)) in G by lra.
+    pose proof (sqrt_pos (gmax x z)). pose proof (Rabs_pos (x * z)).
+    destruct (sq_bound (sqrt (gmax x z)) (3 * Rabs (x * z))); lra. }
+  assert (Hk : 0 < k).
+  { unfold k. apply Rabs_pos_lt. unfold Rdiv. apply Rmult_integral_contrapositive.
+    split; [| lra]. apply Rmult_integral_contrapositive; split; now apply pow_nonzero. }
+  pose proof (den_pos W) as HdW.
+  exists (k * m / den W). split; [apply Rdiv_lt_0_compat; [nra | exact HdW] |].
+  intros a1 a2 eta Heta.
+  rewrite det_Hg_bar_Nc, Nc_M by assumption. fold x z.
+  pose proof (M_margin x z _ _ _ _ Hr (sin2_cos2_pow a1) (sin2_cos2_pow a2)) as HM.
+  fold m in HM.
+  set (wv := w e1 e2 e3 e4 mu a1 a2 eta).
+  pose proof (den_pos wv) as Hd.
+  assert (Hdw : den wv <= den W).
+  { apply den_mono. pose proof (w_bound e1 e2 e3 e4 mu B a1 a2 eta Heta) as Hw.
+    fold W wv in Hw. rewrite <- (pow2_abs wv).
+    apply pow_incr. split; [apply Rabs_pos | exact Hw]. }
+  assert (E : forall a d, 0 < d -> Rabs (a / d) = Rabs a / d).
+  { intros a d Hd'. unfold Rdiv. rewrite Rabs_mult, Rabs_inv, (Rabs_pos_eq d) by lra.
+    reflexivity. }
+  rewrite E by exact Hd. rewrite Rabs_mult. fold k.
+  set (Mv := Rabs (M x z (sin a1) (cos a1) (sin a2) (cos a2))) in *.
+  unfold Rdiv.
+  apply Rmult_le_compat; [nra | left; apply Rinv_0_lt_compat; exact HdW | |].
+  - apply Rmult_le_compat_l; lra.
+  - apply Rinv_le_contravar; lra.
 Qed.
 
 (* --- (38), the paper's sufficient condition, as printed:
