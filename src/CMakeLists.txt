@@ -27,7 +27,7 @@ function(skateproof_layer name)
   install(TARGETS ${tgt} EXPORT skateproofTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim cli)
+foreach(layer io scalar lie transverse model reference control certify appendix checker gate coq sim cli)
   add_subdirectory(skateproof/${layer})
 endforeach()
 if(SKATEPROOF_BUILD_BENCHMARKS)

@@ -31,11 +31,11 @@ int main(int argc, char** argv) {
       path = a;
   }
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-  const io::Slice s = io::load_slice(path);
+  const certify::Slice s = certify::load_slice(path);
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const io::MapResult m = io::build_map(s);
+  const certify::MapResult m = certify::build_map(s);
   const double secs = std::chrono::duration<double>(clock::now() - t0).count();
   std::size_t n[3] = {0, 0, 0};
   for (const auto& c : m.leaves) ++n[int(c.status)];
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < k; ++i) {
     const double x = s.x.lo + (s.x.hi - s.x.lo) * (double(i / g) + 0.5) / double(g);
     const double y = s.y.lo + (s.y.hi - s.y.lo) * (double(i % g) + 0.5) / double(g);
-    const auto e = io::slice_eps(s, x, y);
+    const auto e = certify::slice_eps(s, x, y);
     ps[i].transverse = TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
     ps[i].domain = s.domain;
   }

@@ -51,13 +51,13 @@ bool transverse_by_hand(double x, double y, double eps1) {
   return x > 4.0 / 3.0 && z > 3.0 / 16.0 * (x * x - x * std::sqrt(x * x - 16.0 / 9.0));
 }
 
-std::array<double, 2> lerp(const io::MapCell& c, double u, double v) {
+std::array<double, 2> lerp(const certify::MapCell& c, double u, double v) {
   return {c.x_lo + (c.x_hi - c.x_lo) * u, c.y_lo + (c.y_hi - c.y_lo) * v};
 }
 
 std::string msg(const std::string& text) {
   try {
-    io::parse_slice(text, "s.toml");
+    certify::parse_slice(text, "s.toml");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -73,7 +73,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }  // namespace
 
 TEST_CASE("map: slice file fields", "[io][map]") {
-  const io::Slice s = io::parse_slice(kSlice, "s.toml");
+  const certify::Slice s = certify::parse_slice(kSlice, "s.toml");
   CHECK(s.x.num == 3);
   CHECK(s.x.den == 1);
   CHECK(s.y.num == 4);
@@ -85,13 +85,13 @@ TEST_CASE("map: slice file fields", "[io][map]") {
   CHECK(s.mu == std::vector<int>{0, 1});
   CHECK(s.sign_switch);
   CHECK(s.max_depth == 4);
-  const auto e = io::slice_eps(s, 2.0, 0.25);
+  const auto e = certify::slice_eps(s, 2.0, 0.25);
   CHECK(e[2] == 0.3);  // ε3 = x·ε1
   CHECK(e[3] == 0.5);  // ε4 = y·ε2
-  const io::Slice p = io::parse_slice(replace(kSlice, "\"eps3/eps1\"", "\"eps3\""), "s.toml");
+  const certify::Slice p = certify::parse_slice(replace(kSlice, "\"eps3/eps1\"", "\"eps3\""), "s.toml");
   CHECK(p.x.num == 3);
   CHECK(p.x.den == 0);
-  CHECK(io::slice_eps(p, 2.0, 0.25)[2] == 2.0);  // a plain axis sets ε3 itself
+  CHECK(certify::slice_eps(p, 2.0, 0.25)[2] == 2.0);  // a plain axis sets ε3 itself
 }
 
 TEST_CASE("map: bad input is one line FILE: KEY: problem", "[io][map]") {
@@ -137,12 +137,12 @@ TEST_CASE("map: bad input is one line FILE: KEY: problem", "[io][map]") {
   CHECK(msg(replace(kSlice, "sign_switch = true", "sign_switch = 1")) ==
         "s.toml: slice.sign_switch: expected true or false");
   CHECK(msg("[slice\n").rfind("s.toml: (file): TOML syntax error at line 1", 0) == 0);
-  CHECK_THROWS_AS(io::load_slice(kDir + "does-not-exist.toml"), InputError);
+  CHECK_THROWS_AS(certify::load_slice(kDir + "does-not-exist.toml"), InputError);
 }
 
 TEST_CASE("map: every status is a property of every point of its cell", "[io][map]") {
-  const io::Slice s = io::parse_slice(kSlice, "s.toml");
-  const io::MapResult m = io::build_map(s);
+  const certify::Slice s = certify::parse_slice(kSlice, "s.toml");
+  const certify::MapResult m = certify::build_map(s);
   std::size_t n[3] = {0, 0, 0};
   for (const auto& c : m.leaves) ++n[int(c.status)];
   // The slice holds both regions and the boundary (x = 4/3 and the curve y ≈ 0.026..0.05).
@@ -153,7 +153,7 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
   // Sample points of a cell: corners, edges' midpoints, centre, and seeded random ones.
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  auto samples = [&](const io::MapCell& c) {
+  auto samples = [&](const certify::MapCell& c) {
     std::vector<std::array<double, 2>> p;
     for (double u : {0.0, 0.5, 1.0})
       for (double v : {0.0, 0.5, 1.0}) p.push_back(lerp(c, u, v));
@@ -163,7 +163,7 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
   constexpr int kA = 48;  // α grid: N has degree 2 in each α_i; plus random α below
   for (const auto& c : m.leaves) {
     for (const auto& q : samples(c)) {
-      const auto e = io::slice_eps(s, q[0], q[1]);
+      const auto e = certify::slice_eps(s, q[0], q[1]);
       double nmin = INFINITY, nmax = -INFINITY;
       for (int i = 0; i < kA; ++i)
         for (int j = 0; j < kA; ++j) {
@@ -171,7 +171,7 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
               N(e, 2 * std::numbers::pi * i / kA + 0.01, 2 * std::numbers::pi * j / kA + 0.02);
           nmin = std::min(nmin, v), nmax = std::max(nmax, v);
         }
-      if (c.status == io::CellStatus::kTransverse) {
+      if (c.status == certify::CellStatus::kTransverse) {
         INFO("transverse cell x [" << c.x_lo << ", " << c.x_hi << "] y [" << c.y_lo << ", "
                                    << c.y_hi << "] at (" << q[0] << ", " << q[1] << ")");
         CHECK(transverse_by_hand(q[0], q[1], s.eps[0]));
@@ -191,7 +191,7 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
               CHECK(std::fabs(d) >= c.det_lower * (1 - 1e-9));
             }
         }
-      } else if (c.status == io::CellStatus::kNotTransverse) {
+      } else if (c.status == certify::CellStatus::kNotTransverse) {
         INFO("not transverse cell x [" << c.x_lo << ", " << c.x_hi << "] y [" << c.y_lo << ", "
                                        << c.y_hi << "] at (" << q[0] << ", " << q[1] << ")");
         CHECK_FALSE(transverse_by_hand(q[0], q[1], s.eps[0]));
@@ -208,19 +208,19 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
 }
 
 TEST_CASE("map: agrees with the 3-D certifier at cell centres", "[io][map]") {
-  const io::Slice s = io::parse_slice(kSlice, "s.toml");
-  const io::MapResult m = io::build_map(s);
+  const certify::Slice s = certify::parse_slice(kSlice, "s.toml");
+  const certify::MapResult m = certify::build_map(s);
   certify::CertifyOptions co;
   co.constants = false;
   co.max_boxes = 50000;
   co.max_seconds = 1e9;
   int checked[2] = {0, 0};
   for (const auto& c : m.leaves) {
-    if (c.status == io::CellStatus::kUndecided) continue;
-    const int k = c.status == io::CellStatus::kTransverse ? 0 : 1;
+    if (c.status == certify::CellStatus::kUndecided) continue;
+    const int k = c.status == certify::CellStatus::kTransverse ? 0 : 1;
     if (checked[k] >= 6) continue;
     ++checked[k];
-    const auto e = io::slice_eps(s, 0.5 * (c.x_lo + c.x_hi), 0.5 * (c.y_lo + c.y_hi));
+    const auto e = certify::slice_eps(s, 0.5 * (c.x_lo + c.x_hi), 0.5 * (c.y_lo + c.y_hi));
     Params p;
     p.transverse = TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
     p.domain = s.domain;
@@ -237,8 +237,8 @@ TEST_CASE("map: agrees with the 3-D certifier at cell centres", "[io][map]") {
 }
 
 TEST_CASE("map: the paper's set lies in a transverse cell of the shipped map", "[io][map]") {
-  const io::Slice s = io::load_slice(kDir + "paper-neighbourhood.toml");
-  const io::MapResult m = io::build_map(s);
+  const certify::Slice s = certify::load_slice(kDir + "paper-neighbourhood.toml");
+  const certify::MapResult m = certify::build_map(s);
   // (ε3/ε1, ε4/ε2) of (0.15, 2, 0.8, 0.64): x enclosed rigorously, y = 0.64/2 exactly.
   const Interval x = Interval(0.8) / Interval(0.15);
   const double y = 0.64 / 2.0;
@@ -246,37 +246,37 @@ TEST_CASE("map: the paper's set lies in a transverse cell of the shipped map", "
   for (const auto& c : m.leaves)
     if (c.x_lo < x.lower() && x.upper() < c.x_hi && c.y_lo < y && y < c.y_hi) {
       ++found;
-      CHECK(c.status == io::CellStatus::kTransverse);
+      CHECK(c.status == certify::CellStatus::kTransverse);
       CHECK(c.margin > 0);
     }
   CHECK(found == 1);
-  const auto e = io::slice_eps(s, x.lower(), y);
+  const auto e = certify::slice_eps(s, x.lower(), y);
   CHECK(e[3] == 0.64);
 }
 
 TEST_CASE("map: the same paving for any thread count", "[io][map]") {
-  const io::Slice s = io::parse_slice(kSlice, "s.toml");
+  const certify::Slice s = certify::parse_slice(kSlice, "s.toml");
   std::string one, two;
   {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
-    one = io::map_csv(io::build_map(s), {});
+    one = certify::map_csv(certify::build_map(s), {});
   }
   {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
-    two = io::map_csv(io::build_map(s), {});
+    two = certify::map_csv(certify::build_map(s), {});
   }
   CHECK(one == two);
 }
 
 TEST_CASE("map: cells pave the slice without overlap", "[io][map]") {
-  const io::Slice s = io::parse_slice(kSlice, "s.toml");
-  const io::MapResult m = io::build_map(s);
+  const certify::Slice s = certify::parse_slice(kSlice, "s.toml");
+  const certify::MapResult m = certify::build_map(s);
   // Areas in units of the finest cells add up to the whole slice.
   std::uint64_t area = 0;
   for (const auto& c : m.leaves) area += std::uint64_t(1) << (2 * (s.max_depth - c.depth));
   CHECK(area == std::uint64_t(1) << (2 * s.max_depth));
   for (const auto& c : m.leaves) {
-    const auto b = io::cell_bounds(s, c.depth, c.ix, c.iy);
+    const auto b = certify::cell_bounds(s, c.depth, c.ix, c.iy);
     CHECK(b[0] <= c.x_lo);  // the proven hull contains the listed cell
     CHECK(c.x_hi <= b[1]);
     CHECK(b[2] <= c.y_lo);
@@ -286,8 +286,8 @@ TEST_CASE("map: cells pave the slice without overlap", "[io][map]") {
 
 TEST_CASE("map: the boundary of (38) in the ratio slice", "[io][map]") {
   // With x = ε3/ε1, y = ε4/ε2, (38) reads |x| > 4/3 and |y| > |ε1| / (2(3 − 4/|x|)).
-  const io::Slice s = io::parse_slice(kSlice, "s.toml");
-  const auto seg = io::condition_38_boundary(s, 64);
+  const certify::Slice s = certify::parse_slice(kSlice, "s.toml");
+  const auto seg = certify::condition_38_boundary(s, 64);
   REQUIRE_FALSE(seg.empty());
   for (const auto& q : seg)
     for (int k = 0; k < 2; ++k) {

@@ -14,7 +14,7 @@ const char* kRest = "eps5 = 0.6\neps6 = 0.6\nmu = [0, 1]\neta_bar = [-1.0, 1.0]\
 }  // namespace
 
 TEST_CASE("grid: product in fixed order, ranges include both ends", "[io][grid]") {
-  const auto sets = io::parse_grid(
+  const auto sets = parse_grid(
       grid("eps1 = [0.1, 0.2]\neps2 = {start = 1.0, stop = 2.0, count = 3}\neps3 = 0.8\n"
            "eps4 = 0.64\n" + std::string(kRest)),
       "g.toml");
@@ -35,7 +35,7 @@ TEST_CASE("grid: product in fixed order, ranges include both ends", "[io][grid]"
 }
 
 TEST_CASE("grid: list of eta_bar ranges is the innermost axis", "[io][grid]") {
-  const auto sets = io::parse_grid(
+  const auto sets = parse_grid(
       grid("eps1 = 0.15\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\nmu = 1\n"
            "sign_switch = true\neta_bar = [[-1, 1], [-0.5, 0.25]]\n"),
       "g.toml");
@@ -48,7 +48,7 @@ TEST_CASE("grid: list of eta_bar ranges is the innermost axis", "[io][grid]") {
 TEST_CASE("grid: bad input is one line FILE: KEY: problem", "[io][grid]") {
   auto msg = [](const std::string& text) {
     try {
-      io::parse_grid(text, "g.toml");
+      parse_grid(text, "g.toml");
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -71,7 +71,7 @@ TEST_CASE("grid: bad input is one line FILE: KEY: problem", "[io][grid]") {
 }
 
 TEST_CASE("table: CSV columns, empty cells for what is not proven, seconds last", "[io][table]") {
-  io::TableRow a;
+  certify::TableRow a;
   a.params.transverse = {0.15, 2, 0.8, 0.64, 0.6, 0.6, {1}, true};
   a.params.domain = {-1, 1};
   a.condition_38 = true;
@@ -80,13 +80,13 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, seconds last"
   a.U = 0.0032912;
   a.boxes = 1234;
   a.seconds = 0.05;
-  io::TableRow b = a;
+  certify::TableRow b = a;
   b.verdict = "violated";
   b.condition_38 = false;
   b.L.reset();
   b.U = 0.0;
   std::ostringstream os;
-  io::write_csv(os, {a, b}, {"hello"});
+  certify::write_csv(os, {a, b}, {"hello"});
   CHECK(os.str() ==
         "# hello\n"
         "eps1,eps2,eps3,eps4,eps5,eps6,mu,sign_switch,eta_lo,eta_hi,condition_38,verdict,L,U,"
@@ -94,7 +94,7 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, seconds last"
         "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,yes,certified,0.00325,0.0032912,,1234,0.0500\n"
         "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,no,violated,,0,,1234,0.0500\n");
   std::ostringstream md;
-  io::write_markdown(md, {a}, {"hello"});
+  certify::write_markdown(md, {a}, {"hello"});
   CHECK(md.str().find("| 0.15 | 2 | 0.8 | 0.64 | 0.6 | 0.6 | 1 | yes | -1 | 1 | yes | certified | "
                       "0.00325 | 0.0032912 |  | 1234 | 0.0500 |") != std::string::npos);
 }

@@ -8,6 +8,7 @@
 
 #include "skateproof/certify/certificate.hpp"
 #include "skateproof/checker/reader.hpp"
+#include "skateproof/io/hash.hpp"
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/model/params.hpp"
 #include "scaffold.hpp"
@@ -76,7 +77,7 @@ TEST_CASE("format: the writer's output is read back exactly and is valid", "[che
   // The checker's own FNV-1a agrees with the writer's (same published algorithm) and with
   // the reference value of FNV-1a 64 for "a".
   CHECK(checker::fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
-  CHECK(certificate_fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
+  CHECK(io::fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
 }
 
 TEST_CASE("format: strict syntax", "[checker]") {

@@ -85,13 +85,29 @@ TEST_CASE("the committed development of the paper's set is the generator's outpu
     CHECK(read(std::string(SKATEPROOF_SOURCE_DIR) + "/proofs/coq/paper-section5/" + name) == v);
 }
 
-TEST_CASE("a certificate for another parameter file is rejected", "[coq]") {
+TEST_CASE("a certificate is taken only for the parameter values it was made for", "[coq]") {
   const auto p = skateproof::load_params(kParams);
-  const std::string path = "coq_export_test_cert.txt";
+  const std::string cert =
+      std::string(SKATEPROOF_SOURCE_DIR) + "/proofs/certificates/paper-section5.cert";
+  // The genuine certificate gives the set's four cases (mu, sign of (eps1, eps3)).
+  const auto cases = skateproof::coq_cases_from_certificate(p, read(kParams), cert, 8, 0.995);
+  CHECK(cases.size() == 4);
+  // The same certificate for other values of eps4 is refused, whatever the file's hash.
+  auto other = p;
+  other.transverse.eps4 = 0.03;
+  CHECK_THROWS_WITH(skateproof::coq_cases_from_certificate(other, read(kParams), cert, 8, 0.995),
+                    Catch::Contains("param eps4: made for other parameter values"));
+  auto other_eta = p;
+  other_eta.domain.eta_hi = 0.5;
+  CHECK_THROWS_WITH(
+      skateproof::coq_cases_from_certificate(other_eta, read(kParams), cert, 8, 0.995),
+      Catch::Contains("made for another eta_bar range"));
+  // Not a certificate at all.
+  const std::string junk = "coq_export_test_cert.txt";
   {
-    std::ofstream out(path);
+    std::ofstream out(junk);
     out << "skateproof-certificate 1\nparams_file_fnv1a64 0000000000000000\n";
   }
-  CHECK_THROWS_AS(skateproof::coq_cases_from_certificate(p, read(kParams), path, 2, 0.995),
+  CHECK_THROWS_AS(skateproof::coq_cases_from_certificate(p, read(kParams), junk, 2, 0.995),
                   skateproof::InputError);
 }

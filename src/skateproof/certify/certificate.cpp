@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <tuple>
 
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/hash.hpp"
+#include "skateproof/io/hexfloat.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace skateproof {
@@ -15,19 +15,13 @@ namespace {
 
 constexpr unsigned kMaxLevel = 32;  // proofs/FORMAT.md: levels ≤ 32, so cells scale to 2^32
 
-// %a is exact and round-trips (C11 7.21.6.1); the checker insists on this spelling.
+// The %a spelling is exact and round-trips; the checker insists on it.
 std::string hex(double x) {
   if (!std::isfinite(x)) throw std::invalid_argument("certificate: non-finite value");
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
+  return io::to_hex(x);
 }
 
-std::string hex64(std::uint64_t h) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+using io::hex64;
 
 // The `param` lines in their fixed order; their bytes are what params_values_fnv1a64 hashes.
 std::string param_lines(const Params& p) {
@@ -79,15 +73,6 @@ void check_box(const CertBox& b) {
 
 }  // namespace
 
-std::uint64_t certificate_fnv1a64(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 std::string certificate_text(const Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases) {
   const std::string plines = param_lines(params);
@@ -95,8 +80,8 @@ std::string certificate_text(const Params& params, const std::string& params_fil
   s.reserve(64 * 1024);
   s += "skateproof-certificate 1\n";
   s += "claim det_Hg_bar_bounded_away_from_zero\n";
-  s += "params_file_fnv1a64 " + hex64(certificate_fnv1a64(params_file_text)) + "\n";
-  s += "params_values_fnv1a64 " + hex64(certificate_fnv1a64(plines)) + "\n";
+  s += "params_file_fnv1a64 " + hex64(io::fnv1a64(params_file_text)) + "\n";
+  s += "params_values_fnv1a64 " + hex64(io::fnv1a64(plines)) + "\n";
   s += plines;
   s += "domain alpha1 0 2pi alpha2 0 2pi eta_bar " + hex(params.domain.eta_lo) + " " +
        hex(params.domain.eta_hi) + "\n";
@@ -133,28 +118,7 @@ void write_certificate(const std::string& path, const Params& params,
                        const std::string& params_file_text,
                        const std::vector<CaseCertificate>& cases) {
   const std::string text = certificate_text(params, params_file_text, cases);
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path tmp = target;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": (file): cannot write certificate");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path + ": (file): cannot write certificate");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError(path + ": (file): cannot write certificate (" + ec.message() + ")");
-  }
+  io::write_file_atomic(path, text);
 }
 
 }  // namespace skateproof

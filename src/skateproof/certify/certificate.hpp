@@ -33,7 +33,5 @@ void write_certificate(const std::string& path, const Params& params, const std:
 std::string certificate_text(const Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases);
 
-/// FNV-1a 64 of the bytes (the format's hash of the parameter file text and values).
-std::uint64_t certificate_fnv1a64(const std::string& bytes);
 
 }  // namespace skateproof

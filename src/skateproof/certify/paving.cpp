@@ -14,11 +14,12 @@
 #include <stdexcept>
 
 #include "skateproof/certify/engine.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/io/toml_check.hpp"
 #include "skateproof/scalar/interval.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
-namespace skateproof::io {
+namespace skateproof::certify {
 namespace {
 
 // The shared `FILE: KEY: problem` helpers (reference/toml_check.hpp).
@@ -331,11 +332,7 @@ Slice parse_slice(const std::string& text, const std::string& name) {
 
 Slice load_slice(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (!in && !in.eof()) fail(path, "(file)", "cannot read file");
-  return parse_slice(os.str(), path);
+  return parse_slice(io::read_file(path, tomlcheck::kMaxTomlBytes), path);
 }
 
 std::array<double, 4> cell_bounds(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
@@ -565,4 +562,4 @@ std::string map_gnuplot(const Slice& s, const MapResult& m, const std::string& p
   return out.str();
 }
 
-}  // namespace skateproof::io
+}  // namespace skateproof::certify

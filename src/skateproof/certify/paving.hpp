@@ -18,7 +18,7 @@
 
 #include "skateproof/model/params.hpp"
 
-namespace skateproof::io {
+namespace skateproof::certify {
 
 /// One axis of the slice: ε_num, or the ratio ε_num/ε_den with ε_den fixed.
 struct SliceAxis {
@@ -98,4 +98,4 @@ std::string map_gnuplot(const Slice& s, const MapResult& m, const std::string& p
                         const std::string& png_terminal, const std::string& svg,
                         const std::string& title);
 
-}  // namespace skateproof::io
+}  // namespace skateproof::certify

@@ -1,10 +1,12 @@
 #include "skateproof/certify/table.hpp"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <tbb/parallel_for.h>
 
-namespace skateproof::io {
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace skateproof::certify {
 namespace {
 
 std::string num(double x, const char* f = "%.9g") {
@@ -72,21 +74,43 @@ void write_markdown(std::ostream& os, const std::vector<TableRow>& rows,
   }
 }
 
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(path + ": (file): cannot write");
+
+TableRow table_row(const Params& p, const CertifyOptions& co) {
+  const CertifyResult r = certify(p, co);
+  TableRow row;
+  row.params = p;
+  row.condition_38 = r.condition_38;
+  row.verdict = to_string(r.verdict);
+  row.boxes = r.boxes;
+  row.seconds = r.seconds;
+  if (r.verdict == Verdict::kCertified) {
+    double L = 1e300, U = 1e300, M = 0;
+    for (const auto& c : r.cases) {
+      L = std::min(L, c.L);
+      U = std::min(U, c.U);
+      M = std::max(M, c.max_abs_upper);
     }
+    row.L = L;
+    row.U = U;
+    if (co.constants) row.max_abs_upper = M;
+  } else {
+    // U: the smallest |det| proven at a point (0 for a proven sign change).
+    std::optional<double> U;
+    for (const auto& c : r.cases) {
+      const double u = c.verdict == Verdict::kViolated ? 0.0 : c.U;
+      if (std::isfinite(u) && (u > 0 || c.verdict == Verdict::kViolated))
+        U = U ? std::min(*U, u) : u;
+    }
+    row.U = U;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": (file): cannot write: " + ec.message());
+  return row;
 }
 
-}  // namespace skateproof::io
+std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co) {
+  std::vector<TableRow> rows(sets.size());
+  tbb::parallel_for(std::size_t(0), sets.size(),
+                    [&](std::size_t i) { rows[i] = table_row(sets[i], co); });
+  return rows;
+}
+
+}  // namespace skateproof::certify

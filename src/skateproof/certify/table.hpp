@@ -5,9 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "skateproof/certify/certify.hpp"
 #include "skateproof/model/params.hpp"
 
-namespace skateproof::io {
+namespace skateproof::certify {
 
 struct TableRow {
   Params params;          // one μ value (grid axis)
@@ -20,6 +21,13 @@ struct TableRow {
   double seconds = 0;
 };
 
+/// One row: certify p with co; L, U and max |det| over its cases.
+TableRow table_row(const Params& p, const CertifyOptions& co);
+
+/// The rows of every set, certified in parallel (oneTBB) into a vector indexed by set: with a
+/// box budget (no seconds budget) the table does not depend on the thread count.
+std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co);
+
 /// CSV: one `# ` line per header line, the column names, then one line per row.
 /// Columns: eps1..eps6, mu, sign_switch, eta_lo, eta_hi, condition_38, verdict, L, U,
 /// max_abs_det, boxes, seconds (seconds last, so comparisons can drop it). Numbers %.9g.
@@ -30,7 +38,5 @@ void write_csv(std::ostream& os, const std::vector<TableRow>& rows,
 void write_markdown(std::ostream& os, const std::vector<TableRow>& rows,
                     const std::vector<std::string>& header);
 
-/// Writes `text` to `path` atomically (temp file + rename); throws InputError on failure.
-void write_file_atomic(const std::string& path, const std::string& text);
 
-}  // namespace skateproof::io
+}  // namespace skateproof::certify

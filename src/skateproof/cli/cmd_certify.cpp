@@ -1,7 +1,5 @@
 // `skateproof certify PARAMS.toml`: hypotheses 1–2 of Prop. 4.1 (issue 3).
 #include <chrono>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -9,24 +7,19 @@
 #include "skateproof/certify/certificate.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/io/decimal.hpp"
+#include "skateproof/io/files.hpp"
 
 namespace {
 
 using namespace skateproof;
 using namespace skateproof::certify;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+// Bounds are shown rounded outward (a lower bound down, an upper bound up); times nearest.
+using io::lower;
+using io::outward;
+using io::upper;
+std::string secs(double s, int digits = 3) { return io::nearest(s, digits); }
 
 void print_human(const CertifyResult& r, const Params& p, bool constants, std::ostream& os) {
   const auto& t = p.transverse;
@@ -47,9 +40,8 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
        << c.eps_sign * t.eps3 << "): ";
     switch (c.verdict) {
       case Verdict::kCertified:
-        os << "certified, det " << (c.sign > 0 ? "> 0" : "< 0") << ", min |det| in ["
-           << fmt("%.6g", c.L) << ", " << fmt("%.6g", c.U) << "], gap "
-           << fmt("%.2f", 100 * (c.U - c.L) / c.U) << " %";
+        os << "certified, det " << (c.sign > 0 ? "> 0" : "< 0") << ", min |det| in "
+           << outward(c.L, c.U) << ", gap " << upper(100 * (c.U - c.L) / c.U, 2) << " %";
         break;
       case Verdict::kViolated:
         os << "VIOLATED: det > 0 at (" << c.witness->positive[0] << ", "
@@ -60,24 +52,24 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
       default:
         os << "undecided within the budget (" << c.remaining_boxes << " boxes unresolved)";
     }
-    os << "  [" << c.boxes << " boxes, " << fmt("%.3f", c.seconds) << " s]\n";
+    os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s]\n";
   }
-  os << "\nHypothesis 2: det H_xi(beta) in [" << fmt("%.9g", r.det_Hxi_lower) << ", "
-     << fmt("%.9g", r.det_Hxi_upper) << "] for all beta; eps5 eps6 / 2 = "
-     << fmt("%.9g", t.eps5 * t.eps6 / 2)
+  os << "\nHypothesis 2: det H_xi(beta) in "
+     << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9) << " for all beta; eps5 eps6 / 2 = "
+     << io::nearest(t.eps5 * t.eps6 / 2, 9)
      << (r.det_Hxi_contains_half_eps5_eps6 ? " (inside)" : " (NOT inside)") << "\n";
   if (constants && r.verdict == Verdict::kCertified) {
     os << "\nAppendix constants (proven upper bounds):\n"
-       << "  eps_f <= " << fmt("%.6g", r.eps_f_upper) << "   eps_h <= "
-       << fmt("%.6g", r.eps_h_upper) << "   sup ||H_g_bar^-1||_2 <= "
-       << fmt("%.6g", r.inv_Hg_norm_upper) << "   sup ||d f_g / d eta_bar|| <= "
-       << fmt("%.6g", r.dfg_deta_norm_upper) << "\n";
+       << "  eps_f <= " << upper(r.eps_f_upper) << "   eps_h <= "
+       << upper(r.eps_h_upper) << "   sup ||H_g_bar^-1||_2 <= "
+       << upper(r.inv_Hg_norm_upper) << "   sup ||d f_g / d eta_bar|| <= "
+       << upper(r.dfg_deta_norm_upper) << "\n";
   }
   double L = 1e300;
   for (const auto& c : r.cases) L = std::min(L, c.L);
   os << "\nVerdict: " << to_string(r.verdict);
-  if (r.verdict == Verdict::kCertified) os << " (margin: |det H_g_bar| >= " << fmt("%.6g", L) << ")";
-  os << "  [" << r.boxes << " boxes, " << fmt("%.3f", r.seconds) << " s]\n";
+  if (r.verdict == Verdict::kCertified) os << " (margin: |det H_g_bar| >= " << lower(L) << ")";
+  os << "  [" << r.boxes << " boxes, " << secs(r.seconds) << " s]\n";
 }
 
 }  // namespace
@@ -132,7 +124,7 @@ void register_certify(CLI::App& app) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (s < 1.0) return;
       std::lock_guard<std::mutex> lock(mu);
-      std::cerr << "certify: " << done << "/" << total << " cases done, " << fmt("%.1f", s)
+      std::cerr << "certify: " << done << "/" << total << " cases done, " << secs(s, 2)
                 << " s\n";
     };
     const CertifyResult r = certify::certify(p, co);
@@ -141,7 +133,7 @@ void register_certify(CLI::App& app) {
         std::cerr << "certify: not certified, so no certificate was written to "
                   << o->certificate << "\n";
       } else {
-        write_certificate(o->certificate, p, read_text(o->file),
+        write_certificate(o->certificate, p, io::read_file(o->file),
                           certificate_cases(r, o->certificate_slack));
       }
     }

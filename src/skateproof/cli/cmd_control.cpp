@@ -1,10 +1,9 @@
 /// `skateproof control SCENARIO.toml --state STATE.json` (issue 6): the controller at one
 /// closed-loop state, every intermediate quantity as one JSON object (DESIGN.md).
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/sim/report.hpp"
 #include "skateproof/sim/scenario.hpp"
 
@@ -17,11 +16,7 @@ void register_control(CLI::App& app) {
   skateproof::cli::on_run(sub, [scenario, state]() -> int {
     using namespace skateproof;
     const Scenario sc = load_scenario(*scenario);
-    std::ifstream in(*state);
-    if (!in) throw InputError(*state + ": (file): cannot read file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const ControlQuery q = parse_control_query(*state, ss.str());
+    const ControlQuery q = parse_control_query(*state, io::read_file(*state, kMaxStateBytes));
     std::cout << control_report(sc, q).dump(2) << "\n";
     return 0;
   });

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/coq/export.hpp"
 
 void register_export_coq(CLI::App& app) {
@@ -31,17 +32,15 @@ void register_export_coq(CLI::App& app) {
       ->check(CLI::Range(0.5, 1.0));
   skateproof::cli::on_run(sub, [o]() -> int {
     const skateproof::Params p = skateproof::load_params(o->params);
-    std::ifstream in(o->params, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = skateproof::io::read_file(o->params);
     const std::string stem = std::filesystem::path(o->params).stem().string();
     const auto cases =
         o->certificate.empty()
             ? skateproof::coq_cases_sampled(p, o->level, o->margin)
-            : skateproof::coq_cases_from_certificate(p, text.str(), o->certificate, o->level,
+            : skateproof::coq_cases_from_certificate(p, text, o->certificate, o->level,
                                                      o->margin);
     const std::string dir = o->out.empty() ? "proofs/coq/" + stem : o->out;
-    skateproof::write_coq_development(dir, skateproof::coq_development(p, text.str(), stem, cases));
+    skateproof::write_coq_development(dir, skateproof::coq_development(p, text, stem, cases));
     std::cout << "wrote " << dir << " (" << cases.size() << " cases)\n";
     return 0;
   });

@@ -7,8 +7,6 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,22 +16,11 @@
 #include "skateproof/cli/command.hpp"
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/certify/table.hpp"
-
-namespace {
+#include "skateproof/io/decimal.hpp"
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/process.hpp"
 
 using namespace skateproof;
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-bool run_quiet(const std::string& cmd) {
-  return std::system((cmd + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-}  // namespace
 
 void register_map(CLI::App& app) {
   struct Opts {
@@ -53,12 +40,12 @@ void register_map(CLI::App& app) {
     // gnuplot first: when it is missing, nothing is computed and nothing is written.
     std::string terminal;
     if (!o->no_plot) {
-      if (!run_quiet("gnuplot --version"))
+      if (!io::gnuplot_available())
         throw InputError(
             "gnuplot: not found (install gnuplot-nox, or pass --no-plot); nothing written");
-      terminal = run_quiet("gnuplot -e 'set terminal pngcairo'") ? "pngcairo" : "png";
+      terminal = io::gnuplot_png_terminal();
     }
-    const io::Slice s = io::load_slice(o->slice);
+    const certify::Slice s = certify::load_slice(o->slice);
     const std::string prefix =
         o->out.empty() ? std::filesystem::path(o->slice).stem().string() : o->out;
     const auto dir = std::filesystem::path(prefix).parent_path();
@@ -69,7 +56,7 @@ void register_map(CLI::App& app) {
       gc.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o->threads));
 
     const auto t0 = std::chrono::steady_clock::now();
-    const io::MapResult m = io::build_map(s);
+    const certify::MapResult m = certify::build_map(s);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::size_t n[3] = {0, 0, 0};
@@ -78,12 +65,11 @@ void register_map(CLI::App& app) {
     std::ostringstream cmd;
     cmd << "skateproof map " << o->slice << " --out " << prefix;
     if (o->no_plot) cmd << " --no-plot";
-    char counts[200];
-    std::snprintf(counts, sizeof counts,
-                  "%zu cells: %zu transverse, %zu not_transverse, %zu undecided (depth %d..%d, "
-                  "max_boxes %llu per cell)",
-                  m.leaves.size(), n[0], n[1], n[2], s.initial_depth, s.max_depth,
-                  static_cast<unsigned long long>(s.max_boxes));
+    const std::string counts =
+        std::to_string(m.leaves.size()) + " cells: " + std::to_string(n[0]) + " transverse, " +
+        std::to_string(n[1]) + " not_transverse, " + std::to_string(n[2]) + " undecided (depth " +
+        std::to_string(s.initial_depth) + ".." + std::to_string(s.max_depth) + ", max_boxes " +
+        std::to_string(s.max_boxes) + " per cell)";
     const std::vector<std::string> header{
         "Certified transversality map of " + s.x.name + " x " + s.y.name + " (slice " + o->slice +
             ")",
@@ -94,12 +80,12 @@ void register_map(CLI::App& app) {
         "margin_N: proven min |N| on the cell; det_lower: proven min |det H_g_bar| over T^2 x "
         "eta_bar x mu x signs x cell"};
     const std::string csv = prefix + ".csv", png = prefix + ".png", svg = prefix + ".svg";
-    io::write_file_atomic(csv + ".part", io::map_csv(m, header));  // renamed below
+    io::write_file_atomic(csv + ".part", certify::map_csv(m, header));  // renamed below
     if (!o->no_plot) {
       const std::string gp = prefix + ".gp.tmp";
       const std::string title = s.x.name + " x " + s.y.name + ": " + counts;
-      io::write_file_atomic(gp, io::map_gnuplot(s, m, png + ".tmp", terminal, svg + ".tmp", title));
-      const bool ok = run_quiet("gnuplot " + shell_quote(gp));
+      io::write_file_atomic(gp, certify::map_gnuplot(s, m, png + ".tmp", terminal, svg + ".tmp", title));
+      const bool ok = io::run_gnuplot("", gp);
       std::error_code ec;
       std::filesystem::remove(gp, ec);
       if (!ok || !std::filesystem::exists(png + ".tmp") || !std::filesystem::exists(svg + ".tmp")) {
@@ -111,12 +97,10 @@ void register_map(CLI::App& app) {
       std::filesystem::rename(svg + ".tmp", svg);
     }
     std::filesystem::rename(csv + ".part", csv);
-    char b[160];
-    std::snprintf(b, sizeof b, " in %.2f s: %llu cells classified (%.1f cells/s), %llu boxes\n",
-                  secs, static_cast<unsigned long long>(m.cells_classified),
-                  secs > 0 ? double(m.cells_classified) / secs : 0.0,
-                  static_cast<unsigned long long>(m.boxes));
-    std::cerr << prefix << (o->no_plot ? ".csv: " : ".{csv,png,svg}: ") << counts << b;
+    std::cout << prefix << (o->no_plot ? ".csv: " : ".{csv,png,svg}: ") << counts << " in "
+              << io::nearest(secs, 3) << " s: " << m.cells_classified << " cells classified ("
+              << io::nearest(secs > 0 ? double(m.cells_classified) / secs : 0.0, 4)
+              << " cells/s), " << m.boxes << " boxes\n";
     return 0;
   });
 }

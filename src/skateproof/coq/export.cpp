@@ -11,6 +11,9 @@
 #include <limits>
 #include <sstream>
 
+#include "skateproof/checker/reader.hpp"
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/hash.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 namespace skateproof {
@@ -59,11 +62,7 @@ std::string exact_rational(double x) {
   return "(" + sign + decimal_times_pow2(mant, 0) + " / " + decimal_times_pow2(1, -e) + ")";
 }
 
-std::string hex64(unsigned long long h) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%016llx", h);
-  return b;
-}
+using io::hex64;
 
 // 2π k / 2^l in lowest terms, spelled identically wherever the same point occurs, so that
 // the pieces' bounds and the splits' midpoints are the same Coq terms.
@@ -167,15 +166,6 @@ std::string case_file(const CoqCase& c, const std::string& set_name) {
 
 double CoqBound::value() const { return static_cast<double>(mantissa) * std::pow(10.0, -exp10); }
 
-unsigned long long coq_fnv1a64(const std::string& bytes) {
-  unsigned long long h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : bytes) {
-    h ^= ch;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 CoqBound coq_round_down(double x, int digits) {
   if (!(x > 0) || !std::isfinite(x)) throw std::invalid_argument("coq export: L must be > 0");
   CoqBound b;
@@ -237,50 +227,45 @@ std::vector<CoqCase> coq_cases_sampled(const Params& p, int level, double margin
 std::vector<CoqCase> coq_cases_from_certificate(const Params& p, const std::string& params_text,
                                                 const std::string& cert_path, int max_level,
                                                 double margin) {
-  std::ifstream in(cert_path, std::ios::binary);
-  if (!in) throw InputError(cert_path + ": (file): cannot read certificate");
+  (void)params_text;
   auto bad = [&](const std::string& key, const std::string& what) {
     return InputError(cert_path + ": " + key + ": " + what);
   };
-  std::string line, word;
-  std::vector<CoqCase> out;
-  bool hash_seen = false;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    ls >> word;
-    if (word == "params_file_fnv1a64") {
-      std::string h;
-      ls >> h;
-      if (h != hex64(coq_fnv1a64(params_text)))
-        throw bad("params_file_fnv1a64", "made for another parameter file (stale)");
-      hash_seen = true;
-    } else if (word == "case") {
-      std::string idx, k_mu, k_es, k_ds, k_L, k_U, k_boxes, sL, sU;
-      CoqCase c;
-      long long nboxes = -1;
-      ls >> idx >> k_mu >> c.mu >> k_es >> c.eps_sign >> k_ds >> c.det_sign >> k_L >> sL >> k_U >>
-          sU >> k_boxes >> nboxes;
-      if (!ls || k_mu != "mu" || k_L != "L" || k_boxes != "boxes" || nboxes < 1)
-        throw bad("case", "malformed case line");
-      const double L = std::strtod(sL.c_str(), nullptr);
-      if (!(L > 0)) throw bad("case", "L is not positive");
-      c.L = coq_round_down(margin * L, 3);
-      c.level1 = c.level2 = max_level;
-      for (long long b = 0; b < nboxes; ++b) {
-        if (!std::getline(in, line)) throw bad("case", "truncated box list");
-        std::istringstream bs(line);
-        int l1 = -1, l2 = -1;
-        bs >> l1 >> l2;
-        if (!bs || l1 < 0 || l2 < 0) throw bad("box", "malformed box line");
-        c.level1 = std::min(c.level1, l1);
-        c.level2 = std::min(c.level2, l2);
-      }
-      out.push_back(c);
-    }
+  // The checker's strict reader: one reader of the format. The Coq kernel re-proves every
+  // claim taken from here, so only the signs, L and the partition's depth are used.
+  checker::Certificate cert;
+  try {
+    cert = checker::parse_certificate(io::read_file(cert_path));
+  } catch (const checker::FormatError& e) {
+    throw bad("(certificate)", e.what());
+  } catch (const checker::NotACertificate& e) {
+    throw bad("(certificate)", e.what());
   }
-  if (!hash_seen) throw bad("params_file_fnv1a64", "missing");
+  // Made for these parameter values (bit for bit), not for a file with the same hash.
+  const auto& t = p.transverse;
+  const std::array<double, 4> eps{t.eps1, t.eps2, t.eps3, t.eps4};
+  for (int i = 0; i < 4; ++i)
+    if (cert.eps[std::size_t(i)] != eps[std::size_t(i)])
+      throw bad("param eps" + std::to_string(i + 1), "made for other parameter values");
+  if (cert.eta_lo != p.domain.eta_lo || cert.eta_hi != p.domain.eta_hi)
+    throw bad("param eta_bar", "made for another eta_bar range");
+  std::vector<CoqCase> out;
+  for (const auto& cr : cert.cases) {
+    CoqCase c;
+    c.mu = cr.mu;
+    c.eps_sign = cr.eps_sign;
+    c.det_sign = cr.det_sign;
+    if (!(cr.L > 0)) throw bad("case", "L is not positive");
+    c.L = coq_round_down(margin * cr.L, 3);
+    c.level1 = c.level2 = max_level;
+    if (cr.cells.empty()) throw bad("case", "no boxes");
+    for (const auto& cell : cr.cells) {
+      c.level1 = std::min(c.level1, int(cell.level[0]));
+      c.level2 = std::min(c.level2, int(cell.level[1]));
+    }
+    out.push_back(c);
+  }
   if (out.empty()) throw bad("case", "no cases");
-  (void)p;
   return out;
 }
 
@@ -296,7 +281,7 @@ std::map<std::string, std::string> coq_development(const Params& p,
   std::ostringstream pv;
   pv << "(* Generated by `skateproof export-coq` (src/skateproof/coq/export.cpp) from the parameter file\n"
      << "   " << set_name << ".toml; do not edit.\n"
-     << "   params_file_fnv1a64 " << hex64(coq_fnv1a64(params_text)) << "\n"
+     << "   params_file_fnv1a64 " << hex64(io::fnv1a64(params_text)) << "\n"
      << "   The file's doubles, exactly. *)\n"
      << "Require Import Reals.\nOpen Scope R_scope.\n\n"
      << "Definition eps1 := " << exact_rational(t.eps1) << ".\n"
@@ -350,17 +335,7 @@ void write_coq_development(const std::string& dir,
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir + ": (dir): cannot create (" + ec.message() + ")");
-  for (const auto& [name, text] : files) {
-    const fs::path target = fs::path(dir) / name;
-    fs::path tmp = target;
-    tmp += ".tmp";
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) throw InputError(target.string() + ": (file): cannot write");
-    fs::rename(tmp, target, ec);
-    if (ec) throw InputError(target.string() + ": (file): cannot write (" + ec.message() + ")");
-  }
+  for (const auto& [name, text] : files) io::write_file_atomic((fs::path(dir) / name).string(), text);
 }
 
 }  // namespace skateproof

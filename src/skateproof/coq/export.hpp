@@ -54,7 +54,5 @@ std::map<std::string, std::string> coq_development(const Params& p,
 void write_coq_development(const std::string& dir,
                            const std::map<std::string, std::string>& files);
 
-/// FNV-1a 64 of the bytes, as the certificate format hashes the parameter file text.
-unsigned long long coq_fnv1a64(const std::string& bytes);
 
 }  // namespace skateproof

@@ -7,9 +7,10 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "skateproof/io/files.hpp"
 #include "skateproof/io/toml_check.hpp"
 
-namespace skateproof::io {
+namespace skateproof {
 namespace {
 
 constexpr std::size_t kMaxSets = 1'000'000;
@@ -147,11 +148,7 @@ std::vector<Params> parse_grid(const std::string& text, const std::string& name)
 
 std::vector<Params> load_grid(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (!in && !in.eof()) fail(path, "(file)", "cannot read file");
-  return parse_grid(os.str(), path);
+  return parse_grid(io::read_file(path, tomlcheck::kMaxTomlBytes), path);
 }
 
-}  // namespace skateproof::io
+}  // namespace skateproof

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iomanip>
 
+#include "skateproof/io/process.hpp"
+
 namespace skateproof {
 
 void write_csv(std::ostream& os, const SimResult& r) {
@@ -104,8 +106,7 @@ bool write_plots(const std::string& dir, const std::string& title) {
       }
     }
   }
-  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp > /dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
+  return io::run_gnuplot(dir, "plots.gp");
 }
 
 }  // namespace skateproof

@@ -1,0 +1,145 @@
+#include "skateproof/gate/gate.hpp"
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <sstream>
+
+#include "skateproof/certify/certify.hpp"
+#include "skateproof/checker/verify.hpp"
+#include "skateproof/io/decimal.hpp"
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/hash.hpp"
+#include "skateproof/model/params.hpp"
+
+namespace skateproof::gate {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Lower and upper bounds as shown: rounded outward; other values (points, inputs) nearest.
+std::string lo(double x) { return io::lower(x, 6); }
+std::string up(double x) { return io::upper(x, 6); }
+std::string g(double x) { return io::nearest(x, 6); }
+
+std::string point(const std::array<double, 3>& p) {
+  return "(alpha1, alpha2, eta_bar) = (" + g(p[0]) + ", " + g(p[1]) + ", " + g(p[2]) + ")";
+}
+
+bool read_text(const std::string& path, std::string& out) {
+  try {
+    out = io::read_file(path);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+// proofs/certificates/<stem>.cert beside data/params/<stem>.toml, or in --certificates DIR.
+std::string certificate_for(const std::string& params_path, const std::string& dir) {
+  const fs::path p(params_path);
+  if (!dir.empty()) return (fs::path(dir) / (p.stem().string() + ".cert")).string();
+  const fs::path parent = fs::absolute(p).parent_path();
+  if (parent.filename() != "params" || parent.parent_path().filename() != "data") return {};
+  return (parent.parent_path().parent_path() / "proofs" / "certificates" /
+          (p.stem().string() + ".cert"))
+      .string();
+}
+
+// The certificate's recorded params_file_fnv1a64 (proofs/FORMAT.md, line 3), or 0.
+std::uint64_t recorded_file_hash(const std::string& cert_text) {
+  std::istringstream in(cert_text);
+  std::string line;
+  for (int i = 0; i < 8 && std::getline(in, line); ++i) {
+    const std::string key = "params_file_fnv1a64 ";
+    if (line.rfind(key, 0) == 0) {
+      try {
+        return std::stoull(line.substr(key.size()), nullptr, 16);
+      } catch (const std::exception&) {
+        return 0;
+      }
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only) {
+  Outcome out{file, 0, {}, 0};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto done = [&](int code, std::string msg) {
+    out.code = code;
+    out.message = std::move(msg);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  Params p;
+  try {
+    p = load_params(file);
+  } catch (const InputError& e) {
+    return done(2, e.what());
+  }
+  const std::string margin =
+      p.min_margin > 0 ? " (min_margin " + g(p.min_margin) + ")" : std::string();
+
+  // A current committed certificate: verify it independently.
+  const std::string cert = certify_only ? std::string() : certificate_for(file, cert_dir);
+  std::string cert_text, params_text, note;
+  const bool have_cert = !cert.empty() && fs::is_regular_file(cert) && read_text(cert, cert_text);
+  const bool current = have_cert && read_text(file, params_text) &&
+                       recorded_file_hash(cert_text) == io::fnv1a64(params_text);
+  if (have_cert && !current) note = "; certificate " + cert + " is stale (made from another file)";
+  if (current) {
+    checker::VerifyOptions vo;
+    vo.params_file = file;
+    const auto rep = checker::verify_certificate_text(cert_text, vo);
+    if (rep.exit_code != 0)
+      return done(1, file + ": FAIL: committed certificate " + cert + " is invalid: " + rep.reason);
+    if (rep.L < p.min_margin)
+      return done(1, file + ": FAIL: certified margin |det H_g_bar| >= " + lo(rep.L) +
+                         " is below min_margin " + g(p.min_margin) + " (certificate " + cert + ")");
+    return done(0, file + ": ok: certificate " + cert + " verified, " +
+                       std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) + margin);
+  }
+
+  certify::CertifyOptions co;
+  co.constants = false;
+  const certify::CertifyResult r = certify::certify(p, co);
+  const auto& t = p.transverse;
+  double L = 1e300;
+  for (const auto& c : r.cases) {
+    const std::string cs = "case mu=" + std::to_string(c.mu) + " (eps1, eps3) = (" +
+                           g(c.eps_sign * t.eps1) + ", " + g(c.eps_sign * t.eps3) + ")";
+    if (c.verdict == certify::Verdict::kViolated && c.witness)
+      return done(1, file + ": FAIL: transversality violated (19), " + cs +
+                         ": det H_g_bar > 0 at " + point(c.witness->positive) + ", < 0 at " +
+                         point(c.witness->negative));
+    if (c.verdict == certify::Verdict::kUndecided)
+      return done(3, file + ": UNDECIDED: " + cs + " not decided within the budget (" +
+                         std::to_string(c.remaining_boxes) + " boxes unresolved)");
+    if (c.L < L) L = c.L;
+    if (c.L < p.min_margin)
+      return done(1, file + ": FAIL: " + cs + ": certified margin |det H_g_bar| >= " + lo(c.L) +
+                         " is below min_margin " + g(p.min_margin) + " (smallest |det| found " +
+                         up(c.U) + " at " + point(c.U_point) + ")");
+  }
+  if (!r.det_Hxi_contains_half_eps5_eps6 || r.det_Hxi_lower <= 0)
+    return done(1, file + ": FAIL: det H_xi is not proven equal to eps5 eps6 / 2 > 0");
+  return done(0, file + ": ok: certified now (" + std::to_string(r.cases.size()) +
+                     " cases), |det H_g_bar| >= " + lo(L) + margin + note);
+}
+
+
+int exit_code(const std::vector<Outcome>& outs) {
+  bool bad = false, fail = false, undecided = false;
+  for (const auto& x : outs) {
+    bad = bad || x.code == 2;
+    fail = fail || x.code == 1;
+    undecided = undecided || x.code == 3;
+  }
+  return bad ? 2 : fail ? 1 : undecided ? 3 : 0;
+}
+
+}  // namespace skateproof::gate

@@ -1,0 +1,26 @@
+#pragma once
+/// The CI gate (`skateproof check`): per parameter set, verify its committed certificate
+/// (proofs/certificates/<stem>.cert for data/params/<stem>.toml) with the independent checker
+/// when it is current, else certify now; then the certified L = min |det H̄_g| (19) must
+/// reach the file's [gate] min_margin.
+#include <string>
+#include <vector>
+
+namespace skateproof::gate {
+
+struct Outcome {
+  std::string file;
+  int code = 0;         // DESIGN.md: 0 pass, 1 fail, 2 bad input, 3 undecided
+  std::string message;  // one line
+  double seconds = 0;
+};
+
+/// Judges one parameter file; cert_dir (empty: proofs/certificates beside data/params)
+/// holds the certificates; certify_only ignores them.
+Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only);
+
+/// The exit code of a whole run: bad input takes precedence (the gate cannot judge that
+/// file), then a failure, then an undecided set.
+int exit_code(const std::vector<Outcome>& outs);
+
+}  // namespace skateproof::gate

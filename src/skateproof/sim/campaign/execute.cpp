@@ -1,0 +1,97 @@
+#include "skateproof/sim/campaign/execute.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/hash.hpp"
+#include "skateproof/sim/campaign/records.hpp"
+
+namespace skateproof::campaign {
+
+ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) {
+  namespace fs = std::filesystem;
+  if (o.shard_n < 1 || o.shard_i < 1 || o.shard_i > o.shard_n)
+    throw InputError("--shard: " + std::to_string(o.shard_i) + "/" + std::to_string(o.shard_n) +
+                     ": expected I/N with 1 <= I <= N");
+  fs::create_directories(o.out);
+  const std::string rec = o.out + "/runs.rec";
+  const auto [lo, hi] = shard_range(c.runs, o.shard_i, o.shard_n);
+  ExecResult res;
+  res.slice_runs = hi - lo;
+  std::vector<bool> done(std::size_t(hi - lo), false);
+  const std::string header = header_lines(c.hash, c.runs, campaign_meta(c, p), o.shard_i, o.shard_n);
+  if (fs::exists(rec)) {
+    if (!o.resume)
+      throw InputError(rec + ": (file): exists; use --resume to continue it, or another --out");
+    const RecordFile rf = read_record_file(rec);
+    if (rf.hash != c.hash || rf.runs != c.runs)
+      throw InputError(rec + ": hash: written for another campaign (hash " + io::hex64(rf.hash) +
+                       ", this one " + io::hex64(c.hash) + ")");
+    if (rf.shard_i != o.shard_i || rf.shard_n != o.shard_n)
+      throw InputError(rec + ": shard: written for shard " + std::to_string(rf.shard_i) + "/" +
+                       std::to_string(rf.shard_n));
+    for (const RunRecord& r : rf.records) done[std::size_t(r.index - lo)] = true;
+    res.records = rf.records;
+    res.resumed = static_cast<long>(rf.records.size());
+    // Rewrite without the torn line (tmp + rename), then append.
+    std::string text = header;
+    for (const RunRecord& r : rf.records) text += format_record(r);
+    io::write_file_atomic(rec, text);
+  } else {
+    io::write_file_atomic(rec, header);
+  }
+  std::vector<long> pending;
+  for (long i = lo; i < hi; ++i)
+    if (!done[std::size_t(i - lo)]) pending.push_back(i);
+
+  std::ofstream out(rec, std::ios::binary | std::ios::app);
+  std::mutex mu;
+  long finished = res.resumed;
+  std::atomic<bool> stop{false};
+  auto body = [&](long i) {
+    if (stop.load() || (o.cancel && o.cancel->load())) {
+      stop = true;
+      return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::optional<RunRecord> r = run_one(c, i, o.hooks, o.cancel);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!r) {
+      stop = true;
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    out << format_record(*r);
+    out.flush();
+    res.records.push_back(*r);
+    ++finished;
+    if (o.progress) o.progress(finished, res.slice_runs, secs);
+  };
+  {
+    const int threads = o.threads > 0 ? o.threads
+                                      : tbb::info::default_concurrency();
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
+                           static_cast<std::size_t>(threads));
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, pending.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t k = r.begin(); k != r.end(); ++k) body(pending[k]);
+        },
+        tbb::simple_partitioner());
+  }
+  res.interrupted = stop.load();
+  std::sort(res.records.begin(), res.records.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  return res;
+}
+
+}  // namespace skateproof::campaign

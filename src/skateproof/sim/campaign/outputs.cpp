@@ -1,0 +1,77 @@
+#include "skateproof/sim/campaign/outputs.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/hash.hpp"
+#include "skateproof/io/process.hpp"
+#include "skateproof/sim/campaign/records.hpp"
+
+namespace skateproof::campaign {
+
+bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
+                   const std::vector<RunRecord>& records, const nlohmann::ordered_json& summary) {
+  const Predicted p = predicted_from_meta(meta);
+  std::vector<RunRecord> rs = records;
+  std::sort(rs.begin(), rs.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  std::ostringstream csv;
+  csv << "run,seed,status,kinds,steps,t_reached";
+  for (const char* n : kQuantityNames) csv << ',' << n;
+  for (const char* n : kQuantityNames) csv << ",ratio_" << n;
+  csv << ",violation\n";
+  csv.precision(17);
+  for (const RunRecord& r : rs) {
+    csv << r.index << ',' << io::hex64(r.seed) << ',' << to_string(r.status) << ',' << r.kinds << ','
+        << r.steps << ',' << r.t_reached;
+    for (double x : r.observed) csv << ',' << x;
+    for (std::size_t q = 0; q < kQuantities; ++q) {
+      csv << ',';
+      if (std::isfinite(p.upper[q]) && r.status == RunStatus::kOk)
+        csv << r.observed[q] / p.upper[q];
+    }
+    csv << ',' << (violates(r, p) ? 1 : 0) << '\n';
+  }
+  io::write_file_atomic(dir + "/runs.csv", csv.str());
+  io::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+
+  // Histograms from the summary's bins (ratio observed/predicted where a bound exists).
+  std::ostringstream dat, gp;
+  gp << "# gnuplot script written by skateproof montecarlo; run from this folder.\n"
+     << "set style fill solid 0.6 border -1\nset grid\nset termoption noenhanced\n";
+  int block = 0;
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    const auto& e = summary.at("quantities").at(kQuantityNames[q]);
+    const bool ratio = e.contains("histogram_ratio");
+    if (!ratio && !e.contains("histogram_observed")) continue;
+    const auto& h = ratio ? e.at("histogram_ratio") : e.at("histogram_observed");
+    const double hi = h.at("hi").get<double>();
+    const auto counts = h.at("counts").get<std::vector<long>>();
+    dat << "# " << kQuantityNames[q] << "\n";
+    for (std::size_t b = 0; b < counts.size(); ++b)
+      dat << (double(b) + 0.5) * hi / double(counts.size()) << ' ' << counts[b] << '\n';
+    dat << "\n\n";
+    for (const char* term : {"pngcairo size 800,500", "svg size 800,500"}) {
+      const bool png = term[0] == 'p';
+      gp << "set terminal " << term << "\nset output 'hist_" << kQuantityNames[q]
+         << (png ? ".png" : ".svg") << "'\nset title '" << kQuantityNames[q] << ": "
+         << summary.at("ok").get<long>() << " runs, " << meta.at("regime").get<std::string>()
+         << " regime' noenhanced\nset xrange [0:*]\nset xlabel '"
+         << (ratio ? std::string("tail max / predicted limsup bound")
+                   : std::string("tail max (no bound predicted)"))
+         << "'\nset ylabel 'runs'\nset boxwidth " << hi / double(counts.size()) * 0.9 << "\n"
+         << (ratio ? "set arrow 1 from 1, graph 0 to 1, graph 1 nohead lc rgb 'red' lw 2\n"
+                   : "unset arrow 1\n")
+         << "plot 'histograms.dat' index " << block << " using 1:2 with boxes notitle\nunset output\n";
+    }
+    ++block;
+  }
+  io::write_file_atomic(dir + "/histograms.dat", dat.str());
+  io::write_file_atomic(dir + "/histograms.gp", gp.str());
+  if (block == 0) return true;
+  return io::run_gnuplot(dir, "histograms.gp");
+}
+
+}  // namespace skateproof::campaign

@@ -1,0 +1,241 @@
+#include "skateproof/sim/campaign/records.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/hash.hpp"
+#include "skateproof/io/hexfloat.hpp"
+#include "skateproof/io/json.hpp"
+
+namespace skateproof::campaign {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+namespace {
+
+std::string with_checksum(const std::string& body) {
+  return body + " #" + io::hex64(io::fnv1a64(body)) + "\n";
+}
+
+// The body of a line whose checksum is right, or nullopt.
+std::optional<std::string> checked_body(const std::string& line) {
+  const std::size_t k = line.rfind(" #");
+  if (k == std::string::npos || line.size() != k + 2 + 16) return std::nullopt;
+  const std::string body = line.substr(0, k);
+  if (io::hex64(io::fnv1a64(body)) != line.substr(k + 2)) return std::nullopt;
+  return body;
+}
+
+// A recorded value: exact hex, or nan for a quantity a failed run did not measure.
+std::string value_text(double x) { return std::isnan(x) ? "nan" : io::to_hex(x); }
+std::optional<double> parse_value(const std::string& s) {
+  if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
+  return io::from_hex(s);
+}
+
+[[noreturn]] void bad_line(const std::string& file, std::size_t line, const std::string& what) {
+  throw InputError(file + ": line " + std::to_string(line) + ": " + what);
+}
+
+}  // namespace
+
+nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
+  nlohmann::ordered_json m;
+  m["campaign"] = c.source;
+  m["description"] = c.description;
+  m["hash"] = io::hex64(c.hash);
+  m["params"] = c.params_path;
+  m["bounds"] = c.bounds_path.empty() ? nlohmann::ordered_json(nullptr)
+                                      : nlohmann::ordered_json(c.bounds_path);
+  m["seed"] = c.seed;
+  m["runs"] = c.runs;
+  m["t_end"] = c.t_end;
+  m["tail"] = c.tail;
+  m["nominal"] = c.nominal();
+  m["friction_k"] = c.friction_k;
+  m["tau_max"] = io::number_or_null(c.control.tau_max);
+  m["regime"] = p.regime;
+  m["factor_lower"] = p.factor;
+  nlohmann::ordered_json pr;
+  for (std::size_t q = 0; q < kQuantities; ++q)
+    pr[kQuantityNames[q]] = {{"upper", io::number_or_null(p.upper[q])}, {"claimed", p.claimed[q]}};
+  m["predicted"] = pr;
+  return m;
+}
+
+Predicted predicted_from_meta(const nlohmann::ordered_json& meta) {
+  Predicted p;
+  p.regime = meta.at("regime").get<std::string>();
+  p.factor = meta.at("factor_lower").get<double>();
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    const auto& e = meta.at("predicted").at(kQuantityNames[q]);
+    p.upper[q] = e.at("upper").is_null() ? kInf : e.at("upper").get<double>();
+    p.claimed[q] = e.at("claimed").get<bool>();
+  }
+  return p;
+}
+
+std::string header_lines(std::uint64_t hash, long runs, const nlohmann::ordered_json& meta,
+                         int shard_i, int shard_n) {
+  const std::string h = std::string(kRecordFormat) + " hash=" + io::hex64(hash) +
+                        " runs=" + std::to_string(runs) + " shard=" + std::to_string(shard_i) +
+                        "/" + std::to_string(shard_n);
+  return with_checksum(h) + with_checksum("M " + meta.dump());
+}
+
+std::string format_record(const RunRecord& r) {
+  std::ostringstream b;
+  b << "R " << r.index << ' ' << io::hex64(r.seed) << ' ' << to_string(r.status);
+  for (double x : r.observed) b << ' ' << value_text(x);
+  b << ' ' << r.steps << ' ' << value_text(r.t_reached) << ' ' << r.kinds;
+  return with_checksum(b.str());
+}
+
+RecordFile read_record_file(const std::string& path) {
+  const std::string text = io::read_file(path);
+  std::vector<std::string> lines;
+  std::size_t pos = 0;
+  bool unterminated = false;
+  while (pos < text.size()) {
+    const std::size_t e = text.find('\n', pos);
+    if (e == std::string::npos) {
+      lines.push_back(text.substr(pos));
+      unterminated = true;
+      break;
+    }
+    lines.push_back(text.substr(pos, e - pos));
+    pos = e + 1;
+  }
+  RecordFile rf;
+  if (lines.size() < 2) bad_line(path, lines.size() + 1, "missing header (not a result file)");
+  const auto h = checked_body(lines[0]);
+  unsigned long long hash = 0;
+  long runs = 0;
+  int si = 0, sn = 0;
+  char fmt[64];
+  if (!h || std::sscanf(h->c_str(), "%63s hash=%llx runs=%ld shard=%d/%d", fmt, &hash, &runs, &si,
+                        &sn) != 5 ||
+      std::string(fmt) != kRecordFormat)
+    bad_line(path, 1, "not a skateproof montecarlo result file (or a damaged header)");
+  if (runs < 1 || runs > kMaxRuns || sn < 1 || si < 1 || si > sn)
+    bad_line(path, 1, "runs must be in 1.." + std::to_string(kMaxRuns) +
+                          " and shard I/N have 1 <= I <= N");
+  rf.hash = hash;
+  rf.runs = runs;
+  rf.shard_i = si;
+  rf.shard_n = sn;
+  const auto m = checked_body(lines[1]);
+  if (!m || m->rfind("M ", 0) != 0) bad_line(path, 2, "damaged meta line");
+  try {
+    rf.meta = nlohmann::ordered_json::parse(m->substr(2));
+  } catch (const nlohmann::json::exception& e) {
+    bad_line(path, 2, std::string("damaged meta line (") + e.what() + ")");
+  }
+  const auto [lo, hi] = shard_range(runs, si, sn);
+  std::vector<bool> seen(static_cast<std::size_t>(std::max(0L, hi - lo)), false);
+  for (std::size_t i = 2; i < lines.size(); ++i) {
+    const bool last = i + 1 == lines.size();
+    const auto body = checked_body(lines[i]);
+    if (!body || (last && unterminated)) {
+      if (last) {  // a kill during the last write
+        rf.torn_tail = true;
+        break;
+      }
+      bad_line(path, i + 1, "damaged record (checksum); only the last line may be torn");
+    }
+    std::istringstream is(*body);
+    std::string tag, seed, status, x[kQuantities], treached;
+    RunRecord r;
+    is >> tag >> r.index >> seed >> status;
+    for (auto& s : x) is >> s;
+    is >> r.steps >> treached >> r.kinds;
+    if (!is || tag != "R") bad_line(path, i + 1, "malformed record");
+    const auto sd = io::parse_hex64(seed);
+    if (!sd) bad_line(path, i + 1, "malformed seed '" + seed + "'");
+    r.seed = *sd;
+    if (status == "ok") r.status = RunStatus::kOk;
+    else if (status == "budget") r.status = RunStatus::kBudget;
+    else if (status == "nonfinite") r.status = RunStatus::kNonFinite;
+    else bad_line(path, i + 1, "unknown run status '" + status + "'");
+    for (std::size_t q = 0; q < kQuantities; ++q) {
+      const auto v = parse_value(x[q]);
+      if (!v) bad_line(path, i + 1, "malformed value '" + x[q] + "'");
+      r.observed[q] = *v;
+    }
+    const auto tr = parse_value(treached);
+    if (!tr) bad_line(path, i + 1, "malformed time '" + treached + "'");
+    r.t_reached = *tr;
+    if (r.index < lo || r.index >= hi)
+      bad_line(path, i + 1, "run " + std::to_string(r.index) + " is outside shard " +
+                                std::to_string(si) + "/" + std::to_string(sn));
+    if (seen[std::size_t(r.index - lo)])
+      bad_line(path, i + 1, "run " + std::to_string(r.index) + " recorded twice");
+    seen[std::size_t(r.index - lo)] = true;
+    rf.records.push_back(r);
+  }
+  return rf;
+}
+
+Merged merge_record_files(const std::vector<std::string>& paths) {
+  Merged m;
+  std::vector<std::string> owner;  // file of each run, for the overlap message
+  std::string first_path;
+  for (const std::string& path : paths) {
+    RecordFile rf = read_record_file(path);
+    if (rf.torn_tail)
+      throw InputError(path + ": (file): last record torn (interrupted run): finish it with "
+                              "`montecarlo --resume` first");
+    if (first_path.empty()) {
+      first_path = path;
+      m.hash = rf.hash;
+      m.runs = rf.runs;
+      m.meta = rf.meta;
+      owner.assign(std::size_t(rf.runs), "");
+    } else if (rf.hash != m.hash || rf.runs != m.runs || rf.meta != m.meta) {
+      throw InputError(path + ": hash: another campaign than " + first_path + " (" +
+                       io::hex64(rf.hash) + " vs " + io::hex64(m.hash) + ")");
+    }
+    for (const RunRecord& r : rf.records) {
+      std::string& w = owner[std::size_t(r.index)];
+      if (!w.empty())
+        throw InputError(path + ": shard: run " + std::to_string(r.index) + " is also in " + w +
+                         " (overlapping shards)");
+      w = path;
+      m.records.push_back(r);
+    }
+  }
+  if (paths.empty()) throw InputError("merge: SHARD: no shard given");
+  long missing = 0, first_missing = -1;
+  for (std::size_t i = 0; i < owner.size(); ++i)
+    if (owner[i].empty()) {
+      if (first_missing < 0) first_missing = long(i);
+      ++missing;
+    }
+  if (missing > 0)
+    throw InputError(first_path + ": shard: " + std::to_string(missing) + " of " +
+                     std::to_string(m.runs) + " runs missing (first: run " +
+                     std::to_string(first_missing) + "): a shard is absent or unfinished");
+  std::sort(m.records.begin(), m.records.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  return m;
+}
+
+void write_merged_records(const std::string& out, const Merged& m) {
+  const std::string rec = out + "/runs.rec";
+  if (std::filesystem::exists(rec))
+    throw InputError(rec + ": (file): exists; merge into an empty folder");
+  std::string text = header_lines(m.hash, m.runs, m.meta, 1, 1);
+  for (const RunRecord& r : m.records) text += format_record(r);
+  io::write_file_atomic(rec, text);
+}
+
+}  // namespace skateproof::campaign

@@ -1,0 +1,49 @@
+#pragma once
+/// The runs.rec format (append-only, one checksummed line per run), and merging the
+/// record files of shards.
+#include <cstdint>
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "skateproof/sim/campaign/predict.hpp"
+#include "skateproof/sim/campaign/run.hpp"
+#include "skateproof/sim/campaign/spec.hpp"
+
+namespace skateproof::campaign {
+
+/// Campaign facts stored in every result file, so `merge` needs only the shards.
+nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p);
+Predicted predicted_from_meta(const nlohmann::ordered_json& meta);
+
+/// An append-only result file (DIR/runs.rec): a header line, a meta line (JSON), then one
+/// line per finished run, each line ending in its own FNV-1a checksum. A torn last line (a
+/// kill during a write) is detected and dropped; any other damage is an error.
+struct RecordFile {
+  std::uint64_t hash = 0;
+  long runs = 0;
+  int shard_i = 1, shard_n = 1;
+  nlohmann::ordered_json meta;
+  std::vector<RunRecord> records;  // file order
+  bool torn_tail = false;
+};
+
+std::string header_lines(std::uint64_t hash, long runs, const nlohmann::ordered_json& meta,
+                         int shard_i, int shard_n);
+std::string format_record(const RunRecord& r);
+/// Reads and validates; throws InputError (`FILE: line N: problem`).
+RecordFile read_record_file(const std::string& path);
+/// The runs of several shard files of one campaign, checked: same hash, runs and meta; no
+/// run twice; none missing; no torn last line. Throws InputError (one line) otherwise.
+struct Merged {
+  std::uint64_t hash = 0;
+  long runs = 0;
+  nlohmann::ordered_json meta;
+  std::vector<RunRecord> records;  // sorted by index
+};
+Merged merge_record_files(const std::vector<std::string>& paths);
+
+/// Writes OUT/runs.rec of a merged campaign (tmp + rename; refuses to overwrite).
+void write_merged_records(const std::string& out, const Merged& m);
+
+}  // namespace skateproof::campaign

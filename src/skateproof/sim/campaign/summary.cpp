@@ -1,0 +1,180 @@
+#include "skateproof/sim/campaign/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "skateproof/io/hash.hpp"
+#include "skateproof/io/json.hpp"
+#include "skateproof/sim/campaign/records.hpp"
+#include "skateproof/sim/campaign/predict.hpp"
+
+namespace skateproof::campaign {
+
+namespace {
+
+// Nearest-rank quantile of sorted values.
+double quantile(const std::vector<double>& v, double p) {
+  return v[static_cast<std::size_t>(std::floor(p * double(v.size() - 1)))];
+}
+
+constexpr int kBins = 20;
+
+// Histogram range: [0, max(1, largest)] for ratios, [0, largest] for raw values.
+nlohmann::ordered_json histogram(const std::vector<double>& v, bool ratio) {
+  double top = v.empty() ? 1.0 : v.back();
+  if (ratio) top = std::max(1.0, top);
+  if (!(top > 0)) top = 1.0;
+  std::vector<long> counts(kBins, 0);
+  for (double x : v) ++counts[std::size_t(std::min(kBins - 1, int(x / top * kBins)))];
+  return {{"lo", 0.0}, {"hi", top}, {"counts", counts}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
+                                 std::vector<RunRecord> records) {
+  std::sort(records.begin(), records.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  const Predicted p = predicted_from_meta(meta);
+  nlohmann::ordered_json s;
+  s["campaign"] = meta.at("campaign");
+  s["description"] = meta.at("description");
+  s["hash"] = meta.at("hash");
+  s["params"] = meta.at("params");
+  s["bounds"] = meta.at("bounds");
+  s["regime"] = meta.at("regime");
+  s["factor_lower"] = meta.at("factor_lower");
+  s["nominal"] = meta.at("nominal");
+  s["runs"] = meta.at("runs");
+  const long total = meta.at("runs").get<long>();
+  long ok = 0, budget = 0, nonfinite = 0;
+  for (const RunRecord& r : records) {
+    ok += r.status == RunStatus::kOk;
+    budget += r.status == RunStatus::kBudget;
+    nonfinite += r.status == RunStatus::kNonFinite;
+  }
+  s["finished"] = static_cast<long>(records.size());
+  s["complete"] = static_cast<long>(records.size()) == total;
+  s["ok"] = ok;
+  s["budget_exhausted"] = budget;
+  s["nonfinite"] = nonfinite;
+  nlohmann::ordered_json viol = nlohmann::ordered_json::array();
+  for (const RunRecord& r : records)
+    if (violates(r, p)) {
+      nlohmann::ordered_json v;
+      v["run"] = r.index;
+      v["seed"] = io::hex64(r.seed);
+      v["status"] = to_string(r.status);
+      v["kinds"] = r.kinds;
+      for (std::size_t q = 0; q < kQuantities; ++q)
+        if (p.claimed[q]) v[kQuantityNames[q]] = io::number_or_null(r.observed[q]);
+      viol.push_back(v);
+    }
+  s["violations"] = static_cast<long>(viol.size());
+  s["violating_runs"] = viol;
+  nlohmann::ordered_json qs;
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    std::vector<double> v;
+    for (const RunRecord& r : records)
+      if (r.status == RunStatus::kOk) v.push_back(r.observed[q]);
+    std::sort(v.begin(), v.end());
+    nlohmann::ordered_json e;
+    const bool has = std::isfinite(p.upper[q]);
+    e["predicted_upper"] = io::number_or_null(p.upper[q]);
+    e["claimed"] = p.claimed[q];
+    long exc = 0;
+    for (double x : v) exc += has && exceeds(x, p.upper[q]);
+    e["exceedances"] = exc;
+    if (!v.empty()) {
+      double sum = 0;
+      for (double x : v) sum += x;  // ascending order: deterministic
+      e["observed"] = {{"min", v.front()}, {"p50", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)},
+                       {"p99", quantile(v, 0.99)}, {"max", v.back()},
+                       {"mean", sum / double(v.size())}};
+      if (has) {
+        std::vector<double> rt;
+        for (double x : v) rt.push_back(x / p.upper[q]);
+        e["ratio_observed_over_predicted"] = {{"p50", quantile(rt, 0.5)},
+                                              {"p90", quantile(rt, 0.9)},
+                                              {"max", rt.back()}};
+        e["histogram_ratio"] = histogram(rt, true);
+      } else {
+        e["ratio_observed_over_predicted"] = nullptr;
+        e["histogram_observed"] = histogram(v, false);
+      }
+    } else {
+      e["observed"] = nullptr;
+      e["ratio_observed_over_predicted"] = nullptr;
+    }
+    qs[kQuantityNames[q]] = e;
+  }
+  s["quantities"] = qs;
+  return s;
+}
+
+namespace {
+std::string fmt_g(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+}  // namespace
+
+int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
+  char line[256];
+  os << "campaign " << s.at("campaign").get<std::string>() << " (hash "
+     << s.at("hash").get<std::string>() << "): " << s.at("description").get<std::string>()
+     << "\n";
+  const std::string regime = s.at("regime").get<std::string>();
+  os << "  bounds: "
+     << (regime == "none" ? std::string("none predicted (no bounds file)")
+                          : regime + " regime (eps_h_bar/eps_h >= " +
+                                fmt_g(s.at("factor_lower").get<double>()) + ")")
+     << (s.at("nominal").get<bool>() ? "" : "; friction or saturation: no bound claimed") << "\n";
+  os << "  runs: " << s.at("finished").get<long>() << " of " << s.at("runs").get<long>()
+     << " finished, " << s.at("ok").get<long>() << " ok, " << s.at("budget_exhausted").get<long>()
+     << " stopped by the step budget, " << s.at("nonfinite").get<long>() << " non-finite\n";
+  os << "  quantity   predicted  claimed  observed p50 / max      ratio p50 / max   exceed\n";
+  for (const char* q : kQuantityNames) {
+    const auto& e = s.at("quantities").at(q);
+    const auto num = [](const nlohmann::ordered_json& j) {
+      char b[32];
+      if (j.is_null()) return std::string("-");
+      std::snprintf(b, sizeof b, "%.4g", j.get<double>());
+      return std::string(b);
+    };
+    const auto& ob = e.at("observed");
+    const auto& rt = e.at("ratio_observed_over_predicted");
+    std::snprintf(line, sizeof line, "  %-9s  %9s  %-7s  %9s / %-9s  %7s / %-7s  %ld\n", q,
+                  num(e.at("predicted_upper")).c_str(), e.at("claimed").get<bool>() ? "yes" : "no",
+                  ob.is_null() ? "-" : num(ob.at("p50")).c_str(),
+                  ob.is_null() ? "-" : num(ob.at("max")).c_str(),
+                  rt.is_null() ? "-" : num(rt.at("p50")).c_str(),
+                  rt.is_null() ? "-" : num(rt.at("max")).c_str(), e.at("exceedances").get<long>());
+    os << line;
+  }
+  const long v = s.at("violations").get<long>();
+  for (const auto& r : s.at("violating_runs")) {
+    os << "VIOLATION: run " << r.at("run").get<long>() << " seed " << r.at("seed").get<std::string>()
+       << " (" << r.at("status").get<std::string>() << ", reference " << r.at("kinds").get<std::string>()
+       << "):";
+    for (const char* q : kQuantityNames)
+      if (r.contains(q))
+        os << " " << q << " = " << (r.at(q).is_null() ? std::string("nan") : std::to_string(r.at(q).get<double>()));
+    os << "\n";
+  }
+  if (v > 0) {
+    os << v << " run(s) violate a proven bound: a bug in the code or in the paper\n";
+    return 1;
+  }
+  const long expected = s.contains("shard_runs") ? s.at("shard_runs").get<long>()
+                                                 : s.at("runs").get<long>();
+  if (s.at("finished").get<long>() < expected || s.at("budget_exhausted").get<long>() > 0 ||
+      s.at("nonfinite").get<long>() > 0)
+    return 3;
+  return 0;
+}
+
+}  // namespace skateproof::campaign
