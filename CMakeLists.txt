@@ -57,15 +57,6 @@ if(SKATEPROOF_BUILD_TESTS)
   endif()
 endif()
 
-# Exported package: find_package(skateproof) gives skateproof::<layer> targets.
-include(CMakePackageConfigHelpers)
-install(EXPORT skateproofTargets NAMESPACE skateproof:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
-configure_package_config_file(cmake/skateproofConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/skateproofConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfig.cmake
-              ${CMAKE_CURRENT_BINARY_DIR}/skateproofConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skateproof)
-install(DIRECTORY src/skateproof DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+# The installed package: find_package(skateproof) or pkg-config (cmake/skateproofPackage.cmake,
+# docs/package.md).
+include(skateproofPackage)

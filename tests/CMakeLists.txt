@@ -16,3 +16,4 @@ foreach(layer io scalar lie transverse model reference control certify appendix 
     add_subdirectory(${layer})
   endif()
 endforeach()
+add_subdirectory(package)

@@ -17,7 +17,11 @@ namespace {
 TEST_CASE("without -frounding-math, constant intervals are folded unsoundly", "[interval]") {
   const skateproof::Interval third = one_third();
   const bool degenerate = !(third.lower() < third.upper());
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__) && \
+#if defined(SKATEPROOF_FOLD_TEST_EXPECT_SOUND)
+  // Built by tests/package as a consumer of the installed package, without -fno-rounding-math:
+  // the flags skateproof::scalar hands on must keep the enclosure sound.
+  CHECK_FALSE(degenerate);
+#elif defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__) && \
     !defined(__SANITIZE_ADDRESS__)
   // Reproduced with g++ 12.2 at -O1 and -O2 (Debian 12). Under AddressSanitizer the
   // instrumentation keeps g++ from folding the division, so there it is only reported.
