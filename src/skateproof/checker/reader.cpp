@@ -132,6 +132,10 @@ std::string hex_double(double x) {
 Certificate parse_certificate(std::string_view text) {
   Certificate c;
   Lines in(text);
+  if (text.size() > kMaxCertificateBytes)
+    throw TooLarge("(file): limit: " + std::to_string(text.size()) + " bytes, more than the " +
+                   std::to_string(kMaxCertificateBytes) + " a certificate may have");
+  std::size_t total_boxes = 0;
   {
     const std::size_t nl = text.find('\n');
     const std::string_view first = text.substr(0, nl == std::string_view::npos ? text.size() : nl);
@@ -240,6 +244,11 @@ Certificate parse_certificate(std::string_view text) {
     if (nboxes > (text.size() - in.pos()) / 16)
       in.fail("truncated: case declares " + std::to_string(nboxes) +
               " boxes, more than the rest of the file holds");
+    total_boxes += static_cast<std::size_t>(nboxes);
+    if (total_boxes > kMaxBoxes)
+      throw TooLarge("line " + std::to_string(in.line()) + ": limit: " +
+                     std::to_string(total_boxes) + " boxes, more than the " +
+                     std::to_string(kMaxBoxes) + " a certificate may have");
     r.cells.reserve(nboxes);
     for (std::uint64_t b = 0; b < nboxes; ++b) {
       const std::string_view l = in.next("a box line");

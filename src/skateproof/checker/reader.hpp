@@ -53,6 +53,19 @@ class NotACertificate : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Limits against inputs that would exhaust time or memory before any claim is judged. The
+/// paper's certificate has 1796 boxes in 62 kB; a box costs about 30 µs and 150 bytes to check,
+/// so 2^20 boxes (about 30 s and 160 MB) is the most a certificate may hold, in all cases
+/// together, and 64 MiB (some 2 M box lines) the most its file may weigh.
+inline constexpr std::size_t kMaxBoxes = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxCertificateBytes = std::size_t{64} << 20;
+/// Beyond a limit above: not checked, bad input (exit 2). what() is "line N: limit: ..." (or
+/// "(file): limit: ...").
+class TooLarge : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 Certificate parse_certificate(std::string_view text);
 
 /// FNV-1a 64 (the format's hash; the checker's own implementation).

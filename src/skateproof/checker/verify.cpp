@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -36,6 +37,11 @@ std::string case_name(const CaseRecord& r, std::size_t i) {
 }
 
 std::optional<std::string> read_file(const std::string& path, std::string& out) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxCertificateBytes)
+    return path + ": (file): too large (" + std::to_string(size) + " bytes; the limit is " +
+           std::to_string(kMaxCertificateBytes) + ")";
   std::ifstream in(path, std::ios::binary);
   if (!in) return path + ": (file): cannot read file";
   out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -135,6 +141,10 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     rep.exit_code = 2;
     rep.reason = e.what();
     return rep;
+  } catch (const TooLarge& e) {
+    rep.exit_code = 2;
+    rep.reason = e.what();
+    return rep;
   } catch (const FormatError& e) {
     rep.exit_code = 1;
     rep.reason = e.what();
@@ -220,7 +230,7 @@ VerifyReport verify_certificate_file(const std::string& path, const VerifyOption
   if (auto e = read_file(path, text)) {
     VerifyReport rep;
     rep.exit_code = 2;
-    rep.reason = "(file): cannot read file";
+    rep.reason = e->substr(path.size() + 2);  // "(file): ...", without the path
     return rep;
   }
   return verify_certificate_text(text, o);

@@ -2,6 +2,7 @@
 /// Validation helpers for the TOML inputs of the reference and scenario files: every problem
 /// becomes one InputError line `FILE: KEY: problem`.
 #include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -20,7 +21,21 @@ inline std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-/// Parses a file; a syntax error or an unreadable file is reported as KEY "(file)".
+/// The largest TOML input read (1 MiB; the shipped files are a few kB): a larger one is an
+/// InputError, not an allocation. toml++ itself limits nesting of arrays and inline tables to
+/// TOML_MAX_NESTED_VALUES (256) levels.
+inline constexpr std::size_t kMaxTomlBytes = std::size_t{1} << 20;
+/// The most parts a key path may have: a table header's and the dotted keys on one line
+/// together (`[a.b]` then `c.d = {e = 1}` is 5). toml++ recurses once per part, and 50 000
+/// parts (100 kB of `a.a.a...`) overflow the stack.
+inline constexpr std::size_t kMaxTomlKeyParts = 64;
+
+/// Throws InputError (`FILE: (file): ...`) when a key path of `text` has more than
+/// kMaxTomlKeyParts parts. Reads only the lexical structure: strings, comments, arrays.
+void check_key_depth(const std::string& text, const std::string& file);
+
+/// Parses a file; a syntax error, an unreadable file or one larger than kMaxTomlBytes is
+/// reported as KEY "(file)".
 toml::table parse(const std::string& path);
 
 inline void reject_unknown(const std::string& file, const toml::table& t, const std::string& prefix,

@@ -6,6 +6,9 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "skateproof/io/files.hpp"
+#include "skateproof/io/toml_check.hpp"
+
 namespace skateproof {
 namespace {
 
@@ -66,9 +69,11 @@ double nonzero(const std::string& file, const std::string& key, double x) {
 
 Params load_params(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
+  const std::string text = io::read_file(path, tomlcheck::kMaxTomlBytes);
+  tomlcheck::check_key_depth(text, path);
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();

@@ -37,17 +37,17 @@ Vec7 physical_rhs(const PlantParams& p, double k, const Vec7& s, double phi_dot,
 
 Vec7 to_model10(const PlantParams& p, const Vec7& s) {
   using namespace pidx;
-  Vec7 x;
+  Vec7 out;  // not x: that would shadow pidx::x (clang -Wshadow)
   const double eta = std::tan(s(phi)) / p.l;
   const double theta_dot = eta * s(v_x);
-  x(0) = s(pidx::x);
-  x(1) = s(pidx::y);
-  x(2) = s(theta);
-  x(3) = eta;
-  x(4) = s(v_x);
-  x(5) = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * theta_dot + s(psi_dot));  // d/dt of (9)
-  x(6) = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * s(theta) + s(psi));       // (9)
-  return x;
+  out(0) = s(pidx::x);
+  out(1) = s(pidx::y);
+  out(2) = s(theta);
+  out(3) = eta;
+  out(4) = s(v_x);
+  out(5) = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * theta_dot + s(psi_dot));  // d/dt of (9)
+  out(6) = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * s(theta) + s(psi));       // (9)
+  return out;
 }
 
 Vec7 from_model10(const PlantParams& p, const Vec7& x) {

@@ -30,10 +30,13 @@ nlohmann::ordered_json arr(const V& v) {
 }  // namespace
 
 ControlQuery parse_control_query(const std::string& file, const std::string& text) {
+  if (text.size() > kMaxStateBytes)
+    fail(file, "(file)", "too large (" + std::to_string(text.size()) + " bytes; the limit is " +
+                             std::to_string(kMaxStateBytes) + ")");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     fail(file, "(file)", std::string("JSON syntax error: ") + e.what());
   }
   if (!j.is_object()) fail(file, "(file)", "expected one JSON object");
