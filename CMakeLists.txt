@@ -27,6 +27,19 @@ if(SKATEPROOF_SANITIZE)
   add_link_options(-fsanitize=${_san})
 endif()
 
+# Fuzzing (tests/fuzz, docs/fuzzing.md): clang only, in its own build directory. Everything is
+# instrumented for coverage and built under ASan+UBSan, so a finding anywhere in a reader aborts;
+# the fuzz targets themselves link libFuzzer.
+option(SKATEPROOF_FUZZ "Build the libFuzzer targets (clang; CC=clang CXX=clang++)" OFF)
+if(SKATEPROOF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKATEPROOF_FUZZ needs clang (configure with CC=clang CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

@@ -17,3 +17,4 @@ foreach(layer io scalar lie transverse model reference control certify appendix 
   endif()
 endforeach()
 add_subdirectory(package)
+add_subdirectory(fuzz)

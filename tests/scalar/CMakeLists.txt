@@ -3,5 +3,7 @@
 skateproof_test(scalar_test SOURCES interval_test.cpp interval_eigen_test.cpp
                 interval_fold_test.cpp
                 LIBS skateproof::scalar PkgConfig::MPFR LABELS interval)
-# Deliberately built without -frounding-math: documents the unsound constant folding.
-set_source_files_properties(interval_fold_test.cpp PROPERTIES COMPILE_OPTIONS -fno-rounding-math)
+# Deliberately built without -frounding-math: documents the unsound constant folding. clang
+# warns that this overrides skateproof::scalar's -ffp-model=strict, which is the point here.
+set_source_files_properties(interval_fold_test.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-rounding-math;$<$<CXX_COMPILER_ID:Clang>:-Wno-overriding-t-option>")
