@@ -1,8 +1,9 @@
 # The installed package from a consumer's side (docs/package.md): this build installed into a
 # fresh prefix, examples/ and the fold test built against it as separate projects and run, one
 # example built through pkg-config alone (consumer_test.cmake).
-# It compiles C++ (three minutes on two loaded cores), hence `slow`. Sanitizer and fuzz builds do not
-# register it: their archives need the sanitizer runtimes, which a plain consumer does not link.
+# It compiles C++ (4 to 5.5 minutes on two loaded cores), hence `slow`. Sanitizer and fuzz
+# builds do not register it: their archives need the sanitizer runtimes, which a plain
+# consumer does not link.
 if(SKATEPROOF_SANITIZE OR SKATEPROOF_FUZZ)
   return()
 endif()

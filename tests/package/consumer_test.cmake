@@ -40,7 +40,8 @@ set(config_args "")
 if(CONFIG)
   set(config_args --config ${CONFIG})
 endif()
-run(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args})
+# --strip: the program's debug information alone is half a gigabyte in RelWithDebInfo.
+run(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args} --strip)
 
 # --- what was installed ----------------------------------------------------------------------
 # Headers: include/skateproof/<layer>/[sub/]*.hpp only, and the program's cli/ is not API.
@@ -178,3 +179,6 @@ if(PKG_CONFIG)
 else()
   message(STATUS "pkg-config not found: the .pc file was only read")
 endif()
+
+# About 2 GB (archives and programs with debug information): kept only when something failed.
+file(REMOVE_RECURSE ${WORK_DIR})
