@@ -82,3 +82,34 @@ add_test(NAME map:bad-slice
                  "-DCMD=$<TARGET_FILE:skateproof>|map|${CMAKE_CURRENT_SOURCE_DIR}/bad-slice.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad-slice|--no-plot"
                  "-DMATCH=bad-slice.toml: refine.max_depth: expected an integer in \\[1, 20\\]" -P ${_expect})
 set_tests_properties(map:bad-slice PROPERTIES LABELS "gate;map" TIMEOUT 60)
+
+# Monte-Carlo (proofs/appendix-bounds.md §8): the short sharp-regime campaign passes with all
+# four finite-window bounds claimed, and must fail, naming the violating runs and their seeds,
+# with a deliberately wrong bound (κ replaced by −40κ: the claimed z_g bound collapses) and
+# with a broken controller (−K_g in step 1 against the bounds of +K_g).
+set(_mc ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/short-proven.toml)
+foreach(_case ok wrong-bound broken-controller)
+  if(_case STREQUAL "ok")
+    set(_code 0)
+    set(_hook "")
+    set(_match "runs: 4 of 4 finished, 4 ok")
+  elseif(_case STREQUAL "wrong-bound")
+    set(_code 1)
+    set(_hook "|--test-hook|kappa-scale=-40")
+    set(_match "VIOLATION: run [0-9]+ seed [0-9a-f]+ .*z_g observed/bound")
+  else()
+    set(_code 1)
+    set(_hook "|--test-hook|negate-K_g")
+    set(_match "VIOLATION: run [0-9]+ seed [0-9a-f]+ ")
+  endif()
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/mc-${_case})
+  add_test(NAME montecarlo:${_case}
+           COMMAND ${CMAKE_COMMAND} -E rm -rf ${_out})
+  add_test(NAME montecarlo:${_case}:run
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${_code}
+                   "-DCMD=$<TARGET_FILE:skateproof>|montecarlo|${_mc}|--out|${_out}|--threads|2${_hook}"
+                   "-DMATCH=${_match}" -P ${_expect})
+  set_tests_properties(montecarlo:${_case} PROPERTIES LABELS montecarlo FIXTURES_SETUP mc-${_case})
+  set_tests_properties(montecarlo:${_case}:run PROPERTIES LABELS "montecarlo;slow" TIMEOUT 300
+                       FIXTURES_REQUIRED mc-${_case})
+endforeach()

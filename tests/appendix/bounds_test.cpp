@@ -1,47 +1,22 @@
-// The Appendix bounds (src/skateproof/appendix/bounds.hpp): hand-computed values on a small case, soundness
-// (the interval results contain the same formulas in double), and input validation.
+// The sharp Appendix bounds (appendix/bounds.hpp, appendix/suprema.hpp): closed forms against
+// sampling, every branch-and-bound supremum against a sampled maximum (containment) with its
+// attained value below it, the small-gain coefficients by hand, the regime verdicts, and input
+// validation.
 #include <catch2/catch.hpp>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
-#include <random>
 #include <string>
 
 #include "skateproof/appendix/bounds.hpp"
+#include "skateproof/appendix/suprema.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace {
 
 using namespace skateproof;
 using namespace skateproof::bounds;
-namespace bn = boost::numeric;
-
-bool contains(const Interval& x, double v) { return bn::lower(x) <= v && v <= bn::upper(x); }
-
-// A small case whose every constant is computed by hand in the comments.
-CertifiedConstants small_constants() {
-  CertifiedConstants k;
-  k.eps_f = 1.0;
-  k.f_g_sup = 0.5;
-  k.eps_h = 0.001;
-  k.inv_Hg_norm = 2.0;
-  k.dfg_deta_norm = 1.0;
-  k.eta_lo = -1.0;
-  k.eta_hi = 1.0;
-  return k;
-}
-
-BoundsInput small_input(int step1) {
-  BoundsInput in;
-  in.source = "small.toml";
-  in.reference = {1.0, 0.5, 0.5, 0.5};  // M, M3, |η̄|, |η̄̇|
-  in.gains.step1 = step1;
-  for (int i = 0; i < 3; ++i) {
-    in.gains.K_g[i][i] = 2.0;
-    in.gains.W_g[i][i] = i == 0 ? 0.25 : 1.0;
-  }
-  return in;
-}
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = "/tmp/skateproof_bounds_test_" + name + ".toml";
@@ -49,95 +24,161 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
+Params paper(double eps5, double eps6) {
+  Params p;
+  p.source = "test";
+  p.plant = {50.0, 0.3, 0.1, 3.0};
+  p.transverse = {0.15, 2.0, 0.8, 0.64, eps5, eps6, {0, 1}, true};
+  p.domain = {-1.0, 1.0};
+  return p;
+}
+
+BoundsInput sec5_class() {
+  BoundsInput in;
+  in.source = "sec5.toml";
+  in.reference = {1.6126, 1.0772, 0.89, 0.655};
+  in.gains.step1 = 24;
+  for (std::size_t i = 0; i < 3; ++i) {
+    in.gains.K_g[i][i] = 1.0;
+    in.gains.W_g[i][i] = i == 0 ? 1.0 : 0.01;
+  }
+  in.gains.eps_g = 0.01;
+  return in;
+}
+
 }  // namespace
 
-TEST_CASE("bounds: hand-computed small case, (22)", "[bounds]") {
-  const BoundsResult r = compute(small_constants(), small_input(22));
-  // ‖B⁻¹‖ ≤ 2·(1+1) = 4; c1 = 4(‖K‖ + (1+ε_f)M3) = 4(2 + 1) = 12;
-  // c0 = 4(1+ε_f)(D|η̄̇| + M + M3 ε_f) = 8(0.5 + 1 + 0.5) = 16; c = 16.
-  CHECK(contains(r.B_inv, 4.0));
-  CHECK(contains(r.c1, 12.0));
-  CHECK(contains(r.c0, 16.0));
-  CHECK(contains(r.c, 16.0));
-  CHECK(contains(r.lambda_min, 2.0));
-  // ε̄_h = λ/(c(1+ε_f)) = 2/32 = 1/16; factor 62.5.
-  CHECK(contains(r.eps_h_bar, 0.0625));
-  CHECK(contains(r.factor, 62.5));
-  CHECK(r.proven);
-  // (49): ε_h and ε_h(1+ε_f).
-  CHECK(contains(r.limsup_x4, 0.001));
-  CHECK(contains(r.limsup_x5, 0.002));
-  // After (50), corrected: 2[0.001·2·2.001 + 16·0.001]/(2 − 16·2·0.001) = 0.040004/1.968.
-  const double z = 0.040004 / 1.968;
-  CHECK(contains(r.limsup_z_g, z));
-  CHECK(contains(r.limsup_g, z + 1.0));
-  CHECK(contains(r.limsup_g_fg, z + 0.5));
-  // Point inputs: the enclosures are a few ulps wide, not wider.
-  CHECK(bn::width(r.limsup_z_g) <= 1e-15);
-}
-
-TEST_CASE("bounds: (24) scales c by rho_W = sqrt((W^-1)_11 lambda_max(W))", "[bounds]") {
-  const BoundsResult r = compute(small_constants(), small_input(24));
-  // W = diag(0.25, 1, 1): (W⁻¹)₁₁ = 4, λ_max = 1, ρ = 2; c(24) = 2·16 = 32.
-  CHECK(contains(r.rho_W, 2.0));
-  CHECK(contains(r.c_24, 32.0));
-  CHECK(contains(r.c, 32.0));
-  CHECK(contains(r.eps_h_bar, 2.0 / 64.0));
-  // Sec. V's W_g = diag(1, 0.01, 0.01) penalises x5* most: ρ = 1.
-  BoundsInput in = small_input(24);
-  in.gains.W_g = {{{1.0, 0, 0}, {0, 0.01, 0}, {0, 0, 0.01}}};
-  CHECK(contains(compute(small_constants(), in).rho_W, 1.0));
-}
-
-TEST_CASE("bounds: outside the proven regime no z_g bound is claimed", "[bounds]") {
-  CertifiedConstants k = small_constants();
-  k.eps_h = 0.0625;  // = ε̄_h: not strictly below
-  const BoundsResult r = compute(k, small_input(22));
-  CHECK_FALSE(r.proven);
-  CHECK(std::isinf(bn::upper(r.limsup_z_g)));
-}
-
-TEST_CASE("bounds: soundness, the double formulas lie inside the enclosures", "[bounds]") {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.01, 3.0);
-  for (int n = 0; n < 500; ++n) {
-    CertifiedConstants k = small_constants();
-    k.eps_f = u(rng);
-    k.f_g_sup = k.eps_f / 2;
-    k.inv_Hg_norm = 100 * u(rng);
-    k.dfg_deta_norm = u(rng);
-    BoundsInput in = small_input(22);
-    in.reference = {u(rng), 0, 0.5, u(rng)};
-    in.reference.u_r3_max = in.reference.u_r_max / 2;
-    const double kd = u(rng);
-    for (int i = 0; i < 3; ++i) in.gains.K_g[i][i] = kd;
-    const BoundsResult r0 = compute(k, in);
-    k.eps_h = 0.5 * bn::lower(r0.eps_h_bar);
-    const BoundsResult r = compute(k, in);
-    const double ef1 = 1 + k.eps_f, M = in.reference.u_r_max, M3 = in.reference.u_r3_max;
-    const double B = k.inv_Hg_norm * ef1;
-    const double c = std::max(B * (kd + ef1 * M3),
-                              B * ef1 * (k.dfg_deta_norm * in.reference.eta_bar_dot_max + M + M3 * k.eps_f));
-    const double ebar = kd / (c * ef1);
-    const double z = ef1 * (k.eps_h * ef1 * (ef1 + k.eps_h) + c * k.eps_h) / (kd - c * ef1 * k.eps_h);
-    REQUIRE(r.proven);
-    CHECK(contains(r.c, c));
-    CHECK(contains(r.eps_h_bar, ebar));
-    CHECK(contains(r.limsup_z_g, z));
-    CHECK(contains(r.limsup_g, z + k.eps_f));
+TEST_CASE("eps_h closed form contains the sampled max of |h| and is tight", "[appendix]") {
+  for (auto [e5, e6] : {std::pair{0.6, 0.6}, {0.04, 0.6}, {1.0, 0.1}, {2.0, 3.0}, {1e-6, 1e-6}}) {
+    double m = 0;
+    for (int i = 0; i <= 100000; ++i) {
+      const double b = 2 * M_PI * i / 100000;
+      const Vec3<double> h = h_fn(HParams<double>{e5, e6}, b);
+      m = std::max(m, h.norm());
+    }
+    const Interval eh = appendix::eps_h_closed(e5, e6);
+    CHECK(eh.upper() >= m);
+    CHECK(eh.upper() <= m * (1 + 1e-8));  // the sampling step (1e-4 rad) misses ≤ 1e-8·m
   }
 }
 
-TEST_CASE("bounds: non-diagonal K_g uses the symmetric part (Gershgorin)", "[bounds]") {
-  BoundsInput in = small_input(22);
-  in.gains.K_g = {{{2.0, 1.0, 0}, {-1.0, 2.0, 0}, {0, 0, 3.0}}};  // sym part diag(2, 2, 3)
-  const BoundsResult r = compute(small_constants(), in);
-  CHECK(contains(r.lambda_min, 2.0));
-  in.gains.K_g = {{{1.0, 2.0, 0}, {2.0, 1.0, 0}, {0, 0, 1.0}}};  // eigenvalue −1
-  CHECK_THROWS_AS(compute(small_constants(), in), InputError);
+TEST_CASE("X5 = sup |(e5 e6/4) sin 2b + X e6 cos b| over beta and |x| <= X", "[appendix]") {
+  const double e5 = 0.04, e6 = 0.6, X = 2.9;
+  double m = 0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double b = 2 * M_PI * i / 200000;
+    for (double x : {-X, X}) m = std::max(m, std::fabs(e5 * e6 / 4 * std::sin(2 * b) + x * e6 * std::cos(b)));
+  }
+  const appendix::Supremum s = appendix::x5_limsup(e5, e6, X, 20000);
+  CHECK(s.upper >= m);
+  CHECK(s.attained <= s.upper);
+  CHECK(s.attained >= m * (1 - 1e-9));  // a value at a point, and the grid's max is below it
+  CHECK(s.upper <= s.attained * (1 + 1e-5));
+  CHECK(s.upper <= std::fabs(e5 * e6) / 4 + X * std::fabs(e6));  // the closed bound
 }
 
-TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[bounds]") {
+TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima", "[appendix]") {
+  const Params p = paper(0.04, 0.6);
+  certify::CertifyOptions co;
+  co.constants = false;
+  const certify::CertifyResult cr = certify::certify(p, co);
+  REQUIRE(cr.verdict == certify::Verdict::kCertified);
+  const auto cases = appendix::certified_cases(cr);
+  appendix::SupOptions o;
+  o.eta_max = 0.3;  // a short range keeps the test fast; 0.89 is the campaigns'
+  o.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
+  o.k = appendix::ClassConstants{Interval(1.6126), Interval(1.0772), Interval(0.655), Interval(1.0)};
+  using appendix::Quantity;
+  const appendix::Supremum kappa = appendix::supremum(Quantity::kKappa24, p, cases, o);
+  const appendix::Supremum inv = appendix::supremum(Quantity::kInvHg, p, cases, o);
+  const appendix::Supremum q0 = appendix::supremum(Quantity::kQ0, p, cases, o);
+  double km = 0, im = 0, qm = 0;
+  for (const auto& c : cases) {
+    const FcParams<double> fp{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.8, 0.64, double(c.mu)};
+    for (int i = 0; i < 120; ++i)
+      for (int j = 0; j < 120; ++j)
+        for (double eta : {-0.3, -0.1, 0.1, 0.3}) {
+          const auto h = appendix::hg_point(fp, 2 * M_PI * i / 120, 2 * M_PI * j / 120, eta,
+                                            double(c.sign), 0.0);
+          const auto b = appendix::kappa24_branches(h.inv, skateproof::Mat3<double>(o.W_g), 1.0);
+          km = std::max({km, b[0], b[1]});
+          Eigen::JacobiSVD<Eigen::Matrix3d> svd(h.inv);
+          im = std::max(im, svd.singularValues()(0));
+          qm = std::max(qm, appendix::q0_bound(h.tv, o.k));
+        }
+  }
+  CHECK(kappa.upper >= km);
+  CHECK(kappa.attained <= kappa.upper);
+  CHECK(kappa.upper <= kappa.attained * 1.01);  // within the 0.2 % tolerance, with margin
+  CHECK(kappa.attained >= km * 0.99);           // the grid is coarse; the search is not
+  CHECK(kappa.upper == Approx(3.12).epsilon(0.01));  // sampled in proofs/appendix-bounds.md §4
+  CHECK(inv.upper >= im);
+  CHECK(inv.attained <= inv.upper);
+  CHECK(inv.upper <= inv.attained * 1.05);
+  CHECK(q0.upper >= qm);
+  CHECK(kappa.converged);
+}
+
+TEST_CASE("relax: the small-gain coefficients of section 8 by hand", "[appendix]") {
+  BoundsResult r;
+  r.step1 = 24;
+  r.kappa_used = 10;
+  r.lambda_min = Interval(1.0);
+  r.sigma1.upper = 4;
+  r.f12.upper = 0.75;  // σ3 = sqrt(1 + 0.5625) = 1.25
+  r.q0.upper = 2;
+  r.beta1.upper = 100;
+  r.beta0.upper = 50;
+  r.sqrt_eps_g_half = 0.05;
+  const Relaxation x = r.relax(0.05, 1.0);
+  REQUIRE(x.exists);
+  // a = 1 − 10·0.05 = 0.5; b1 = 1·(4 + 0.05·1.25) + 0.05(10·2 + 0.05·100) = 4.0625 + 1.25;
+  // b0 = 0.05·0.05·50 = 0.125; B = (b1 + sqrt(b1² + 4ab0))/(2a).
+  CHECK(x.a == Approx(0.5).epsilon(1e-12));
+  CHECK(x.a <= 0.5);
+  CHECK(x.b1 == Approx(5.3125).epsilon(1e-12));
+  CHECK(x.b0 == Approx(0.125).epsilon(1e-12));
+  const double B = (5.3125 + std::sqrt(5.3125 * 5.3125 + 4 * 0.5 * 0.125)) / 1.0;
+  CHECK(x.B >= B);
+  CHECK(x.B == Approx(B).epsilon(1e-12));
+  CHECK_FALSE(r.relax(0.1, 1.0).exists);  // κ X4 = 1: no bound
+}
+
+TEST_CASE("bounds: regime verdicts, Sec. V outside, eps5 = 0.04 proven", "[appendix]") {
+  certify::CertifyOptions co;
+  co.constants = false;
+  const BoundsInput in = sec5_class();
+  for (double e5 : {0.6, 0.04}) {
+    const Params p = paper(e5, 0.6);
+    const certify::CertifyResult cr = certify::certify(p, co);
+    REQUIRE(cr.verdict == certify::Verdict::kCertified);
+    const BoundsResult r = compute(p, cr, in);
+    CHECK(r.kappa.upper <= r.kappa.attained * 1.02);
+    CHECK(r.kappa.attained == Approx(10.06).epsilon(0.005));
+    CHECK(r.eps5_bar_lower * r.kappa.upper <= 1.0);
+    if (e5 == 0.6) {
+      CHECK(r.regime == "outside");
+      CHECK(r.reason.rfind("outside: kappa |eps5| >= 6.0", 0) == 0);
+      CHECK(std::isinf(r.limsup_z_g));
+    } else {
+      CHECK(r.regime == "proven");
+      CHECK(r.reason.rfind("proven: kappa |eps5| <= 0.40", 0) == 0);
+      CHECK(r.limsup_x4 >= 0.04);
+      CHECK(r.limsup_x4 <= 0.04 * (1 + 1e-15));
+      CHECK(std::isfinite(r.limsup_z_g));
+      CHECK(r.limsup_g >= r.limsup_z_g + r.f_g.upper);
+      CHECK(r.relaxation_rate_lower == Approx(1 - 0.04 * r.kappa.upper).epsilon(1e-9));
+      const nlohmann::json j = to_json(r, in);
+      for (const char* key : {"regime", "kappa", "eps5_bar_lower", "limsup", "relaxation_rate_lower"})
+        CHECK(j.contains(key));
+      CHECK(j["kappa"].contains("upper"));
+      CHECK(j["kappa"].contains("attained"));
+      for (const char* key : {"x4_tilde", "x5_tilde", "z_g", "g_tilde"}) CHECK(j["limsup"][key].is_number());
+    }
+  }
+}
+
+TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[appendix]") {
   const std::string ok =
       "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
       "[control]\nstep1 = 22\nK_g = [1.0, 1.0, 1.0]\n";
@@ -160,9 +201,19 @@ TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[bounds]") {
   CHECK(message("step", "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
                         "[control]\nstep1 = 23\nK_g = [1.0, 1.0, 1.0]\n") ==
         p + "step.toml: control.step1: expected 22 or 24");
+  CHECK(message("noepsg", "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
+                          "[control]\nstep1 = 24\nK_g = [1.0, 1.0, 1.0]\nW_g = [1.0, 1.0, 1.0]\n") ==
+        p + "noepsg.toml: control.eps_g: missing key");
   CHECK(message("missing", "[control]\nstep1 = 22\n") ==
         p + "missing.toml: reference_class: missing key");
-  BoundsInput wide = in;
+  BoundsInput wide = sec5_class();
   wide.reference.eta_bar_max = 2.0;
-  CHECK_THROWS_AS(compute(small_constants(), wide), InputError);
+  certify::CertifyOptions co;
+  co.constants = false;
+  const Params pp = paper(0.04, 0.6);
+  CHECK_THROWS_AS(compute(pp, certify::certify(pp, co), wide), InputError);
+  BoundsInput k22 = sec5_class();
+  k22.gains.step1 = 22;
+  k22.gains.K_g[0][1] = 0.1;
+  CHECK_THROWS_AS(compute(pp, certify::certify(pp, co), k22), InputError);
 }

@@ -1,3 +1,3 @@
 # The Appendix's constants and predicted limsups, in interval arithmetic.
-skateproof_layer(appendix SOURCES bounds.cpp
+skateproof_layer(appendix SOURCES bounds.cpp suprema.cpp
                  DEPS skateproof::certify skateproof::scalar skateproof::model skateproof::io)

@@ -1,9 +1,11 @@
 #include "skateproof/appendix/bounds.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "skateproof/model/params.hpp"
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/io/toml_check.hpp"
 
 namespace skateproof::bounds {
@@ -14,7 +16,6 @@ using tomlcheck::fail;
 namespace bn = boost::numeric;
 
 double lo(const Interval& x) { return bn::lower(x); }
-double hi(const Interval& x) { return bn::upper(x); }
 
 /// A class bound read from decimal text: the double one ulp above, so that the value meant
 /// by the text is certainly below it.
@@ -72,7 +73,7 @@ BoundsInput load_bounds_input(const std::string& path) {
   r.eta_bar_dot_max = up_one_ulp(r.eta_bar_dot_max);
 
   const toml::table& ct = tomlcheck::require_table(path, root, "", "control");
-  tomlcheck::reject_unknown(path, ct, "control", {"step1", "K_g", "W_g"});
+  tomlcheck::reject_unknown(path, ct, "control", {"step1", "K_g", "W_g", "eps_g"});
   const long long s = tomlcheck::integer(path, "control.step1",
                                          tomlcheck::require(path, ct, "control", "step1"));
   if (s != 22 && s != 24) fail(path, "control.step1", "expected 22 or 24");
@@ -80,28 +81,64 @@ BoundsInput load_bounds_input(const std::string& path) {
   in.gains.K_g = gain_matrix(path, ct, "K_g");
   if (in.gains.step1 == 24) {
     in.gains.W_g = gain_matrix(path, ct, "W_g");
+    in.gains.eps_g = tomlcheck::require_number(path, ct, "control", "eps_g");
+    if (!(in.gains.eps_g > 0)) fail(path, "control.eps_g", "must be positive");
+    in.gains.eps_g = up_one_ulp(in.gains.eps_g);
   } else {
     if (ct.get("W_g")) fail(path, "control.W_g", "only used by step1 = 24");
+    if (ct.get("eps_g")) fail(path, "control.eps_g", "only used by step1 = 24");
     for (std::size_t i = 0; i < 3; ++i) in.gains.W_g[i][i] = 1.0;
   }
   return in;
 }
 
-BoundsResult compute(const CertifiedConstants& k, const BoundsInput& in) {
+Relaxation BoundsResult::relax(double X4, double X5) const {
+  namespace bn = boost::numeric;
+  Relaxation r;
+  const Interval k(kappa_used), x4(X4), x5v(X5), one(1.0);
+  const Interval kx = k * x4;
+  r.exists = bn::interval_lib::cerlt(kx, one);
+  if (!r.exists) return r;
+  const Interval a = Interval(lambda_min.lower()) * (one - kx);
+  const Interval f12u(f12.upper);
+  const Interval sigma3 = sqrt(one + f12u * f12u);  // sup|A_g e3| = sup sqrt(1 + |f_12|²)
+  Interval b1 = x5v * (Interval(sigma1.upper) + x4 * sigma3), b0(0.0);
+  if (step1 == 24) {
+    const Interval s(sqrt_eps_g_half);
+    b1 += x4 * (k * Interval(q0.upper) + s * Interval(beta1.upper));
+    b0 = x4 * s * Interval(beta0.upper);
+  } else {
+    b1 += x4 * Interval(rho22.upper);
+  }
+  // B is decreasing in a and increasing in b1, b0: evaluate at a's lower and the b's upper ends.
+  const Interval al(a.lower()), b1u(b1.upper()), b0u(std::max(0.0, b0.upper()));
+  const Interval B = (b1u + sqrt(b1u * b1u + Interval(4.0) * al * b0u)) / (Interval(2.0) * al);
+  r.a = a.lower();
+  r.b1 = b1.upper();
+  r.b0 = b0u.upper();
+  r.B = std::max(0.0, B.upper());
+  return r;
+}
+
+double BoundsResult::x5_zxi_gain() const {
+  const Interval X(x4_star.upper);
+  return sqrt(Interval(1.0) + eps6 * eps6 + X * X).upper();
+}
+
+BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const BoundsInput& in,
+                     const Options& o) {
+  namespace bn = boost::numeric;
   const std::string& file = in.source;
   const ReferenceClass& rc = in.reference;
-  if (-rc.eta_bar_max < k.eta_lo || rc.eta_bar_max > k.eta_hi)
+  if (-rc.eta_bar_max < prm.domain.eta_lo || rc.eta_bar_max > prm.domain.eta_hi)
     fail(file, "reference_class.eta_bar_max",
-         "the class leaves the certified domain of eta_bar [" + std::to_string(k.eta_lo) + ", " +
-             std::to_string(k.eta_hi) + "]");
+         "the class leaves the certified domain of eta_bar [" + std::to_string(prm.domain.eta_lo) +
+             ", " + std::to_string(prm.domain.eta_hi) + "]");
   BoundsResult r;
-  const Interval one(1.0), two(2.0);
-  r.eps_f = Interval(k.eps_f);
-  r.eps_h = Interval(k.eps_h);
-  const Interval ef1 = one + r.eps_f;
-
-  // λ_min of the symmetric part of K_g (zᵀK_g z = zᵀ S z): Gershgorin lower bound.
+  r.step1 = in.gains.step1;
+  r.eta_max = rc.eta_bar_max;
   const Mat3& K = in.gains.K_g;
+  // λ_min of the symmetric part of K_g (zᵀK_g z = zᵀ S z): Gershgorin lower bound.
   double lam = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < 3; ++i) {
     Interval g = sym(K, i, i);
@@ -112,7 +149,6 @@ BoundsResult compute(const CertifiedConstants& k, const BoundsInput& in) {
   if (!(lam > 0))
     fail(file, "control.K_g", "no positive lower bound on lambda_min((K_g + K_g^T)/2) (Gershgorin)");
   r.lambda_min = Interval(lam, lam);
-  // ‖K‖₂ ≤ sqrt(‖K‖₁ ‖K‖∞).
   Interval n1(0.0), ninf(0.0);
   for (std::size_t i = 0; i < 3; ++i) {
     Interval row(0.0), col(0.0);
@@ -125,106 +161,168 @@ BoundsResult compute(const CertifiedConstants& k, const BoundsInput& in) {
   }
   r.K_norm = sqrt(n1 * ninf);
 
-  // ρ_W = sqrt((W⁻¹)₁₁ λ_max(W)) ≥ 1 (proofs/appendix-bounds.md, step (24)).
-  r.rho_W = one;
+  appendix::SupOptions so;
+  so.eta_max = rc.eta_bar_max;
+  so.max_boxes = o.max_boxes;
+  so.kappa_tolerance = o.kappa_tolerance;
+  so.tolerance = o.tolerance;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      so.W_g(i, j) = in.gains.W_g[std::size_t(i)][std::size_t(j)];
+  so.k = appendix::ClassConstants{Interval(rc.u_r_max), Interval(rc.u_r3_max),
+                                  Interval(rc.eta_bar_dot_max), Interval(r.K_norm.upper())};
   if (in.gains.step1 == 24) {
     const Mat3& W = in.gains.W_g;
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (W[i][j] != W[j][i]) fail(file, "control.W_g", "must be symmetric");
     const auto w = [&](std::size_t i, std::size_t j) { return Interval(W[i][j]); };
-    const Interval m1 = w(0, 0), m2 = w(0, 0) * w(1, 1) - w(0, 1) * w(1, 0);
-    const Interval cof11 = w(1, 1) * w(2, 2) - w(1, 2) * w(2, 1);
-    const Interval det = w(0, 0) * cof11 - w(0, 1) * (w(1, 0) * w(2, 2) - w(1, 2) * w(2, 0)) +
+    const Interval m2 = w(0, 0) * w(1, 1) - w(0, 1) * w(1, 0);
+    const Interval det = w(0, 0) * (w(1, 1) * w(2, 2) - w(1, 2) * w(2, 1)) -
+                         w(0, 1) * (w(1, 0) * w(2, 2) - w(1, 2) * w(2, 0)) +
                          w(0, 2) * (w(1, 0) * w(2, 1) - w(1, 1) * w(2, 0));
-    if (!(bn::interval_lib::cergt(m1, 0.0) && bn::interval_lib::cergt(m2, 0.0) &&
+    if (!(bn::interval_lib::cergt(w(0, 0), 0.0) && bn::interval_lib::cergt(m2, 0.0) &&
           bn::interval_lib::cergt(det, 0.0)))
       fail(file, "control.W_g", "not proven positive definite (leading minors)");
-    Interval lmax(0.0);
-    for (std::size_t i = 0; i < 3; ++i) {
-      Interval g = w(i, i);
+    r.sqrt_eps_g_half = (sqrt(Interval(in.gains.eps_g)) / Interval(2.0)).upper();
+  } else {
+    // §7 needs K_g to commute with R̄(θ): K_g = diag(k, k, k3).
+    bool ok = K[0][0] == K[1][1];
+    for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = 0; j < 3; ++j)
-        if (j != i) g += bn::abs(w(i, j));
-      lmax = bn::max(lmax, g);
-    }
-    r.rho_W = bn::max(one, sqrt(cof11 / det * lmax));
+        if (i != j && K[i][j] != 0) ok = false;
+    if (!ok) fail(file, "control.K_g", "step1 = 22 is bounded for K_g = diag(k, k, k3) only");
+    so.K_diag = Vec3<double>(K[0][0], K[1][1], K[2][2]);
   }
 
-  // ‖B_g⁻¹‖ = ‖H̄_g⁻¹ A_g⁻¹ R̄ᵀ‖ ≤ sup‖H̄_g⁻¹‖ (1 + ε_f)   (21), (17): A_g⁻¹ = 2I − A_g.
-  r.B_inv = Interval(k.inv_Hg_norm) * ef1;
-  // |p_g| ≤ M + M3 (|z_g| + ε_f)   (14), (15);  |q_g| ≤ (1+ε_f)(D |η̄̇| + |p_g|)   (21), (46).
-  const Interval M(rc.u_r_max), M3(rc.u_r3_max), D(k.dfg_deta_norm), ed(rc.eta_bar_dot_max);
-  const Interval c1_22 = r.B_inv * (r.K_norm + ef1 * M3);
-  const Interval c0_22 = r.B_inv * ef1 * (D * ed + M + M3 * r.eps_f);
-  r.c_22 = bn::max(c1_22, c0_22);
-  r.c_24 = r.rho_W * r.c_22;
+  using appendix::Quantity;
+  const std::vector<appendix::CaseSpec> cases = appendix::certified_cases(cr);
+  auto sup = [&](Quantity q) {
+    appendix::Supremum s = appendix::supremum(q, prm, cases, so);
+    r.boxes += s.boxes;
+    return s;
+  };
   const bool s24 = in.gains.step1 == 24;
-  r.c1 = s24 ? r.rho_W * c1_22 : c1_22;
-  r.c0 = s24 ? r.rho_W * c0_22 : c0_22;
-  r.c = s24 ? r.c_24 : r.c_22;
-
-  // ε̄_h = λ_min / (c (1 + ε_f))   (50), corrected (factor 2 of (42)).
-  r.eps_h_bar = r.lambda_min / (r.c * ef1);
-  r.factor = r.eps_h_bar / r.eps_h;
-  r.proven = bn::interval_lib::cerlt(r.eps_h, r.eps_h_bar);
-
-  // (49).
-  r.limsup_x4 = r.eps_h;
-  r.limsup_x5 = r.eps_h * ef1;
-  if (r.proven) {
-    // limsup |z_g| ≤ (1+ε_f)[ε_h(1+ε_f)(1+ε_f+ε_h) + c ε_h] / (λ_min − c(1+ε_f)ε_h).
-    const Interval num = ef1 * (r.eps_h * ef1 * (ef1 + r.eps_h) + r.c * r.eps_h);
-    const Interval den = r.lambda_min - r.c * ef1 * r.eps_h;
-    r.limsup_z_g = num / den;
-    r.limsup_g = r.limsup_z_g + r.eps_f;
-    r.limsup_g_fg = r.limsup_z_g + Interval(k.f_g_sup);
+  r.kappa = sup(s24 ? Quantity::kKappa24 : Quantity::kKappa22);
+  r.inv_Hg = sup(Quantity::kInvHg);
+  r.sigma1 = sup(Quantity::kSigma1);
+  r.f12 = sup(Quantity::kF12);
+  r.dfg_deta = sup(Quantity::kDfDeta);
+  r.x4_star = sup(Quantity::kX4);
+  r.f_g = sup(Quantity::kFg);
+  if (s24) {
+    r.q0 = sup(Quantity::kQ0);
+    r.beta1 = sup(Quantity::kBeta1);
+    r.beta0 = sup(Quantity::kBeta0);
   } else {
-    const double inf = std::numeric_limits<double>::infinity();
-    r.limsup_z_g = r.limsup_g = r.limsup_g_fg = Interval(0.0, inf);
+    r.rho22 = sup(Quantity::kRho22);
+  }
+  const auto& tr = prm.transverse;
+  r.eps5 = bn::abs(Interval(tr.eps5));
+  r.eps6 = bn::abs(Interval(tr.eps6));
+  r.eps_h = appendix::eps_h_closed(tr.eps5, tr.eps6);
+  r.x5 = appendix::x5_limsup(tr.eps5, tr.eps6, r.x4_star.upper, 20'000);
+  r.boxes += r.x5.boxes;
+
+  r.kappa_used = (Interval(r.kappa.upper) * Interval(o.kappa_scale)).upper();
+  r.kappa_eps5_upper = (Interval(r.kappa_used) * r.eps5).upper();
+  r.kappa_eps5_attained = (Interval(r.kappa.attained) * r.eps5).lower();
+  r.eps5_bar_lower = (Interval(1.0) / Interval(r.kappa.upper)).lower();
+  const std::string range = " (|eta_bar| <= " + io::upper(r.eta_max) + ")";
+  if (r.kappa_eps5_upper < 1) {
+    r.regime = "proven";
+    r.reason = "proven: kappa |eps5| <= " + io::upper(r.kappa_eps5_upper, 4) + " < 1" + range;
+  } else if (r.kappa_eps5_attained >= 1) {
+    r.regime = "outside";
+    r.reason = "outside: kappa |eps5| >= " + io::lower(r.kappa_eps5_attained, 4) +
+               " >= 1 at a verified point" + range +
+               ": the small-gain step of the Appendix does not apply";
+  } else {
+    r.regime = "undecided";
+    r.reason = "undecided: kappa |eps5| in " +
+               io::outward(r.kappa_eps5_attained, r.kappa_eps5_upper, 4) + range;
+  }
+  r.limsup_x4 = r.eps5.upper();
+  r.limsup_x5 = r.x5.upper;
+  const double inf = std::numeric_limits<double>::infinity();
+  r.limsup_z_g = r.limsup_g = inf;
+  if (r.regime == "proven") {
+    const Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
+    r.limsup_z_g = rl.B;
+    r.limsup_g = (Interval(rl.B) + Interval(r.f_g.upper)).upper();
+    r.relaxation_rate_lower = rl.a;
   }
   return r;
 }
 
-nlohmann::json to_json(const BoundsResult& r, const CertifiedConstants& k, const BoundsInput& in) {
-  const auto up = [](const Interval& x) { return hi(x); };
+namespace {
+nlohmann::json sup_json(const appendix::Supremum& s) {
+  return {{"upper", s.upper},
+          {"attained", s.attained},
+          {"at", {{"alpha1", s.at[0]}, {"alpha2", s.at[1]}, {"eta_bar", s.at[2]},
+                  {"mu", s.mu}, {"eps_sign", s.eps_sign}}},
+          {"boxes", s.boxes},
+          {"converged", s.converged}};
+}
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
   nlohmann::json j;
   j["bounds_file"] = in.source;
   j["description"] = in.description;
-  j["regime"] = r.proven ? "proven" : "outside";
+  j["regime"] = r.regime;
+  j["reason"] = r.reason;
+  j["proven"] = r.regime == "proven";
   j["step1"] = in.gains.step1;
-  j["inputs"] = {{"eps_f_upper", k.eps_f},
-                 {"f_g_sup_upper", k.f_g_sup},
-                 {"eps_h_upper", k.eps_h},
-                 {"inv_Hg_norm_upper", k.inv_Hg_norm},
-                 {"dfg_deta_norm_upper", k.dfg_deta_norm},
-                 {"eta_bar_domain", {k.eta_lo, k.eta_hi}},
-                 {"u_r_max", in.reference.u_r_max},
+  j["eta_bar_range"] = {-r.eta_max, r.eta_max};
+  j["kappa"] = sup_json(r.kappa);
+  if (r.kappa_used != r.kappa.upper) j["kappa"]["used_test_hook"] = r.kappa_used;
+  j["kappa_eps5"] = {{"upper", r.kappa_eps5_upper}, {"attained", r.kappa_eps5_attained}};
+  j["eps5_bar_lower"] = r.eps5_bar_lower;
+  j["limsup"] = {{"x4_tilde", r.limsup_x4},
+                 {"x5_tilde", r.limsup_x5},
+                 {"z_g", finite_or_null(r.limsup_z_g)},
+                 {"g_tilde", finite_or_null(r.limsup_g)}};
+  j["relaxation_rate_lower"] =
+      r.regime == "proven" ? nlohmann::json(r.relaxation_rate_lower) : nlohmann::json(nullptr);
+  nlohmann::json s;
+  s["inv_Hg_norm"] = sup_json(r.inv_Hg);
+  s["sigma1"] = sup_json(r.sigma1);
+  s["f_12"] = sup_json(r.f12);
+  s["dfg_deta_norm"] = sup_json(r.dfg_deta);
+  s["x4_star"] = sup_json(r.x4_star);
+  s["f_g"] = sup_json(r.f_g);
+  s["x5_limsup"] = sup_json(r.x5);
+  if (r.step1 == 24) {
+    s["q0"] = sup_json(r.q0);
+    s["beta1"] = sup_json(r.beta1);
+    s["beta0"] = sup_json(r.beta0);
+  } else {
+    s["rho22"] = sup_json(r.rho22);
+  }
+  j["suprema"] = s;
+  if (r.regime == "proven") {
+    const Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
+    j["small_gain"] = {{"a_lower", rl.a}, {"b1_upper", rl.b1}, {"b0_upper", rl.b0}};
+  } else {
+    j["small_gain"] = nullptr;
+  }
+  j["lambda_min_lower"] = r.lambda_min.lower();
+  j["K_g_norm_upper"] = r.K_norm.upper();
+  j["eps_h_upper"] = r.eps_h.upper();
+  j["eps_f_upper"] = std::max(r.f_g.upper, r.x4_star.upper);
+  j["f_g_sup_upper"] = r.f_g.upper;
+  j["inv_Hg_norm_upper"] = r.inv_Hg.upper;
+  j["dfg_deta_norm_upper"] = r.dfg_deta.upper;
+  j["inputs"] = {{"u_r_max", in.reference.u_r_max},
                  {"u_r3_max", in.reference.u_r3_max},
                  {"eta_bar_max", in.reference.eta_bar_max},
-                 {"eta_bar_dot_max", in.reference.eta_bar_dot_max}};
-  j["lambda_min_lower"] = lo(r.lambda_min);
-  j["K_g_norm_upper"] = up(r.K_norm);
-  j["rho_W_upper"] = up(r.rho_W);
-  j["B_inv_norm_upper"] = up(r.B_inv);
-  j["c1_upper"] = up(r.c1);
-  j["c0_upper"] = up(r.c0);
-  j["c_22_upper"] = up(r.c_22);
-  j["c_24_upper"] = up(r.c_24);
-  j["c_upper"] = up(r.c);
-  j["eps_h_bar_lower"] = lo(r.eps_h_bar);
-  j["factor_lower"] = lo(r.factor);
-  j["proven"] = r.proven;
-  j["limsup_x4_tilde_upper"] = up(r.limsup_x4);
-  j["limsup_x5_tilde_upper"] = up(r.limsup_x5);
-  if (r.proven) {
-    j["limsup_z_g_upper"] = up(r.limsup_z_g);
-    j["limsup_g_tilde_upper"] = up(r.limsup_g);
-    j["limsup_g_tilde_upper_with_sup_f_g"] = up(r.limsup_g_fg);
-  } else {
-    j["limsup_z_g_upper"] = nullptr;
-    j["limsup_g_tilde_upper"] = nullptr;
-    j["limsup_g_tilde_upper_with_sup_f_g"] = nullptr;
-  }
+                 {"eta_bar_dot_max", in.reference.eta_bar_dot_max},
+                 {"eps_g", in.gains.eps_g}};
+  j["boxes"] = r.boxes;
   return j;
 }
 

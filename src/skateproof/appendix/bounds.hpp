@@ -1,29 +1,25 @@
 #pragma once
-/// `bounds`: the Appendix of Morin & Samson 2018 made computable (issue 7, part 1).
-/// Derivation, with the corrections to (42), (50) and ε̄_h: proofs/appendix-bounds.md.
-/// Every step is interval arithmetic (skateproof::Interval); the inputs are proven upper
-/// bounds (from `certify`) and the stated reference class, and every formula is monotone in
-/// them, so the reported side of each enclosure is a proven bound.
+/// `bounds`: the Appendix of Morin & Samson 2018 with sharp constants (derivation:
+/// proofs/appendix-bounds.md). The small-gain condition is κ|ε5| < 1, κ the attained
+/// supremum of the coupling coefficient of step 1 over (α, η̄) and the cases (§4, §7); the
+/// limsups of |x̃4|, |x̃5|, |z_g|, |g̃| follow from the lower-order terms (§6) and the
+/// comparison lemma (§8). Every supremum is a proven upper bound from the interval branch and
+/// bound (appendix/suprema.hpp), printed next to a value proven at a point; every derived
+/// quantity is evaluated in interval arithmetic at those bounds (each formula is monotone in
+/// them), and box budgets, never seconds, bound the work, so the results are reproducible.
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "skateproof/appendix/suprema.hpp"
+#include "skateproof/certify/certify.hpp"
 #include "skateproof/scalar/interval.hpp"
 
 namespace skateproof::bounds {
 
 using Mat3 = std::array<std::array<double, 3>, 3>;
-
-/// Proven suprema from `certify` over all cases (μ, sign) and the domain of η̄.
-struct CertifiedConstants {
-  double eps_f = 0;          // ≥ max(sup|f_g|, sup|x4*|)
-  double f_g_sup = 0;        // ≥ sup|f_g|
-  double eps_h = 0;          // ≥ max_β |h(β)|
-  double inv_Hg_norm = 0;    // ≥ sup ‖H̄_g⁻¹‖₂
-  double dfg_deta_norm = 0;  // ≥ sup ‖∂f_g/∂η̄‖₂
-  double eta_lo = 0, eta_hi = 0;  // the certified domain of η̄
-};
 
 /// The stated reference class (an assumption of the bound, not checked by the tool).
 struct ReferenceClass {
@@ -37,7 +33,8 @@ struct ReferenceClass {
 struct Gains {
   int step1 = 24;
   Mat3 K_g{};
-  Mat3 W_g{};  // (24) only
+  Mat3 W_g{};         // (24) only
+  double eps_g = 0;   // (24) only
 };
 
 struct BoundsInput {
@@ -49,27 +46,53 @@ struct BoundsInput {
 /// Loads a bounds file (data/bounds/*.toml); throws InputError (`FILE: KEY: problem`).
 BoundsInput load_bounds_input(const std::string& path);
 
-struct BoundsResult {
-  Interval eps_f, eps_h;
-  Interval lambda_min;   // lower end: λ_min((K_g + K_gᵀ)/2) (Gershgorin)
-  Interval K_norm;       // upper end: ‖K_g‖₂ ≤ sqrt(‖K_g‖₁‖K_g‖∞)
-  Interval rho_W;        // upper end: sqrt((W_g⁻¹)₁₁ λ_max(W_g)), the (24) factor; 1 for (22)
-  Interval B_inv;        // upper end: sup ‖B_g⁻¹‖ ≤ sup‖H̄_g⁻¹‖ (1 + ε_f)
-  Interval c1, c0;       // |x5*| ≤ c1 |z_g| + c0 for the chosen step-1 control
-  Interval c_22, c_24;   // c = max(c1, c0) for (22) and for (24)
-  Interval c;            // the one used (step1)
-  Interval eps_h_bar;    // lower end: λ_min/(c(1+ε_f))
-  Interval factor;       // ε̄_h/ε_h (lower end)
-  bool proven = false;   // ε_h < ε̄_h certainly
-  Interval limsup_x4, limsup_x5;  // (49), upper ends
-  Interval limsup_z_g;   // after (50) (corrected), upper end; meaningful only when proven
-  Interval limsup_g, limsup_g_fg;  // |g̃| ≤ |z_g| + ε_f, and with sup|f_g| in place of ε_f
+struct Options {
+  std::uint64_t max_boxes = 400'000;  // per case and supremum
+  double kappa_tolerance = 0.005;     // wanted relative gap of κ's bounds
+  double tolerance = 0.05;            // of the other suprema (sizes of the bounds only)
+  /// Test hook: the κ used by the bounds is κ_upper · kappa_scale (a deliberately wrong bound
+  /// when ≠ 1, which the campaigns must catch). 1 in every real use.
+  double kappa_scale = 1.0;
 };
 
-/// Throws InputError (key reference_class.eta_bar_max) when the class leaves the domain, and
-/// (key control.K_g / control.W_g) when the gains are not usable (λ_min ≤ 0, W not SPD).
-BoundsResult compute(const CertifiedConstants& k, const BoundsInput& in);
+/// The small-gain inequality |z| d|z|/dt ≤ −a|z|² + b1|z| + b0 for |x̃4| ≤ X4, |x̃5| ≤ X5
+/// (§6–§8), and B, the positive root of −a r² + b1 r + b0 (upper ends; a lower end).
+struct Relaxation {
+  bool exists = false;  // κ X4 < 1 proven
+  double a = 0, b1 = 0, b0 = 0, B = 0;
+};
 
-nlohmann::json to_json(const BoundsResult& r, const CertifiedConstants& k, const BoundsInput& in);
+struct BoundsResult {
+  std::string regime = "undecided";  // "proven" | "outside" | "undecided"
+  std::string reason;                // e.g. "kappa |eps5| <= 0.405 < 1"
+  int step1 = 24;
+  double eta_max = 0;                // κ and the suprema are over |η̄| ≤ eta_max
+  appendix::Supremum kappa, inv_Hg, sigma1, f12, dfg_deta, x4_star, f_g, beta1, beta0, q0,
+      rho22, x5;
+  double kappa_used = 0;             // κ_upper (× kappa_scale under the test hook)
+  Interval lambda_min;               // lower end: λ_min(S(K_g)) (Gershgorin)
+  Interval K_norm;                   // upper end: ‖K_g‖₂ ≤ sqrt(‖K_g‖₁‖K_g‖∞)
+  Interval eps5, eps6, eps_h;        // |ε5|, |ε6|, ε_h = max|h| (closed form, upper end)
+  double kappa_eps5_upper = 0, kappa_eps5_attained = 0;
+  double eps5_bar_lower = 0;         // 1/κ_upper, rounded down: κ|ε5| < 1 for |ε5| < this
+  double sqrt_eps_g_half = 0;        // √ε_g/2, upper (24)
+  double limsup_x4 = 0, limsup_x5 = 0, limsup_z_g = 0, limsup_g = 0;  // upper; z_g, g̃: ∞
+                                                                       // unless proven
+  double relaxation_rate_lower = 0;  // a = λ(1 − κ|ε5|)
+  std::uint64_t boxes = 0;
+
+  /// The coefficients of §8 at |x̃4| ≤ X4, |x̃5| ≤ X5 (X4 ≥ |ε5|, X5 ≥ limsup_x5).
+  Relaxation relax(double X4, double X5) const;
+  /// sqrt(1 + ε6² + X²), X = sup|x4*|: |x̃5 − (h2 + x4* h3)| ≤ this · |z_ξ| (44).
+  double x5_zxi_gain() const;
+};
+
+/// Requires hypothesis 1 certified (`cr` from certify, constants not needed); throws
+/// InputError (reference_class.eta_bar_max) when the class leaves the certified domain, and
+/// (control.K_g / control.W_g) when the gains are not usable.
+BoundsResult compute(const Params& p, const certify::CertifyResult& cr, const BoundsInput& in,
+                     const Options& o = {});
+
+nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in);
 
 }  // namespace skateproof::bounds

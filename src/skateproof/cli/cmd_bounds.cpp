@@ -1,58 +1,87 @@
-// `skateproof bounds PARAMS.toml --reference BOUNDS.toml`: the Appendix's constants and
-// predicted limsups, rigorous (issue 7, part 1; proofs/appendix-bounds.md).
-// Exit codes: 0 when the bounds were computed, whatever the regime ("regime" says whether
-// ε_h < ε̄_h is proven); with --require-proven, 1 when it is not. 2 bad input; when `certify`
-// does not certify hypothesis 1, its code (1 violated, 3 undecided): no constants, no bound.
-#include <algorithm>
-#include <cstdio>
+// `skateproof bounds PARAMS.toml --reference BOUNDS.toml`: the Appendix's sharp constants,
+// the regime verdict κ|ε5| < 1 and the predicted limsups, rigorous (proofs/appendix-bounds.md).
+// Exit codes: 0 when the bounds were computed, whatever the regime; with --require-proven, 1
+// when the regime is not "proven". 2 bad input; when `certify` does not certify hypothesis 1,
+// its code (1 violated, 3 undecided): no constants, no bound.
 #include <iostream>
+#include <memory>
+#include <optional>
 
-#include "skateproof/appendix/constants.hpp"
+#include <tbb/global_control.h>
+
+#include "skateproof/appendix/bounds.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/command.hpp"
-#include "skateproof/appendix/bounds.hpp"
+#include "skateproof/io/decimal.hpp"
 
 namespace {
 
 using namespace skateproof;
 
-std::string g(double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
+// A supremum as "<= upper (attained >= lower at (α1, α2, η̄), case)": both rounded outward.
+std::string sup_text(const appendix::Supremum& s) {
+  return "<= " + io::upper(s.upper) + "  (>= " + io::lower(s.attained) + " attained)";
 }
 
-void print_human(const bounds::BoundsResult& r, const bounds::CertifiedConstants& k,
-                 const bounds::BoundsInput& in, const Params& p, std::ostream& os) {
-  namespace bn = boost::numeric;
+void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, const Params& p,
+                 std::ostream& os) {
   const auto& rc = in.reference;
   os << "Appendix bounds for " << p.source << " with class " << in.source << "\n";
   if (!in.description.empty()) os << "  " << in.description << "\n";
-  os << "  reference class: |u_r| <= " << g(rc.u_r_max) << ", |u_r3| <= " << g(rc.u_r3_max)
-     << ", |eta_bar| <= " << g(rc.eta_bar_max) << ", |eta_bar_dot| <= " << g(rc.eta_bar_dot_max)
-     << "\n  step-1 control (" << in.gains.step1 << ")\n\n"
-     << "Certified constants (certify): eps_f <= " << g(k.eps_f) << ", sup|f_g| <= "
-     << g(k.f_g_sup) << ", eps_h <= " << g(k.eps_h) << ",\n  sup||H_g_bar^-1|| <= "
-     << g(k.inv_Hg_norm) << ", sup||d f_g/d eta_bar|| <= " << g(k.dfg_deta_norm) << "\n\n"
-     << "Derived (proven upper bounds unless marked):\n"
-     << "  lambda_min(sym K_g) >= " << g(bn::lower(r.lambda_min)) << ", ||K_g|| <= "
-     << g(bn::upper(r.K_norm)) << ", rho_W <= " << g(bn::upper(r.rho_W)) << "\n"
-     << "  ||B_g^-1|| <= " << g(bn::upper(r.B_inv)) << "\n"
-     << "  (47): |x5*| <= " << g(bn::upper(r.c1)) << " |z_g| + " << g(bn::upper(r.c0))
-     << "  =>  c = " << g(bn::upper(r.c)) << "   [c(22) = " << g(bn::upper(r.c_22))
-     << ", c(24) = " << g(bn::upper(r.c_24)) << "]\n"
-     << "  eps_h_bar = lambda_min/(c(1+eps_f)) >= " << g(bn::lower(r.eps_h_bar)) << "\n"
-     << "  eps_h_bar / eps_h >= " << g(bn::lower(r.factor)) << "\n\n"
-     << "Regime: "
-     << (r.proven ? "PROVEN (eps_h < eps_h_bar)" : "OUTSIDE the proven regime (eps_h >= eps_h_bar "
-                                                   "not excluded): no bound on z_g follows")
-     << "\n"
-     << "  (49) limsup |x4~| <= " << g(bn::upper(r.limsup_x4)) << ", limsup |x5~| <= "
-     << g(bn::upper(r.limsup_x5)) << "\n";
-  if (r.proven)
-    os << "  (50) limsup |z_g| <= " << g(bn::upper(r.limsup_z_g)) << "\n"
-       << "  limsup |g~| <= limsup|z_g| + eps_f = " << g(bn::upper(r.limsup_g))
-       << "  (with sup|f_g|: " << g(bn::upper(r.limsup_g_fg)) << ")\n";
+  os << "  reference class: |u_r| <= " << io::upper(rc.u_r_max) << ", |u_r3| <= "
+     << io::upper(rc.u_r3_max) << ", |eta_bar| <= " << io::upper(rc.eta_bar_max)
+     << ", |eta_bar_dot| <= " << io::upper(rc.eta_bar_dot_max) << "\n"
+     << "  step-1 control (" << in.gains.step1 << "), eps5 = " << p.transverse.eps5
+     << ", eps6 = " << p.transverse.eps6 << "\n\n";
+  const auto& k = r.kappa;
+  os << "Regime: " << r.reason << "\n"
+     << "  kappa (coupling coefficient of (" << r.step1 << "), sup over alpha, |eta_bar| <= "
+     << io::upper(r.eta_max) << ", all cases):\n"
+     << "    upper " << io::upper(k.upper, 7) << ", attained " << io::lower(k.attained, 7)
+     << " at alpha = (" << io::nearest(k.at[0], 5) << ", " << io::nearest(k.at[1], 5)
+     << "), eta_bar = " << io::nearest(k.at[2], 5) << ", mu = " << k.mu
+     << ", sign = " << (k.eps_sign > 0 ? "+" : "-") << "\n";
+  if (r.kappa_used != k.upper)
+    os << "    TEST HOOK: the bounds below use kappa = " << io::upper(r.kappa_used, 7) << "\n";
+  os << "  eps5_bar = 1/kappa >= " << io::lower(r.eps5_bar_lower)
+     << " (the condition involves |eps5| only; eps6 sets the size of the bounds)\n\n"
+     << "Suprema (upper bound, and a value proven at a point):\n"
+     << "  ||H_g_bar^-1||_2     " << sup_text(r.inv_Hg) << "\n"
+     << "  |A_g H_g_bar e1|     " << sup_text(r.sigma1) << "\n"
+     << "  |f_12|               " << sup_text(r.f12) << "\n"
+     << "  |df_g/d eta_bar|     " << sup_text(r.dfg_deta) << "\n"
+     << "  |x4*|                " << sup_text(r.x4_star) << "\n"
+     << "  |f_g|                " << sup_text(r.f_g) << "\n";
+  if (r.step1 == 24)
+    os << "  q0 (sec. 6)          " << sup_text(r.q0) << "\n"
+       << "  beta1 (sec. 6)       " << sup_text(r.beta1) << "\n"
+       << "  beta0 (sec. 6)       " << sup_text(r.beta0) << "\n";
+  else
+    os << "  rho22 (sec. 7)       " << sup_text(r.rho22) << "\n";
+  os << "  lambda_min(sym K_g) >= " << io::lower(r.lambda_min.lower()) << ", eps_h <= "
+     << io::upper(r.eps_h.upper()) << "\n\n"
+     << "Predicted limsups (upper bounds):\n"
+     << "  |x4~| <= " << io::upper(r.limsup_x4) << "   (49'): |eps5|, an identity of step 2\n"
+     << "  |x5~| <= " << io::upper(r.limsup_x5) << "   (49'): sup|h2 + x4* h3|\n";
+  if (r.regime == "proven") {
+    const bounds::Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
+    os << "  |z_g| <= " << io::upper(r.limsup_z_g) << "   (sec. 8: a = " << io::lower(rl.a)
+       << ", b1 = " << io::upper(rl.b1) << ", b0 = " << io::upper(rl.b0) << ")\n"
+       << "  |g~|  <= " << io::upper(r.limsup_g) << "   (|z_g| + sup|f_g|)\n"
+       << "  relaxation rate of |z_g| above its bound >= " << io::lower(r.relaxation_rate_lower)
+       << "\n\n"
+       << "Finite window [t1, t] after the last switch (delta = |z_xi(t1)|, lambda_xi = "
+          "lambda_min(sym K_xi)):\n"
+       << "  |x4~(t)| <= |eps5| + delta e^{-lambda_xi (t - t1)}\n"
+       << "  |x5~(t)| <= " << io::upper(r.limsup_x5) << " + " << io::upper(r.x5_zxi_gain())
+       << " delta e^{-lambda_xi (t - t1)}\n"
+       << "  |z_g(t)| <= B + (|z_g(t1)| - B)+ e^{-a (t - t1)}, with a, B at X4 = |eps5| + delta,\n"
+       << "             X5 = " << io::upper(r.limsup_x5) << " + " << io::upper(r.x5_zxi_gain())
+       << " delta; |g~(t)| <= that + " << io::upper(r.f_g.upper) << "\n";
+  } else {
+    os << "  |z_g|, |g~|: no bound (the small-gain condition is not proven)\n";
+  }
+  os << "boxes: " << r.boxes << "\n";
 }
 
 }  // namespace
@@ -61,20 +90,19 @@ void register_bounds(CLI::App& app) {
   struct Opts {
     std::string params, reference;
     bool json = false, require_proven = false;
-    double max_seconds = 120;
+    std::uint64_t max_boxes = 400'000;
     int threads = 0;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* sub =
-      app.add_subcommand("bounds", "Rigorous Appendix constants (c, eps_h_bar) and predicted limsups");
+  CLI::App* sub = app.add_subcommand(
+      "bounds", "Rigorous Appendix constants (kappa, eps5_bar), regime and predicted limsups");
   sub->add_option("PARAMS", o->params, "parameter set (TOML, DESIGN.md)")->required();
   sub->add_option("--reference", o->reference,
                   "reference class and step-1 gains (TOML, e.g. data/bounds/*.toml)")
       ->required();
   sub->add_flag("--json", o->json, "print a JSON object");
-  sub->add_flag("--require-proven", o->require_proven,
-                "exit 1 when eps_h < eps_h_bar is not proven");
-  sub->add_option("--max-seconds", o->max_seconds, "certify time budget per case")
+  sub->add_flag("--require-proven", o->require_proven, "exit 1 when the regime is not proven");
+  sub->add_option("--max-boxes", o->max_boxes, "box budget per case and supremum")
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -82,24 +110,26 @@ void register_bounds(CLI::App& app) {
     const Params p = load_params(o->params);
     const bounds::BoundsInput in = bounds::load_bounds_input(o->reference);
     certify::CertifyOptions co;
-    co.constants = true;
-    co.max_seconds = o->max_seconds;
+    co.constants = false;  // the suprema below are over the class's η̄ range, box by box
     co.threads = o->threads;
+    std::optional<tbb::global_control> gc;
+    if (o->threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o->threads);
     const certify::CertifyResult cr = certify::certify(p, co);
     if (cr.verdict != certify::Verdict::kCertified) {
       std::cerr << "bounds: hypothesis 1 of Prop. 4.1 is " << certify::to_string(cr.verdict)
                 << " for " << p.source << " (run `skateproof certify`): no Appendix constants\n";
       return certify::exit_code(cr.verdict);
     }
-    const bounds::CertifiedConstants k = certify::appendix_constants(cr, p);
-    const bounds::BoundsResult r = bounds::compute(k, in);
+    bounds::Options bo;
+    bo.max_boxes = o->max_boxes;
+    const bounds::BoundsResult r = bounds::compute(p, cr, in, bo);
     if (o->json) {
-      nlohmann::json j = bounds::to_json(r, k, in);
+      nlohmann::json j = bounds::to_json(r, in);
       j["params"] = p.source;
       std::cout << j.dump(2) << "\n";
     } else {
-      print_human(r, k, in, p, std::cout);
+      print_human(r, in, p, std::cout);
     }
-    return (o->require_proven && !r.proven) ? 1 : 0;
+    return (o->require_proven && r.regime != "proven") ? 1 : 0;
   });
 }

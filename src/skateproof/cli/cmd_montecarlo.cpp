@@ -1,10 +1,15 @@
 /// `skateproof montecarlo CAMPAIGN.toml [--threads N] [--shard I/N] [--resume] [--out DIR]`
-/// (issue 7): N closed-loop runs of model (10) against the Appendix bounds, computed
+///: N closed-loop runs of model (10) against the Appendix bounds, computed
 /// rigorously by `bounds` for the campaign's parameters and reference class. Writes
 /// DIR/runs.rec (append-only, checksummed per line: what --resume and `merge` read),
 /// DIR/runs.csv, DIR/summary.json and histograms. Exit codes: 0 no violation; 1 a claimed
 /// bound is violated (the seed is printed); 2 bad input; 3 runs missing (interrupted) or
 /// stopped by the step budget.
+///
+/// Test hooks (hidden; CTest's must-fail campaigns, checks/CMakeLists.txt): `--test-hook
+/// kappa-scale=S` computes the bounds with κ·S (a deliberately wrong bound), `--test-hook
+/// negate-K_g` runs the loop with −K_g in step 1 (a broken controller) against the bounds of
+/// the stated K_g. Both must make a campaign exit 1.
 #include <unistd.h>
 
 #include <atomic>
@@ -12,6 +17,8 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/sim/campaign/campaign.hpp"
@@ -65,6 +72,7 @@ void register_montecarlo(CLI::App& app) {
     std::string campaign, out = "mc-out", shard = "1/1";
     int threads = 0;
     bool resume = false;
+    std::vector<std::string> test_hooks;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
@@ -76,6 +84,7 @@ void register_montecarlo(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", o->shard, "run slice I of N (1 <= I <= N) of the runs; see `merge`");
   sub->add_flag("--resume", o->resume, "continue the runs recorded in OUT/runs.rec");
+  sub->add_option("--test-hook", o->test_hooks, "")->group("");  // hidden: see above
   skateproof::cli::on_run(sub, [o]() -> int {
     using namespace skateproof;
     using namespace skateproof::campaign;
@@ -85,8 +94,21 @@ void register_montecarlo(CLI::App& app) {
         si > sn)
       throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N");
     const Campaign c = load_campaign(o->campaign);
-    const Predicted p = predict(c, o->threads);
+    double kappa_scale = 1.0;
+    RunHooks hooks;
+    for (const std::string& h : o->test_hooks) {
+      if (h.rfind("kappa-scale=", 0) == 0) {
+        kappa_scale = std::stod(h.substr(12));
+      } else if (h == "negate-K_g") {
+        hooks.mutate_control = [](ControlConfig& cc) { cc.K_g = -cc.K_g; };
+      } else {
+        throw InputError("--test-hook: " + h + ": expected kappa-scale=S or negate-K_g");
+      }
+      std::cerr << "skateproof montecarlo: TEST HOOK " << h << "\n";
+    }
+    const Predicted p = predict(c, o->threads, kappa_scale);
     ExecOptions eo;
+    eo.hooks = hooks;
     eo.out = o->out;
     eo.threads = o->threads;
     eo.shard_i = si;

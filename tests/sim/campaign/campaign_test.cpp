@@ -236,59 +236,69 @@ TEST_CASE("resume after an interruption gives the uninterrupted result", "[campa
   }
 }
 
-TEST_CASE("predicted bounds from hand-computed Appendix constants", "[campaign]") {
-  // Step (22), K_g = I (λ = ‖K_g‖ = 1), ε_f = 1, sup|f_g| = 0.5, ε_h = 1e-3, N_H = 2, D = 1,
-  // M = 0.5, M3 = 0.25, |η̄̇| ≤ 0.25 (proofs/appendix-bounds.md):
-  //   ‖B_g⁻¹‖ ≤ N_H(1+ε_f) = 4;  c1 = 4(1 + 2·0.25) = 6;  c0 = 4·2·(0.25 + 0.5 + 0.25) = 8;
-  //   c = 8;  ε̄_h = 1/(8·2) = 1/16 (factor 62.5, proven);
-  //   (49): x̃4 ≤ 1e-3, x̃5 ≤ 2e-3;
-  //   (50): z_g ≤ 2(1e-3·2·2.001 + 8e-3)/(1 − 16e-3) = 0.024004/0.984;  g̃ ≤ that + 0.5.
-  bounds::CertifiedConstants k;
-  k.eps_f = 1;
-  k.f_g_sup = 0.5;
-  k.eps_h = 1e-3;
-  k.inv_Hg_norm = 2;
-  k.dfg_deta_norm = 1;
-  k.eta_lo = -1;
-  k.eta_hi = 1;
-  bounds::BoundsInput in;
-  in.source = "hand";
-  in.reference = {0.5, 0.25, 0.5, 0.25};
-  in.gains.step1 = 22;
-  in.gains.K_g = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  in.gains.W_g = in.gains.K_g;
-  const bounds::BoundsResult r = bounds::compute(k, in);
-  const Predicted p = predicted_from(r, true);
-  // Interval upper ends: above the exact value, by at most a few ulps of the 10 operations.
-  const auto near_above = [](double upper, double exact) {
-    return upper >= exact * (1 - 1e-15) && upper <= exact * (1 + 1e-13);
-  };
+TEST_CASE("predicted bounds and their finite-window form, by hand", "[campaign]") {
+  // A result of bounds::compute with round numbers (proofs/appendix-bounds.md §6–§8), step (24):
+  // κ = 10, λ = 1, |ε5| = 0.05, X5 = 1, σ1 = 4, sup|f_12| = 0.75 (σ3 = 1.25), Q0 = 2,
+  // β1 = 100, β0 = 50, √ε_g/2 = 0.05, sup|f_g| = 0.5, sup|x4*| = 2, |ε6| = 0.5.
+  bounds::BoundsResult r;
+  r.regime = "proven";
+  r.reason = "proven: hand";
+  r.step1 = 24;
+  r.kappa.upper = r.kappa_used = 10;
+  r.kappa.attained = 9.9;
+  r.lambda_min = Interval(1.0);
+  r.sigma1.upper = 4;
+  r.f12.upper = 0.75;
+  r.q0.upper = 2;
+  r.beta1.upper = 100;
+  r.beta0.upper = 50;
+  r.sqrt_eps_g_half = 0.05;
+  r.f_g.upper = 0.5;
+  r.x4_star.upper = 2;
+  r.eps6 = Interval(0.5);
+  r.limsup_x4 = 0.05;
+  r.limsup_x5 = 1.0;
+  const bounds::Relaxation rl = r.relax(0.05, 1.0);  // a = 0.5, b1 = 5.3125, b0 = 0.125
+  r.limsup_z_g = rl.B;
+  r.limsup_g = rl.B + 0.5;
+  const Predicted p = predicted_from(r, true, 5.0);
   CHECK(p.regime == "proven");
-  CHECK(near_above(1 / p.factor, 1 / 62.5));
-  CHECK(near_above(p.upper[0], 1e-3));
-  CHECK(near_above(p.upper[1], 2e-3));
-  CHECK(near_above(p.upper[2], 0.024004 / 0.984));
-  CHECK(near_above(p.upper[3], 0.024004 / 0.984 + 0.5));
+  CHECK(p.upper[0] == 0.05);
+  CHECK(p.upper[2] == rl.B);
   for (bool b : p.claimed) CHECK(b);
-  const Predicted rob = predicted_from(r, false);  // friction or saturation: nothing claimed
+  const Predicted rob = predicted_from(r, false, 5.0);  // friction or saturation
   for (bool b : rob.claimed) CHECK_FALSE(b);
-  CHECK(rob.upper == p.upper);
 
-  k.eps_h = 0.1;  // above ε̄_h = 1/16: outside, only (49)
-  const Predicted out = predicted_from(bounds::compute(k, in), true);
-  CHECK(out.regime == "outside");
-  CHECK(near_above(out.upper[0], 0.1));
-  CHECK(near_above(out.upper[1], 0.2));
+  // Window with δ = |z_ξ(t1)| = 0.01, |z_g(t1)| = 100 (far above B): X4 = 0.06,
+  // X5 = 1 + sqrt(1 + 0.25 + 4)·0.01, a = 1 − 0.6 = 0.4.
+  const WindowBound w = window_bound(p, 0.01, 100.0);
+  REQUIRE(w.z_claim);
+  CHECK(w.a == Approx(0.4).epsilon(1e-12));
+  const double c5 = std::sqrt(5.25);
+  for (double tau : {0.0, 0.5, 3.0}) {
+    const auto b = w.at(tau);
+    CHECK(b[0] == Approx(0.05 + 0.01 * std::exp(-5 * tau)).epsilon(1e-12));
+    CHECK(b[1] == Approx(1.0 + c5 * 0.01 * std::exp(-5 * tau)).epsilon(1e-12));
+    CHECK(b[2] == Approx(w.B + (100 - w.B) * std::exp(-0.4 * tau)).epsilon(1e-12));
+    CHECK(b[3] == Approx(b[2] + 0.5).epsilon(1e-12));
+  }
+  CHECK(w.B > rl.B);  // δ > 0 enlarges the bound
+  // κ(|ε5| + δ) ≥ 1: no z_g claim in that run's window.
+  const auto big = window_bound(p, 0.06, 1.0).at(0.0);
+  CHECK(std::isinf(big[2]));
+  CHECK(std::isfinite(big[0]));
+
+  r.regime = "outside";  // only (49')
+  const Predicted out = predicted_from(r, true, 5.0);
   CHECK(std::isinf(out.upper[2]));
-  CHECK(std::isinf(out.upper[3]));
   CHECK((out.claimed == std::array<bool, 4>{true, true, false, false}));
+  CHECK(std::isinf(window_bound(out, 0.01, 1.0).at(0.0)[2]));
 
-  // Violations: claimed bounds only, above the slack, and every non-finite run.
+  // Violations: claimed bounds only, from the run's window flags, and every non-finite run.
   RunRecord ok;
-  ok.observed = {p.upper[0], p.upper[1], p.upper[2], p.upper[3]};
   CHECK_FALSE(violates(ok, p));
   RunRecord bad = ok;
-  bad.observed[2] = p.upper[2] * 1.01;
+  bad.window_violations = 1u << 2;
   CHECK(violates(bad, p));
   CHECK_FALSE(violates(bad, rob));
   CHECK_FALSE(violates(bad, out));

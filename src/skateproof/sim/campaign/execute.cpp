@@ -63,7 +63,8 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
       return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const std::optional<RunRecord> r = run_one(c, i, o.hooks, o.cancel);
+    const std::optional<RunRecord> r = run_one(
+        c, i, o.hooks, o.cancel, [&p](double delta, double z_g_t1) { return window_bound(p, delta, z_g_t1); });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r) {
       stop = true;

@@ -21,7 +21,8 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
   csv << "run,seed,status,kinds,steps,t_reached";
   for (const char* n : kQuantityNames) csv << ',' << n;
   for (const char* n : kQuantityNames) csv << ",ratio_" << n;
-  csv << ",violation\n";
+  for (const char* n : kQuantityNames) csv << ",window_ratio_" << n;
+  csv << ",z_g_t1,z_xi_t1,violation\n";
   csv.precision(17);
   for (const RunRecord& r : rs) {
     csv << r.index << ',' << io::hex64(r.seed) << ',' << to_string(r.status) << ',' << r.kinds << ','
@@ -32,6 +33,11 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
       if (std::isfinite(p.upper[q]) && r.status == RunStatus::kOk)
         csv << r.observed[q] / p.upper[q];
     }
+    for (double x : r.window_ratio) {
+      csv << ',';
+      if (std::isfinite(x)) csv << x;
+    }
+    csv << ',' << r.z_g_t1 << ',' << r.z_xi_t1;
     csv << ',' << (violates(r, p) ? 1 : 0) << '\n';
   }
   io::write_file_atomic(dir + "/runs.csv", csv.str());

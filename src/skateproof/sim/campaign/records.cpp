@@ -64,7 +64,11 @@ nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
   m["friction_k"] = c.friction_k;
   m["tau_max"] = io::number_or_null(c.control.tau_max);
   m["regime"] = p.regime;
-  m["factor_lower"] = p.factor;
+  m["reason"] = p.reason;
+  m["kappa_upper"] = p.kappa_upper;
+  m["kappa_attained"] = p.kappa_attained;
+  m["kappa_eps5_upper"] = p.kappa_eps5_upper;
+  m["lambda_xi_lower"] = p.lambda_xi;
   nlohmann::ordered_json pr;
   for (std::size_t q = 0; q < kQuantities; ++q)
     pr[kQuantityNames[q]] = {{"upper", io::number_or_null(p.upper[q])}, {"claimed", p.claimed[q]}};
@@ -75,7 +79,11 @@ nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
 Predicted predicted_from_meta(const nlohmann::ordered_json& meta) {
   Predicted p;
   p.regime = meta.at("regime").get<std::string>();
-  p.factor = meta.at("factor_lower").get<double>();
+  p.reason = meta.at("reason").get<std::string>();
+  p.kappa_upper = meta.at("kappa_upper").get<double>();
+  p.kappa_attained = meta.at("kappa_attained").get<double>();
+  p.kappa_eps5_upper = meta.at("kappa_eps5_upper").get<double>();
+  p.lambda_xi = meta.at("lambda_xi_lower").get<double>();
   for (std::size_t q = 0; q < kQuantities; ++q) {
     const auto& e = meta.at("predicted").at(kQuantityNames[q]);
     p.upper[q] = e.at("upper").is_null() ? kInf : e.at("upper").get<double>();
@@ -97,6 +105,8 @@ std::string format_record(const RunRecord& r) {
   b << "R " << r.index << ' ' << io::hex64(r.seed) << ' ' << to_string(r.status);
   for (double x : r.observed) b << ' ' << value_text(x);
   b << ' ' << r.steps << ' ' << value_text(r.t_reached) << ' ' << r.kinds;
+  for (double x : r.window_ratio) b << ' ' << value_text(x);
+  b << ' ' << r.window_violations << ' ' << value_text(r.z_g_t1) << ' ' << value_text(r.z_xi_t1);
   return with_checksum(b.str());
 }
 
@@ -153,11 +163,13 @@ RecordFile read_record_file(const std::string& path) {
       bad_line(path, i + 1, "damaged record (checksum); only the last line may be torn");
     }
     std::istringstream is(*body);
-    std::string tag, seed, status, x[kQuantities], treached;
+    std::string tag, seed, status, x[kQuantities], treached, w[kQuantities], zg1, zxi1;
     RunRecord r;
     is >> tag >> r.index >> seed >> status;
     for (auto& s : x) is >> s;
     is >> r.steps >> treached >> r.kinds;
+    for (auto& s : w) is >> s;
+    is >> r.window_violations >> zg1 >> zxi1;
     if (!is || tag != "R") bad_line(path, i + 1, "malformed record");
     const auto sd = io::parse_hex64(seed);
     if (!sd) bad_line(path, i + 1, "malformed seed '" + seed + "'");
@@ -171,6 +183,15 @@ RecordFile read_record_file(const std::string& path) {
       if (!v) bad_line(path, i + 1, "malformed value '" + x[q] + "'");
       r.observed[q] = *v;
     }
+    for (std::size_t q = 0; q < kQuantities; ++q) {
+      const auto v = parse_value(w[q]);
+      if (!v) bad_line(path, i + 1, "malformed ratio '" + w[q] + "'");
+      r.window_ratio[q] = *v;
+    }
+    const auto zg = parse_value(zg1), zx = parse_value(zxi1);
+    if (!zg || !zx) bad_line(path, i + 1, "malformed window start");
+    r.z_g_t1 = *zg;
+    r.z_xi_t1 = *zx;
     const auto tr = parse_value(treached);
     if (!tr) bad_line(path, i + 1, "malformed time '" + treached + "'");
     r.t_reached = *tr;

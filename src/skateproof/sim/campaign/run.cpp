@@ -1,10 +1,13 @@
 #include "skateproof/sim/campaign/run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "skateproof/sim/closed_loop.hpp"
 #include "skateproof/sim/campaign/draw.hpp"
+#include "skateproof/sim/campaign/predict.hpp"
 
 namespace skateproof::campaign {
 
@@ -21,13 +24,31 @@ bool RunRecord::operator==(const RunRecord& o) const {
   for (int q = 0; q < kQuantities; ++q) {
     const double a = observed[std::size_t(q)], b = o.observed[std::size_t(q)];
     if (!(a == b || (std::isnan(a) && std::isnan(b)))) return false;
+    const double u = window_ratio[std::size_t(q)], w = o.window_ratio[std::size_t(q)];
+    if (!(u == w || (std::isnan(u) && std::isnan(w)))) return false;
   }
   return index == o.index && seed == o.seed && status == o.status && steps == o.steps &&
-         t_reached == o.t_reached && kinds == o.kinds;
+         t_reached == o.t_reached && kinds == o.kinds &&
+         window_violations == o.window_violations && z_g_t1 == o.z_g_t1 && z_xi_t1 == o.z_xi_t1;
+}
+
+std::array<double, kQuantities> WindowBound::at(double tau) const {
+  std::array<double, kQuantities> b;
+  b.fill(std::numeric_limits<double>::infinity());
+  if (!any) return b;
+  // The decays in double: their rounding is far below the slack of exceeds().
+  const double dx = delta * std::exp(-lambda_xi * tau);
+  b[0] = x4 + dx;
+  b[1] = x5 + c5 * dx;
+  if (z_claim) {
+    b[2] = B + std::max(0.0, z_g_t1 - B) * std::exp(-a * tau);
+    b[3] = b[2] + f_g;
+  }
+  return b;
 }
 
 std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& hooks,
-                                 const std::atomic<bool>* cancel) {
+                                 const std::atomic<bool>* cancel, const MakeWindow& window) {
   const RunSpec spec = draw_run(c, index);
   Scenario sc = make_scenario(c, spec);
   if (hooks.mutate_control) hooks.mutate_control(sc.control);
@@ -45,6 +66,7 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
   r.t_reached = res.t_final;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.observed.fill(nan);
+  r.window_ratio.fill(nan);
   bool finite = true;
   for (int i = 0; i < kStateDim; ++i) finite = finite && std::isfinite(res.final_y[std::size_t(i)]);
   if (!finite) {
@@ -55,16 +77,29 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
     r.status = RunStatus::kBudget;
     return r;
   }
-  std::array<double, kQuantities> m{0, 0, 0, 0};
+  std::array<double, kQuantities> m{0, 0, 0, 0}, ratio{0, 0, 0, 0};
   const double t_tail = c.t_end - c.tail;
+  std::optional<WindowBound> wb;
+  double t1 = 0;
   for (const Sample& s : res.samples) {
     if (s.t < t_tail) continue;
     const std::array<double, kQuantities> v = {std::fabs(s.s(idx::x4) - s.x_star(0)),
                                                std::fabs(s.s(idx::x5) - s.x_star(1)),
                                                s.z_g.norm(), s.g_tilde.norm()};
+    if (!wb) {  // the window starts at its first sample, after the last switch (spec.cpp)
+      t1 = s.t;
+      r.z_g_t1 = v[2];
+      r.z_xi_t1 = s.z_xi.norm();
+      wb = window ? window(r.z_xi_t1, r.z_g_t1) : WindowBound{};
+    }
+    const std::array<double, kQuantities> b = wb->at(s.t - t1);
     for (std::size_t q = 0; q < v.size(); ++q) {
       if (!std::isfinite(v[q])) finite = false;
       m[q] = std::max(m[q], v[q]);
+      if (std::isfinite(b[q])) {
+        ratio[q] = std::max(ratio[q], v[q] / b[q]);
+        if (exceeds(v[q], b[q])) r.window_violations |= 1u << q;
+      }
     }
   }
   if (!finite) {
@@ -72,6 +107,11 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
     return r;
   }
   r.observed = m;
+  if (wb) {
+    const std::array<double, kQuantities> b0 = wb->at(0);
+    for (std::size_t q = 0; q < kQuantities; ++q)
+      if (std::isfinite(b0[q])) r.window_ratio[q] = ratio[q];
+  }
   return r;
 }
 

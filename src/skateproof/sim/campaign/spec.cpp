@@ -1,5 +1,6 @@
 #include "skateproof/sim/campaign/spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -70,6 +71,12 @@ void check_against_bounds(const Campaign& c, const bounds::BoundsInput& b) {
   if (!same(c.control.K_g, b.gains.K_g)) fail(f, "control.K_g", "differs from " + b.source);
   if (c.control.step1 == 24 && !same(c.control.W_g, b.gains.W_g))
     fail(f, "control.W_g", "differs from " + b.source);
+  // The bounds file's ε_g is read one ulp up (a class bound): the campaign's must be that
+  // value read to nearest.
+  if (c.control.step1 == 24 &&
+      !(c.control.eps_g <= b.gains.eps_g &&
+        std::nextafter(c.control.eps_g, std::numeric_limits<double>::infinity()) >= b.gains.eps_g))
+    fail(f, "control.eps_g", "differs from " + b.source);
   if (r.u_r_max > bc.u_r_max) fail(f, "reference.u_r_max", "exceeds u_r_max of " + b.source);
   if (r.u_r3_max > bc.u_r3_max) fail(f, "reference.u_r3_max", "exceeds u_r3_max of " + b.source);
   // The η̄ filter η̄̈ = −a η̄̇ − b(η̄ − η*) from rest, critically damped (a = 2√b): impulse
@@ -170,6 +177,15 @@ Campaign load_campaign(const std::string& path) {
 
   c.params = load_params(c.params_path);
   apply_params(c.params, c.control);
+  // λ_ξ of (34): Gershgorin lower bound of λ_min of the symmetric part of K_ξ.
+  c.lambda_xi = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    Interval g(c.control.K_xi(i, i));
+    for (int j = 0; j < 3; ++j)
+      if (j != i)
+        g -= abs((Interval(c.control.K_xi(i, j)) + Interval(c.control.K_xi(j, i))) / Interval(2.0));
+    c.lambda_xi = std::min(c.lambda_xi, g.lower());
+  }
   std::string hashed =
       std::string(kRecordFormat) + "\n" + io::read_file(path) + "\n" + io::read_file(c.params_path);
   if (!c.bounds_path.empty()) {

@@ -11,7 +11,7 @@
 namespace skateproof::campaign {
 
 /// The version of the campaign and record formats; part of every campaign hash.
-inline constexpr const char* kRecordFormat = "skateproof-montecarlo-v1";
+inline constexpr const char* kRecordFormat = "skateproof-montecarlo-v2";
 
 /// The bounded quantities, in the order of every array below.
 inline constexpr int kQuantities = 4;
@@ -74,6 +74,7 @@ struct Campaign {
   std::array<Range, 10> initial{};
   ReferenceSpec reference;
   std::uint64_t hash = 0;  // of the campaign, parameter and bounds files (format version too)
+  double lambda_xi = 0;    // lower bound of λ_min((K_ξ + K_ξᵀ)/2) (Gershgorin): the rate of (34)
 
   /// The case the Appendix is about: model (10) without friction or saturation.
   bool nominal() const;

@@ -45,7 +45,9 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
   s["params"] = meta.at("params");
   s["bounds"] = meta.at("bounds");
   s["regime"] = meta.at("regime");
-  s["factor_lower"] = meta.at("factor_lower");
+  s["reason"] = meta.at("reason");
+  s["kappa_upper"] = meta.at("kappa_upper");
+  s["kappa_attained"] = meta.at("kappa_attained");
   s["nominal"] = meta.at("nominal");
   s["runs"] = meta.at("runs");
   const long total = meta.at("runs").get<long>();
@@ -70,6 +72,13 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
       v["kinds"] = r.kinds;
       for (std::size_t q = 0; q < kQuantities; ++q)
         if (p.claimed[q]) v[kQuantityNames[q]] = io::number_or_null(r.observed[q]);
+      nlohmann::ordered_json w;
+      for (std::size_t q = 0; q < kQuantities; ++q)
+        if (p.claimed[q] && (r.window_violations >> q & 1u))
+          w[kQuantityNames[q]] = io::number_or_null(r.window_ratio[q]);
+      v["window_ratio"] = w;
+      v["z_g_t1"] = r.z_g_t1;
+      v["z_xi_t1"] = r.z_xi_t1;
       viol.push_back(v);
     }
   s["violations"] = static_cast<long>(viol.size());
@@ -87,6 +96,18 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
     long exc = 0;
     for (double x : v) exc += has && exceeds(x, p.upper[q]);
     e["exceedances"] = exc;
+    // Conservatism of the claimed finite-window bound: max over each run's window of
+    // observed(t)/bound(t), quantiles over the runs.
+    std::vector<double> wr;
+    for (const RunRecord& r : records)
+      if (r.status == RunStatus::kOk && std::isfinite(r.window_ratio[q]))
+        wr.push_back(r.window_ratio[q]);
+    std::sort(wr.begin(), wr.end());
+    if (!wr.empty())
+      e["window_ratio"] = {{"p50", quantile(wr, 0.5)}, {"p90", quantile(wr, 0.9)},
+                           {"max", wr.back()}};
+    else
+      e["window_ratio"] = nullptr;
     if (!v.empty()) {
       double sum = 0;
       for (double x : v) sum += x;  // ascending order: deterministic
@@ -99,7 +120,7 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
         e["ratio_observed_over_predicted"] = {{"p50", quantile(rt, 0.5)},
                                               {"p90", quantile(rt, 0.9)},
                                               {"max", rt.back()}};
-        e["histogram_ratio"] = histogram(rt, true);
+        e["histogram_ratio"] = wr.empty() ? histogram(rt, true) : histogram(wr, true);
       } else {
         e["ratio_observed_over_predicted"] = nullptr;
         e["histogram_observed"] = histogram(v, false);
@@ -114,14 +135,6 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
   return s;
 }
 
-namespace {
-std::string fmt_g(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
-  return b;
-}
-}  // namespace
-
 int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
   char line[256];
   os << "campaign " << s.at("campaign").get<std::string>() << " (hash "
@@ -130,13 +143,13 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
   const std::string regime = s.at("regime").get<std::string>();
   os << "  bounds: "
      << (regime == "none" ? std::string("none predicted (no bounds file)")
-                          : regime + " regime (eps_h_bar/eps_h >= " +
-                                fmt_g(s.at("factor_lower").get<double>()) + ")")
+                          : s.at("reason").get<std::string>())
      << (s.at("nominal").get<bool>() ? "" : "; friction or saturation: no bound claimed") << "\n";
   os << "  runs: " << s.at("finished").get<long>() << " of " << s.at("runs").get<long>()
      << " finished, " << s.at("ok").get<long>() << " ok, " << s.at("budget_exhausted").get<long>()
      << " stopped by the step budget, " << s.at("nonfinite").get<long>() << " non-finite\n";
-  os << "  quantity   predicted  claimed  observed p50 / max      ratio p50 / max   exceed\n";
+  os << "  quantity    limsup <=  claimed  observed p50 / max    window observed/bound "
+        "p50 / p90 / max  viol\n";
   for (const char* q : kQuantityNames) {
     const auto& e = s.at("quantities").at(q);
     const auto num = [](const nlohmann::ordered_json& j) {
@@ -146,13 +159,17 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
       return std::string(b);
     };
     const auto& ob = e.at("observed");
-    const auto& rt = e.at("ratio_observed_over_predicted");
-    std::snprintf(line, sizeof line, "  %-9s  %9s  %-7s  %9s / %-9s  %7s / %-7s  %ld\n", q,
+    const auto& wr = e.at("window_ratio");
+    long nv = 0;
+    for (const auto& r : s.at("violating_runs"))
+      if (r.at("window_ratio").contains(q)) ++nv;
+    std::snprintf(line, sizeof line, "  %-9s  %10s  %-7s  %8s / %-8s  %8s / %-8s / %-8s  %ld\n", q,
                   num(e.at("predicted_upper")).c_str(), e.at("claimed").get<bool>() ? "yes" : "no",
                   ob.is_null() ? "-" : num(ob.at("p50")).c_str(),
                   ob.is_null() ? "-" : num(ob.at("max")).c_str(),
-                  rt.is_null() ? "-" : num(rt.at("p50")).c_str(),
-                  rt.is_null() ? "-" : num(rt.at("max")).c_str(), e.at("exceedances").get<long>());
+                  wr.is_null() ? "-" : num(wr.at("p50")).c_str(),
+                  wr.is_null() ? "-" : num(wr.at("p90")).c_str(),
+                  wr.is_null() ? "-" : num(wr.at("max")).c_str(), nv);
     os << line;
   }
   const long v = s.at("violations").get<long>();
@@ -161,8 +178,12 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
        << " (" << r.at("status").get<std::string>() << ", reference " << r.at("kinds").get<std::string>()
        << "):";
     for (const char* q : kQuantityNames)
-      if (r.contains(q))
-        os << " " << q << " = " << (r.at(q).is_null() ? std::string("nan") : std::to_string(r.at(q).get<double>()));
+      if (r.at("window_ratio").contains(q)) {
+        const auto& x = r.at("window_ratio").at(q);
+        os << " " << q << " observed/bound = "
+           << (x.is_null() ? std::string("nan") : std::to_string(x.get<double>()));
+      }
+    if (r.at("status").get<std::string>() != "ok") os << " (every claimed bound)";
     os << "\n";
   }
   if (v > 0) {

@@ -1,0 +1,213 @@
+#include "skateproof/appendix/suprema.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "skateproof/certify/engine.hpp"
+
+namespace skateproof::appendix {
+namespace {
+
+using certify::Axis;
+using certify::BoxDomain;
+using certify::EngineOptions;
+using certify::minimize;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// δ of root() in the searches: the bounds grow by at most 1e-4 (absolute), far below their
+// tolerances, and every derivative stays finite.
+constexpr double kDelta = 1e-8;
+
+// The negated pointwise expression (the engine minimises min_k F_k), as up to four branches.
+struct NegPointwise {
+  Quantity q;
+  FcParams<double> p;
+  double sign, floor;
+  Mat3<Interval> W;
+  Interval w11_inv;
+  Vec3<Interval> k_diag;
+  ClassConstants k;
+  double delta;  // root(): > 0 for the searches, 0 for values at points
+
+  template <typename T>
+  std::array<T, 4> operator()(const std::array<T, 3>& x) const {
+    using std::sqrt;
+    const FcParams<T> pt{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
+                         lit<T>(p.mu)};
+    Mat3<T> w;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) w(i, j) = lift<T>(W(i, j));
+    const HgPoint<T> h = hg_point(pt, x[0], x[1], x[2], sign, floor);
+    const TransverseValue<T>& tv = h.tv;
+    auto all = [](const T& v) { return std::array<T, 4>{-v, -v, -v, -v}; };
+    switch (q) {
+      case Quantity::kKappa24: {
+        const auto b = kappa24_branches(h.inv, w, lift<T>(w11_inv), delta);
+        return {-b[0], -b[1], -b[0], -b[1]};
+      }
+      case Quantity::kKappa22: {
+        const Vec3<T> kd(lift<T>(k_diag(0)), lift<T>(k_diag(1)), lift<T>(k_diag(2)));
+        const auto b = kappa22_branches(h, kd, lift<T>(k.M3), delta);
+        return {-b[0], -b[1], -b[2], -b[3]};
+      }
+      case Quantity::kInvHg: {
+        T s = lit<T>(0);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) s += sqr(h.inv(i, j));
+        return all(root(s, delta));
+      }
+      case Quantity::kSigma1: return all(root(sigma1_sq(tv), delta));
+      case Quantity::kF12: return all(root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta));
+      case Quantity::kDfDeta: return all(root(norm_sq(tv.df_g_deta), delta));
+      case Quantity::kX4: return all(root(T(sqr(tv.x4_star)), delta));
+      case Quantity::kFg: return all(root(norm_sq(tv.f_g), delta));
+      case Quantity::kBeta1: return all(beta1(h, w, k, delta));
+      case Quantity::kBeta0: return all(beta0(h, w, k, delta));
+      case Quantity::kQ0: return all(q0_bound(tv, k, delta));
+      case Quantity::kRho22: return all(rho22(h, k, delta));
+    }
+    return all(lit<T>(0));
+  }
+};
+
+// (W⁻¹)₁₁ = cofactor₁₁/det W, enclosed.
+Interval w11_inverse(const Mat3<double>& W) {
+  const auto w = [&](int i, int j) { return Interval(W(i, j)); };
+  const Interval cof = w(1, 1) * w(2, 2) - w(1, 2) * w(2, 1);
+  const Interval det = w(0, 0) * cof - w(0, 1) * (w(1, 0) * w(2, 2) - w(1, 2) * w(2, 0)) +
+                       w(0, 2) * (w(1, 0) * w(2, 1) - w(1, 1) * w(2, 0));
+  return cof / det;
+}
+
+// A proven lower bound of ‖H̄_g⁻¹‖₂ at a point: |H̄_g⁻¹ v|/|v| for v the top right singular
+// vector computed in double (any v gives a lower bound; this one makes it tight).
+double inv_norm2_lower(const FcParams<double>& p, const CaseSpec& c,
+                       const std::array<double, 3>& q) {
+  const HgPoint<double> hd = hg_point(p, q[0], q[1], q[2], double(c.sign), 0.0);
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(hd.inv, Eigen::ComputeFullV);
+  const Eigen::Vector3d v = svd.matrixV().col(0);
+  const FcParams<Interval> pi{Interval(p.eps1), Interval(p.eps2), Interval(p.eps3),
+                              Interval(p.eps4), Interval(p.mu)};
+  const HgPoint<Interval> hi =
+      hg_point(pi, Interval(q[0]), Interval(q[1]), Interval(q[2]), double(c.sign), c.L);
+  Vec3<Interval> w;
+  for (int i = 0; i < 3; ++i) {
+    w(i) = Interval(0.0);
+    for (int j = 0; j < 3; ++j) w(i) += hi.inv(i, j) * Interval(v(j));
+  }
+  const Interval vn = sqrt(sqr(Interval(v(0))) + sqr(Interval(v(1))) + sqr(Interval(v(2))));
+  return (sqrt(norm_sq(w)) / vn).lower();
+}
+
+}  // namespace
+
+std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr) {
+  std::vector<CaseSpec> out;
+  for (const auto& c : cr.cases) {
+    if (c.verdict != certify::Verdict::kCertified)
+      throw std::invalid_argument("appendix suprema need every case certified");
+    out.push_back({c.mu, c.eps_sign, c.sign, c.L});
+  }
+  return out;
+}
+
+Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& cases,
+                  const SupOptions& o) {
+  Supremum s;
+  s.upper = -kInf;
+  s.attained = -kInf;
+  BoxDomain<3> dom;
+  dom.axis[0] = Axis{Interval(0.0), interval_two_pi()};
+  dom.axis[1] = dom.axis[0];
+  dom.axis[2] = Axis{Interval(-o.eta_max), Interval(o.eta_max)};
+  EngineOptions e;
+  e.tolerance = q == Quantity::kKappa24 || q == Quantity::kKappa22 ? o.kappa_tolerance
+                                                                    : o.tolerance;
+  e.max_boxes = o.max_boxes;
+  e.max_seconds = kInf;  // box budgets only: the result must not depend on timing
+  e.init_levels = {3, 3, o.eta_max > 0 ? 1 : 0};
+  Mat3<Interval> W;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) W(i, j) = Interval(o.W_g(i, j));
+  const Vec3<Interval> kd(Interval(o.K_diag(0)), Interval(o.K_diag(1)), Interval(o.K_diag(2)));
+  const auto& tr = prm.transverse;
+  for (const CaseSpec& c : cases) {
+    const FcParams<double> p{c.eps_sign * tr.eps1, tr.eps2, c.eps_sign * tr.eps3, tr.eps4,
+                             double(c.mu)};
+    const NegPointwise fn{q, p, double(c.sign), c.L, W, w11_inverse(o.W_g), kd, o.k, kDelta};
+    const auto r = minimize<3>(fn, dom, e);
+    // The value proven at the best point, of the exact expression (δ = 0): a lower bound.
+    NegPointwise exact = fn;
+    exact.delta = 0;
+    const auto v = exact(std::array<Interval, 3>{Interval(r.u_point[0]), Interval(r.u_point[1]),
+                                                 Interval(r.u_point[2])});
+    double best_upper = v[0].upper();
+    for (const Interval& b : v) best_upper = std::min(best_upper, b.upper());
+    s.boxes += r.boxes;
+    s.converged = s.converged && r.stop == certify::Stop::kConverged;
+    s.upper = std::max(s.upper, -r.L);
+    double att = -best_upper;
+    if (q == Quantity::kInvHg) att = inv_norm2_lower(p, c, r.u_point);
+    if (att > s.attained) {
+      s.attained = att;
+      s.at = r.u_point;
+      s.mu = c.mu;
+      s.eps_sign = c.eps_sign;
+    }
+  }
+  return s;
+}
+
+namespace {
+struct NegX5 {
+  Interval A, C;  // |ε5ε6|/4, X|ε6|
+  template <typename T>
+  T operator()(const std::array<T, 1>& b) const {
+    using std::cos;
+    using std::sin;
+    return -(lift<T>(A) * sin(lit<T>(2) * b[0]) + lift<T>(C) * cos(b[0]));
+  }
+};
+}  // namespace
+
+Supremum x5_limsup(double eps5, double eps6, double X, std::uint64_t max_boxes) {
+  // |sin 2β| and |cos β| have period π and are symmetric about π/2, so β ∈ [0, π/2] suffices,
+  // where both are ≥ 0.
+  BoxDomain<1> dom;
+  dom.axis[0] = Axis{Interval(0.0), interval_half_pi()};
+  EngineOptions e;
+  e.tolerance = 1e-6;
+  e.max_boxes = max_boxes;
+  e.max_seconds = kInf;
+  e.init_level = 4;
+  const Interval A = abs(Interval(eps5) * Interval(eps6)) / Interval(4.0);
+  const Interval C = Interval(X) * abs(Interval(eps6));
+  const auto r = minimize<1>(NegX5{A, C}, dom, e);
+  Supremum s;
+  s.upper = -r.L;
+  s.attained = -r.U;
+  s.at = {r.u_point[0], 0, 0};
+  s.boxes = r.boxes;
+  s.converged = r.stop == certify::Stop::kConverged;
+  return s;
+}
+
+Interval eps_h_closed(double eps5, double eps6) {
+  // |h|² = ε6² + (ε5² − ε6²) s + c s(1 − s), s = sin²β ∈ [0, 1], c = (ε5ε6)²/4 ≥ 0: concave,
+  // maximal at s* = clamp((ε5² − ε6² + c)/(2c), 0, 1) (at s = 1 or 0 when c = 0).
+  const Interval e5 = sqr(Interval(eps5)), e6 = sqr(Interval(eps6));
+  const Interval c = e5 * e6 / Interval(4.0);
+  auto g = [&](const Interval& s) { return e6 + (e5 - e6) * s + c * s * (Interval(1.0) - s); };
+  Interval m = max(g(Interval(0.0)), g(Interval(1.0)));
+  if (c.lower() > 0) {
+    const Interval s = (e5 - e6 + c) / (Interval(2.0) * c);
+    const Interval sc(std::clamp(s.lower(), 0.0, 1.0), std::clamp(s.upper(), 0.0, 1.0));
+    m = max(m, g(sc));  // g over the enclosure of s* contains g(s*)
+  }
+  return sqrt(m);
+}
+
+}  // namespace skateproof::appendix

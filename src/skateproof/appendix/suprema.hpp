@@ -1,0 +1,69 @@
+#pragma once
+/// The suprema of the sharp Appendix bounds (proofs/appendix-bounds.md §4–7), each the
+/// supremum of a pointwise expression of appendix/coupling.hpp over α ∈ T², η̄ ∈ [−E, E] and
+/// every certified case (μ, sign), by the interval branch and bound of certify/engine.hpp:
+/// a proven upper bound, and the value proven at the best point found (a lower bound).
+/// Budgets are box counts only, so the results do not depend on timing or thread count.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "skateproof/appendix/coupling.hpp"
+#include "skateproof/certify/certify.hpp"
+
+namespace skateproof::appendix {
+
+enum class Quantity {
+  kKappa24,   // κ of (24), §4
+  kKappa22,   // κ of (22) for K_g = diag(k, k, k3), §7
+  kInvHg,     // ‖H̄_g⁻¹‖₂ (upper: Frobenius; attained: |H̄_g⁻¹v|/|v| at a point)
+  kSigma1,    // |A_g H̄_g e1|
+  kF12,       // |f_12|
+  kDfDeta,    // |∂f_g/∂η̄|
+  kX4,        // |x4*|
+  kFg,        // |f_g|
+  kBeta1,     // §6 β1
+  kBeta0,     // §6 β0
+  kQ0,        // §6 ‖A_g‖(D η̇ + M + M3 |f_12|)
+  kRho22,     // §7
+};
+
+/// One case of the parameter set, with its certified sign of N(α) and lower bound L.
+struct CaseSpec {
+  int mu = 0, eps_sign = 1, sign = 1;
+  double L = 0;
+};
+
+/// Cases from a certified result (throws std::invalid_argument if not certified).
+std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr);
+
+struct SupOptions {
+  double eta_max = 0;                 // η̄ ∈ [−eta_max, eta_max]
+  std::uint64_t max_boxes = 400'000;  // per case and quantity
+  double kappa_tolerance = 0.002;     // wanted relative gap upper/attained − 1 for κ
+  double tolerance = 0.01;            // for the other suprema
+  Mat3<double> W_g = Mat3<double>::Identity();
+  Vec3<double> K_diag = Vec3<double>::Ones();  // (22) only
+  ClassConstants k{};
+};
+
+struct Supremum {
+  double upper = 0;     // proven: sup ≤ upper
+  double attained = 0;  // proven: the expression is ≥ attained at `at` (case mu, eps_sign)
+  std::array<double, 3> at{};
+  int mu = 0, eps_sign = 1;
+  std::uint64_t boxes = 0;
+  bool converged = true;  // every case reached its tolerance within the box budget
+};
+
+/// The supremum of one quantity over every case.
+Supremum supremum(Quantity q, const Params& p, const std::vector<CaseSpec>& cases,
+                  const SupOptions& o);
+
+/// X5 of (49'): sup over β of |(ε5ε6/4) sin 2β| + X|ε6 cos β| (1-D branch and bound).
+Supremum x5_limsup(double eps5, double eps6, double X, std::uint64_t max_boxes);
+
+/// ε_h = max_β |h(β)| in closed form (§3): the concave quadratic in s = sin²β, upper end.
+Interval eps_h_closed(double eps5, double eps6);
+
+}  // namespace skateproof::appendix

@@ -1,0 +1,168 @@
+// The pointwise coupling inequality of proofs/appendix-bounds.md §4, checked on the real
+// controller (24) at 10⁴ random closed-loop states, including |z_g| up to 10⁴, and its
+// sharpness: along the worst direction at the maximising (α, η̄) the ratio tends to 1.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <random>
+
+#include "skateproof/appendix/coupling.hpp"
+#include "skateproof/control/controller.hpp"
+
+namespace {
+
+using namespace skateproof;
+using namespace skateproof::appendix;
+
+// Both sides are O(1)·|z|² sums of a few dozen double roundings; 1e-9 relative leaves
+// orders of magnitude above roundoff (1e-16 × condition ≲ 1e4) and below any real slack.
+constexpr double kRel = 1e-9;
+
+// The Sec. V gains with the proven-regime ε5 (data/params/proven-regime.toml).
+ControlConfig config() {
+  ControlConfig c;
+  c.eps1 = 0.15, c.eps2 = 2.0, c.eps3 = 0.8, c.eps4 = 0.64, c.eps5 = 0.04, c.eps6 = 0.6;
+  c.step1 = 24;
+  c.K_g = Eigen::Matrix3d::Identity();
+  c.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
+  c.eps_g = 0.01;
+  return c;
+}
+
+double u01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
+
+struct Point {
+  ClState<double> s;
+  Vec3<double> u_r;
+  Mode mode;
+};
+
+// A closed-loop state whose z_g is `z` (g_r arbitrary, g = g_r • z • f_g).
+Point state_with_z(const ControlConfig& c, const Mode& m, double a1, double a2, double eta,
+                   double eta_dot, const Vec3<double>& g_r, const Vec3<double>& z,
+                   const Vec3<double>& u_r) {
+  Point p;
+  p.mode = m;
+  p.u_r = u_r;
+  p.s.setZero();
+  p.s(idx::a1) = a1;
+  p.s(idx::a2) = a2;
+  p.s(idx::eta) = eta;
+  p.s(idx::eta_dot) = eta_dot;
+  p.s(idx::xr) = g_r(0), p.s(idx::yr) = g_r(1), p.s(idx::thr) = g_r(2);
+  const TransverseValue<double> tv = transverse(fc_params<double>(c, m), a1, a2, eta);
+  const Vec3<double> g = se2_compose(g_r, se2_compose(z, tv.f_g));
+  p.s(idx::x1) = g(0), p.s(idx::x2) = g(1), p.s(idx::x3) = g(2);
+  return p;
+}
+
+struct Coupling {
+  double T4_per_x4;  // x5* · z_gᵀR̄A_g e3 (T4 / x̃4)
+  double zKz, zq, e1Binv_r, kappa_pt, b, z;
+  Step1Result<double> r;
+};
+
+Coupling coupling(const ControlConfig& c, const Point& p) {
+  Coupling k;
+  k.r = step1(c, p.mode, p.s, p.u_r);
+  const Vec3<double>& z = k.r.z_g;
+  const Vec3<double> ae3 = rot_bar(z(2)) * A_g(k.r.tv.f_g) * Vec3<double>(0, 0, 1);
+  k.T4_per_x4 = k.r.v_g(0) * z.dot(ae3);
+  k.zKz = z.dot(c.K_g * z);
+  k.zq = z.dot(k.r.q_g);
+  k.e1Binv_r = (k.r.B_g.inverse() * (c.K_g * z + k.r.q_g))(0);
+  const double sign = det3(H_g_bar(k.r.tv)) > 0 ? 1.0 : -1.0;
+  const HgPoint<double> h =
+      hg_point(fc_params<double>(c, p.mode), p.s(idx::a1), p.s(idx::a2), p.s(idx::eta), sign, 0.0);
+  const auto br = kappa24_branches(h.inv, Mat3<double>(c.W_g), 1.0 / c.W_g(0, 0));
+  k.kappa_pt = std::max(br[0], br[1]);
+  k.b = b_norm(h.inv, Mat3<double>(c.W_g));
+  k.z = z.norm();
+  return k;
+}
+
+}  // namespace
+
+TEST_CASE("coupling: |T4| <= |x4~| [kappa(zKz + |z q|) + (sqrt(eps_g)/2)|b||e1 B^-1 r|]",
+          "[appendix]") {
+  const ControlConfig c = config();
+  const double M = 1.6126, M3 = 1.0772, E = 0.89, ed = 0.655;
+  const ClassConstants cls{Interval(M), Interval(M3), Interval(ed), Interval(1.0)};
+  std::mt19937_64 gen(20261216);
+  int n = 0;
+  double worst_main = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const int mu = int(gen() & 1u);
+    const double sg = (gen() & 2u) ? 1.0 : -1.0;
+    const Mode m{sg * c.eps1, sg * c.eps3, double(mu)};
+    const double a1 = 2 * M_PI * u01(gen), a2 = 2 * M_PI * u01(gen);
+    const double eta = E * (2 * u01(gen) - 1), eta_dot = ed * (2 * u01(gen) - 1);
+    // |z_g| log-uniform in [1e-3, 1e4], random direction and heading.
+    const double mag = std::pow(10.0, -3 + 7 * u01(gen));
+    Vec3<double> dir(2 * u01(gen) - 1, 2 * u01(gen) - 1, 2 * u01(gen) - 1);
+    const Vec3<double> z = mag * dir.normalized();
+    const Vec3<double> g_r(4 * u01(gen) - 2, 4 * u01(gen) - 2, 2 * M_PI * u01(gen));
+    Vec3<double> u_r(2 * u01(gen) - 1, 2 * u01(gen) - 1, 0);
+    u_r *= std::min(1.0, M / u_r.norm()) * u01(gen);
+    u_r(2) = std::min(M3, std::sqrt(std::max(0.0, M * M - u_r.squaredNorm()))) * (2 * u01(gen) - 1);
+    const Point p = state_with_z(c, m, a1, a2, eta, eta_dot, g_r, z, u_r);
+    const Coupling k = coupling(c, p);
+    REQUIRE(k.z == Approx(mag).epsilon(1e-9));
+    // §4: the pointwise inequality, with the exact zᵀq and e1ᵀB⁻¹r.
+    const double rhs = k.kappa_pt * (k.zKz + std::fabs(k.zq)) +
+                       std::sqrt(c.eps_g) / 2 * k.b * std::fabs(k.e1Binv_r);
+    CHECK(std::fabs(k.T4_per_x4) <= rhs * (1 + kRel) + 1e-300);
+    // §4: zᵀq_g has no part quadratic in z_g, and §6 bounds it and e1ᵀB⁻¹r.
+    const TransverseValue<double>& tv = k.r.tv;
+    CHECK(std::fabs(k.zq) <= k.z * q0_bound(tv, cls) * (1 + kRel));
+    const double sign = det3(H_g_bar(tv)) > 0 ? 1.0 : -1.0;
+    const HgPoint<double> h = hg_point(fc_params<double>(c, m), a1, a2, eta, sign, 0.0);
+    const double r1 = h.inv.row(0).norm();
+    const double beta1_over_b = r1 * (A_g_norm(tv) * 1.0 + M3);
+    const double beta0_over_b = r1 * feed_forward(tv, cls);
+    CHECK(std::fabs(k.e1Binv_r) <= (beta1_over_b * k.z + beta0_over_b) * (1 + kRel));
+    if (k.z >= 1e3)
+      worst_main = std::max(worst_main, std::fabs(k.T4_per_x4) / (k.kappa_pt * k.zKz));
+    ++n;
+  }
+  CHECK(n == 10000);
+  // For |z_g| ≥ 10³ the main term dominates: the ratio to κ(α, η̄) zᵀK_g z stays near 1 or
+  // below (the lower-order terms are O(1/|z_g|) relative to it).
+  CHECK(worst_main < 1.01);
+}
+
+TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst direction",
+          "[appendix]") {
+  const ControlConfig c = config();
+  // A maximiser of κ(α, η̄) for |η̄| <= 0.89 found by `bounds` (μ = 1, sign +): any point
+  // works for the limit; this one makes the limit the campaign's κ ≈ 10.06.
+  const Mode m{c.eps1, c.eps3, 1.0};
+  const double a1 = 2.7615, a2 = 0.8286, eta = -0.89;
+  const TransverseValue<double> tv = transverse(fc_params<double>(c, m), a1, a2, eta);
+  const Mat3<double> H = H_g_bar(tv), Hi = H.inverse();
+  const Eigen::Vector3d w_half = c.W_g.diagonal().cwiseSqrt();
+  const Eigen::Vector3d a = Eigen::Vector3d(1, 0, 0).cwiseQuotient(w_half);
+  const Eigen::Vector3d b = w_half.cwiseProduct(Hi.col(2));
+  const Eigen::Matrix3d S = (a * b.transpose() + b * a.transpose()) / 2;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+  const Eigen::Vector3d ev = es.eigenvalues();
+  const int k = std::fabs(ev(0)) > std::fabs(ev(2)) ? 0 : 2;
+  const Eigen::Vector3d u_star = es.eigenvectors().col(k);
+  const double kappa = std::fabs(ev(k));
+  CHECK(kappa == Approx((a.norm() * b.norm() + std::fabs(a.dot(b))) / 2).epsilon(1e-12));
+  CHECK(kappa > 10.0);
+  for (double s : {1.0, 10.0, 100.0, 1000.0}) {
+    // u = W^{-1/2}B_gᵀz = s u*: z = R̄(z3) A_g⁻ᵀ H̄⁻ᵀ W^{1/2} s u*, z3 its third component.
+    const Eigen::Vector3d v = A_g(tv.f_g).transpose().inverse() * Hi.transpose() *
+                              w_half.cwiseProduct(s * u_star);
+    const Eigen::Vector3d z = rot_bar(v(2)) * v;
+    // u_r = 0 and η̄̇ = 0: q_g = 0, so only the ε_g terms ([A]'s |u|²/(|u|² + ε_g) and [B])
+    // separate the ratio from 1, both by O(ε_g/|u|²).
+    const Point p = state_with_z(c, m, a1, a2, eta, 0.0, Vec3<double>::Zero(), z, Vec3<double>::Zero());
+    const Coupling cp = coupling(c, p);
+    const double ratio = std::fabs(cp.T4_per_x4) / (kappa * cp.zKz);
+    CHECK(std::fabs(1 - ratio) <= 0.01 / (s * s));
+    if (s == 1000.0) CHECK(std::fabs(1 - ratio) < 1e-8);
+  }
+}
