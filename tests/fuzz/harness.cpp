@@ -29,7 +29,7 @@ const std::string& scratch_dir() {
                           ("skateproof-fuzz-" + std::to_string(static_cast<long>(::getpid())));
     fs::create_directories(root / "in");
     for (const char* sub : {"params", "references", "bounds", "scenarios", "campaigns", "grids",
-                            "maps"}) {
+                            "maps", "slices"}) {
       std::error_code ec;
       fs::create_directory_symlink(fs::path(data_dir()) / sub, root / sub, ec);
     }
