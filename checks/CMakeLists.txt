@@ -1,6 +1,18 @@
-# The project's own CI gate (issue 8): `skateproof check` over data/params, in CTest.
+# The project's own CI gate: `skateproof check` over data/params, in CTest.
 # Every shipped set must pass; the sets in data/params/invalid/ must fail with the exact
 # exit code (1 violated / below margin, 2 malformed), so CI proves the gate can fail.
+# The include graph runs one way (checks/layers.cmake); the fixture in layers-bad/ (an upward
+# include, and the checker including the formulas) must be refused, so the check can fail.
+add_test(NAME layers:include-graph
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src/skateproof
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+add_test(NAME layers:must-fail
+         COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/layers-bad
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+set_tests_properties(layers:must-fail PROPERTIES PASS_REGULAR_EXPRESSION
+  "certify/upward.hpp \\(certify\\) includes sim/closed_loop.hpp.*checker/shared.hpp includes transverse")
+set_tests_properties(layers:include-graph layers:must-fail PROPERTIES LABELS layers TIMEOUT 60)
+
 if(NOT TARGET skateproof)
   return()
 endif()
@@ -67,11 +79,11 @@ add_test(NAME gate:certificate-stale-or-tampered
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/certificate_cases.cmake)
 set_tests_properties(gate:certificate-stale-or-tampered PROPERTIES LABELS gate TIMEOUT 60)
 
-# Maps (issue 8 part 2): regenerate the small slice's map with 1 and 2 threads and compare its
+# Maps: regenerate the small slice's map with 1 and 2 threads and compare its
 # cells with the committed CSV exactly; a malformed slice is bad input (exit 2, one line).
 foreach(n 1 2)
   add_test(NAME map:small:threads${n}
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DSLICE=${_data}/maps/small.toml
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DSLICE=${_data}/slices/small.toml
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/maps${n}/small -DTHREADS=${n}
                    -DEXPECTED=${_data}/maps/small.csv
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/map_compare.cmake)

@@ -8,7 +8,11 @@ function(skateproof_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE skateproof_catch_main ${T_LIBS})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS "${T_LABELS}")
+  # Test cases tagged [slow] (over ~10 s) get the label slow, which the sanitizer pass skips.
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:"
+                       PROPERTIES LABELS "${T_LABELS}")
+  catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}:"
+                       PROPERTIES LABELS "${T_LABELS};slow")
 endfunction()
 
 foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim)
@@ -16,5 +20,5 @@ foreach(layer io scalar lie transverse model reference control certify appendix 
     add_subdirectory(${layer})
   endif()
 endforeach()
-add_subdirectory(package)
 add_subdirectory(fuzz)
+add_subdirectory(package)

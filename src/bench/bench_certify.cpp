@@ -1,4 +1,4 @@
-// Benchmark of `certify` (issue 3 §4): the paper's set, one core, hypothesis 1 only, for each
+// Benchmark of `certify` (): the paper's set, one core, hypothesis 1 only, for each
 // enclosure; prints boxes, boxes per second, L, U and the gap per case.
 // Usage: bench_certify [PARAMS.toml] [max_boxes_per_case]
 #include <chrono>

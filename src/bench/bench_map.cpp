@@ -1,4 +1,4 @@
-// Throughput of `skateproof map` (issue 8 part 2): cells classified per second on N threads,
+// Throughput of `skateproof map`: cells classified per second on N threads,
 // against the table's unit of work, certify() of one parameter set, on a uniform grid of the slice.
 //   bench_map [SLICE.toml] [--threads N] [--sets K]
 // Prints figures; not a timed test.
@@ -18,7 +18,7 @@
 using namespace skateproof;
 
 int main(int argc, char** argv) {
-  std::string path = std::string(SKATEPROOF_SOURCE_DIR) + "/data/maps/paper-neighbourhood.toml";
+  std::string path = std::string(SKATEPROOF_SOURCE_DIR) + "/data/slices/paper-neighbourhood.toml";
   int threads = 2;
   std::size_t sets = 64;
   for (int i = 1; i < argc; ++i) {

@@ -1,5 +1,5 @@
 // bench_verify CERTIFICATE [REPEATS] [THREADS]: wall time of the independent checker on a
-// certificate (issue 4 §5: the paper's certificate in under 1 s). Prints one line per run
+// certificate (the paper's certificate in under 1 s). Prints one line per run
 // and the median.
 #include <algorithm>
 #include <chrono>

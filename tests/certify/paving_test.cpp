@@ -1,4 +1,4 @@
-// The certified transversality map (issue 8 part 2): src/skateproof/certify/paving.hpp.
+// The certified transversality map: src/skateproof/certify/paving.hpp.
 // What a cell's status claims is checked against sampled points with the full 3×3 determinant
 // det_H_g_bar (not the closed form the map proves on), against the 3-D certifier, and against
 // the region derived by hand below.
@@ -7,6 +7,9 @@
 #include <tbb/global_control.h>
 
 #include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -18,7 +21,8 @@ using namespace skateproof;
 
 namespace {
 
-const std::string kDir = std::string(SKATEPROOF_SOURCE_DIR) + "/data/maps/";
+const std::string kSlices = std::string(SKATEPROOF_SOURCE_DIR) + "/data/slices/";
+const std::string kMaps = std::string(SKATEPROOF_SOURCE_DIR) + "/data/maps/";
 
 const char* kSlice = R"([slice]
 x = "eps3/eps1"
@@ -137,7 +141,7 @@ TEST_CASE("map: bad input is one line FILE: KEY: problem", "[io][map]") {
   CHECK(msg(replace(kSlice, "sign_switch = true", "sign_switch = 1")) ==
         "s.toml: slice.sign_switch: expected true or false");
   CHECK(msg("[slice\n").rfind("s.toml: (file): TOML syntax error at line 1", 0) == 0);
-  CHECK_THROWS_AS(certify::load_slice(kDir + "does-not-exist.toml"), InputError);
+  CHECK_THROWS_AS(certify::load_slice(kSlices + "does-not-exist.toml"), InputError);
 }
 
 TEST_CASE("map: every status is a property of every point of its cell", "[io][map]") {
@@ -237,19 +241,33 @@ TEST_CASE("map: agrees with the 3-D certifier at cell centres", "[io][map]") {
 }
 
 TEST_CASE("map: the paper's set lies in a transverse cell of the shipped map", "[io][map]") {
-  const certify::Slice s = certify::load_slice(kDir + "paper-neighbourhood.toml");
-  const certify::MapResult m = certify::build_map(s);
+  // Reads the committed data/maps CSV (what a user opens), not a recomputation: checks/
+  // proves separately that regenerating the small map gives the committed cells.
+  std::ifstream in(kMaps + "paper-neighbourhood.csv");
+  REQUIRE(in);
   // (ε3/ε1, ε4/ε2) of (0.15, 2, 0.8, 0.64): x enclosed rigorously, y = 0.64/2 exactly.
   const Interval x = Interval(0.8) / Interval(0.15);
   const double y = 0.64 / 2.0;
-  int found = 0;
-  for (const auto& c : m.leaves)
-    if (c.x_lo < x.lower() && x.upper() < c.x_hi && c.y_lo < y && y < c.y_hi) {
+  std::string line;
+  int found = 0, rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("x_lo,", 0) == 0) continue;
+    ++rows;
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
+    REQUIRE(f.size() >= 8);
+    const double x_lo = std::stod(f[0]), x_hi = std::stod(f[1]);
+    const double y_lo = std::stod(f[2]), y_hi = std::stod(f[3]);
+    if (x_lo < x.lower() && x.upper() < x_hi && y_lo < y && y < y_hi) {
       ++found;
-      CHECK(c.status == certify::CellStatus::kTransverse);
-      CHECK(c.margin > 0);
+      CHECK(f[4] == "transverse");
+      CHECK(std::stod(f[7]) > 0);  // margin_N
     }
+  }
+  CHECK(rows > 100);
   CHECK(found == 1);
+  const certify::Slice s = certify::load_slice(kSlices + "paper-neighbourhood.toml");
   const auto e = certify::slice_eps(s, x.lower(), y);
   CHECK(e[3] == 0.64);
 }

@@ -8,7 +8,7 @@ skateproof_test(checker_test
   LIBS skateproof::checker skateproof::model)
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Issue 4 §3 on genuine certificates from the lead's branch and bound (~45 s).
+# Genuine certificates from the branch and bound (~45 s).
 if(TARGET skateproof::certify)
   skateproof_test(checker_mutation_test
     SOURCES mutation_test.cpp

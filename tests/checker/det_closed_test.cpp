@@ -319,8 +319,8 @@ double near_min(const DetClosed& det, const UnitBox& box, int sign) {
 
 }  // namespace
 
-TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted", "[checker]") {
-  // The lead's certifier (η̄ undivided, coarse in α): every box bound is its true minimum
+TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted", "[checker][slow]") {
+  // The certifier (η̄ undivided, coarse in α): every box bound is its true minimum
   // (to 1e-9) weakened by a relative slack; a uniform α grid of 2^l × 2^l cells per case.
   using namespace skateproof;
   const std::string file = std::string(SKATEPROOF_SOURCE_DIR) + "/data/params/paper-section5.toml";

@@ -118,8 +118,8 @@ TEST_CASE("det_hg: box bounds hold at sampled points and converge", "[checker]")
     }
 }
 
-TEST_CASE("det_hg: sampled minima agree with the lead's measurement", "[checker]") {
-  // BRIEF: sampled min det H̄_g ≈ 0.011816 (μ = 0), 0.003291 (μ = 1), same for both signs;
+TEST_CASE("det_hg: sampled minima agree with the sampled reference values", "[checker]") {
+  // Sampled min det H̄_g ≈ 0.011816 (μ = 0), 0.003291 (μ = 1), same for both signs;
   // a 97×97×17 grid lands within 0.5 % of those (the grid's spacing allows that much).
   const double want[2] = {0.011816, 0.003291};
   for (int mu = 0; mu <= 1; ++mu)

@@ -1,4 +1,4 @@
-// Issue 4 §3: genuine certificates (from the lead's certifier, written by write_certificate)
+// Genuine certificates (from the certifier, written by write_certificate)
 // are accepted; ≥ 1000 seeded random corruptions are all rejected, each with the reason
 // its kind calls for.
 #include <catch2/catch.hpp>
@@ -229,7 +229,7 @@ class Mutator {
 }  // namespace
 
 TEST_CASE("mutation: genuine certificates are accepted, corruptions rejected", "[checker][mutation]") {
-  // Genuine: the lead's branch and bound on one case (many mutations) and on four cases
+  // Genuine: the branch and bound on one case (many mutations) and on four cases
   // (fewer: each re-check costs more), and the test scaffolding.
   const Params one = load_params(kData + "one-case.toml");
   const Params four = load_params(kData + "small-domain.toml");

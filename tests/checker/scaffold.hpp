@@ -1,6 +1,6 @@
 #pragma once
 // TEST SCAFFOLDING, not a certifier: builds genuine certificates for the checker's tests
-// until (and besides) the lead's `skateproof certify --certificate`. An adaptive dyadic
+// until (and besides) `skateproof certify --certificate`. An adaptive dyadic
 // refinement whose box bounds are the checker's own Arb lower bounds shrunk by a margin;
 // the certificates are written by the real writer (write_certificate), so the format path
 // under test is the production one. Not independent of the checker: the mutation tests

@@ -44,7 +44,7 @@ TEST_CASE("sampled cases of the paper's set", "[coq]") {
   REQUIRE(cases.size() == 4);  // μ ∈ {0, 1} × both signs
   for (const auto& c : cases) {
     CHECK(c.det_sign == 1);
-    // sampled minima 0.011816 (μ = 0) and 0.003291 (μ = 1) (BRIEF), L just below them
+    // sampled minima 0.011816 (μ = 0) and 0.003291 (μ = 1), L just below them
     const double min = c.mu == 0 ? 0.011816 : 0.003291;
     CHECK(c.L.value() < min);
     CHECK(c.L.value() > 0.98 * min);

@@ -25,16 +25,4 @@ void on_run(CLI::App* sub, std::function<int()> body) {
   });
 }
 
-void register_placeholder(CLI::App& app, const std::string& name, const std::string& what,
-                          int issue) {
-  CLI::App* sub = app.add_subcommand(
-      name, what + " [not implemented yet: issue " + std::to_string(issue) + "]");
-  sub->allow_extras();
-  on_run(sub, [name, issue]() {
-    std::cerr << "skateproof " << name << ": not implemented yet (issue " << issue
-              << "); nothing was computed\n";
-    return 2;
-  });
-}
-
 }  // namespace skateproof::cli

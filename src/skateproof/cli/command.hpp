@@ -20,8 +20,5 @@ int& exit_code();
 /// Sets `sub`'s callback to run `body` and record its exit code.
 void on_run(CLI::App* sub, std::function<int()> body);
 
-/// For a subcommand that a later issue fills: says so plainly and exits 2.
-void register_placeholder(CLI::App& app, const std::string& name, const std::string& what,
-                          int issue);
 
 }  // namespace skateproof::cli

@@ -1,5 +1,5 @@
 #pragma once
-/// Parameter grids for `skateproof table` (issue 8; format: data/grids/README.md).
+/// Parameter grids for `skateproof table` (format: data/grids/README.md).
 /// A grid is the Cartesian product of its axes ε1..ε6, μ, η̄-range, expanded in a fixed
 /// order (ε1 outermost, η̄ innermost), so set k of a grid is always the same set.
 #include <string>
