@@ -125,3 +125,10 @@ foreach(_case ok wrong-bound broken-controller)
   set_tests_properties(montecarlo:${_case}:run PROPERTIES LABELS "montecarlo;slow" TIMEOUT 300
                        FIXTURES_REQUIRED mc-${_case})
 endforeach()
+
+# A non-finite result is never a success (exit 3, one line on stderr): control at a huge eta_bar.
+add_test(NAME cli:non-finite-is-not-success
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.cmake)
+set_tests_properties(cli:non-finite-is-not-success PROPERTIES LABELS cli TIMEOUT 60)
