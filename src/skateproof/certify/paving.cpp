@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "skateproof/certify/engine.hpp"
+#include "skateproof/certify/region.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/toml_check.hpp"
 #include "skateproof/scalar/interval.hpp"
@@ -343,7 +344,7 @@ std::array<double, 4> cell_bounds(const Slice& s, int depth, std::uint32_t ix, s
 
 std::array<double, 4> slice_eps(const Slice& s, double x, double y) { return eps_at(s, x, y); }
 
-MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
+MapCell classify_cell_bnb(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
   MapCell c;
   c.depth = depth;
   c.ix = ix;
@@ -400,6 +401,33 @@ MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t
   return c;
 }
 
+MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
+  MapCell c = classify_cell_bnb(s, depth, ix, iy);
+  c.bnb_decided = c.status != CellStatus::kUndecided;
+  const auto b = cell_bounds(s, depth, ix, iy);
+  const RegionVerdict v = region_verdict(eps_at(s, Interval(b[0], b[1]), Interval(b[2], b[3])));
+  if (v == RegionVerdict::kUndecided) return c;
+  const CellStatus t =
+      v == RegionVerdict::kTransverse ? CellStatus::kTransverse : CellStatus::kNotTransverse;
+  // Both routes are proofs about every ε of the cell, so they cannot disagree unless one of
+  // them is wrong: never publish such a cell.
+  if (c.bnb_decided && c.status != t)
+    throw std::logic_error("map: the branch and bound contradicts " + std::string(kRegionTheorem) +
+                           " on the cell x [" + num(c.x_lo, "%.17g") + ", " +
+                           num(c.x_hi, "%.17g") + "], y [" + num(c.y_lo, "%.17g") + ", " +
+                           num(c.y_hi, "%.17g") + "]");
+  c.status = t;
+  c.by_theorem = true;
+  // The theorem alone gives no margin and no witnesses (those fields stay empty); on the
+  // region the sign of N is that of N(0, 0) = ε1ε2ε3ε4/4 (det_Hg_bar_sign), one sign over
+  // the cell since no εi is 0 on it.
+  if (!c.bnb_decided && t == CellStatus::kTransverse) {
+    const std::array<Interval, 4> e = eps_at(s, Interval(b[0], b[1]), Interval(b[2], b[3]));
+    c.sign = cergt(e[0] * e[1] * e[2] * e[3], 0.0) ? 1 : -1;
+  }
+  return c;
+}
+
 MapResult build_map(const Slice& s) {
   if (!rounding_self_test())
     throw std::runtime_error(
@@ -449,12 +477,14 @@ std::string map_csv(const MapResult& m, const std::vector<std::string>& header) 
   for (const MapCell& c : m.leaves) {
     os << num(c.x_lo, "%.17g") << ',' << num(c.x_hi, "%.17g") << ',' << num(c.y_lo, "%.17g") << ','
        << num(c.y_hi, "%.17g") << ',' << to_string(c.status) << ',' << c.depth << ',';
-    if (c.status == CellStatus::kTransverse)
+    if (c.status == CellStatus::kTransverse && !c.bnb_decided)
+      os << c.sign << ",,";
+    else if (c.status == CellStatus::kTransverse)
       os << c.sign << ',' << num(c.margin, "%.9g") << ',' << num(c.det_lower, "%.9g");
     else
       os << ",,";
     os << ',' << c.boxes << ',';
-    if (c.status == CellStatus::kNotTransverse)
+    if (c.status == CellStatus::kNotTransverse && c.bnb_decided)
       os << num(c.alpha_pos[0], "%.17g") << ',' << num(c.alpha_pos[1], "%.17g") << ','
          << num(c.alpha_neg[0], "%.17g") << ',' << num(c.alpha_neg[1], "%.17g");
     else

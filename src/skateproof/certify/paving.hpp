@@ -1,5 +1,5 @@
 #pragma once
-/// `skateproof map` (issue 8 part 2): a certified paving of a 2-D slice of (ε1..ε4) space into
+/// `skateproof map`: a certified paving of a 2-D slice of (ε1..ε4) space into
 /// transverse, not transverse and undecided cells (format: data/maps/README.md).
 ///
 /// What a cell's status means (each a theorem about every parameter in the cell, not about
@@ -10,6 +10,9 @@
 ///  - not transverse: two points α⁺, α⁻ with N(α⁺; ε) > 0 > N(α⁻; ε) for every ε in the cell,
 ///    proven by interval evaluation of N over the cell (4 × 4 sub-boxes) at each point;
 ///  - undecided: neither, at the maximum depth (the boundary runs through these cells).
+/// Each cell is also decided, where the interval evaluation is decisive over the cell's ε box, by
+/// Theorem transverse_iff_region (proofs/theorems/Region.v; certify/region.hpp); the branch and
+/// bound supplies the margin and the witnesses, and a cell where the two disagree is an error.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -61,6 +64,8 @@ struct MapCell {
   double det_lower = 0;  // transverse: proven |det H̄_g| ≥ det_lower on T² × η̄ × μ × signs × cell
   std::array<double, 2> alpha_pos{}, alpha_neg{};  // not transverse: α⁺, α⁻
   std::uint64_t boxes = 0;                         // 4-D boxes evaluated for this cell
+  bool by_theorem = false;   // the status follows from Theorem transverse_iff_region
+  bool bnb_decided = false;  // the branch and bound decided too (margin or witnesses proven)
 };
 
 /// The enclosures of a cell's x and y extents (outward-rounded hulls of the exact cell).
@@ -70,7 +75,12 @@ std::array<double, 4> cell_bounds(const Slice& s, int depth, std::uint32_t ix, s
 std::array<double, 4> slice_eps(const Slice& s, double x, double y);
 
 /// Classifies one cell (deterministic; no seconds budget). Call rounding_self_test() first.
+/// The status is the theorem's where it decides the cell, else the branch and bound's; throws
+/// std::logic_error if both decide and disagree.
 MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy);
+/// The branch and bound alone (witnesses, then the 4-D minimisation of ±N), for comparing the
+/// two routes; by_theorem and bnb_decided are left false.
+MapCell classify_cell_bnb(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy);
 
 struct MapResult {
   std::vector<MapCell> leaves;         // the paving, sorted by (x_lo, y_lo)
