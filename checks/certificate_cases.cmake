@@ -1,7 +1,8 @@
 # cmake -DEXE=... -DROOT=<repo> -DWORK=<dir> -DEXPECT_SCRIPT=expect_exit.cmake -P certificate_cases.cmake
 # Builds WORK/data/params + WORK/proofs/certificates from the paper's set and checks that
 # (1) an edited parameter file makes its certificate stale: the gate certifies instead (exit 0);
-# (2) a certificate whose claimed L was changed is rejected by the checker: exit 1.
+# (2) a certificate whose claimed L was changed is rejected by the checker: exit 1;
+# (3), (4) below: a certificate is about values (binding forgeries: tests/checker/binding_test.cpp).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/data/params" "${WORK}/proofs/certificates")
 set(_p "${WORK}/data/params/paper-section5.toml")
@@ -12,7 +13,7 @@ file(READ "${ROOT}/proofs/certificates/paper-section5.cert" _cert)
 file(WRITE "${_p}" "${_params}# edited\n")
 file(WRITE "${_c}" "${_cert}")
 execute_process(COMMAND ${CMAKE_COMMAND} -DEXPECT=0 "-DCMD=${EXE}|check|${_p}"
-                        "-DMATCH=ok: certified now.*is stale" -P "${EXPECT_SCRIPT}"
+                        "-DMATCH=ok: .*certified now.*is stale" -P "${EXPECT_SCRIPT}"
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "stale certificate case failed")
@@ -29,4 +30,48 @@ execute_process(COMMAND ${CMAKE_COMMAND} -DEXPECT=1 "-DCMD=${EXE}|check|${_p}"
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "tampered certificate case failed")
+endif()
+
+# (3) The certificate is about values: `verify-certificate --params` compares them bit for bit.
+# A comment-only edit keeps the values (valid, with a note); another ε4 or a [gate] min_margin
+# the certificate does not state is a certificate for other values (exit 1, with the key);
+# an unreadable parameter file is bad input (exit 2, one line).
+string(REPLACE "eps4 = 0.64" "eps4 = 0.03" _eps4 "${_params}")
+function(_verify expect text match)
+  file(WRITE "${WORK}/other.toml" "${text}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -DEXPECT=${expect}
+                          "-DCMD=${EXE}|verify-certificate|${_c}|--params|${WORK}/other.toml"
+                          "-DMATCH=${match}" -P "${EXPECT_SCRIPT}"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "verify-certificate --params case '${match}' failed")
+  endif()
+endfunction()
+file(WRITE "${_c}" "${_cert}")
+_verify(0 "${_params}# edited\n" "valid: 4 cases.*note: stale file hash")
+_verify(1 "${_eps4}" "params: transverse.eps4: the certificate is about 0x1.47ae147ae147bp-1 but")
+_verify(1 "${_params}\n[gate]\nmin_margin = 0.005\n" "params: gate.min_margin")
+_verify(2 "${_params}\n[plant]\n" "other.toml: \\(file\\): TOML syntax error")
+
+# (4) The gate on the ε4 = 0.03 set with the paper's certificate beside it: the hash says
+# stale, so the set is certified and the sign change of det H_g_bar is found (exit 1).
+file(WRITE "${_p}" "${_eps4}")
+execute_process(COMMAND ${CMAKE_COMMAND} -DEXPECT=1 "-DCMD=${EXE}|check|${_p}"
+                        "-DMATCH=FAIL: transversality violated" -P "${EXPECT_SCRIPT}"
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "other-values set case failed")
+endif()
+
+# (5) A verdict is a result, on stdout, whatever it says; stderr stays empty. Bad input is a
+# diagnostic: one line on stderr, nothing on stdout.
+execute_process(COMMAND "${EXE}" check "${_p}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "^[^\n]*: FAIL: [^\n]*\n$" OR NOT err STREQUAL "")
+  message(FATAL_ERROR "check FAIL: exit ${rc}, stdout '${out}', stderr '${err}'")
+endif()
+execute_process(COMMAND "${EXE}" check "${WORK}/absent.toml" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR NOT err MATCHES "^[^\n]*absent.toml: \\(file\\): [^\n]*\n$")
+  message(FATAL_ERROR "check on a missing file: exit ${rc}, stdout '${out}', stderr '${err}'")
 endif()

@@ -11,8 +11,8 @@ target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT
 # Genuine certificates from the branch and bound (~45 s).
 if(TARGET skateproof::certify)
   skateproof_test(checker_mutation_test
-    SOURCES mutation_test.cpp
-    LIBS skateproof::checker skateproof::certify skateproof::model
+    SOURCES mutation_test.cpp binding_test.cpp
+    LIBS skateproof::checker skateproof::certify skateproof::gate skateproof::model
     LABELS slow)
   target_compile_definitions(checker_mutation_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -117,15 +117,17 @@ TEST_CASE("format: not a certificate, unreadable, stale parameters", "[checker]"
   CHECK(verify("").exit_code == 2);
   checker::VerifyOptions o;
   CHECK(checker::verify_certificate_file("/nonexistent/x.cert", o).exit_code == 2);
-  // Staleness: the same values from a file with a different text.
+  // Staleness: the same values from a file with a different text. The certificate is about
+  // the values, so it still holds; the changed hash is only noted.
   const fs::path edited = temp_dir() / "edited.toml";
   {
     std::ofstream out(edited);
     out << test::slurp(kSmall) << "# edited\n";
   }
   auto rep = verify(tiny_text(), edited.string());
-  CHECK(rep.exit_code == 1);
-  CHECK_THAT(rep.reason, Catch::Contains("stale"));
+  CHECK(rep.exit_code == 0);
+  CHECK_THAT(rep.note, Catch::Contains("stale file hash"));
+  CHECK(verify(tiny_text(), kSmall).note.empty());
   rep = verify(tiny_text(), "/nonexistent/params.toml");
   CHECK(rep.exit_code == 2);
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 
 #include "skateproof/checker/coverage.hpp"
 #include "skateproof/checker/det_closed.hpp"
+#include "skateproof/checker/param_values.hpp"
 #include "skateproof/checker/reader.hpp"
 
 namespace skateproof::checker {
@@ -49,37 +51,91 @@ std::optional<std::string> read_file(const std::string& path, std::string& out) 
   return std::nullopt;
 }
 
-// Parameters, hashes and the list of cases they call for.
+// Bit for bit: 0.0 and -0.0 differ (the sign of ε enters (35)-(37)).
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+std::string mu_list(const std::vector<int>& mu) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < mu.size(); ++i) {
+    if (i > 0) s += ' ';
+    s += std::to_string(mu[i]);
+  }
+  s += ']';
+  return s;
+}
+
+// The first value the certificate states differently from the parameter file, or none.
+std::optional<std::string> values_differ(const Certificate& c, const ParamValues& v,
+                                         const std::string& file) {
+  auto real = [&](const char* key, double in_file, double in_cert) -> std::optional<std::string> {
+    if (same(in_file, in_cert)) return std::nullopt;
+    return std::string("params: ") + key + ": the certificate is about " + hex_double(in_cert) +
+           " but " + file + " has " + hex_double(in_file) + " (a certificate for other values)";
+  };
+  const std::pair<const char*, std::pair<double, double>> reals[] = {
+      {"plant.m", {v.m, c.m}}, {"plant.l", {v.l, c.l}}, {"plant.J", {v.J, c.J}},
+      {"plant.Jb", {v.Jb, c.Jb}},
+      {"transverse.eps1", {v.eps[0], c.eps[0]}}, {"transverse.eps2", {v.eps[1], c.eps[1]}},
+      {"transverse.eps3", {v.eps[2], c.eps[2]}}, {"transverse.eps4", {v.eps[3], c.eps[3]}},
+      {"transverse.eps5", {v.eps[4], c.eps[4]}}, {"transverse.eps6", {v.eps[5], c.eps[5]}},
+      {"domain.eta_bar (lo)", {v.eta_lo, c.eta_lo}}, {"domain.eta_bar (hi)", {v.eta_hi, c.eta_hi}},
+      {"gate.min_margin", {v.min_margin, c.min_margin}}};
+  for (const auto& [key, ab] : reals)
+    if (auto e = real(key, ab.first, ab.second)) return e;
+  if (v.mu != c.mu)
+    return "params: transverse.mu: the certificate is about " + mu_list(c.mu) + " but " + file +
+           " has " + mu_list(v.mu) + " (a certificate for other values)";
+  if (v.sign_switch != c.sign_switch)
+    return "params: transverse.sign_switch: the certificate is about " +
+           std::to_string(c.sign_switch) + " but " + file + " has " +
+           std::to_string(v.sign_switch) + " (a certificate for other values)";
+  return std::nullopt;
+}
+
+// Parameters, hashes and the list of cases they call for. `v` holds the values the claim must
+// be about: the parameter file's when one is given (so the cases and the η̄ domain come from
+// the file, not from what the certificate says of itself), else the certificate's own.
 std::optional<std::string> params_failure(const Certificate& c, const VerifyOptions& o,
-                                          int& exit_code) {
+                                          ParamValues& v, VerifyReport& rep) {
   if (c.values_hash_computed != c.params_values_hash)
     return "params: values hash mismatch (recorded " + hash_hex(c.params_values_hash) +
            ", the param lines hash to " + hash_hex(c.values_hash_computed) + ")";
+  v = ParamValues{c.m, c.l, c.J, c.Jb, c.eps, c.mu, c.sign_switch, c.eta_lo, c.eta_hi, c.min_margin};
   if (!o.params_file.empty()) {
-    std::string text;
-    if (auto e = read_file(o.params_file, text)) {
-      exit_code = 2;
-      return *e;
+    try {
+      v = read_param_values(o.params_file);
+    } catch (const ParamsFileError& e) {
+      rep.exit_code = 2;
+      return e.what();
     }
-    const std::uint64_t h = fnv1a64(text);
-    if (h != c.params_file_hash)
-      return "params: stale: " + o.params_file + " hashes to " + hash_hex(h) +
-             " but the certificate was made from a file hashing to " + hash_hex(c.params_file_hash);
+    if (auto e = values_differ(c, v, o.params_file)) return e;
+    // The values decide; the file hash only tells that the text changed since (comments,
+    // spelling of the same doubles).
+    std::string text;
+    if (!read_file(o.params_file, text)) {
+      const std::uint64_t h = fnv1a64(text);
+      if (h != c.params_file_hash)
+        rep.note = "stale file hash: " + o.params_file + " hashes to " + hash_hex(h) +
+                   ", the certificate was made from a file hashing to " +
+                   hash_hex(c.params_file_hash) + "; its values are the same";
+    }
   }
-  if (c.domain_eta_lo != c.eta_lo || c.domain_eta_hi != c.eta_hi)
+  if (c.domain_eta_lo != v.eta_lo || c.domain_eta_hi != v.eta_hi)
     return "domain: eta_bar range differs from param domain.eta_bar";
-  if (!(c.eta_lo <= c.eta_hi)) return "params: domain.eta_bar is reversed";
+  if (!(v.eta_lo <= v.eta_hi)) return "params: domain.eta_bar is reversed";
   for (int i = 0; i < 4; ++i)
-    if (c.eps[i] == 0) return "params: transverse.eps" + std::to_string(i + 1) + " is zero";
-  if (c.mu.empty()) return "params: transverse.mu is empty";
-  for (std::size_t i = 0; i < c.mu.size(); ++i)
+    if (v.eps[static_cast<std::size_t>(i)] == 0)
+      return "params: transverse.eps" + std::to_string(i + 1) + " is zero";
+  if (v.mu.empty()) return "params: transverse.mu is empty";
+  for (std::size_t i = 0; i < v.mu.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (c.mu[i] == c.mu[j]) return "params: transverse.mu has a duplicate value";
-  // The claim is about every (μ, sign) the parameter set asks for, in this order.
+      if (v.mu[i] == v.mu[j]) return "params: transverse.mu has a duplicate value";
+  // The claim is about every (μ, sign) the parameter values ask for, in this order: exactly
+  // those, so a certificate with a case left out cannot pass for the whole set.
   std::vector<std::pair<int, int>> want;
-  for (int m : c.mu) {
+  for (int m : v.mu) {
     want.emplace_back(m, 1);
-    if (c.sign_switch) want.emplace_back(m, -1);
+    if (v.sign_switch) want.emplace_back(m, -1);
   }
   if (c.cases.size() != want.size())
     return "cases: the parameters call for " + std::to_string(want.size()) +
@@ -153,25 +209,26 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
   rep.cases = c.cases.size();
   for (const auto& r : c.cases) rep.boxes += r.cells.size();
   rep.exit_code = 1;
-  int params_exit = 1;
-  if (auto e = params_failure(c, o, params_exit)) {
-    rep.exit_code = params_exit;
+  ParamValues values;  // what the claim must be about (params_failure)
+  if (auto e = params_failure(c, o, values, rep)) {
     rep.reason = *e;
     return rep;
   }
+  rep.min_margin = values.min_margin;
   if (auto e = structure_failure(c)) {
     rep.reason = *e;
     return rep;
   }
 
   // Every box's bound, from the checker's own transcription of the closed form of det H̄_g
-  // (Coq det_Hg_bar_Nd, Nd_Nc) in Arb (check (b) of issue 4; det_closed.hpp).
+  // (Coq det_Hg_bar_Nd, Nd_Nc) in Arb (det_closed.hpp).
   std::vector<std::unique_ptr<DetClosed>> dets;
   std::vector<std::pair<std::size_t, std::size_t>> work;  // (case, box) in file order
   for (std::size_t i = 0; i < c.cases.size(); ++i) {
     const CaseRecord& r = c.cases[i];
     dets.push_back(std::make_unique<DetClosed>(
-        CaseParams{c.eps[0], c.eps[1], c.eps[2], c.eps[3], r.mu, r.eps_sign, c.eta_lo, c.eta_hi}));
+        CaseParams{values.eps[0], values.eps[1], values.eps[2], values.eps[3], r.mu, r.eps_sign,
+                   values.eta_lo, values.eta_hi}));
     for (std::size_t b = 0; b < r.cells.size(); ++b) work.emplace_back(i, b);
   }
   std::atomic<std::size_t> first_fail{work.size()};

@@ -6,7 +6,10 @@
 namespace skateproof::checker {
 
 struct VerifyOptions {
-  std::string params_file;           // optional: also require this file's FNV-1a 64 (staleness)
+  // Optional: the parameter file the certificate must be about. Its values (read by the
+  // checker itself) must equal the certificate's bit for bit, and give the cases and the η̄
+  // domain the boxes must cover; its FNV-1a 64 is only a staleness note.
+  std::string params_file;
   int max_depth = 40;                // bisections in α allowed inside one box
   std::size_t max_evaluations = 4096;  // face evaluations (α box, η̄ end) per certificate box
   unsigned threads = 0;              // 0: oneTBB default; 1: serial
@@ -18,6 +21,8 @@ struct VerifyReport {
   std::size_t cases = 0, boxes = 0, evaluations = 0, bisected_boxes = 0;
   double L = 0;           // the certified min |det H̄_g| over all cases (when valid)
   std::size_t bytes = 0;
+  double min_margin = 0;  // [gate] min_margin of the parameter file (else the certificate's)
+  std::string note;       // the file hash differs while the values agree (stale hint), else empty
 };
 
 /// Checks a certificate given as text, in the order: syntax, parameter hashes, cases,

@@ -29,7 +29,9 @@ void register_check(CLI::App& app) {
     std::vector<skateproof::gate::Outcome> outs;
     for (const auto& f : o->files) {
       outs.push_back(skateproof::gate::check_one(f, o->cert_dir, o->certify_only));
-      (outs.back().code == 0 ? std::cout : std::cerr) << outs.back().message << "\n";
+      // A verdict (ok, FAIL, UNDECIDED) is the result: stdout. Bad input is a diagnostic:
+      // stderr, one line.
+      (outs.back().code == 2 ? std::cerr : std::cout) << outs.back().message << "\n";
     }
     if (!o->junit.empty()) {
       std::vector<skateproof::io::JUnitCase> cases;

@@ -8,6 +8,7 @@
 
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/io/decimal.hpp"
 
 void register_verify_certificate(CLI::App& app) {
   struct Opts {
@@ -20,8 +21,9 @@ void register_verify_certificate(CLI::App& app) {
       "Check a proof certificate independently of the certifier (proofs/FORMAT.md)");
   sub->add_option("FILE", o->file, "the certificate")->required();
   sub->add_option("--params", o->params,
-                  "also require that this parameter file is the one the certificate was made "
-                  "from (its FNV-1a 64 hash; detects a stale certificate)");
+                  "also require that the certificate is about this parameter file's values, bit "
+                  "for bit, and covers exactly its cases and eta_bar domain (a differing file "
+                  "hash alone is only noted)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)");
   skateproof::cli::on_run(sub, [o]() -> int {
     skateproof::checker::VerifyOptions opt;
@@ -34,8 +36,10 @@ void register_verify_certificate(CLI::App& app) {
       std::cerr << o->file << ": " << rep.reason << "\n";
       return rep.exit_code;
     }
+    if (!rep.note.empty()) std::cerr << o->file << ": note: " << rep.note << "\n";
+    // L exact (hex) and as a decimal rounded down: a lower bound shown must stay one.
     char l[64];
-    std::snprintf(l, sizeof l, "%a (%.9g)", rep.L, rep.L);
+    std::snprintf(l, sizeof l, "%a (%s)", rep.L, skateproof::io::lower(rep.L, 9).c_str());
     std::cout << o->file << ": valid: " << rep.cases << " cases, " << rep.boxes
               << " boxes, |det H_g_bar| >= " << l << " on the whole domain; " << rep.evaluations
               << " evaluations of an alpha box at an eta_bar end (" << rep.bisected_boxes

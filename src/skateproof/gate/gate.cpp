@@ -101,7 +101,8 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
       return done(1, file + ": FAIL: certified margin |det H_g_bar| >= " + lo(rep.L) +
                          " is below min_margin " + g(p.min_margin) + " (certificate " + cert + ")");
     return done(0, file + ": ok: certificate " + cert + " verified, " +
-                       std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) + margin);
+                       std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) + margin +
+                       (rep.note.empty() ? std::string() : "; " + rep.note));
   }
 
   certify::CertifyOptions co;
@@ -125,8 +126,10 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
                          " is below min_margin " + g(p.min_margin) + " (smallest |det| found " +
                          up(c.U) + " at " + point(c.U_point) + ")");
   }
-  if (!r.det_Hxi_contains_half_eps5_eps6 || r.det_Hxi_lower <= 0)
-    return done(1, file + ": FAIL: det H_xi is not proven equal to eps5 eps6 / 2 > 0");
+  // Hypothesis 2 of Proposition 4.1 asks det H_xi != 0, of either sign (det H_xi = eps5 eps6 / 2,
+  // negative when eps5 eps6 < 0): the same test as certify's verdict.
+  if (!r.det_Hxi_contains_half_eps5_eps6 || !(r.det_Hxi_lower > 0 || r.det_Hxi_upper < 0))
+    return done(1, file + ": FAIL: det H_xi is not proven equal to eps5 eps6 / 2 != 0");
   return done(0, file + ": ok: certified now (" + std::to_string(r.cases.size()) +
                      " cases), |det H_g_bar| >= " + lo(L) + margin + note);
 }
