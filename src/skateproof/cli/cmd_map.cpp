@@ -1,6 +1,6 @@
 // `skateproof map SLICE.toml [--out PREFIX] [--threads N] [--no-plot]`: a certified paving of a
-// 2-D slice of parameter space into transverse / not transverse / undecided cells (issue 8
-// part 2; src/skateproof/certify/paving.hpp, format data/maps/README.md), written as PREFIX.csv, PREFIX.png and
+// 2-D slice of parameter space into transverse / not transverse / undecided cells
+// (src/skateproof/certify/paving.hpp, format data/maps/README.md), written as PREFIX.csv, PREFIX.png and
 // PREFIX.svg (gnuplot) with the boundary of condition (38) overlaid.
 // Every output is written to a temporary file and renamed only when all of them exist, so a
 // failure leaves nothing half-done. Exit 0 when written, 2 bad input or gnuplot missing.
@@ -15,6 +15,7 @@
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/certify/paving.hpp"
+#include "skateproof/certify/region.hpp"
 #include "skateproof/certify/table.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
@@ -70,6 +71,17 @@ void register_map(CLI::App& app) {
         std::to_string(n[1]) + " not_transverse, " + std::to_string(n[2]) + " undecided (depth " +
         std::to_string(s.initial_depth) + ".." + std::to_string(s.max_depth) + ", max_boxes " +
         std::to_string(s.max_boxes) + " per cell)";
+    std::size_t both = 0, theorem_only = 0, bnb_only = 0;
+    for (const auto& c : m.leaves) {
+      both += c.by_theorem && c.bnb_decided;
+      theorem_only += c.by_theorem && !c.bnb_decided;
+      bnb_only += !c.by_theorem && c.bnb_decided;
+    }
+    const std::string route =
+        "route of the decided statuses: " + std::to_string(both) + " by " +
+        certify::kRegionTheorem + " over the cell and by the branch and bound, " +
+        std::to_string(theorem_only) + " by the theorem alone (margin and witness fields empty), " +
+        std::to_string(bnb_only) + " by the branch and bound alone";
     const std::vector<std::string> header{
         "Certified transversality map of " + s.x.name + " x " + s.y.name + " (slice " + o->slice +
             ")",
@@ -78,7 +90,8 @@ void register_map(CLI::App& app) {
         "has one sign on T^2 (so det != 0 for every eta_bar, mu, sign); not_transverse = "
         "N(a_pos) > 0 > N(a_neg) for every parameter",
         "margin_N: proven min |N| on the cell; det_lower: proven min |det H_g_bar| over T^2 x "
-        "eta_bar x mu x signs x cell"};
+        "eta_bar x mu x signs x cell",
+        route};
     const std::string csv = prefix + ".csv", png = prefix + ".png", svg = prefix + ".svg";
     io::write_file_atomic(csv + ".part", certify::map_csv(m, header));  // renamed below
     if (!o->no_plot) {

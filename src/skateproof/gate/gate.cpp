@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "skateproof/certify/certify.hpp"
+#include "skateproof/certify/region.hpp"
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
@@ -83,6 +84,15 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
   }
   const std::string margin =
       p.min_margin > 0 ? " (min_margin " + g(p.min_margin) + ")" : std::string();
+  // Transversality for every η̄, μ and sign of (ε1, ε3) by the exact region when its interval
+  // evaluation is decisive; the margin L still comes from the certificate or the branch and
+  // bound, and a not-transverse set still gets the branch and bound's witness when it finds one.
+  const certify::RegionVerdict region = certify::region_verdict(
+      p.transverse.eps1, p.transverse.eps2, p.transverse.eps3, p.transverse.eps4);
+  const bool thm_yes = region == certify::RegionVerdict::kTransverse;
+  const bool thm_no = region == certify::RegionVerdict::kNotTransverse;
+  const std::string by_theorem =
+      thm_yes ? std::string("transverse by ") + certify::kRegionTheorem + ", " : std::string();
 
   // A current committed certificate: verify it independently.
   const std::string cert = certify_only ? std::string() : certificate_for(file, cert_dir);
@@ -91,7 +101,7 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
   const bool current = have_cert && read_text(file, params_text) &&
                        recorded_file_hash(cert_text) == io::fnv1a64(params_text);
   if (have_cert && !current) note = "; certificate " + cert + " is stale (made from another file)";
-  if (current) {
+  if (current && !thm_no) {
     checker::VerifyOptions vo;
     vo.params_file = file;
     const auto rep = checker::verify_certificate_text(cert_text, vo);
@@ -100,7 +110,7 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     if (rep.L < p.min_margin)
       return done(1, file + ": FAIL: certified margin |det H_g_bar| >= " + lo(rep.L) +
                          " is below min_margin " + g(p.min_margin) + " (certificate " + cert + ")");
-    return done(0, file + ": ok: certificate " + cert + " verified, " +
+    return done(0, file + ": ok: " + by_theorem + "certificate " + cert + " verified, " +
                        std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) + margin +
                        (rep.note.empty() ? std::string() : "; " + rep.note));
   }
@@ -114,11 +124,19 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     const std::string cs = "case mu=" + std::to_string(c.mu) + " (eps1, eps3) = (" +
                            g(c.eps_sign * t.eps1) + ", " + g(c.eps_sign * t.eps3) + ")";
     if (c.verdict == certify::Verdict::kViolated && c.witness)
-      return done(1, file + ": FAIL: transversality violated (19), " + cs +
+      return done(1, file + ": FAIL: transversality violated (19), " +
+                         (thm_no ? std::string("not transverse by ") + certify::kRegionTheorem +
+                                       ", "
+                                 : std::string()) +
+                         cs +
                          ": det H_g_bar > 0 at " + point(c.witness->positive) + ", < 0 at " +
                          point(c.witness->negative));
+    if (thm_no)
+      return done(1, file + ": FAIL: not transverse by " + certify::kRegionTheorem +
+                         " ((eps3/eps1, eps4/(eps1 eps2)) outside the region; " + cs +
+                         ": no witness found by the branch and bound)");
     if (c.verdict == certify::Verdict::kUndecided)
-      return done(3, file + ": UNDECIDED: " + cs + " not decided within the budget (" +
+      return done(3, file + ": UNDECIDED: " + by_theorem + cs + " not decided within the budget (" +
                          std::to_string(c.remaining_boxes) + " boxes unresolved)");
     if (c.L < L) L = c.L;
     if (c.L < p.min_margin)
@@ -130,7 +148,7 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
   // negative when eps5 eps6 < 0): the same test as certify's verdict.
   if (!r.det_Hxi_contains_half_eps5_eps6 || !(r.det_Hxi_lower > 0 || r.det_Hxi_upper < 0))
     return done(1, file + ": FAIL: det H_xi is not proven equal to eps5 eps6 / 2 != 0");
-  return done(0, file + ": ok: certified now (" + std::to_string(r.cases.size()) +
+  return done(0, file + ": ok: " + by_theorem + "certified now (" + std::to_string(r.cases.size()) +
                      " cases), |det H_g_bar| >= " + lo(L) + margin + note);
 }
 
