@@ -1,4 +1,4 @@
-# Certificates (issue 4): every committed proofs/certificates/<set>.cert is re-verified by the
+# Certificates: every committed proofs/certificates/<set>.cert is re-verified by the
 # independent checker against data/params/<set>.toml; the test fails when the certificate is
 # invalid or stale (the parameter file changed since it was written).
 file(GLOB _certs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/certificates/*.cert)
@@ -16,7 +16,17 @@ endif()
 # does its own find_program, so it comes before the early return() below.
 add_subdirectory(theorems)
 
-# Kernel-checked proofs (issue 5): for every committed development proofs/coq/<set>/ of a
+# The ledger of the paper's claims (proofs/CLAIMS.md): every row's command still shows what the
+# row says. It runs other tests of this build through ctest, so it needs them built.
+if(TARGET skateproof)
+  add_test(NAME claims
+           COMMAND ${CMAKE_COMMAND} -DLEDGER=${CMAKE_CURRENT_SOURCE_DIR}/CLAIMS.md
+                   -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/claims.cmake)
+  set_tests_properties(claims PROPERTIES LABELS claims TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+
+# Kernel-checked proofs: for every committed development proofs/coq/<set>/ of a
 # shipped parameter set data/params/<set>.toml, two tests (label coq):
 #   coq_fresh_<set>: `skateproof export-coq` regenerated from the parameter file equals the
 #                    committed files (fails when the parameter file or the generator changed);
