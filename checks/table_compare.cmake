@@ -1,6 +1,6 @@
 # cmake -DEXE=<skateproof> -DGRID=<grid.toml> -DOUT=<dir> -DTHREADS=<n> -DEXPECTED=<committed.csv> -P table_compare.cmake
 # Regenerates the table of GRID into OUT and compares its CSV with the committed one,
-# ignoring the '#' header lines and the last column (seconds, the only timing-dependent one).
+# byte for byte, ignoring only the '#' header lines (they name the output directory).
 file(MAKE_DIRECTORY "${OUT}")
 get_filename_component(_stem "${GRID}" NAME_WE)
 file(REMOVE "${OUT}/${_stem}.csv" "${OUT}/${_stem}.md")
@@ -15,7 +15,6 @@ function(strip_csv path outvar)
     if(l MATCHES "^#")
       continue()
     endif()
-    string(REGEX REPLACE ",[^,]*$" "" l "${l}")
     string(APPEND _res "${l}\n")
   endforeach()
   set(${outvar} "${_res}" PARENT_SCOPE)
@@ -28,4 +27,4 @@ endif()
 if(NOT EXISTS "${OUT}/${_stem}.md")
   message(FATAL_ERROR "no Markdown table written")
 endif()
-message("table matches ${EXPECTED} (seconds column ignored)")
+message("table matches ${EXPECTED}")

@@ -1,4 +1,4 @@
-// Grid expansion and table formatting (issue 8): src/skateproof/model/grid.hpp, src/skateproof/certify/table.hpp.
+// Grid expansion and table formatting: src/skateproof/model/grid.hpp, src/skateproof/certify/table.hpp.
 #include <catch2/catch.hpp>
 #include <sstream>
 
@@ -70,7 +70,7 @@ TEST_CASE("grid: bad input is one line FILE: KEY: problem", "[io][grid]") {
                  std::string(kRest))) == "g.toml: grid: more than 1000000 sets");
 }
 
-TEST_CASE("table: CSV columns, empty cells for what is not proven, seconds last", "[io][table]") {
+TEST_CASE("table: CSV columns, empty cells for what is not proven, no wall time", "[io][table]") {
   certify::TableRow a;
   a.params.transverse = {0.15, 2, 0.8, 0.64, 0.6, 0.6, {1}, true};
   a.params.domain = {-1, 1};
@@ -90,11 +90,11 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, seconds last"
   CHECK(os.str() ==
         "# hello\n"
         "eps1,eps2,eps3,eps4,eps5,eps6,mu,sign_switch,eta_lo,eta_hi,condition_38,verdict,L,U,"
-        "max_abs_det,boxes,seconds\n"
-        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,yes,certified,0.00325,0.0032912,,1234,0.0500\n"
-        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,no,violated,,0,,1234,0.0500\n");
+        "max_abs_det,boxes\n"
+        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,yes,certified,0.00325,0.0032912,,1234\n"
+        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,no,violated,,0,,1234\n");
   std::ostringstream md;
   certify::write_markdown(md, {a}, {"hello"});
   CHECK(md.str().find("| 0.15 | 2 | 0.8 | 0.64 | 0.6 | 0.6 | 1 | yes | -1 | 1 | yes | certified | "
-                      "0.00325 | 0.0032912 |  | 1234 | 0.0500 |") != std::string::npos);
+                      "0.00325 | 0.0032912 |  | 1234 |") != std::string::npos);
 }

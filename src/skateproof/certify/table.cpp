@@ -36,13 +36,12 @@ std::vector<std::string> cells(const TableRow& r, bool md) {
           opt(r.L, f),
           opt(r.U, f),
           opt(r.max_abs_upper, f),
-          std::to_string(r.boxes),
-          num(r.seconds, "%.4f")};
+          std::to_string(r.boxes)};
 }
 
 const std::vector<std::string> kColumns{
     "eps1", "eps2",         "eps3",    "eps4", "eps5", "eps6",        "mu",    "sign_switch", "eta_lo",
-    "eta_hi", "condition_38", "verdict", "L",    "U",    "max_abs_det", "boxes", "seconds"};
+    "eta_hi", "condition_38", "verdict", "L",    "U",    "max_abs_det", "boxes"};
 
 }  // namespace
 

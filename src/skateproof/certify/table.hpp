@@ -1,5 +1,5 @@
 #pragma once
-/// Rows of `skateproof table` (issue 8) and their CSV / Markdown forms.
+/// Rows of `skateproof table` and their CSV / Markdown forms.
 #include <optional>
 #include <ostream>
 #include <string>
@@ -30,7 +30,7 @@ std::vector<TableRow> build_table(const std::vector<Params>& sets, const Certify
 
 /// CSV: one `# ` line per header line, the column names, then one line per row.
 /// Columns: eps1..eps6, mu, sign_switch, eta_lo, eta_hi, condition_38, verdict, L, U,
-/// max_abs_det, boxes, seconds (seconds last, so comparisons can drop it). Numbers %.9g.
+/// max_abs_det, boxes: no wall time, so the committed tables are reproducible byte for byte. Numbers %.9g.
 void write_csv(std::ostream& os, const std::vector<TableRow>& rows,
                const std::vector<std::string>& header);
 
