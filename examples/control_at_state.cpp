@@ -52,12 +52,12 @@ int main(int argc, char** argv) {
     const int piece = sc.reference.piece_index(t);
     const Vec3<double> u_r = sc.reference.u_r_piece(piece, t);
     const Mode mode = mode_for(sc.control, u_r(0));
-    const ControlEval e = evaluate_controller(sc.control, mode, u_r,
-                                              sc.reference.u_r_dot_piece(piece, t), s);
+    const ControlEval e =
+        evaluate_controller(sc.control, mode, u_r, sc.reference.u_r_dot_piece(piece, t), s);
 
     std::cout << "scenario: " << sc.source << ", t = " << nearest(t, 9) << "\n"
-              << "state: x = " << vec(s.head<7>()) << ", alpha = "
-              << vec(s.segment<2>(idx::a1)) << ", beta = " << nearest(s(idx::beta), 9) << "\n"
+              << "state: x = " << vec(s.head<7>()) << ", alpha = " << vec(s.segment<2>(idx::a1))
+              << ", beta = " << nearest(s(idx::beta), 9) << "\n"
               << "mode: eps1 = " << nearest(mode.eps1, 9) << ", eps3 = " << nearest(mode.eps3, 9)
               << ", mu = " << nearest(mode.mu, 9) << "\n"
               << "u_r = " << vec(u_r) << "\n"

@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
     std::cout << (rep.exit_code == 1 ? "invalid: " : "unreadable: ") << rep.reason << "\n";
     return rep.exit_code;
   }
-  std::cout << "valid: " << rep.cases << " cases, " << rep.boxes << " boxes, "
-            << rep.bisected_boxes << " bisected\n"
+  std::cout << "valid: " << rep.cases << " cases, " << rep.boxes << " boxes, " << rep.bisected_boxes
+            << " bisected\n"
             << "margin: |det H_g_bar| >= " << io::lower(rep.L) << " on the whole domain\n";
   return 0;
 }

@@ -8,6 +8,8 @@ werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
 
 bash scripts/setup.sh build -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
+# The code follows .clang-format (whitespace only: include order is left as written).
+git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
 (cd build && ctest -j"$jobs" --output-on-failure)
 
 # Sanitizer pass: everything but the Coq kernel checks (no C++ runs there), the re-verification

@@ -42,10 +42,11 @@ int main(int argc, char** argv) {
         steps += x.steps;
         budget += x.status != RunStatus::kOk;
       }
-      std::printf("%s: %ld runs of %.1f s on %d thread(s): %.2f s wall, %.2f runs/s, "
-                  "%.0f steps/run, %ld not ok\n",
-                  argv[1], long(r.records.size()), c.t_end, th, s, rate[th],
-                  double(steps) / double(r.records.size()), budget);
+      std::printf(
+          "%s: %ld runs of %.1f s on %d thread(s): %.2f s wall, %.2f runs/s, "
+          "%.0f steps/run, %ld not ok\n",
+          argv[1], long(r.records.size()), c.t_end, th, s, rate[th],
+          double(steps) / double(r.records.size()), budget);
     }
     std::printf("scaling 1 -> 2 threads: %.2fx; projected 1000 runs on 2 threads: %.0f s\n",
                 rate[2] / rate[1], 1000 / rate[2]);
@@ -60,11 +61,13 @@ int main(int argc, char** argv) {
       const auto a = run_one(c, i), b = run_one(tight, i);
       if (!a || !b || a->status != RunStatus::kOk || b->status != RunStatus::kOk) continue;
       for (int q = 0; q < kQuantities; ++q)
-        dmax[q] = std::max(dmax[q], std::fabs(a->observed[std::size_t(q)] - b->observed[std::size_t(q)]));
+        dmax[q] =
+            std::max(dmax[q], std::fabs(a->observed[std::size_t(q)] - b->observed[std::size_t(q)]));
     }
-    std::printf("largest change of the tail maxima under 100x tighter tolerances (%ld runs): "
-                "x4~ %.2g, x5~ %.2g, z_g %.2g, g~ %.2g\n",
-                k, dmax[0], dmax[1], dmax[2], dmax[3]);
+    std::printf(
+        "largest change of the tail maxima under 100x tighter tolerances (%ld runs): "
+        "x4~ %.2g, x5~ %.2g, z_g %.2g, g~ %.2g\n",
+        k, dmax[0], dmax[1], dmax[2], dmax[3]);
     std::filesystem::remove_all(dir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -12,7 +12,8 @@ using namespace skateproof::certify;
 
 int main(int argc, char** argv) {
   const std::string file = argc > 1 && argv[1][0] ? std::string(argv[1])
-                                                  : SKATEPROOF_SOURCE_DIR "/data/params/paper-section5.toml";
+                                                  : SKATEPROOF_SOURCE_DIR
+                               "/data/params/paper-section5.toml";
   const std::uint64_t budget = argc > 2 ? std::stoull(argv[2]) : 200000;
   const Params p = load_params(file);
   const std::pair<const char*, Form> forms[] = {{"natural", Form::kNatural},

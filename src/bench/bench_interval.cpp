@@ -73,11 +73,14 @@ int main() {
   report("add  (std, fesetround)", time_ns([&](int i) { return (da[i] + db[i]).lower(); }, reps));
   report("mul  (opp, fesetround)", time_ns([&](int i) { return (ca[i] * cb[i]).lower(); }, reps));
   report("mul  (std, fesetround)", time_ns([&](int i) { return (da[i] * db[i]).lower(); }, reps));
-  report("add  (opp, MXCSR) [Interval]", time_ns([&](int i) { return (ia[i] + ib[i]).lower(); }, reps));
+  report("add  (opp, MXCSR) [Interval]",
+         time_ns([&](int i) { return (ia[i] + ib[i]).lower(); }, reps));
   report("add  (std, MXCSR)", time_ns([&](int i) { return (sa[i] + sb[i]).lower(); }, reps));
-  report("mul  (opp, MXCSR) [Interval]", time_ns([&](int i) { return (ia[i] * ib[i]).lower(); }, reps));
+  report("mul  (opp, MXCSR) [Interval]",
+         time_ns([&](int i) { return (ia[i] * ib[i]).lower(); }, reps));
   report("mul  (std, MXCSR)", time_ns([&](int i) { return (sa[i] * sb[i]).lower(); }, reps));
-  report("div  (opp, MXCSR) [Interval]", time_ns([&](int i) { return (ia[i] / ib[i]).lower(); }, reps));
+  report("div  (opp, MXCSR) [Interval]",
+         time_ns([&](int i) { return (ia[i] / ib[i]).lower(); }, reps));
   report("div  (std, MXCSR)", time_ns([&](int i) { return (sa[i] / sb[i]).lower(); }, reps));
   report("sqrt (opp)", time_ns([&](int i) { return sqrt(ib[i]).lower(); }, reps));
   report("sqrt (std)", time_ns([&](int i) { return boost::numeric::sqrt(sb[i]).lower(); }, reps));
@@ -85,12 +88,27 @@ int main() {
   report("pow_three_halves", time_ns([&](int i) { return pow_three_halves(ib[i]).lower(); }, reps));
 
   using namespace skateproof::interval_detail;
-  report("sin point, fast path",
-         time_ns([&](int i) { Interval v; sin_point_fast(a[i], &v); return v.lower(); }, reps));
-  report("cos point, fast path",
-         time_ns([&](int i) { Interval v; cos_point_fast(a[i], &v); return v.lower(); }, reps));
-  report("atan point, fast path",
-         time_ns([&](int i) { Interval v; atan_point_fast(a[i], &v); return v.lower(); }, reps));
+  report("sin point, fast path", time_ns(
+                                     [&](int i) {
+                                       Interval v;
+                                       sin_point_fast(a[i], &v);
+                                       return v.lower();
+                                     },
+                                     reps));
+  report("cos point, fast path", time_ns(
+                                     [&](int i) {
+                                       Interval v;
+                                       cos_point_fast(a[i], &v);
+                                       return v.lower();
+                                     },
+                                     reps));
+  report("atan point, fast path", time_ns(
+                                      [&](int i) {
+                                        Interval v;
+                                        atan_point_fast(a[i], &v);
+                                        return v.lower();
+                                      },
+                                      reps));
   report("sin point, MPFR", time_ns([&](int i) { return sin_point_mpfr(a[i]).lower(); }, slow));
   report("cos point, MPFR", time_ns([&](int i) { return cos_point_mpfr(a[i]).lower(); }, slow));
   report("atan point, MPFR", time_ns([&](int i) { return atan_point_mpfr(a[i]).lower(); }, slow));
@@ -101,9 +119,11 @@ int main() {
   report("sin  of point x", time_ns([&](int i) { return sin(Interval(a[i])).lower(); }, reps));
   report("sin  of point 1e300+i (MPFR path)",
          time_ns([&](int i) { return sin(Interval(1e300 + 1e285 * i)).lower(); }, slow));
-  report("sin  of [x, x+1e-9], x ~ 2^30 (MPFR path)", time_ns([&](int i) {
-           return sin(Interval(0x1p30 + a[i], 0x1p30 + a[i] + 1e-6)).lower(); }, slow / 10));
+  report("sin  of [x, x+1e-9], x ~ 2^30 (MPFR path)",
+         time_ns([&](int i) { return sin(Interval(0x1p30 + a[i], 0x1p30 + a[i] + 1e-6)).lower(); },
+                 slow / 10));
   report("tanh of [x, x+1e-9] (MPFR)", time_ns([&](int i) { return tanh(ia[i]).lower(); }, slow));
-  report("rounding_self_test", time_ns([&](int) { return skateproof::rounding_self_test() ? 1.0 : 0.0; }, 2000));
+  report("rounding_self_test",
+         time_ns([&](int) { return skateproof::rounding_self_test() ? 1.0 : 0.0; }, 2000));
   return 0;
 }

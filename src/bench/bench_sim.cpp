@@ -34,10 +34,11 @@ int main(int argc, char** argv) {
       const double dpos = std::hypot(r.final_s(idx::x1) - t.final_s(idx::x1),
                                      r.final_s(idx::x2) - t.final_s(idx::x2));
       const double dth = std::fabs(r.final_s(idx::x3) - t.final_s(idx::x3));
-      std::printf("%s: %.3f s wall, %.3f s CPU (best of 3), %ld steps, %ld rhs, sat on/off %d/%d; "
-                  "final pose change at 100x tighter tol: %.3g m, %.3g rad (%.3f s)\n",
-                  f.c_str(), best, best_cpu, r.stats.steps, r.stats.rhs_evals, r.stats.sat_on,
-                  r.stats.sat_off, dpos, dth, t.stats.seconds);
+      std::printf(
+          "%s: %.3f s wall, %.3f s CPU (best of 3), %ld steps, %ld rhs, sat on/off %d/%d; "
+          "final pose change at 100x tighter tol: %.3g m, %.3g rad (%.3f s)\n",
+          f.c_str(), best, best_cpu, r.stats.steps, r.stats.rhs_evals, r.stats.sat_on,
+          r.stats.sat_off, dpos, dth, t.stats.seconds);
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

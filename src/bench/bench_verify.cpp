@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
   std::printf(
       "bench_verify %s: exit %d, %zu bytes, %zu cases, %zu boxes, %zu evaluations, %zu boxes "
       "bisected, L = %a; threads %u; median %.4f s, min %.4f s over %d runs\n",
-      argv[1], rep.exit_code, rep.bytes, rep.cases, rep.boxes, rep.evaluations,
-      rep.bisected_boxes, rep.L, opt.threads, secs[secs.size() / 2], secs.front(), repeats);
+      argv[1], rep.exit_code, rep.bytes, rep.cases, rep.boxes, rep.evaluations, rep.bisected_boxes,
+      rep.L, opt.threads, secs[secs.size() / 2], secs.front(), repeats);
   if (rep.exit_code != 0) std::printf("reason: %s\n", rep.reason.c_str());
   return rep.exit_code;
 }

@@ -67,7 +67,8 @@ TEST_CASE("X5 = sup |(e5 e6/4) sin 2b + X e6 cos b| over beta and |x| <= X", "[a
   double m = 0;
   for (int i = 0; i <= 200000; ++i) {
     const double b = 2 * M_PI * i / 200000;
-    for (double x : {-X, X}) m = std::max(m, std::fabs(e5 * e6 / 4 * std::sin(2 * b) + x * e6 * std::cos(b)));
+    for (double x : {-X, X})
+      m = std::max(m, std::fabs(e5 * e6 / 4 * std::sin(2 * b) + x * e6 * std::cos(b)));
   }
   const appendix::Supremum s = appendix::x5_limsup(e5, e6, X, 20000);
   CHECK(s.upper >= m);
@@ -87,7 +88,8 @@ TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima",
   appendix::SupOptions o;
   o.eta_max = 0.3;  // a short range keeps the test fast; 0.89 is the campaigns'
   o.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
-  o.k = appendix::ClassConstants{Interval(1.6126), Interval(1.0772), Interval(0.655), Interval(1.0)};
+  o.k =
+      appendix::ClassConstants{Interval(1.6126), Interval(1.0772), Interval(0.655), Interval(1.0)};
   using appendix::Quantity;
   const appendix::Supremum kappa = appendix::supremum(Quantity::kKappa24, p, cases, o);
   const appendix::Supremum inv = appendix::supremum(Quantity::kInvHg, p, cases, o);
@@ -109,8 +111,8 @@ TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima",
   }
   CHECK(kappa.upper >= km);
   CHECK(kappa.attained <= kappa.upper);
-  CHECK(kappa.upper <= kappa.attained * 1.01);  // within the 0.2 % tolerance, with margin
-  CHECK(kappa.attained >= km * 0.99);           // the grid is coarse; the search is not
+  CHECK(kappa.upper <= kappa.attained * 1.01);       // within the 0.2 % tolerance, with margin
+  CHECK(kappa.attained >= km * 0.99);                // the grid is coarse; the search is not
   CHECK(kappa.upper == Approx(3.12).epsilon(0.01));  // sampled in proofs/appendix-bounds.md §4
   CHECK(inv.upper >= im);
   CHECK(inv.attained <= inv.upper);
@@ -169,11 +171,13 @@ TEST_CASE("bounds: regime verdicts, Sec. V outside, eps5 = 0.04 proven", "[appen
       CHECK(r.limsup_g >= r.limsup_z_g + r.f_g.upper);
       CHECK(r.relaxation_rate_lower == Approx(1 - 0.04 * r.kappa.upper).epsilon(1e-9));
       const nlohmann::json j = to_json(r, in);
-      for (const char* key : {"regime", "kappa", "eps5_bar_lower", "limsup", "relaxation_rate_lower"})
+      for (const char* key :
+           {"regime", "kappa", "eps5_bar_lower", "limsup", "relaxation_rate_lower"})
         CHECK(j.contains(key));
       CHECK(j["kappa"].contains("upper"));
       CHECK(j["kappa"].contains("attained"));
-      for (const char* key : {"x4_tilde", "x5_tilde", "z_g", "g_tilde"}) CHECK(j["limsup"][key].is_number());
+      for (const char* key : {"x4_tilde", "x5_tilde", "z_g", "g_tilde"})
+        CHECK(j["limsup"][key].is_number());
     }
   }
 }
@@ -198,11 +202,13 @@ TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[appendix]")
   CHECK(message("unknown", ok + "foo = 1\n") == p + "unknown.toml: control.foo: unknown key");
   CHECK(message("neg", "[reference_class]\nu_r_max = -1.0\n") ==
         p + "neg.toml: reference_class.u_r_max: must be non-negative");
-  CHECK(message("step", "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
-                        "[control]\nstep1 = 23\nK_g = [1.0, 1.0, 1.0]\n") ==
+  CHECK(message("step",
+                "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
+                "[control]\nstep1 = 23\nK_g = [1.0, 1.0, 1.0]\n") ==
         p + "step.toml: control.step1: expected 22 or 24");
-  CHECK(message("noepsg", "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
-                          "[control]\nstep1 = 24\nK_g = [1.0, 1.0, 1.0]\nW_g = [1.0, 1.0, 1.0]\n") ==
+  CHECK(message("noepsg",
+                "[reference_class]\nu_r_max = 1.0\neta_bar_max = 0.5\neta_bar_dot_max = 0.5\n"
+                "[control]\nstep1 = 24\nK_g = [1.0, 1.0, 1.0]\nW_g = [1.0, 1.0, 1.0]\n") ==
         p + "noepsg.toml: control.eps_g: missing key");
   CHECK(message("missing", "[control]\nstep1 = 22\n") ==
         p + "missing.toml: reference_class: missing key");

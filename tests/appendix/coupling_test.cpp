@@ -154,12 +154,13 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
   CHECK(kappa > 10.0);
   for (double s : {1.0, 10.0, 100.0, 1000.0}) {
     // u = W^{-1/2}B_gᵀz = s u*: z = R̄(z3) A_g⁻ᵀ H̄⁻ᵀ W^{1/2} s u*, z3 its third component.
-    const Eigen::Vector3d v = A_g(tv.f_g).transpose().inverse() * Hi.transpose() *
-                              w_half.cwiseProduct(s * u_star);
+    const Eigen::Vector3d v =
+        A_g(tv.f_g).transpose().inverse() * Hi.transpose() * w_half.cwiseProduct(s * u_star);
     const Eigen::Vector3d z = rot_bar(v(2)) * v;
     // u_r = 0 and η̄̇ = 0: q_g = 0, so only the ε_g terms ([A]'s |u|²/(|u|² + ε_g) and [B])
     // separate the ratio from 1, both by O(ε_g/|u|²).
-    const Point p = state_with_z(c, m, a1, a2, eta, 0.0, Vec3<double>::Zero(), z, Vec3<double>::Zero());
+    const Point p =
+        state_with_z(c, m, a1, a2, eta, 0.0, Vec3<double>::Zero(), z, Vec3<double>::Zero());
     const Coupling cp = coupling(c, p);
     const double ratio = std::fabs(cp.T4_per_x4) / (kappa * cp.zKz);
     CHECK(std::fabs(1 - ratio) <= 0.01 / (s * s));

@@ -145,8 +145,8 @@ TEST_CASE("a sign change too small for a coarse grid is still found", "[certify]
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
       for (double e : {-1.0, 0.0, 1.0})
-        coarse = std::min(coarse,
-                          det_H_g_bar(fp, 2 * kPi * (i + 0.5) / 8, 2 * kPi * (j + 0.5) / 8, e));
+        coarse =
+            std::min(coarse, det_H_g_bar(fp, 2 * kPi * (i + 0.5) / 8, 2 * kPi * (j + 0.5) / 8, e));
   REQUIRE(coarse > 0);
   Params p = make_params(0.15, 2.0, 0.8, 0.05, -1.0, 1.0);
   p.transverse.mu = {0};

@@ -92,7 +92,8 @@ TEST_CASE("map: slice file fields", "[io][map]") {
   const auto e = certify::slice_eps(s, 2.0, 0.25);
   CHECK(e[2] == 0.3);  // ε3 = x·ε1
   CHECK(e[3] == 0.5);  // ε4 = y·ε2
-  const certify::Slice p = certify::parse_slice(replace(kSlice, "\"eps3/eps1\"", "\"eps3\""), "s.toml");
+  const certify::Slice p =
+      certify::parse_slice(replace(kSlice, "\"eps3/eps1\"", "\"eps3\""), "s.toml");
   CHECK(p.x.num == 3);
   CHECK(p.x.den == 0);
   CHECK(certify::slice_eps(p, 2.0, 0.25)[2] == 2.0);  // a plain axis sets ε3 itself

@@ -24,8 +24,7 @@ using namespace skateproof;
 using certify::RegionVerdict;
 
 // Both scalars of the formula: a formula that breaks for one breaks the build.
-template std::array<double, 3> skateproof::certify::region_polynomials(const double&,
-                                                                       const double&,
+template std::array<double, 3> skateproof::certify::region_polynomials(const double&, const double&,
                                                                        const double&,
                                                                        const double&);
 template std::array<Interval, 3> skateproof::certify::region_polynomials(const Interval&,
@@ -87,8 +86,7 @@ TEST_CASE("region: special points", "[region]") {
   // One ulp inside or outside: never the wrong certain answer.
   CHECK(certify::region_verdict(3, 1, 5, std::nextafter(0.625, 1.0)) !=
         RegionVerdict::kNotTransverse);
-  CHECK(certify::region_verdict(3, 1, 5, std::nextafter(0.625, 0.0)) !=
-        RegionVerdict::kTransverse);
+  CHECK(certify::region_verdict(3, 1, 5, std::nextafter(0.625, 0.0)) != RegionVerdict::kTransverse);
   // Outside the theorem's hypotheses (some εi = 0): undecided, whatever the polynomials say.
   CHECK(certify::region_verdict(0, 2, 0.8, 0.64) == RegionVerdict::kUndecided);
   CHECK(certify::region_verdict(0.15, 2, 0.8, 0) == RegionVerdict::kUndecided);
@@ -102,8 +100,7 @@ TEST_CASE("region: special points", "[region]") {
         RegionVerdict::kNotTransverse);
 }
 
-TEST_CASE("region: polynomial form equals the square-root form; boxes enclose points",
-          "[region]") {
+TEST_CASE("region: polynomial form equals the square-root form; boxes enclose points", "[region]") {
   std::mt19937_64 rng(16);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int decided = 0;
@@ -117,8 +114,8 @@ TEST_CASE("region: polynomial form equals the square-root form; boxes enclose po
     CHECK((v == RegionVerdict::kTransverse) == region_sqrt_form(e1, e2, e3, e4));
     CHECK((v == RegionVerdict::kTransverse) == certify::in_region_double(e1, e2, e3, e4));
     // Containment: the interval polynomials enclose the double ones.
-    const auto gi = certify::region_polynomials(Interval(e1), Interval(e2), Interval(e3),
-                                                Interval(e4));
+    const auto gi =
+        certify::region_polynomials(Interval(e1), Interval(e2), Interval(e3), Interval(e4));
     const auto gd = certify::region_polynomials(e1, e2, e3, e4);
     for (int i = 0; i < 3; ++i) CHECK(in(gd[i], gi[i]));
     // A box around the point: a decided box decides every sampled point of it the same way.

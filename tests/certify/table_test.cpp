@@ -1,4 +1,5 @@
-// Grid expansion and table formatting: src/skateproof/model/grid.hpp, src/skateproof/certify/table.hpp.
+// Grid expansion and table formatting: src/skateproof/model/grid.hpp,
+// src/skateproof/certify/table.hpp.
 #include <catch2/catch.hpp>
 #include <sstream>
 
@@ -14,10 +15,11 @@ const char* kRest = "eps5 = 0.6\neps6 = 0.6\nmu = [0, 1]\neta_bar = [-1.0, 1.0]\
 }  // namespace
 
 TEST_CASE("grid: product in fixed order, ranges include both ends", "[io][grid]") {
-  const auto sets = parse_grid(
-      grid("eps1 = [0.1, 0.2]\neps2 = {start = 1.0, stop = 2.0, count = 3}\neps3 = 0.8\n"
-           "eps4 = 0.64\n" + std::string(kRest)),
-      "g.toml");
+  const auto sets =
+      parse_grid(grid("eps1 = [0.1, 0.2]\neps2 = {start = 1.0, stop = 2.0, count = 3}\neps3 = 0.8\n"
+                      "eps4 = 0.64\n" +
+                      std::string(kRest)),
+                 "g.toml");
   REQUIRE(sets.size() == 2 * 3 * 2);
   // eps1 outermost, mu innermost here (single eta range).
   CHECK(sets[0].transverse.eps1 == 0.1);

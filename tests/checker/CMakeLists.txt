@@ -8,7 +8,7 @@ skateproof_test(checker_test
   LIBS skateproof::checker skateproof::model)
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Genuine certificates from the branch and bound (~45 s).
+# genuine certificates from the branch and bound (~45 s).
 if(TARGET skateproof::certify)
   skateproof_test(checker_mutation_test
     SOURCES mutation_test.cpp binding_test.cpp

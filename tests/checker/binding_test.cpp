@@ -39,11 +39,11 @@ std::vector<CaseCertificate> shipped_cases() {
   for (const auto& r : c.cases) {
     CaseCertificate k{r.mu, r.eps_sign, r.det_sign, r.L, r.U, {}};
     for (const auto& cell : r.cells)
-      k.boxes.push_back(CertBox{{std::uint8_t(cell.level[0]), std::uint8_t(cell.level[1]),
-                                 std::uint8_t(cell.level[2])},
-                                {std::uint32_t(cell.index[0]), std::uint32_t(cell.index[1]),
-                                 std::uint32_t(cell.index[2])},
-                                cell.bound});
+      k.boxes.push_back(CertBox{
+          {std::uint8_t(cell.level[0]), std::uint8_t(cell.level[1]), std::uint8_t(cell.level[2])},
+          {std::uint32_t(cell.index[0]), std::uint32_t(cell.index[1]),
+           std::uint32_t(cell.index[2])},
+          cell.bound});
     out.push_back(std::move(k));
   }
   return out;
@@ -161,7 +161,8 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
   }
   SECTION("other-set certificate: another parameter set's values under the paper's hash") {
     const Params one = load_params(kRoot + "/tests/checker/data/one-case.toml");
-    const std::string forged = certificate_text(one, params, test::scaffold_cases(one, 4, 0, 1e-9, 0.5));
+    const std::string forged =
+        certificate_text(one, params, test::scaffold_cases(one, 4, 0, 1e-9, 0.5));
     REQUIRE(verify(forged, "").exit_code == 0);  // a valid certificate, for its own values
     rejected(verify(forged, kParams), "(a certificate for other values)");
     gate_fails(w, w.set("paper-section5", params, forged), "a certificate for other values");

@@ -58,7 +58,7 @@ TEST_CASE("coverage: gaps, overlaps and out-of-range cells are rejected", "[chec
   e = g;
   e[0] = cell(3, 2, 2, 0, 0, 0);  // inside old cell 0 (half of it)
   e.push_back(cell(3, 2, 2, 1, 0, 0));
-  e[1] = cell(3, 2, 2, 0, 0, 1);  // inside cell 1, which lost its other half...
+  e[1] = cell(3, 2, 2, 0, 0, 1);        // inside cell 1, which lost its other half...
   e.push_back(cell(3, 2, 2, 0, 0, 1));  // ...and a duplicate instead
   REQUIRE(coverage_failure(e));
   CHECK_THAT(*coverage_failure(e), Catch::Contains("overlap"));

@@ -29,7 +29,10 @@ using skateproof::checker::UnitBox;
 CaseParams paper(int mu, int sign) { return {0.15, 2.0, 0.8, 0.64, mu, sign, -1.0, 1.0}; }
 
 // Other parameter sets too, so a slip cancelled by the paper's values cannot hide.
-const CaseParams kSets[] = {paper(0, 1), paper(1, 1), paper(0, -1), paper(1, -1),
+const CaseParams kSets[] = {paper(0, 1),
+                            paper(1, 1),
+                            paper(0, -1),
+                            paper(1, -1),
                             {0.3, -1.1, 0.9, 0.5, 1, 1, -1, 1},
                             {-0.2, 0.7, 1.3, -2.0, 0, -1, -0.5, 2},
                             {1.5, 0.4, -0.3, 0.9, 1, 1, 0.25, 0.375}};
@@ -45,8 +48,8 @@ struct Hp {
   Hp(const CaseParams& p, const std::array<double, 3>& u) {
     arb_init(v);
     arb_t e1, e2, e3, e4, mu, a1, a2, eta, s1, c1, s2, c2, s21, t, n, w, fc1, d;
-    arb_t* all[] = {&e1, &e2, &e3, &e4, &mu, &a1, &a2, &eta, &s1,
-                    &c1, &s2, &c2, &s21, &t, &n, &w, &fc1, &d};
+    arb_t* all[] = {&e1, &e2, &e3, &e4,  &mu, &a1, &a2, &eta, &s1,
+                    &c1, &s2, &c2, &s21, &t,  &n,  &w,  &fc1, &d};
     for (auto* x : all) arb_init(*x);
     arb_set_d(e1, p.eps_sign * p.eps1);
     arb_set_d(e2, p.eps2);
@@ -182,12 +185,13 @@ TEST_CASE("det_closed: N does not depend on mu, and sign(det) = sign(N)", "[chec
   }
 }
 
-TEST_CASE("det_closed: box enclosures contain the 256-bit value at points of the box", "[checker]") {
+TEST_CASE("det_closed: box enclosures contain the 256-bit value at points of the box",
+          "[checker]") {
   std::mt19937_64 rng(11);
   const double inf = std::numeric_limits<double>::infinity();
   // α levels from the whole period to 2^-8; η̄ cells from the whole range to 2^-6.
-  const int levels[][3] = {{0, 0, 0}, {1, 2, 0}, {2, 2, 0}, {3, 3, 0}, {4, 3, 0}, {5, 5, 0},
-                           {3, 5, 2}, {4, 5, 4}, {6, 6, 6}, {8, 7, 3}};
+  const int levels[][3] = {{0, 0, 0}, {1, 2, 0}, {2, 2, 0}, {3, 3, 0}, {4, 3, 0},
+                           {5, 5, 0}, {3, 5, 2}, {4, 5, 4}, {6, 6, 6}, {8, 7, 3}};
   int strict = 0;
   for (const auto& p : kSets) {
     const DetClosed det(p);
@@ -201,8 +205,8 @@ TEST_CASE("det_closed: box enclosures contain the 256-bit value at points of the
           const auto u = point_in(rng, b, s);
           const Hp v(p, u);
           INFO("box level " << l[0] << " " << l[1] << " " << l[2] << ", point " << u[0] << " "
-                            << u[1] << " " << u[2] << ": [" << lo << ", " << hi << "] vs "
-                            << v.lo() << " ± " << v.rad());
+                            << u[1] << " " << u[2] << ": [" << lo << ", " << hi << "] vs " << v.lo()
+                            << " ± " << v.rad());
           REQUIRE(v.rad() < 1e-60);
           REQUIRE(lo <= v.lo());
           REQUIRE(v.hi() <= hi);
@@ -229,13 +233,14 @@ TEST_CASE("det_closed: enclosures converge quadratically on shrinking boxes", "[
         b.hi[d] = b.lo[d] + w;
       }
       b.lo[2] = 0;
-      b.hi[2] = 0;  // one η̄ end: a 2-D function of α
+      b.hi[2] = 0;                                            // one η̄ end: a 2-D function of α
       const double lo = det.lower_bound(b, sign, inf).lower;  // sign·det ≥ lo on b
       // The smallest corner value bounds the box's minimum from above (for small boxes the
       // minimum is at a corner where the gradient does not vanish).
       double corner = inf;
       for (int s = 0; s < 4; ++s) {
-        const auto v = det.at_unit_point({s & 1 ? b.hi[0] : b.lo[0], s & 2 ? b.hi[1] : b.lo[1], 0.0});
+        const auto v =
+            det.at_unit_point({s & 1 ? b.hi[0] : b.lo[0], s & 2 ? b.hi[1] : b.lo[1], 0.0});
         corner = std::min(corner, sign > 0 ? v[1] : -v[0]);
       }
       const double gap = corner - lo;
@@ -291,8 +296,10 @@ double near_min(const DetClosed& det, const UnitBox& box, int sign) {
   };
   const double inf = std::numeric_limits<double>::infinity();
   auto point = [&](const UnitBox& b) {
-    const auto v = det.at_unit_point({0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), b.lo[2]});
-    const auto w = det.at_unit_point({0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), b.hi[2]});
+    const auto v =
+        det.at_unit_point({0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), b.lo[2]});
+    const auto w =
+        det.at_unit_point({0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), b.hi[2]});
     return std::min(sign > 0 ? v[1] : -v[0], sign > 0 ? w[1] : -w[0]);
   };
   std::priority_queue<Item> q;
@@ -319,7 +326,8 @@ double near_min(const DetClosed& det, const UnitBox& box, int sign) {
 
 }  // namespace
 
-TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted", "[checker][slow]") {
+TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted",
+          "[checker][slow]") {
   // The certifier (η̄ undivided, coarse in α): every box bound is its true minimum
   // (to 1e-9) weakened by a relative slack; a uniform α grid of 2^l × 2^l cells per case.
   using namespace skateproof;
@@ -331,8 +339,12 @@ TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted",
       for (int sign : {1, -1}) {
         const DetClosed det({prm.transverse.eps1, prm.transverse.eps2, prm.transverse.eps3,
                              prm.transverse.eps4, mu, sign, prm.domain.eta_lo, prm.domain.eta_hi});
-        CaseCertificate c{mu, sign, 1, std::numeric_limits<double>::infinity(),
-                          std::numeric_limits<double>::infinity(), {}};
+        CaseCertificate c{mu,
+                          sign,
+                          1,
+                          std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity(),
+                          {}};
         const std::uint32_t n = 1u << level;
         for (std::uint32_t i = 0; i < n; ++i)
           for (std::uint32_t j = 0; j < n; ++j) {
@@ -353,11 +365,12 @@ TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted",
       const std::string text = certificate_text(prm, test::slurp(file), cases);
       const auto t0 = std::chrono::steady_clock::now();
       const auto rep = checker::verify_certificate_text(text, checker::VerifyOptions{});
-      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      WARN("coarse certificate, alpha level " << level << ", slack " << slack << ": exit "
-                                              << rep.exit_code << ", " << rep.boxes << " boxes, "
-                                              << rep.evaluations << " evaluations, "
-                                              << rep.bisected_boxes << " bisected, " << secs << " s");
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      WARN("coarse certificate, alpha level "
+           << level << ", slack " << slack << ": exit " << rep.exit_code << ", " << rep.boxes
+           << " boxes, " << rep.evaluations << " evaluations, " << rep.bisected_boxes
+           << " bisected, " << secs << " s");
       INFO(rep.reason);
       REQUIRE(rep.exit_code == 0);
     }
@@ -371,7 +384,7 @@ TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted",
       c.U = c.L;
     }
     const auto r = checker::verify_certificate_text(certificate_text(prm, test::slurp(file), bad),
-                                                   checker::VerifyOptions{});
+                                                    checker::VerifyOptions{});
     INFO(r.reason);
     REQUIRE(r.exit_code == 1);
     REQUIRE(r.reason.find("bound: claimed") != std::string::npos);

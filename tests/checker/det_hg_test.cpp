@@ -58,8 +58,12 @@ TEST_CASE("det_hg: transcription equals the 3x3 determinant of (18)", "[checker]
   std::mt19937_64 rng(20260412);
   std::uniform_real_distribution<double> ang(-7.0, 7.0), eta(-1.5, 1.5);
   // Other parameter sets too, so a slip cancelled by the paper's values cannot hide.
-  const CaseParams sets[] = {paper(0, 1), paper(1, 1), paper(0, -1), paper(1, -1),
-                             {0.3, -1.1, 0.9, 0.5, 1, 1, -1, 1}, {-0.2, 0.7, 1.3, -2.0, 0, -1, -1, 1}};
+  const CaseParams sets[] = {paper(0, 1),
+                             paper(1, 1),
+                             paper(0, -1),
+                             paper(1, -1),
+                             {0.3, -1.1, 0.9, 0.5, 1, 1, -1, 1},
+                             {-0.2, 0.7, 1.3, -2.0, 0, -1, -1, 1}};
   for (const auto& p : sets) {
     const DetHg det(p);
     for (int n = 0; n < 300; ++n) {
@@ -128,7 +132,8 @@ TEST_CASE("det_hg: sampled minima agree with the sampled reference values", "[ch
       double m = std::numeric_limits<double>::infinity();
       for (int i = 0; i <= 96; ++i)
         for (int j = 0; j <= 96; ++j)
-          for (int k = 0; k <= 16; ++k) m = std::min(m, det.at_unit_point({i / 96.0, j / 96.0, k / 16.0})[1]);
+          for (int k = 0; k <= 16; ++k)
+            m = std::min(m, det.at_unit_point({i / 96.0, j / 96.0, k / 16.0})[1]);
       CHECK(m > 0);
       CHECK(std::fabs(m - want[mu]) < 0.005 * want[mu]);
     }

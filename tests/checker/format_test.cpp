@@ -18,10 +18,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace skateproof;
 
-const std::string kSmall = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/data/small-domain.toml";
+const std::string kSmall =
+    std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/data/small-domain.toml";
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("skateproof-checker-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("skateproof-checker-" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }

@@ -20,7 +20,8 @@ using namespace skateproof;
 
 const std::string kData = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/data/";
 
-// What `skateproof certify --certificate` writes (src/skateproof/cli/cmd_certify.cpp), via the library.
+// What `skateproof certify --certificate` writes (src/skateproof/cli/cmd_certify.cpp), via the
+// library.
 std::vector<CaseCertificate> certified_cases(const Params& p, double tolerance) {
   certify::CertifyOptions co;
   co.tolerance = tolerance;
@@ -64,8 +65,13 @@ class Mutator {
  public:
   // Bounds are altered only in the first `early` boxes of a case: the checker reports the
   // first failure in file order, so a late one costs a full re-check (seconds).
-  Mutator(const Params& p, std::vector<CaseCertificate> cases, std::uint64_t seed, std::size_t early)
-      : p_(p), text_file_(test::slurp(p.source)), cases_(std::move(cases)), rng_(seed), early_(early) {
+  Mutator(const Params& p, std::vector<CaseCertificate> cases, std::uint64_t seed,
+          std::size_t early)
+      : p_(p),
+        text_file_(test::slurp(p.source)),
+        cases_(std::move(cases)),
+        rng_(seed),
+        early_(early) {
     genuine_ = certificate_text(p_, text_file_, cases_);
   }
   const std::string& genuine() const { return genuine_; }
@@ -132,9 +138,10 @@ class Mutator {
                                   p_.transverse.eps4, c.mu, c.eps_sign, p_.domain.eta_lo,
                                   p_.domain.eta_hi});
         const auto u = test::unit_of(b);
-        const auto v = det.at_unit_point({0.5 * (u.lo[0] + u.hi[0]), 0.5 * (u.lo[1] + u.hi[1]),
-                                          0.5 * (u.lo[2] + u.hi[2])});
-        b.bound = c.det_sign * (c.det_sign > 0 ? v[1] : v[0]) * (1 + std::ldexp(1.0, -int(pick(40))));
+        const auto v = det.at_unit_point(
+            {0.5 * (u.lo[0] + u.hi[0]), 0.5 * (u.lo[1] + u.hi[1]), 0.5 * (u.lo[2] + u.hi[2])});
+        b.bound =
+            c.det_sign * (c.det_sign > 0 ? v[1] : v[0]) * (1 + std::ldexp(1.0, -int(pick(40))));
         c.L = min_bound(c);
         return out({"is false", "not confirmed"}, "raise bound");
       }
@@ -168,7 +175,9 @@ class Mutator {
   }
 
  private:
-  std::size_t pick(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
+  std::size_t pick(std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_);
+  }
 
   Mutant drop_case() {
     auto cs = cases_;
@@ -178,9 +187,9 @@ class Mutator {
 
   Mutant flip_param_bit() {
     std::string t = genuine_;
-    const char* keys[] = {"plant.m", "plant.Jb", "transverse.eps1", "transverse.eps2",
-                          "transverse.eps3", "transverse.eps4", "transverse.eps6",
-                          "domain.eta_bar", "gate.min_margin"};
+    const char* keys[] = {"plant.m",         "plant.Jb",        "transverse.eps1",
+                          "transverse.eps2", "transverse.eps3", "transverse.eps4",
+                          "transverse.eps6", "domain.eta_bar",  "gate.min_margin"};
     const std::string key = std::string("\nparam ") + keys[pick(9)] + " ";
     const std::size_t a = t.find(key) + key.size();
     const std::size_t e = t.find_first_of(" \n", a);
@@ -198,7 +207,8 @@ class Mutator {
 
   Mutant truncate() {
     const std::size_t at = pick(genuine_.size());
-    return {genuine_.substr(0, at), {"truncated", "not a skateproof certificate", "format"},
+    return {genuine_.substr(0, at),
+            {"truncated", "not a skateproof certificate", "format"},
             "truncate"};
   }
 
@@ -215,7 +225,10 @@ class Mutator {
     if (i > j) std::swap(i, j);
     std::string r;
     for (std::size_t k = 0; k < starts.size(); ++k) r += line(k == i ? j : (k == j ? i : k));
-    return {r, {"order", "format", "coverage", "not a skateproof certificate", "cases", "L: claimed", "params", "domain"}, "reorder"};
+    return {r,
+            {"order", "format", "coverage", "not a skateproof certificate", "cases", "L: claimed",
+             "params", "domain"},
+            "reorder"};
   }
 
   Params p_;
@@ -228,7 +241,8 @@ class Mutator {
 
 }  // namespace
 
-TEST_CASE("mutation: genuine certificates are accepted, corruptions rejected", "[checker][mutation]") {
+TEST_CASE("mutation: genuine certificates are accepted, corruptions rejected",
+          "[checker][mutation]") {
   // Genuine: the branch and bound on one case (many mutations) and on four cases
   // (fewer: each re-check costs more), and the test scaffolding.
   const Params one = load_params(kData + "one-case.toml");
@@ -255,7 +269,8 @@ TEST_CASE("mutation: genuine certificates are accepted, corruptions rejected", "
       REQUIRE(rep.exit_code != 0);
       REQUIRE_FALSE(rep.reason.empty());
       bool expected = false;
-      for (const auto& w : mu.reasons) expected = expected || rep.reason.find(w) != std::string::npos;
+      for (const auto& w : mu.reasons)
+        expected = expected || rep.reason.find(w) != std::string::npos;
       CHECK(expected);
       ++seen[mu.kind];
       ++total;

@@ -41,7 +41,8 @@ inline checker::UnitBox unit_of(const CertBox& b) {
 inline CaseCertificate scaffold_case(const Params& p, int mu, int eps_sign, int la, int le,
                                      double margin, double fraction) {
   const auto& t = p.transverse;
-  checker::DetHg det({t.eps1, t.eps2, t.eps3, t.eps4, mu, eps_sign, p.domain.eta_lo, p.domain.eta_hi});
+  checker::DetHg det(
+      {t.eps1, t.eps2, t.eps3, t.eps4, mu, eps_sign, p.domain.eta_lo, p.domain.eta_hi});
   CaseCertificate c{mu, eps_sign, 1, 0, std::numeric_limits<double>::infinity(), {}};
   double sampled = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= 64; ++i)
@@ -63,8 +64,8 @@ inline CaseCertificate scaffold_case(const Params& p, int mu, int eps_sign, int 
       b.bound = bb.lower * (1 - margin);
       L = std::min(L, b.bound);
       const auto u = unit_of(b);
-      const auto v = det.at_unit_point({0.5 * (u.lo[0] + u.hi[0]), 0.5 * (u.lo[1] + u.hi[1]),
-                                        0.5 * (u.lo[2] + u.hi[2])});
+      const auto v = det.at_unit_point(
+          {0.5 * (u.lo[0] + u.hi[0]), 0.5 * (u.lo[1] + u.hi[1]), 0.5 * (u.lo[2] + u.hi[2])});
       c.U = std::min(c.U, v[1]);
       c.boxes.push_back(b);
       continue;

@@ -174,11 +174,13 @@ TEST_CASE("inverse3 and the weighted laws (24)/(33) solve z'(Bv + q) = -z'Kz", "
     Mat3<double> B = Mat3<double>::Identity() * 2;
     for (int i = 0; i < 9; ++i) B(i) += u(rng);
     const Vec3<double> z(u(rng), u(rng), u(rng)), q(u(rng), u(rng), u(rng));
-    REQUIRE((inverse3(B) * B - Mat3<double>::Identity()).norm() < 1e-12 * B.norm() * inverse3(B).norm());
+    REQUIRE((inverse3(B) * B - Mat3<double>::Identity()).norm() <
+            1e-12 * B.norm() * inverse3(B).norm());
     const Eigen::Matrix3d W = Eigen::Vector3d(1, 0.01, 0.01).asDiagonal();
     const Vec3<double> r = z + q;  // K = I
     const Vec3<double> v = tf_law<double>(true, B, z, r, W.inverse(), 0.01);
-    REQUIRE(std::fabs(z.dot(B * v + q) + z.dot(z)) < 1e-12 * (1 + z.squaredNorm() + std::fabs(z.dot(q))) * 1e3);
+    REQUIRE(std::fabs(z.dot(B * v + q) + z.dot(z)) <
+            1e-12 * (1 + z.squaredNorm() + std::fabs(z.dot(q))) * 1e3);
   }
 }
 
@@ -200,8 +202,8 @@ TEST_CASE("(42) along the full closed loop (10): the printed factor 1 must be 2"
       const double got = ra.z_g.squaredNorm().derivatives()(0);
       const Step1Result<double>& r = p.e.s1;
       const Vec3<double> v_actual(s(idx::x5), r.v_g(1), r.v_g(2));
-      const Vec3<double> delta = H_g(s(idx::x4), r.tv.f_g, r.tv.df_g_dalpha) * v_actual -
-                                 H_g_bar(r.tv) * r.v_g;
+      const Vec3<double> delta =
+          H_g(s(idx::x4), r.tv.f_g, r.tv.df_g_dalpha) * v_actual - H_g_bar(r.tv) * r.v_g;
       const double cross = r.z_g.dot(rot_bar(r.z_g(2)) * A_g(r.tv.f_g) * delta);
       const double base = -2.0 * r.z_g.dot(c.K_g * r.z_g);
       const double scale = std::fabs(base) + std::fabs(cross);
@@ -213,7 +215,8 @@ TEST_CASE("(42) along the full closed loop (10): the printed factor 1 must be 2"
   REQUIRE(paper_fails > 300);  // the printed (42) is off at nearly every random state
 }
 
-TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}|z_g(5)|", "[control]") {
+TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}|z_g(5)|",
+          "[control]") {
   // K_g = I: d/dt|z_g|² = −2|z_g|² on the flow of (11), for (22) and (24). Integrated over the
   // chart piece [5, 9) (one mode, μ = 1) by dopri5 at 1e-12: the relative error of |z_g| is
   // integration error, measured below 1e-11; 1e-8 leaves margin.
@@ -242,8 +245,8 @@ TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}
     const double z0 = zg_norm(y, 5.0);
     double t = 5.0;
     for (double t1 : {5.5, 6.0, 7.0, 8.0, 8.9}) {
-      ode::integrate_adaptive(ode::make_controlled(1e-12, 1e-12, ode::runge_kutta_dopri5<V>()),
-                              rhs, y, t, t1, 1e-4);
+      ode::integrate_adaptive(ode::make_controlled(1e-12, 1e-12, ode::runge_kutta_dopri5<V>()), rhs,
+                              y, t, t1, 1e-4);
       t = t1;
       const double expected = z0 * std::exp(-(t - 5.0));
       INFO("law " << law << " t " << t);

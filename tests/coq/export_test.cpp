@@ -64,10 +64,11 @@ TEST_CASE("the development states the file's doubles exactly and covers the squa
   CHECK(count(params, "Definition eps3 := (3602879701896397 / 4503599627370496).") == 1);
   CHECK(count(params, "Definition eta_lo := (- 1).") == 1);
   CHECK(count(params, "params_file_fnv1a64 ") == 1);
-  for (const char* name : {"Case_mu0_pos.v", "Case_mu0_neg.v", "Case_mu1_pos.v", "Case_mu1_neg.v"}) {
+  for (const char* name :
+       {"Case_mu0_pos.v", "Case_mu0_neg.v", "Case_mu1_pos.v", "Case_mu1_neg.v"}) {
     const std::string& v = f.at(name);
-    CHECK(count(v, "Proof. piece. Qed.") == 2 * 16);     // 4 × 4 pieces at each end of η̄
-    CHECK(count(v, "exact (split_") == 2 * 15);          // a binary tree over 16 leaves
+    CHECK(count(v, "Proof. piece. Qed.") == 2 * 16);  // 4 × 4 pieces at each end of η̄
+    CHECK(count(v, "exact (split_") == 2 * 15);       // a binary tree over 16 leaves
     CHECK(count(v, "Theorem det_Hg_bar_") == 1);
   }
   for (const auto& [name, v] : f) {

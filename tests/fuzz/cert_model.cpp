@@ -54,12 +54,18 @@ double ulps(double x, long n) {
 // A value near x: a few ulps, a relative step of 2^-k, or a coarse change.
 double nudge(double x, std::mt19937_64& rng) {
   switch (pick(rng, 6)) {
-    case 0: return ulps(x, 1 + pick(rng, 4L));
-    case 1: return ulps(x, -1 - pick(rng, 4L));
-    case 2: return x * (1 + std::ldexp(1.0, -1 - static_cast<int>(pick(rng, 52))));
-    case 3: return x * (1 - std::ldexp(1.0, -1 - static_cast<int>(pick(rng, 52))));
-    case 4: return x * (pick(rng, 2) ? 2.0 : 0.5);
-    default: return -x;
+    case 0:
+      return ulps(x, 1 + pick(rng, 4L));
+    case 1:
+      return ulps(x, -1 - pick(rng, 4L));
+    case 2:
+      return x * (1 + std::ldexp(1.0, -1 - static_cast<int>(pick(rng, 52))));
+    case 3:
+      return x * (1 - std::ldexp(1.0, -1 - static_cast<int>(pick(rng, 52))));
+    case 4:
+      return x * (pick(rng, 2) ? 2.0 : 0.5);
+    default:
+      return -x;
   }
 }
 
@@ -122,23 +128,37 @@ void mutate_once(CertModel& c, std::mt19937_64& rng) {
         const int d = static_cast<int>(pick(rng, 3));
         switch (pick(rng, 4)) {
           case 0:
-            if (pick(rng, 2)) ++bx[i].index[d];
-            else if (bx[i].index[d] > 0) --bx[i].index[d];
+            if (pick(rng, 2))
+              ++bx[i].index[d];
+            else if (bx[i].index[d] > 0)
+              --bx[i].index[d];
             break;
           case 1:
-            if (pick(rng, 2) && bx[i].level[d] < 40) ++bx[i].level[d];
-            else if (bx[i].level[d] > 0) --bx[i].level[d];
+            if (pick(rng, 2) && bx[i].level[d] < 40)
+              ++bx[i].level[d];
+            else if (bx[i].level[d] > 0)
+              --bx[i].level[d];
             break;
-          case 2: bx.erase(bx.begin() + static_cast<std::ptrdiff_t>(i)); break;
-          default: bx.push_back(bx[i]); break;
+          case 2:
+            bx.erase(bx.begin() + static_cast<std::ptrdiff_t>(i));
+            break;
+          default:
+            bx.push_back(bx[i]);
+            break;
         }
       }
       break;
     case 7:  // the case's labels
       switch (pick(rng, 3)) {
-        case 0: cs.det_sign = -cs.det_sign; break;
-        case 1: cs.eps_sign = -cs.eps_sign; break;
-        default: cs.mu = 1 - cs.mu; break;
+        case 0:
+          cs.det_sign = -cs.det_sign;
+          break;
+        case 1:
+          cs.eps_sign = -cs.eps_sign;
+          break;
+        default:
+          cs.mu = 1 - cs.mu;
+          break;
       }
       break;
     case 8: {  // one of ε1..ε4 (the checker's formula uses these)
@@ -147,8 +167,10 @@ void mutate_once(CertModel& c, std::mt19937_64& rng) {
       break;
     }
     case 9:  // the η̄ range
-      if (pick(rng, 2)) c.eta_lo = nudge(c.eta_lo, rng);
-      else c.eta_hi = nudge(c.eta_hi, rng);
+      if (pick(rng, 2))
+        c.eta_lo = nudge(c.eta_lo, rng);
+      else
+        c.eta_hi = nudge(c.eta_hi, rng);
       break;
     case 10: {  // keep one case only, with the parameters that call for just it: a faster input
       const CertCase keep = cs;
@@ -164,9 +186,15 @@ void mutate_once(CertModel& c, std::mt19937_64& rng) {
     }
     case 11:  // which cases the parameters ask for
       switch (pick(rng, 3)) {
-        case 0: c.sign_switch = !c.sign_switch; break;
-        case 1: std::reverse(c.mu.begin(), c.mu.end()); break;
-        default: c.mu.push_back(static_cast<int>(pick(rng, 2))); break;
+        case 0:
+          c.sign_switch = !c.sign_switch;
+          break;
+        case 1:
+          std::reverse(c.mu.begin(), c.mu.end());
+          break;
+        default:
+          c.mu.push_back(static_cast<int>(pick(rng, 2)));
+          break;
       }
       break;
     case 12:
@@ -174,10 +202,18 @@ void mutate_once(CertModel& c, std::mt19937_64& rng) {
       break;
     default:  // a value the checker does not use in the bound (plant, ε5, ε6, margin)
       switch (pick(rng, 4)) {
-        case 0: c.m = nudge(c.m, rng); break;
-        case 1: c.eps[4 + pick(rng, std::size_t{2})] = nudge(c.eps[4], rng); break;
-        case 2: c.min_margin = nudge(c.min_margin, rng); break;
-        default: c.domain_lo = nudge(c.domain_lo, rng); break;
+        case 0:
+          c.m = nudge(c.m, rng);
+          break;
+        case 1:
+          c.eps[4 + pick(rng, std::size_t{2})] = nudge(c.eps[4], rng);
+          break;
+        case 2:
+          c.min_margin = nudge(c.min_margin, rng);
+          break;
+        default:
+          c.domain_lo = nudge(c.domain_lo, rng);
+          break;
       }
       break;
   }
@@ -241,10 +277,10 @@ std::optional<CertModel> parse_model(std::string_view text) {
   t = line();
   if (!t || t->size() != 2) return std::nullopt;
   c.values_hash = std::strtoull((*t)[1].c_str(), nullptr, 16);
-  double* one[] = {&c.m, &c.l, &c.J, &c.Jb, &c.eps[0], &c.eps[1], &c.eps[2], &c.eps[3],
-                   &c.eps[4], &c.eps[5]};
-  const char* keys[] = {"plant.m", "plant.l", "plant.J", "plant.Jb", "transverse.eps1",
-                        "transverse.eps2", "transverse.eps3", "transverse.eps4",
+  double* one[] = {&c.m,      &c.l,      &c.J,      &c.Jb,     &c.eps[0],
+                   &c.eps[1], &c.eps[2], &c.eps[3], &c.eps[4], &c.eps[5]};
+  const char* keys[] = {"plant.m",         "plant.l",         "plant.J",         "plant.Jb",
+                        "transverse.eps1", "transverse.eps2", "transverse.eps3", "transverse.eps4",
                         "transverse.eps5", "transverse.eps6"};
   for (int k = 0; k < 10; ++k) {
     t = keyed(keys[k], 1);
@@ -321,7 +357,8 @@ std::string serialise(CertModel c, bool repair) {
   s += "params_file_fnv1a64 " + c.file_hash + "\n";
   s += "params_values_fnv1a64 " + hash_text(c.values_hash) + "\n";
   s += params;
-  s += "domain alpha1 0 2pi alpha2 0 2pi eta_bar " + hex(c.domain_lo) + " " + hex(c.domain_hi) + "\n";
+  s += "domain alpha1 0 2pi alpha2 0 2pi eta_bar " + hex(c.domain_lo) + " " + hex(c.domain_hi) +
+       "\n";
   s += "result L " + hex(c.result_L) + "\n";
   s += "cases " + std::to_string(c.cases.size()) + "\n";
   for (std::size_t i = 0; i < c.cases.size(); ++i) {

@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // SKATEPROOF_FUZZ_VERBOSE=1: each verdict on stderr, to see how often inputs are accepted.
   static const bool verbose = std::getenv("SKATEPROOF_FUZZ_VERBOSE") != nullptr;
-  if (verbose) std::fprintf(stderr, "checker: exit %d %s\n", report.exit_code, report.reason.c_str());
+  if (verbose)
+    std::fprintf(stderr, "checker: exit %d %s\n", report.exit_code, report.reason.c_str());
   if (report.exit_code != 0) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto model = skateproof::fuzz::parse_model(text);

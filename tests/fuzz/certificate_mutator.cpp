@@ -16,8 +16,8 @@ extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, st
 extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size,
                                                std::size_t max_size, unsigned int seed) {
   std::mt19937_64 rng(seed);
-  auto model = skateproof::fuzz::parse_model(
-      std::string_view(reinterpret_cast<const char*>(data), size));
+  auto model =
+      skateproof::fuzz::parse_model(std::string_view(reinterpret_cast<const char*>(data), size));
   if (!model || rng() % 8 == 0) return LLVMFuzzerMutate(data, size, max_size);
   skateproof::fuzz::mutate(*model, rng);
   const std::string out = skateproof::fuzz::serialise(*model, rng() % 16 != 0);

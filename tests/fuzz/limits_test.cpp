@@ -21,8 +21,8 @@ std::string slurp(const std::string& path) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  return skateproof::fuzz::write_input(
-      name, reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  return skateproof::fuzz::write_input(name, reinterpret_cast<const std::uint8_t*>(text.data()),
+                                       text.size());
 }
 
 }  // namespace
@@ -67,5 +67,6 @@ TEST_CASE("a campaign of more than 10^8 runs is an InputError", "[fuzz]") {
   REQUIRE(at != std::string::npos);
   text.replace(at + 1, text.find('\n', at + 1) - at - 1, "runs = 100000001");
   const std::string path = write("big-campaign.toml", text);
-  CHECK_THROWS_WITH(skateproof::campaign::load_campaign(path), Catch::Contains("runs: must be at most"));
+  CHECK_THROWS_WITH(skateproof::campaign::load_campaign(path),
+                    Catch::Contains("runs: must be at most"));
 }

@@ -141,7 +141,8 @@ std::vector<UnitPoint> samples(const CertBox& b, std::size_t seed) {
   for (int k = 0; k < 3; ++k) {
     UnitPoint p;
     for (int d = 0; d < 3; ++d) {
-      const mpq_class t(mpz_class(static_cast<unsigned long>(rng() >> 11)), mpz_class(1) << 53);  // [0, 1)
+      const mpq_class t(mpz_class(static_cast<unsigned long>(rng() >> 11)), mpz_class(1)
+                                                                                << 53);  // [0, 1)
       p.u[d] = r.lo[d] + (r.hi[d] - r.lo[d]) * t;
       p.u[d].canonicalize();
     }

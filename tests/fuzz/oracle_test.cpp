@@ -15,7 +15,8 @@ namespace {
 using skateproof::fuzz::CertModel;
 
 std::string shipped() {
-  std::ifstream in(SKATEPROOF_SOURCE_DIR "/proofs/certificates/paper-section5.cert", std::ios::binary);
+  std::ifstream in(SKATEPROOF_SOURCE_DIR "/proofs/certificates/paper-section5.cert",
+                   std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 

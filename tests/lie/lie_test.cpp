@@ -16,7 +16,9 @@ namespace {
 
 double val(double x) { return x; }
 template <typename D>
-double val(const Eigen::AutoDiffScalar<D>& x) { return x.value(); }
+double val(const Eigen::AutoDiffScalar<D>& x) {
+  return x.value();
+}
 
 template <typename T>
 bool vec_close(const Vec3<T>& a, const Vec3<T>& b) {
@@ -52,7 +54,8 @@ TEMPLATE_TEST_CASE("SE(2) group axioms (1)", "[lie]", double, (AD<2, double>)) {
     CHECK(vec_close<T>(se2_compose(se2_inverse(a), a), e));
     CHECK(vec_close<T>(se2_compose(se2_compose(a, b), c), se2_compose(a, se2_compose(b, c))));
     // (a • b)⁻¹ = b⁻¹ • a⁻¹
-    CHECK(vec_close<T>(se2_inverse(se2_compose(a, b)), se2_compose(se2_inverse(b), se2_inverse(a))));
+    CHECK(
+        vec_close<T>(se2_inverse(se2_compose(a, b)), se2_compose(se2_inverse(b), se2_inverse(a))));
   }
 }
 

@@ -57,8 +57,8 @@ std::string error_of(const std::string& text) {
   } catch (const InputError& e) {
     const std::string msg = e.what();
     CHECK(msg.compare(0, path.size(), path) == 0);  // starts with the file,
-    CHECK(msg.compare(path.size(), 2, ": ") == 0);   // then ": "
-    CHECK(msg.find('\n') == std::string::npos);  // one line
+    CHECK(msg.compare(path.size(), 2, ": ") == 0);  // then ": "
+    CHECK(msg.find('\n') == std::string::npos);     // one line
     return msg.substr(path.size() + 2);
   }
   FAIL("expected an InputError");
@@ -97,7 +97,8 @@ TEST_CASE("bad parameter files name the key and the problem", "[params]") {
         "plant.l: must be finite (got NaN or infinity)");
   CHECK(error_of(replace(kGood, "m = 50.0", "m = 0")) == "plant.m: must be positive");
   CHECK(error_of(replace(kGood, "J = 0.1", "J = -0.1")) == "plant.J: must be positive");
-  CHECK(error_of(replace(kGood, "eps3 = 0.8", "eps3 = 0.0")) == "transverse.eps3: must be non-zero");
+  CHECK(error_of(replace(kGood, "eps3 = 0.8", "eps3 = 0.0")) ==
+        "transverse.eps3: must be non-zero");
   CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = [0, 2]")) ==
         "transverse.mu: values must be 0 or 1");
   CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = []")) == "transverse.mu: must not be empty");
@@ -108,7 +109,8 @@ TEST_CASE("bad parameter files name the key and the problem", "[params]") {
   CHECK(error_of(replace(kGood, "[-1.0, 1.0]", "[1.0, -1.0]")) ==
         "domain.eta_bar: reversed range (lo > hi)");
   CHECK(error_of(replace(kGood, "[-1.0, 1.0]", "[1.0]")) == "domain.eta_bar: expected [lo, hi]");
-  CHECK(std::regex_search(error_of("[plant\nm = 1"), std::regex("^\\(file\\): TOML syntax error at line 1")));
+  CHECK(std::regex_search(error_of("[plant\nm = 1"),
+                          std::regex("^\\(file\\): TOML syntax error at line 1")));
 }
 
 TEST_CASE("a missing file is bad input", "[params]") {
@@ -117,8 +119,8 @@ TEST_CASE("a missing file is bad input", "[params]") {
 
 TEST_CASE("condition (38)", "[params]") {
   CHECK(condition_38(0.15, 2.0, 0.8, 0.64));
-  CHECK(condition_38(-0.15, 2.0, -0.8, 0.64));  // only |ε_i| matter
-  CHECK_FALSE(condition_38(0.15, 2.0, 0.2, 0.64));   // |ε3| ≤ (4/3)|ε1|
+  CHECK(condition_38(-0.15, 2.0, -0.8, 0.64));      // only |ε_i| matter
+  CHECK_FALSE(condition_38(0.15, 2.0, 0.2, 0.64));  // |ε3| ≤ (4/3)|ε1|
   // |ε4| at the threshold |ε2| / (2(3/|ε1| − 4/|ε3|)) = 2 / (2 (20 − 5)) = 1/15.
   CHECK_FALSE(condition_38(0.15, 2.0, 0.8, 1.0 / 15.0 * 0.999));
   CHECK(condition_38(0.15, 2.0, 0.8, 1.0 / 15.0 * 1.001));

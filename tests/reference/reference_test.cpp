@@ -37,8 +37,7 @@ std::string error_of(const std::string& text) {
 TEST_CASE("Sec. V chart: pieces, breakpoints and values", "[reference]") {
   const Reference r = load_reference(kChart);
   REQUIRE(r.pieces.size() == 12);
-  REQUIRE(r.breakpoints() ==
-          std::vector<double>{5, 9, 13, 16, 26, 29, 32, 37, 42, 47, 60});
+  REQUIRE(r.breakpoints() == std::vector<double>{5, 9, 13, 16, 26, 29, 32, 37, 42, 47, 60});
   REQUIRE(r.t_end() == 70.0);
   // Spot values from the chart of Sec. V.
   REQUIRE((r.u_r(7.0) - Vec3<double>(1.2, 0, 0.4)).norm() < kChartTol);
@@ -99,7 +98,8 @@ TEST_CASE("reference files: one-line errors", "[reference]") {
               .find(": piece[0].u1[0].coef: expected a number") != std::string::npos);
   REQUIRE(error_of("[[piece]]\nt0 = 0.0\nt1 = 1.0\nu1 = [{coef = 1, freq = 2}]\nu2 = []\nu3 = []\n")
               .find(": piece[0].u1[0].freq: only allowed with trig") != std::string::npos);
-  REQUIRE(error_of("[[piece]]\nt0 = 0.0\nt1 = 1.0\nu1 = [{coef = 1, trig = \"tan\", freq = 1}]\nu2 = []\nu3 = []\n")
+  REQUIRE(error_of("[[piece]]\nt0 = 0.0\nt1 = 1.0\nu1 = [{coef = 1, trig = \"tan\", freq = 1}]\nu2 "
+                   "= []\nu3 = []\n")
               .find(": piece[0].u1[0].trig: expected") != std::string::npos);
   REQUIRE(error_of(ok + "[[piece]]\nt0 = 2.0\nt1 = 3.0\nu1 = []\nu2 = []\nu3 = []\n")
               .find(": piece[1].t0: must equal the previous") != std::string::npos);

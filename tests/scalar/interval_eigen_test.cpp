@@ -16,7 +16,6 @@ using Mat3 = Eigen::Matrix<Interval, 3, 3>;
 using Vec2 = Eigen::Matrix<Interval, 2, 1>;
 using AD2 = Eigen::AutoDiffScalar<Vec2>;
 
-
 constexpr std::uint64_t kSeed = 0x1e1e2018ull;
 
 struct Mp {
@@ -61,8 +60,8 @@ void exact_det(const double m[3][3], mpfr_t out) {
 AD2 ad_atan(const AD2& x) {
   using std::atan;
   using Scalar = Interval;
-  return AD2(
-      atan(x.value()), x.derivatives() * (Scalar(1) / (Scalar(1) + Eigen::numext::abs2(x.value()))));
+  return AD2(atan(x.value()),
+             x.derivatives() * (Scalar(1) / (Scalar(1) + Eigen::numext::abs2(x.value()))));
 }
 
 }  // namespace
@@ -142,8 +141,7 @@ TEST_CASE("AutoDiffScalar over Interval dispatches to skateproof's functions", "
   CHECK(t.value().upper() == atan(x).upper());
 }
 
-TEST_CASE("AutoDiffScalar over Interval: value and derivatives enclose the truth",
-          "[interval]") {
+TEST_CASE("AutoDiffScalar over Interval: value and derivatives enclose the truth", "[interval]") {
   // f(x, y) = sin x · cos y + atan(x y) + x^(3/2) · sqrt(y)   (x, y > 0)
   // ∂f/∂x = cos x cos y + y/(1 + x²y²) + (3/2) sqrt(x) sqrt(y)
   // ∂f/∂y = -sin x sin y + x/(1 + x²y²) + x^(3/2) / (2 sqrt(y))

@@ -44,23 +44,35 @@ enum class Fn { kSin, kCos, kAtan, kSqrt, kPow32, kTanh };
 
 const char* name(Fn f) {
   switch (f) {
-    case Fn::kSin: return "sin";
-    case Fn::kCos: return "cos";
-    case Fn::kAtan: return "atan";
-    case Fn::kSqrt: return "sqrt";
-    case Fn::kPow32: return "pow_three_halves";
-    default: return "tanh";
+    case Fn::kSin:
+      return "sin";
+    case Fn::kCos:
+      return "cos";
+    case Fn::kAtan:
+      return "atan";
+    case Fn::kSqrt:
+      return "sqrt";
+    case Fn::kPow32:
+      return "pow_three_halves";
+    default:
+      return "tanh";
   }
 }
 
 Interval eval(Fn f, const Interval& x) {
   switch (f) {
-    case Fn::kSin: return sin(x);
-    case Fn::kCos: return cos(x);
-    case Fn::kAtan: return atan(x);
-    case Fn::kSqrt: return sqrt(x);
-    case Fn::kPow32: return pow_three_halves(x);
-    default: return tanh(x);
+    case Fn::kSin:
+      return sin(x);
+    case Fn::kCos:
+      return cos(x);
+    case Fn::kAtan:
+      return atan(x);
+    case Fn::kSqrt:
+      return sqrt(x);
+    case Fn::kPow32:
+      return pow_three_halves(x);
+    default:
+      return tanh(x);
   }
 }
 
@@ -68,15 +80,25 @@ Interval eval(Fn f, const Interval& x) {
 void reference(Fn f, double p, Ref& r) {
   mpfr_set_d(r.t, p, MPFR_RNDN);  // exact
   switch (f) {
-    case Fn::kSin: mpfr_sin(r.v, r.t, MPFR_RNDN); break;
-    case Fn::kCos: mpfr_cos(r.v, r.t, MPFR_RNDN); break;
-    case Fn::kAtan: mpfr_atan(r.v, r.t, MPFR_RNDN); break;
-    case Fn::kSqrt: mpfr_sqrt(r.v, r.t, MPFR_RNDN); break;
+    case Fn::kSin:
+      mpfr_sin(r.v, r.t, MPFR_RNDN);
+      break;
+    case Fn::kCos:
+      mpfr_cos(r.v, r.t, MPFR_RNDN);
+      break;
+    case Fn::kAtan:
+      mpfr_atan(r.v, r.t, MPFR_RNDN);
+      break;
+    case Fn::kSqrt:
+      mpfr_sqrt(r.v, r.t, MPFR_RNDN);
+      break;
     case Fn::kPow32:
       mpfr_sqrt(r.v, r.t, MPFR_RNDN);
       mpfr_mul(r.v, r.v, r.t, MPFR_RNDN);
       break;
-    default: mpfr_tanh(r.v, r.t, MPFR_RNDN); break;
+    default:
+      mpfr_tanh(r.v, r.t, MPFR_RNDN);
+      break;
   }
 }
 
@@ -159,14 +181,21 @@ void random_intervals(Checker& c, long n, double center_scale_log2_max, bool non
   for (long i = 0; i < n; ++i) {
     double a;
     switch (pick(g) % 3) {
-      case 0: a = 8.0 * u(g); break;
-      case 1: a = 1000.0 * u(g); break;
-      default: a = log_uniform(g, -40, static_cast<int>(center_scale_log2_max)); break;
+      case 0:
+        a = 8.0 * u(g);
+        break;
+      case 1:
+        a = 1000.0 * u(g);
+        break;
+      default:
+        a = log_uniform(g, -40, static_cast<int>(center_scale_log2_max));
+        break;
     }
     if (nonnegative) a = std::fabs(a);
     double b = a;
-    if (pick(g) != 0) b = a + log_uniform(g, -52, 4, false) * std::fmax(1.0, std::fabs(a)) *
-                                  (pick(g) < 5 ? 0x1p-40 : 1.0);
+    if (pick(g) != 0)
+      b = a + log_uniform(g, -52, 4, false) * std::fmax(1.0, std::fabs(a)) *
+                  (pick(g) < 5 ? 0x1p-40 : 1.0);
     c.check(a, b, 2);
   }
 }
@@ -188,11 +217,18 @@ double nearest_k_half_pi(long k, Ref& r) {
 }
 
 template <class T>
-concept LessComparable = requires(T a, T b) { a < b; };
+concept LessComparable = requires(T a, T b) {
+  a < b;
+};
 template <class T>
-concept EqualComparable = requires(T a, T b) { a == b; };
+concept EqualComparable = requires(T a, T b) {
+  a == b;
+};
 template <class T>
-concept CertainlyComparable = requires(T a, T b) { cerlt(a, b); poslt(a, b); };
+concept CertainlyComparable = requires(T a, T b) {
+  cerlt(a, b);
+  poslt(a, b);
+};
 
 }  // namespace
 
@@ -240,8 +276,8 @@ TEST_CASE("constants enclose π and p/q with one-ulp width", "[interval]") {
   mpfr_div_2ui(r.t, r.v, 1, MPFR_RNDN);
   CHECK(contains(skateproof::interval_half_pi(), r.t));
 
-  const long cases[][2] = {{1, 3},       {-7, 10},     {1, 100},         {2, 3},
-                           {LONG_MAX, 3}, {LONG_MIN, 7}, {-1, -3},        {355, 113},
+  const long cases[][2] = {{1, 3},        {-7, 10},      {1, 100},           {2, 3},
+                           {LONG_MAX, 3}, {LONG_MIN, 7}, {-1, -3},           {355, 113},
                            {5, 1},        {-12, 4},      {(1L << 53) + 1, 1}};
   for (const auto& pq : cases) {
     const Interval x = skateproof::interval_ratio(pq[0], pq[1]);
@@ -325,13 +361,12 @@ TEST_CASE("sin, cos: huge arguments, huge and tiny widths, special points", "[in
   const double inf = std::numeric_limits<double>::infinity();
   const double dmax = std::numeric_limits<double>::max();
   const double dmin = std::numeric_limits<double>::denorm_min();
-  std::vector<double> points = {0.0,    -0.0,   dmin,        -dmin,       1e-300,  0x1p-1022,
-                                1e300,  -1e300, 0x1p1023,    -0x1p1023,   dmax,    -dmax,
-                                0x1p20, next_up(0x1p20), next_down(0x1p20), -0x1p20,
-                                0x1p30, 0x1p52, 0x1p53 + 2,  1e22,        1e16,    123456789.0,
+  std::vector<double> points = {0.0, -0.0, dmin, -dmin, 1e-300, 0x1p-1022, 1e300, -1e300, 0x1p1023,
+                                -0x1p1023, dmax, -dmax, 0x1p20, next_up(0x1p20), next_down(0x1p20),
+                                -0x1p20, 0x1p30, 0x1p52, 0x1p53 + 2, 1e22, 1e16, 123456789.0,
                                 // Hard cases of double argument reduction (x mod π/2 tiny).
-                                6381956970095103.0 * 0x1p797, 5261692873635770.0 * 0x1p499,
-                                8.0227, 355.0, 103993.0, 104348.0};
+                                6381956970095103.0 * 0x1p797, 5261692873635770.0 * 0x1p499, 8.0227,
+                                355.0, 103993.0, 104348.0};
   Checker s(Fn::kSin);
   Checker c(Fn::kCos);
   for (double x : points) {
@@ -376,9 +411,9 @@ TEST_CASE("atan, sqrt, x^(3/2): adversarial arguments", "[interval]") {
   const double inf = std::numeric_limits<double>::infinity();
   const double dmax = std::numeric_limits<double>::max();
   const double dmin = std::numeric_limits<double>::denorm_min();
-  std::vector<double> points = {0.0,  dmin,   0x1p-1022, 1e-300, 1e-8,  0.0625, 0.125, 0.1875,
-                                0.99, 1.0,    next_up(1.0), next_down(1.0), 1.01, 2.0, 7.9,
-                                8.0,  1e8,    1e300, 0x1p1023, dmax};
+  std::vector<double> points = {
+      0.0,          dmin,           0x1p-1022, 1e-300, 1e-8, 0.0625, 0.125, 0.1875, 0.99,     1.0,
+      next_up(1.0), next_down(1.0), 1.01,      2.0,    7.9,  8.0,    1e8,   1e300,  0x1p1023, dmax};
   Checker a(Fn::kAtan);
   Checker q(Fn::kSqrt);
   Checker p(Fn::kPow32);
@@ -536,8 +571,16 @@ TEST_CASE("UpwardRoundingScope: the same enclosures, and the caller's mode resto
   };
   auto ops = [](const Interval& x, const Interval& y) {
     const Interval pos = Interval(1.0) + sqr(y);
-    return std::vector<Interval>{x + y, x - y, x * y, x / pos, sqrt(pos), sqr(x),
-                                 sin(x), cos(y), atan(x), pow_three_halves(pos),
+    return std::vector<Interval>{x + y,
+                                 x - y,
+                                 x * y,
+                                 x / pos,
+                                 sqrt(pos),
+                                 sqr(x),
+                                 sin(x),
+                                 cos(y),
+                                 atan(x),
+                                 pow_three_halves(pos),
                                  median(x) * Interval(3.0) / Interval(7.0)};
   };
   for (int i = 0; i < 20000; ++i) {

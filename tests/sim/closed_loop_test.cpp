@@ -19,7 +19,8 @@ Scenario nominal(PlantKind kind) {
 double max_diff(const SimResult& a, const SimResult& b) {
   double d = 0;
   const std::size_t n = std::min(a.samples.size(), b.samples.size());
-  for (std::size_t i = 0; i < n; ++i) d = std::max(d, (a.samples[i].s - b.samples[i].s).cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < n; ++i)
+    d = std::max(d, (a.samples[i].s - b.samples[i].s).cwiseAbs().maxCoeff());
   return d;
 }
 
@@ -37,7 +38,7 @@ TEST_CASE("physical plant (k = 0) mapped by (8)-(9) follows (10) in closed loop"
   phys.sample = nom.sample = 0.05;
   o.tol_scale = 10.0;  // 1e-8
   const double d_loose = max_diff(simulate(phys, o), simulate(nom, o));
-  o.tol_scale = 0.1;   // 1e-10
+  o.tol_scale = 0.1;  // 1e-10
   const double d_tight = max_diff(simulate(phys, o), simulate(nom, o));
   INFO("difference at 1e-8: " << d_loose << ", at 1e-10: " << d_tight);
   REQUIRE(d_tight < 1e-4);
@@ -78,7 +79,9 @@ TEST_CASE("autodiff x*-dot agrees with a 5-point finite difference along a traje
     o.t_end = t0;
     const SimResult r = simulate(sc, o);
     const Regime reg = regime_between(sc, t0 - 0.01, t0 + 0.01, Saturation::kOff);
-    auto rhs = [&](const SimVector& y, SimVector& dy, double t) { closed_loop_rhs(sc, reg, y, dy, t); };
+    auto rhs = [&](const SimVector& y, SimVector& dy, double t) {
+      closed_loop_rhs(sc, reg, y, dy, t);
+    };
     const double h = 1e-3, delta = 1e-5;
     Vec3<double> f[5];
     for (int k = -2; k <= 2; ++k) {
@@ -109,7 +112,8 @@ TEST_CASE("runs are bitwise reproducible", "[sim]") {
 }
 
 TEST_CASE("saturation: |tau_psi| <= tau_max, events located", "[sim]") {
-  Scenario sc = load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-saturated.toml");
+  Scenario sc =
+      load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-saturated.toml");
   SimOptions o;
   o.t_end = 8.0;
   const SimResult r = simulate(sc, o);

@@ -61,7 +61,7 @@ TEST_CASE("physical plant mapped by (8)-(9) gives (10) with u1 (8), u2 (7)", "[s
       const Vec7 lhs = mapped_derivative(kPaper, s, ds);
       const double c = std::cos(s(pidx::phi));
       const double eta = std::tan(s(pidx::phi)) / kPaper.l;
-      const double u1 = phi_dot / (kPaper.l * c * c);                       // (8)
+      const double u1 = phi_dot / (kPaper.l * c * c);  // (8)
       const double u2 = -1 / kPaper.m / (1 + kPaper.J / kPaper.m * eta * eta) *
                         (tau + kPaper.J * phi_dot / (kPaper.l * c * c) * s(pidx::v_x));  // (7)
       const Vec7 rhs = model10_rhs(kPaper, k, to_model10(kPaper, s), u1, u2);

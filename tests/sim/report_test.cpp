@@ -42,10 +42,11 @@ TEST_CASE("control report: keys, and state_dot in the input's order", "[sim][rep
   const auto j = control_report(sc, q);
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  REQUIRE(keys == std::vector<std::string>{"t", "mode", "u_r", "eta_star", "f", "g_tilde", "z_g",
-                                           "det_Hg_bar", "x_star", "x_star_dot", "alpha_dot", "xi",
-                                           "p_xi", "z_xi", "u", "beta_dot", "tau_psi", "phi_dot",
-                                           "sat_gain", "state_names", "state_dot"});
+  REQUIRE(keys == std::vector<std::string>{
+                      "t",        "mode",        "u_r",      "eta_star",   "f",         "g_tilde",
+                      "z_g",      "det_Hg_bar",  "x_star",   "x_star_dot", "alpha_dot", "xi",
+                      "p_xi",     "z_xi",        "u",        "beta_dot",   "tau_psi",   "phi_dot",
+                      "sat_gain", "state_names", "state_dot"});
   REQUIRE(j["f"].size() == 4);
   REQUIRE(j["state_dot"].size() == 16);
   const std::vector<std::string> names = j["state_names"];
@@ -56,13 +57,13 @@ TEST_CASE("control report: keys, and state_dot in the input's order", "[sim][rep
   const auto& sd = j["state_dot"];
   REQUIRE(sd[0].get<double>() == Approx(std::cos(0.3) * 1.1).epsilon(1e-14));  // ẋ1 = cos x3 x5
   REQUIRE(sd[2].get<double>() == Approx(0.4 * 1.1).epsilon(1e-14));            // ẋ3 = x4 x5
-  REQUIRE(sd[3].get<double>() == j["u"][0].get<double>());                       // ẋ4 = u1
-  REQUIRE(sd[6].get<double>() == 0.05);                                          // ẋ7 = x6
-  REQUIRE(sd[9].get<double>() == j["u_r"][2].get<double>());                     // θ̇_r = u_r3
+  REQUIRE(sd[3].get<double>() == j["u"][0].get<double>());                     // ẋ4 = u1
+  REQUIRE(sd[6].get<double>() == 0.05);                                        // ẋ7 = x6
+  REQUIRE(sd[9].get<double>() == j["u_r"][2].get<double>());                   // θ̇_r = u_r3
   REQUIRE(sd[10].get<double>() == j["alpha_dot"][0].get<double>());
   REQUIRE(sd[12].get<double>() == j["beta_dot"].get<double>());
-  REQUIRE(sd[13].get<double>() == 0.01);                                         // η̄ filter
-  REQUIRE(j["mode"]["mu"].get<double>() == 1.0);                                 // |u_r1| = 1.2
+  REQUIRE(sd[13].get<double>() == 0.01);          // η̄ filter
+  REQUIRE(j["mode"]["mu"].get<double>() == 1.0);  // |u_r1| = 1.2
   // Agrees with the integrator's right-hand side mapped to (10) (nominal plant, same friction).
   Scenario nom = sc;
   nom.plant = PlantKind::kNominal;
@@ -91,12 +92,22 @@ TEST_CASE("control state JSON: one-line errors", "[sim][report]") {
 }
 
 TEST_CASE("scenario files: one-line errors", "[sim][report]") {
-  REQUIRE(scenario_error("k7 = 10.0", "k7 = 10.0\nk8 = 1").find(": control.k8: unknown key") != std::string::npos);
-  REQUIRE(scenario_error("k7 = 10.0\n", "\n").find(": control.k7: missing key") != std::string::npos);
-  REQUIRE(scenario_error("eps_g = 0.01", "eps_g = nan").find(": control.eps_g: must be finite") != std::string::npos);
-  REQUIRE(scenario_error("eps_g = 0.01", "eps_g = \"x\"").find(": control.eps_g: expected a number") != std::string::npos);
-  REQUIRE(scenario_error("step1 = 24", "step1 = 23").find(": control.step1: must be 22 or 24") != std::string::npos);
-  REQUIRE(scenario_error("W_g = [1.0, 0.01, 0.01]", "W_g = [1.0, -0.01, 0.01]").find(": control.W_g: must be positive definite") != std::string::npos);
-  REQUIRE(scenario_error("t_end = 70.0", "t_end = 80.0").find(": t_end: beyond the chart") != std::string::npos);
-  REQUIRE(scenario_error("model = \"physical\"", "model = \"car\"").find(": plant.model: expected") != std::string::npos);
+  REQUIRE(scenario_error("k7 = 10.0", "k7 = 10.0\nk8 = 1").find(": control.k8: unknown key") !=
+          std::string::npos);
+  REQUIRE(scenario_error("k7 = 10.0\n", "\n").find(": control.k7: missing key") !=
+          std::string::npos);
+  REQUIRE(scenario_error("eps_g = 0.01", "eps_g = nan").find(": control.eps_g: must be finite") !=
+          std::string::npos);
+  REQUIRE(
+      scenario_error("eps_g = 0.01", "eps_g = \"x\"").find(": control.eps_g: expected a number") !=
+      std::string::npos);
+  REQUIRE(scenario_error("step1 = 24", "step1 = 23").find(": control.step1: must be 22 or 24") !=
+          std::string::npos);
+  REQUIRE(scenario_error("W_g = [1.0, 0.01, 0.01]", "W_g = [1.0, -0.01, 0.01]")
+              .find(": control.W_g: must be positive definite") != std::string::npos);
+  REQUIRE(scenario_error("t_end = 70.0", "t_end = 80.0").find(": t_end: beyond the chart") !=
+          std::string::npos);
+  REQUIRE(
+      scenario_error("model = \"physical\"", "model = \"car\"").find(": plant.model: expected") !=
+      std::string::npos);
 }

@@ -75,8 +75,9 @@ TEST_CASE("(16): ż_g = R̄(z3) A_g (H_g [x5; α̇] − ∂f_g/∂t + R̄(−z3)
     // (20)–(21): the same derivative as B_g v + q_g when x4 = x4*.
     const Mat3<double> bg = B_g(zv, tv);
     const Vec3<double> qg = q_g(zv, tv, etad, p_g(gt, ur));
-    const Vec3<double> rhs2 = rot_bar(zv(2)) * A_g(tv.f_g) *
-                              (H_g_bar(tv) * v - tv.df_g_deta * etad + rot_bar(-zv(2)) * p_g(gt, ur));
+    const Vec3<double> rhs2 =
+        rot_bar(zv(2)) * A_g(tv.f_g) *
+        (H_g_bar(tv) * v - tv.df_g_deta * etad + rot_bar(-zv(2)) * p_g(gt, ur));
     const Vec3<double> rhs21 = bg * v + qg;
     for (int k = 0; k < 3; ++k) CHECK(close(rhs2(k), rhs21(k), 1e-11, 1e-11));
     CHECK(close(det3(bg), det3(H_g_bar(tv)), 1e-11, 1e-11));  // det R̄ = det A_g = 1

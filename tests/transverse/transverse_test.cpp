@@ -167,8 +167,7 @@ TEST_CASE("closed form det H̄_g = N(α)/(1 + w²)^{3/2} agrees with the determi
   }
 }
 
-TEST_CASE("det H̄_g over an η̄ range is smallest in modulus at an end of the range",
-          "[transverse]") {
+TEST_CASE("det H̄_g over an η̄ range is smallest in modulus at an end of the range", "[transverse]") {
   // det_H_g_bar_closed_ends underlies the certifier's search over α alone: for fixed α,
   // |det H̄_g| = |N(α)|/(1 + w²)^{3/2} with w affine in η̄, so its minimum over [η_lo, η_hi]
   // is at η_lo or η_hi. Checked on 201 η̄ per point; 1e-12 relative covers the rounding of

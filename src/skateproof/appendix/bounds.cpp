@@ -74,8 +74,8 @@ BoundsInput load_bounds_input(const std::string& path) {
 
   const toml::table& ct = tomlcheck::require_table(path, root, "", "control");
   tomlcheck::reject_unknown(path, ct, "control", {"step1", "K_g", "W_g", "eps_g"});
-  const long long s = tomlcheck::integer(path, "control.step1",
-                                         tomlcheck::require(path, ct, "control", "step1"));
+  const long long s =
+      tomlcheck::integer(path, "control.step1", tomlcheck::require(path, ct, "control", "step1"));
   if (s != 22 && s != 24) fail(path, "control.step1", "expected 22 or 24");
   in.gains.step1 = static_cast<int>(s);
   in.gains.K_g = gain_matrix(path, ct, "K_g");
@@ -147,7 +147,8 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
     lam = std::min(lam, lo(g));
   }
   if (!(lam > 0))
-    fail(file, "control.K_g", "no positive lower bound on lambda_min((K_g + K_g^T)/2) (Gershgorin)");
+    fail(file, "control.K_g",
+         "no positive lower bound on lambda_min((K_g + K_g^T)/2) (Gershgorin)");
   r.lambda_min = Interval(lam, lam);
   Interval n1(0.0), ninf(0.0);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -167,8 +168,7 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
   so.kappa_tolerance = o.kappa_tolerance;
   so.tolerance = o.tolerance;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      so.W_g(i, j) = in.gains.W_g[std::size_t(i)][std::size_t(j)];
+    for (int j = 0; j < 3; ++j) so.W_g(i, j) = in.gains.W_g[std::size_t(i)][std::size_t(j)];
   so.k = appendix::ClassConstants{Interval(rc.u_r_max), Interval(rc.u_r3_max),
                                   Interval(rc.eta_bar_dot_max), Interval(r.K_norm.upper())};
   if (in.gains.step1 == 24) {
@@ -259,8 +259,12 @@ namespace {
 nlohmann::json sup_json(const appendix::Supremum& s) {
   return {{"upper", s.upper},
           {"attained", s.attained},
-          {"at", {{"alpha1", s.at[0]}, {"alpha2", s.at[1]}, {"eta_bar", s.at[2]},
-                  {"mu", s.mu}, {"eps_sign", s.eps_sign}}},
+          {"at",
+           {{"alpha1", s.at[0]},
+            {"alpha2", s.at[1]},
+            {"eta_bar", s.at[2]},
+            {"mu", s.mu},
+            {"eps_sign", s.eps_sign}}},
           {"boxes", s.boxes},
           {"converged", s.converged}};
 }

@@ -33,8 +33,8 @@ struct ReferenceClass {
 struct Gains {
   int step1 = 24;
   Mat3 K_g{};
-  Mat3 W_g{};         // (24) only
-  double eps_g = 0;   // (24) only
+  Mat3 W_g{};        // (24) only
+  double eps_g = 0;  // (24) only
 };
 
 struct BoundsInput {
@@ -66,19 +66,19 @@ struct BoundsResult {
   std::string regime = "undecided";  // "proven" | "outside" | "undecided"
   std::string reason;                // e.g. "kappa |eps5| <= 0.405 < 1"
   int step1 = 24;
-  double eta_max = 0;                // κ and the suprema are over |η̄| ≤ eta_max
-  appendix::Supremum kappa, inv_Hg, sigma1, f12, dfg_deta, x4_star, f_g, beta1, beta0, q0,
-      rho22, x5;
-  double kappa_used = 0;             // κ_upper (× kappa_scale under the test hook)
-  Interval lambda_min;               // lower end: λ_min(S(K_g)) (Gershgorin)
-  Interval K_norm;                   // upper end: ‖K_g‖₂ ≤ sqrt(‖K_g‖₁‖K_g‖∞)
-  Interval eps5, eps6, eps_h;        // |ε5|, |ε6|, ε_h = max|h| (closed form, upper end)
+  double eta_max = 0;  // κ and the suprema are over |η̄| ≤ eta_max
+  appendix::Supremum kappa, inv_Hg, sigma1, f12, dfg_deta, x4_star, f_g, beta1, beta0, q0, rho22,
+      x5;
+  double kappa_used = 0;       // κ_upper (× kappa_scale under the test hook)
+  Interval lambda_min;         // lower end: λ_min(S(K_g)) (Gershgorin)
+  Interval K_norm;             // upper end: ‖K_g‖₂ ≤ sqrt(‖K_g‖₁‖K_g‖∞)
+  Interval eps5, eps6, eps_h;  // |ε5|, |ε6|, ε_h = max|h| (closed form, upper end)
   double kappa_eps5_upper = 0, kappa_eps5_attained = 0;
-  double eps5_bar_lower = 0;         // 1/κ_upper, rounded down: κ|ε5| < 1 for |ε5| < this
-  double sqrt_eps_g_half = 0;        // √ε_g/2, upper (24)
+  double eps5_bar_lower = 0;   // 1/κ_upper, rounded down: κ|ε5| < 1 for |ε5| < this
+  double sqrt_eps_g_half = 0;  // √ε_g/2, upper (24)
   double limsup_x4 = 0, limsup_x5 = 0, limsup_z_g = 0, limsup_g = 0;  // upper; z_g, g̃: ∞
-                                                                       // unless proven
-  double relaxation_rate_lower = 0;  // a = λ(1 − κ|ε5|)
+                                                                      // unless proven
+  double relaxation_rate_lower = 0;                                   // a = λ(1 − κ|ε5|)
   std::uint64_t boxes = 0;
 
   /// The coefficients of §8 at |x̃4| ≤ X4, |x̃5| ≤ X5 (X4 ≥ |ε5|, X5 ≥ limsup_x5).

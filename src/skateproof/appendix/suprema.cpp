@@ -59,15 +59,24 @@ struct NegPointwise {
           for (int j = 0; j < 3; ++j) s += sqr(h.inv(i, j));
         return all(root(s, delta));
       }
-      case Quantity::kSigma1: return all(root(sigma1_sq(tv), delta));
-      case Quantity::kF12: return all(root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta));
-      case Quantity::kDfDeta: return all(root(norm_sq(tv.df_g_deta), delta));
-      case Quantity::kX4: return all(root(T(sqr(tv.x4_star)), delta));
-      case Quantity::kFg: return all(root(norm_sq(tv.f_g), delta));
-      case Quantity::kBeta1: return all(beta1(h, w, k, delta));
-      case Quantity::kBeta0: return all(beta0(h, w, k, delta));
-      case Quantity::kQ0: return all(q0_bound(tv, k, delta));
-      case Quantity::kRho22: return all(rho22(h, k, delta));
+      case Quantity::kSigma1:
+        return all(root(sigma1_sq(tv), delta));
+      case Quantity::kF12:
+        return all(root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta));
+      case Quantity::kDfDeta:
+        return all(root(norm_sq(tv.df_g_deta), delta));
+      case Quantity::kX4:
+        return all(root(T(sqr(tv.x4_star)), delta));
+      case Quantity::kFg:
+        return all(root(norm_sq(tv.f_g), delta));
+      case Quantity::kBeta1:
+        return all(beta1(h, w, k, delta));
+      case Quantity::kBeta0:
+        return all(beta0(h, w, k, delta));
+      case Quantity::kQ0:
+        return all(q0_bound(tv, k, delta));
+      case Quantity::kRho22:
+        return all(rho22(h, k, delta));
     }
     return all(lit<T>(0));
   }
@@ -124,8 +133,8 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
   dom.axis[1] = dom.axis[0];
   dom.axis[2] = Axis{Interval(-o.eta_max), Interval(o.eta_max)};
   EngineOptions e;
-  e.tolerance = q == Quantity::kKappa24 || q == Quantity::kKappa22 ? o.kappa_tolerance
-                                                                    : o.tolerance;
+  e.tolerance =
+      q == Quantity::kKappa24 || q == Quantity::kKappa22 ? o.kappa_tolerance : o.tolerance;
   e.max_boxes = o.max_boxes;
   e.max_seconds = kInf;  // box budgets only: the result must not depend on timing
   e.init_levels = {3, 3, o.eta_max > 0 ? 1 : 0};

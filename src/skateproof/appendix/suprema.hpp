@@ -14,18 +14,18 @@
 namespace skateproof::appendix {
 
 enum class Quantity {
-  kKappa24,   // κ of (24), §4
-  kKappa22,   // κ of (22) for K_g = diag(k, k, k3), §7
-  kInvHg,     // ‖H̄_g⁻¹‖₂ (upper: Frobenius; attained: |H̄_g⁻¹v|/|v| at a point)
-  kSigma1,    // |A_g H̄_g e1|
-  kF12,       // |f_12|
-  kDfDeta,    // |∂f_g/∂η̄|
-  kX4,        // |x4*|
-  kFg,        // |f_g|
-  kBeta1,     // §6 β1
-  kBeta0,     // §6 β0
-  kQ0,        // §6 ‖A_g‖(D η̇ + M + M3 |f_12|)
-  kRho22,     // §7
+  kKappa24,  // κ of (24), §4
+  kKappa22,  // κ of (22) for K_g = diag(k, k, k3), §7
+  kInvHg,    // ‖H̄_g⁻¹‖₂ (upper: Frobenius; attained: |H̄_g⁻¹v|/|v| at a point)
+  kSigma1,   // |A_g H̄_g e1|
+  kF12,      // |f_12|
+  kDfDeta,   // |∂f_g/∂η̄|
+  kX4,       // |x4*|
+  kFg,       // |f_g|
+  kBeta1,    // §6 β1
+  kBeta0,    // §6 β0
+  kQ0,       // §6 ‖A_g‖(D η̇ + M + M3 |f_12|)
+  kRho22,    // §7
 };
 
 /// One case of the parameter set, with its certified sign of N(α) and lower bound L.

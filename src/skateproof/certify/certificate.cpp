@@ -96,8 +96,8 @@ std::string certificate_text(const Params& params, const std::string& params_fil
     if ((c.eps_sign != 1 && c.eps_sign != -1) || (c.det_sign != 1 && c.det_sign != -1))
       throw std::invalid_argument("certificate: signs must be +1 or -1");
     s += "case " + std::to_string(i) + " mu " + std::to_string(c.mu) + " eps_sign " +
-         std::to_string(c.eps_sign) + " det_sign " + std::to_string(c.det_sign) + " L " +
-         hex(c.L) + " U " + hex(c.U) + " boxes " + std::to_string(c.boxes.size()) + "\n";
+         std::to_string(c.eps_sign) + " det_sign " + std::to_string(c.det_sign) + " L " + hex(c.L) +
+         " U " + hex(c.U) + " boxes " + std::to_string(c.boxes.size()) + "\n";
     boxes = c.boxes;
     for (const auto& b : boxes) check_box(b);
     std::stable_sort(boxes.begin(), boxes.end(), [](const CertBox& a, const CertBox& b) {

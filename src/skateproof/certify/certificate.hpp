@@ -1,7 +1,7 @@
 #pragma once
-/// Proof certificates for |det H̄_g| ≥ L (Sec. IV.B, (18)–(19), (35)–(37)); format: proofs/FORMAT.md.
-/// This is the only certify-side code that touches certificates; the checker (src/checker)
-/// reads them with its own code.
+/// Proof certificates for |det H̄_g| ≥ L (Sec. IV.B, (18)–(19), (35)–(37)); format:
+/// proofs/FORMAT.md. This is the only certify-side code that touches certificates; the checker
+/// (src/checker) reads them with its own code.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -9,29 +9,31 @@
 
 namespace skateproof {
 
-struct CertBox {            // a dyadic cell of the domain
+struct CertBox {                       // a dyadic cell of the domain
   std::array<std::uint8_t, 3> level;   // per dimension: α1, α2, η̄
   std::array<std::uint32_t, 3> index;  // cell k in [0, 2^level)
-  double bound;             // proven: sign * det H̄_g ≥ bound > 0 on the cell
+  double bound;                        // proven: sign * det H̄_g ≥ bound > 0 on the cell
 };
-// cell coordinates: α_i ∈ 2π·[k/2^ℓ, (k+1)/2^ℓ]; η̄ ∈ lo + (hi−lo)·[k/2^ℓ, (k+1)/2^ℓ] (lo, hi the file's doubles, evaluated rigorously)
+// cell coordinates: α_i ∈ 2π·[k/2^ℓ, (k+1)/2^ℓ]; η̄ ∈ lo + (hi−lo)·[k/2^ℓ, (k+1)/2^ℓ] (lo, hi the
+// file's doubles, evaluated rigorously)
 struct CaseCertificate {
-  int mu;                   // 0 or 1
-  int eps_sign;             // +1: (ε1, ε3) as in the file; −1: (−ε1, −ε3)
-  int det_sign;             // +1 or −1: the proven sign of det H̄_g
-  double L;                 // claimed: min over boxes of bound (a proven lower bound of |det|)
-  double U;                 // smallest |det| found at a point (informative)
+  int mu;        // 0 or 1
+  int eps_sign;  // +1: (ε1, ε3) as in the file; −1: (−ε1, −ε3)
+  int det_sign;  // +1 or −1: the proven sign of det H̄_g
+  double L;      // claimed: min over boxes of bound (a proven lower bound of |det|)
+  double U;      // smallest |det| found at a point (informative)
   std::vector<CertBox> boxes;
 };
 struct Params;  // from "model/params.hpp"
 /// Writes the certificate atomically (temp file + rename); throws InputError on I/O failure.
-void write_certificate(const std::string& path, const Params& params, const std::string& params_file_text, const std::vector<CaseCertificate>& cases);
+void write_certificate(const std::string& path, const Params& params,
+                       const std::string& params_file_text,
+                       const std::vector<CaseCertificate>& cases);
 
 /// The certificate text write_certificate writes (boxes sorted canonically). Throws
 /// std::invalid_argument for a cell the format cannot hold (level > 32, index ≥ 2^level,
 /// non-finite bound) or a case with mu ∉ {0,1} or a sign ∉ {−1,+1}.
 std::string certificate_text(const Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases);
-
 
 }  // namespace skateproof

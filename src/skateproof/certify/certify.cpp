@@ -169,7 +169,8 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
   c.stop = r.stop;
   // det H̄_g at (α, η_lo) and (α, η_hi), rigorous.
   auto at_ends = [&](const std::array<double, 2>& q) {
-    return SignedDetEnds{p, 1.0, eta_lo, eta_hi}(std::array<Interval, 2>{Interval(q[0]), Interval(q[1])});
+    return SignedDetEnds{p, 1.0, eta_lo,
+                         eta_hi}(std::array<Interval, 2>{Interval(q[0]), Interval(q[1])});
   };
   {
     // U: the end with the smaller |det| at the point found.
@@ -229,9 +230,12 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::kCertified: return "certified";
-    case Verdict::kViolated: return "violated";
-    default: return "undecided";
+    case Verdict::kCertified:
+      return "certified";
+    case Verdict::kViolated:
+      return "violated";
+    default:
+      return "undecided";
   }
 }
 
@@ -256,9 +260,12 @@ std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& 
 
 int exit_code(Verdict v) {
   switch (v) {
-    case Verdict::kCertified: return 0;
-    case Verdict::kViolated: return 1;
-    default: return 3;
+    case Verdict::kCertified:
+      return 0;
+    case Verdict::kViolated:
+      return 1;
+    default:
+      return 3;
   }
 }
 
@@ -334,7 +341,9 @@ namespace {
 nlohmann::json point_json(const std::array<double, 3>& q) { return {q[0], q[1], q[2]}; }
 
 // A proven upper bound, or null when it was not computed (never a 0 that reads as a bound).
-nlohmann::json bound(bool computed, double x) { return computed ? nlohmann::json(x) : nlohmann::json(); }
+nlohmann::json bound(bool computed, double x) {
+  return computed ? nlohmann::json(x) : nlohmann::json();
+}
 
 nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants) {
   double L = std::numeric_limits<double>::infinity(), U = L, maxu = 0;
@@ -346,15 +355,20 @@ nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants
     maxu = std::max(maxu, c->max_abs_upper);
     if (c->verdict != Verdict::kCertified) certified = false;
     L = std::min(L, c->verdict == Verdict::kCertified ? c->L : 0.0);
-    if (first) sign = c->sign, first = false;
-    else if (sign != c->sign) sign = 0;
+    if (first)
+      sign = c->sign, first = false;
+    else if (sign != c->sign)
+      sign = 0;
     if (c->witness && witness.is_null())
       witness = {{"positive", point_json(c->witness->positive)},
                  {"negative", point_json(c->witness->negative)}};
   }
   if (!certified) sign = 0;
-  return {{"min_abs_lower", L}, {"min_abs_upper", U}, {"sign", sign},
-          {"max_abs_upper", bound(constants, maxu)}, {"witness", witness}};
+  return {{"min_abs_lower", L},
+          {"min_abs_upper", U},
+          {"sign", sign},
+          {"max_abs_upper", bound(constants, maxu)},
+          {"witness", witness}};
 }
 
 }  // namespace

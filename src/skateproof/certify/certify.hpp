@@ -21,12 +21,12 @@ enum class Verdict { kCertified, kViolated, kUndecided };
 const char* to_string(Verdict v);
 
 struct CertifyOptions {
-  double tolerance = 0.01;           // wanted relative gap (U − L)/U on min |det H̄_g|
+  double tolerance = 0.01;              // wanted relative gap (U − L)/U on min |det H̄_g|
   std::uint64_t max_boxes = 5'000'000;  // per case
-  double max_seconds = 120;          // per case
+  double max_seconds = 120;             // per case
   Form form = Form::kBest;
-  bool constants = true;             // also ε_f, ε_h, sup ‖H̄_g⁻¹‖, sup ‖∂f_g/∂η̄‖, max |det|
-  int threads = 0;                   // 0: oneTBB's default
+  bool constants = true;  // also ε_f, ε_h, sup ‖H̄_g⁻¹‖, sup ‖∂f_g/∂η̄‖, max |det|
+  int threads = 0;        // 0: oneTBB's default
   /// Called after each case with (cases done, cases in all), from worker threads.
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -39,9 +39,9 @@ struct CaseResult {
   int mu = 0;
   int eps_sign = 1;  // +1: (ε1, ε3) of the file; −1: (−ε1, −ε3)
   Verdict verdict = Verdict::kUndecided;
-  int sign = 0;      // proven sign of det H̄_g when certified, else 0
-  double L = 0;      // proven: |det H̄_g| ≥ L on the domain (certified only)
-  double U = 0;      // smallest |det H̄_g| proven at a point
+  int sign = 0;  // proven sign of det H̄_g when certified, else 0
+  double L = 0;  // proven: |det H̄_g| ≥ L on the domain (certified only)
+  double U = 0;  // smallest |det H̄_g| proven at a point
   std::array<double, 3> U_point{};
   double max_abs_upper = 0;  // proven: |det H̄_g| ≤ this (certified, with constants)
   std::optional<Witness> witness;

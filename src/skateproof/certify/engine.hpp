@@ -67,7 +67,7 @@ struct BoxDomain {
 enum class Form { kNatural, kMeanValue, kBest, kTaylor2 };
 
 struct EngineOptions {
-  double tolerance = 0.01;          // stop when (U − L) ≤ tolerance·|U|
+  double tolerance = 0.01;  // stop when (U − L) ≤ tolerance·|U|
   std::uint64_t max_boxes = 2'000'000;
   double max_seconds = 60;
   Form form = Form::kBest;
@@ -86,13 +86,13 @@ struct Leaf {
 
 template <int D>
 struct EngineResult {
-  double L = -std::numeric_limits<double>::infinity();  // proven lower bound of min F
-  double U = std::numeric_limits<double>::infinity();   // F(u_point) ≤ U, proven
-  std::array<double, D> u_point{};                      // where U was found
+  double L = -std::numeric_limits<double>::infinity();                // proven lower bound of min F
+  double U = std::numeric_limits<double>::infinity();                 // F(u_point) ≤ U, proven
+  std::array<double, D> u_point{};                                    // where U was found
   double max_point_lower = -std::numeric_limits<double>::infinity();  // F(p) ≥ this at p
   std::array<double, D> max_point{};
   Stop stop = Stop::kBudget;
-  std::uint64_t boxes = 0;  // box evaluations
+  std::uint64_t boxes = 0;      // box evaluations
   std::vector<Leaf<D>> leaves;  // the final partition with its proven bounds
 };
 
@@ -152,7 +152,8 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
     const auto fq = components(fn(qi));
     // min_k F_k(q) ∈ [min_k lo_k, min_k up_k].
     double lo = fq[0].lower(), up = fq[0].upper();
-    for (std::size_t k = 1; k < K; ++k) lo = std::min(lo, fq[k].lower()), up = std::min(up, fq[k].upper());
+    for (std::size_t k = 1; k < K; ++k)
+      lo = std::min(lo, fq[k].lower()), up = std::min(up, fq[k].upper());
     out.pts[out.npts++] = PointRec{q, lo, up};
     return fq;
   };
@@ -236,8 +237,7 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       if (!finite) {  // an unbounded derivative: split the relatively widest dimension
         best = -1;
         for (int d = 0; d < D; ++d) {
-          const double rel =
-              width(x[d]) / std::max(width(dom.axis[d].hi - dom.axis[d].lo), 1e-300);
+          const double rel = width(x[d]) / std::max(width(dom.axis[d].hi - dom.axis[d].lo), 1e-300);
           if (rel > best) best = rel, sp = d;
         }
       }
@@ -256,8 +256,7 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       std::array<AD2, D> x2;
       for (int d = 0; d < D; ++d) {
         Eigen::Matrix<ADI, D, 1> der;
-        for (int k = 0; k < D; ++k)
-          der(k) = ad_constant<D, Interval>(Interval(k == d ? 1.0 : 0.0));
+        for (int k = 0; k < D; ++k) der(k) = ad_constant<D, Interval>(Interval(k == d ? 1.0 : 0.0));
         x2[d] = AD2(ad_variable<D, Interval>(x[d], d), der);
       }
       std::optional<std::decay_t<decltype(components(fn(x2)))>> f2_all;
@@ -270,8 +269,10 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
         std::array<double, D> cr;
         for (int d = 0; d < D; ++d) {
           const Interval& g = fa.derivatives()(d);
-          if (g.lower() >= 0) xr[d] = Interval(x[d].lower());
-          else if (g.upper() <= 0) xr[d] = Interval(x[d].upper());
+          if (g.lower() >= 0)
+            xr[d] = Interval(x[d].lower());
+          else if (g.upper() <= 0)
+            xr[d] = Interval(x[d].upper());
           cr[d] = median(xr[d]);
         }
         std::array<ADI, D> ca;

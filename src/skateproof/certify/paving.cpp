@@ -406,25 +406,19 @@ MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t
   c.bnb_decided = c.status != CellStatus::kUndecided;
   const auto b = cell_bounds(s, depth, ix, iy);
   const RegionVerdict v = region_verdict(eps_at(s, Interval(b[0], b[1]), Interval(b[2], b[3])));
-  if (v == RegionVerdict::kUndecided) return c;
+  // A cell the branch and bound leaves undecided stays undecided (and is split) even where the
+  // theorem decides it, so that every published status carries its margin or witnesses and
+  // the shipped maps keep their cells; the theorem then cross-checks every decided cell.
+  if (v == RegionVerdict::kUndecided || !c.bnb_decided) return c;
   const CellStatus t =
       v == RegionVerdict::kTransverse ? CellStatus::kTransverse : CellStatus::kNotTransverse;
   // Both routes are proofs about every ε of the cell, so they cannot disagree unless one of
   // them is wrong: never publish such a cell.
   if (c.bnb_decided && c.status != t)
     throw std::logic_error("map: the branch and bound contradicts " + std::string(kRegionTheorem) +
-                           " on the cell x [" + num(c.x_lo, "%.17g") + ", " +
-                           num(c.x_hi, "%.17g") + "], y [" + num(c.y_lo, "%.17g") + ", " +
-                           num(c.y_hi, "%.17g") + "]");
-  c.status = t;
+                           " on the cell x [" + num(c.x_lo, "%.17g") + ", " + num(c.x_hi, "%.17g") +
+                           "], y [" + num(c.y_lo, "%.17g") + ", " + num(c.y_hi, "%.17g") + "]");
   c.by_theorem = true;
-  // The theorem alone gives no margin and no witnesses (those fields stay empty); on the
-  // region the sign of N is that of N(0, 0) = ε1ε2ε3ε4/4 (det_Hg_bar_sign), one sign over
-  // the cell since no εi is 0 on it.
-  if (!c.bnb_decided && t == CellStatus::kTransverse) {
-    const std::array<Interval, 4> e = eps_at(s, Interval(b[0], b[1]), Interval(b[2], b[3]));
-    c.sign = cergt(e[0] * e[1] * e[2] * e[3], 0.0) ? 1 : -1;
-  }
   return c;
 }
 

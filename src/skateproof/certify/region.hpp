@@ -13,8 +13,9 @@
 
 namespace skateproof::certify {
 
-/// The three polynomials of region_poly (squares by sqr: tight when an ε straddles 0), cleared of denominators so that no division by an
-/// ε is needed (an interval ε1 straddling 0 would otherwise give the whole line):
+/// The three polynomials of region_poly (squares by sqr: tight when an ε straddles 0), cleared of
+/// denominators so that no division by an ε is needed (an interval ε1 straddling 0 would otherwise
+/// give the whole line):
 ///   g[0] = 9ε3² − 16ε1²                        (> 0  ⟺  |x| > 4/3; times 9ε1²),
 ///   g[1] = 16ε4² − ε2²ε3²                      (≥ 0  ⟺  x² ≤ 16z²; times ε1²ε2²),
 ///   g[2] = 6ε3²|ε2||ε4| − |ε1|(16ε4² + ε2²ε3²)  (> 0  ⟺  16z² + x² < 6x²|z|; times |ε1|³ε2²);
@@ -44,8 +45,7 @@ inline RegionVerdict region_verdict(const std::array<Interval, 4>& e) {
   for (const Interval& v : e)
     if (!(cergt(v, 0.0) || cerlt(v, 0.0))) return RegionVerdict::kUndecided;
   const auto g = region_polynomials(e[0], e[1], e[2], e[3]);
-  if (cergt(g[0], 0.0) && (cerge(g[1], 0.0) || cergt(g[2], 0.0)))
-    return RegionVerdict::kTransverse;
+  if (cergt(g[0], 0.0) && (cerge(g[1], 0.0) || cergt(g[2], 0.0))) return RegionVerdict::kTransverse;
   if (cerle(g[0], 0.0) || (cerlt(g[1], 0.0) && cerle(g[2], 0.0)))
     return RegionVerdict::kNotTransverse;
   return RegionVerdict::kUndecided;

@@ -40,8 +40,8 @@ std::vector<std::string> cells(const TableRow& r, bool md) {
 }
 
 const std::vector<std::string> kColumns{
-    "eps1", "eps2",         "eps3",    "eps4", "eps5", "eps6",        "mu",    "sign_switch", "eta_lo",
-    "eta_hi", "condition_38", "verdict", "L",    "U",    "max_abs_det", "boxes"};
+    "eps1",   "eps2",   "eps3",         "eps4",    "eps5", "eps6", "mu",          "sign_switch",
+    "eta_lo", "eta_hi", "condition_38", "verdict", "L",    "U",    "max_abs_det", "boxes"};
 
 }  // namespace
 
@@ -72,7 +72,6 @@ void write_markdown(std::ostream& os, const std::vector<TableRow>& rows,
     os << "\n";
   }
 }
-
 
 TableRow table_row(const Params& p, const CertifyOptions& co) {
   const CertifyResult r = certify(p, co);

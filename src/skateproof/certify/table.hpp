@@ -11,9 +11,9 @@
 namespace skateproof::certify {
 
 struct TableRow {
-  Params params;          // one μ value (grid axis)
+  Params params;  // one μ value (grid axis)
   bool condition_38 = false;
-  std::string verdict;    // "certified", "violated", "undecided"
+  std::string verdict;                  // "certified", "violated", "undecided"
   std::optional<double> L;              // proven min |det H̄_g| ≥ L (certified only)
   std::optional<double> U;              // smallest |det H̄_g| proven at a point
   std::optional<double> max_abs_upper;  // proven max |det H̄_g| ≤ this (with constants)
@@ -30,13 +30,13 @@ std::vector<TableRow> build_table(const std::vector<Params>& sets, const Certify
 
 /// CSV: one `# ` line per header line, the column names, then one line per row.
 /// Columns: eps1..eps6, mu, sign_switch, eta_lo, eta_hi, condition_38, verdict, L, U,
-/// max_abs_det, boxes: no wall time, so the committed tables are reproducible byte for byte. Numbers %.9g.
+/// max_abs_det, boxes: no wall time, so the committed tables are reproducible byte for byte.
+/// Numbers %.9g.
 void write_csv(std::ostream& os, const std::vector<TableRow>& rows,
                const std::vector<std::string>& header);
 
 /// Markdown: the header lines as a paragraph, then a pipe table of the same columns.
 void write_markdown(std::ostream& os, const std::vector<TableRow>& rows,
                     const std::vector<std::string>& header);
-
 
 }  // namespace skateproof::certify

@@ -289,7 +289,7 @@ using Jet2 = JetN<3>;
 /// Index tables of the upper triangle: hi[k], hj[k] for entry k; at[i][j] the entry of (i, j).
 template <std::size_t n>
 struct HessIndex {
-  std::array<int, n * (n + 1) / 2> hi{}, hj{};
+  std::array<int, n*(n + 1) / 2> hi{}, hj{};
   std::array<std::array<int, n>, n> at{};
   constexpr HessIndex() {
     int k = 0;
@@ -338,7 +338,8 @@ JetN<n> operator*(const JetN<n>& a, const JetN<n>& b) {
   JetN<n> r{a.v * b.v, {}, {}};
   for (std::size_t i = 0; i < n; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
   for (std::size_t k = 0; k < JetN<n>::m; ++k) {
-    const auto i = static_cast<std::size_t>(kHess<n>.hi[k]), j = static_cast<std::size_t>(kHess<n>.hj[k]);
+    const auto i = static_cast<std::size_t>(kHess<n>.hi[k]),
+               j = static_cast<std::size_t>(kHess<n>.hj[k]);
     r.h[k] = a.h[k] * b.v + a.v * b.h[k] + a.g[i] * b.g[j] + a.g[j] * b.g[i];
   }
   return r;
@@ -349,7 +350,8 @@ JetN<n> chain(const JetN<n>& a, Ball f, const Ball& f1, const Ball& f2) {
   JetN<n> r{std::move(f), {}, {}};
   for (std::size_t i = 0; i < n; ++i) r.g[i] = f1 * a.g[i];
   for (std::size_t k = 0; k < JetN<n>::m; ++k) {
-    const auto i = static_cast<std::size_t>(kHess<n>.hi[k]), j = static_cast<std::size_t>(kHess<n>.hj[k]);
+    const auto i = static_cast<std::size_t>(kHess<n>.hi[k]),
+               j = static_cast<std::size_t>(kHess<n>.hj[k]);
     r.h[k] = f2 * (a.g[i] * a.g[j]) + f1 * a.h[k];
   }
   return r;

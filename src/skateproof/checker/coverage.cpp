@@ -85,7 +85,8 @@ std::optional<std::string> coverage_failure(const std::vector<Cell>& cells) {
 std::optional<std::string> order_failure(const std::vector<Cell>& cells) {
   for (std::size_t i = 1; i < cells.size(); ++i) {
     const auto key = [&](const Cell& c) {
-      return std::array<std::int64_t, 3>{lower_corner(c, 0), lower_corner(c, 1), lower_corner(c, 2)};
+      return std::array<std::int64_t, 3>{lower_corner(c, 0), lower_corner(c, 1),
+                                         lower_corner(c, 2)};
     };
     if (!(key(cells[i - 1]) < key(cells[i])))
       return describe(cells[i], i) + ": order: not after " + describe(cells[i - 1], i - 1) +

@@ -16,10 +16,10 @@ using J2 = JetN<2>;
 struct Consts {
   Ball e1, e3, e4;
   Ball mu_term;  // (ε1 + ε3) μ: f_c1 = ε1 (s1 + μ) + ε3 (s2 + μ) (37)
-  Ball k3;       // ε1ε2/2: f_c3 = (ε1ε2/4) sin 2α1 − ε4 c2 = (ε1ε2/2) s1 c1 − ε4 c2 (37)
-  Ball n0;       // ε1ε2ε3ε4/4      (Coq Nc)
-  Ball n1;       // ε1²ε2ε4/3       (Coq Nc)
-  Ball n2;       // ε1²ε2²ε3/12     (Coq Nc)
+  Ball k3;  // ε1ε2/2: f_c3 = (ε1ε2/4) sin 2α1 − ε4 c2 = (ε1ε2/2) s1 c1 − ε4 c2 (37)
+  Ball n0;  // ε1ε2ε3ε4/4      (Coq Nc)
+  Ball n1;  // ε1²ε2ε4/3       (Coq Nc)
+  Ball n2;  // ε1²ε2²ε3/12     (Coq Nc)
 };
 
 /// The parts of det H̄_g that do not depend on η̄: N(α) (Coq Nc) and f_c1, f_c3 (37), from
@@ -31,8 +31,8 @@ struct Parts {
 
 template <class S>
 Parts<S> parts(const S& s1, const S& c1, const S& s2, const S& c2, const Consts& k) {
-  return {k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2))),
-          k.mu_term + (k.e1 * s1 + k.e3 * s2), k.k3 * (s1 * c1) - k.e4 * c2};
+  return {k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2))), k.mu_term + (k.e1 * s1 + k.e3 * s2),
+          k.k3 * (s1 * c1) - k.e4 * c2};
 }
 
 /// det H̄_g = N / (1 + w²)^{3/2}, w = f_c3 + η̄ f_c1 (Coq det_Hg_bar_Nd, Nd_Nc). 1 + w² by a

@@ -16,7 +16,7 @@ namespace skateproof::checker {
 /// Outcome of confirming one box's claim.
 struct Confirmation {
   bool confirmed = false;
-  bool refuted = false;  // a point of the box has sign·det < claim: the claim is false
+  bool refuted = false;           // a point of the box has sign·det < claim: the claim is false
   std::array<double, 3> point{};  // that point (unit coordinates) when refuted
   double value = 0;               // upper bound of sign·det there when refuted
   double best = 0;                // weakest lower bound met (when neither)

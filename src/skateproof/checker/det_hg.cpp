@@ -23,11 +23,12 @@ struct Consts {
 ///
 /// Second transcription, derived by hand from (18)–(19), (35)–(37):
 ///   H̄_g = [[cos f3, −∂f1/∂α], [sin f3, −∂f2/∂α], [x4*, −∂f3/∂α]]  (row i holds −∂f_i/∂α;
-///   the OCR of (18) swaps rows, BRIEF: rebuilt from (13), (15)),
+///   the OCR of (18) swaps rows; rebuilt from (13), (15)),
 ///   f1 = fc1, f2 = fc4 + η̄ fc1²/2, f3 = atan w, w = fc3 + η̄ fc1, x4* = (fc2 + η̄)/(1+w²)^{3/2}.
 /// Negating two columns leaves det unchanged; with D² = 1 + w², cos f3 = 1/D, sin f3 = w/D,
 /// ∂f3/∂α = ∂w/∂α / D², expanding along the first column gives
-///   det = [ (f2_1 w_2 − f2_2 w_1) − w (f1_1 w_2 − f1_2 w_1) + (fc2 + η̄)(f1_1 f2_2 − f1_2 f2_1) ] / D³
+///   det = [ (f2_1 w_2 − f2_2 w_1) − w (f1_1 w_2 − f1_2 w_1) + (fc2 + η̄)(f1_1 f2_2 − f1_2 f2_1) ] /
+///   D³
 /// (subscript j: ∂/∂α_j). tests/checker/det_hg_test.cpp compares this with the 3×3
 /// determinant of finite differences of f.
 template <class S>
@@ -75,7 +76,9 @@ struct DetHg::Impl {
     }
   }
 
-  static void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.get(), kPrec); }
+  static void sin_cos(const Ball& x, Ball& s, Ball& c) {
+    arb_sin_cos(s.get(), c.get(), x.get(), kPrec);
+  }
 
   Ball at(const Ball& a1, const Ball& a2, const Ball& eta) const {
     Ball s1, c1, s2, c2;
@@ -103,8 +106,9 @@ struct DetHg::Impl {
     // and enough for most cells; the Taylor form only where it falls short of the target.
     sin_cos(x[0], s1, c1);
     sin_cos(x[1], s2, c2);
-    const Dual gb = det_expr<Dual>(Dual{s1, {c1, z, z}}, Dual{c1, {-s1, z, z}}, Dual{s2, {z, c2, z}},
-                                   Dual{c2, {z, -s2, z}}, Dual{x[2], {z, z, one}}, k);
+    const Dual gb =
+        det_expr<Dual>(Dual{s1, {c1, z, z}}, Dual{c1, {-s1, z, z}}, Dual{s2, {z, c2, z}},
+                       Dual{c2, {z, -s2, z}}, Dual{x[2], {z, z, one}}, k);
     std::array<Ball, 3> dl;
     for (int d = 0; d < 3; ++d) dl[d] = zero_pm(r[d]);
     Ball mv = det_m;
@@ -131,14 +135,13 @@ struct DetHg::Impl {
         }
     out.lower = std::max(lower_of(mv, sign), lower_of(gb.v, sign));
     if (out.lower < target) {
-      const Jet2 jb = det_expr<Jet2>(Jet2{s1, {c1, z, z}, {-s1, z, z, z, z, z}},
-                                     Jet2{c1, {-s1, z, z}, {-c1, z, z, z, z, z}},
-                                     Jet2{s2, {z, c2, z}, {z, z, z, -s2, z, z}},
-                                     Jet2{c2, {z, -s2, z}, {z, z, z, -c2, z, z}},
-                                     Jet2{x[2], {z, z, one}, {z, z, z, z, z, z}}, k);
-      const Dual pm = det_expr<Dual>(Dual{s1m, {c1m, z, z}}, Dual{c1m, {-s1m, z, z}},
-                                     Dual{s2m, {z, c2m, z}}, Dual{c2m, {z, -s2m, z}},
-                                     Dual{c[2], {z, z, one}}, k);  // ∇det(m)
+      const Jet2 jb = det_expr<Jet2>(
+          Jet2{s1, {c1, z, z}, {-s1, z, z, z, z, z}}, Jet2{c1, {-s1, z, z}, {-c1, z, z, z, z, z}},
+          Jet2{s2, {z, c2, z}, {z, z, z, -s2, z, z}}, Jet2{c2, {z, -s2, z}, {z, z, z, -c2, z, z}},
+          Jet2{x[2], {z, z, one}, {z, z, z, z, z, z}}, k);
+      const Dual pm =
+          det_expr<Dual>(Dual{s1m, {c1m, z, z}}, Dual{c1m, {-s1m, z, z}}, Dual{s2m, {z, c2m, z}},
+                         Dual{c2m, {z, -s2m, z}}, Dual{c[2], {z, z, one}}, k);  // ∇det(m)
       Ball taylor = det_m;
       const Ball half(0.5);
       for (int i = 0; i < 3; ++i) {
@@ -148,7 +151,7 @@ struct DetHg::Impl {
           if (i == j)
             taylor = taylor + half * (hij * sqr(dl[i]));  // δ_i² ∈ [0, r_i²]
           else
-            taylor = taylor + hij * (dl[i] * dl[j]);      // two symmetric terms, each ½
+            taylor = taylor + hij * (dl[i] * dl[j]);  // two symmetric terms, each ½
         }
       }
       out.lower = std::max(out.lower, lower_of(taylor, sign));

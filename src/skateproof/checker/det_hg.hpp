@@ -24,8 +24,8 @@ struct UnitBox {
 
 /// A rigorous lower bound of sign·det H̄_g over a box, and which variable spreads it most.
 struct BoxBound {
-  double lower = 0;       // rounded down: sign·det ≥ lower on the whole box
-  int widest = 0;         // the dimension whose mean-value term |∂det/∂x_i|·r_i is largest
+  double lower = 0;  // rounded down: sign·det ≥ lower on the whole box
+  int widest = 0;    // the dimension whose mean-value term |∂det/∂x_i|·r_i is largest
   std::size_t evaluations = 0;
 };
 

@@ -72,7 +72,8 @@ ParamValues read_param_values(const std::string& path) {
   v.Jb = real(path, "plant.Jb", plant.get("Jb"));
 
   const toml::table& tr = table(path, root, "transverse");
-  only(path, tr, "transverse", {"eps1", "eps2", "eps3", "eps4", "eps5", "eps6", "mu", "sign_switch"});
+  only(path, tr, "transverse",
+       {"eps1", "eps2", "eps3", "eps4", "eps5", "eps6", "mu", "sign_switch"});
   for (int i = 0; i < 6; ++i) {
     const std::string name = "eps" + std::to_string(i + 1);
     v.eps[static_cast<std::size_t>(i)] = real(path, "transverse." + name, tr.get(name));

@@ -87,7 +87,8 @@ std::uint64_t parse_uint(const Lines& in, std::string_view tok, std::uint64_t ma
     if (c < '0' || c > '9')
       in.fail(std::string(what) + ": '" + std::string(tok) + "' is not a decimal integer");
     const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (v > (max - digit) / 10) in.fail(std::string(what) + ": '" + std::string(tok) + "' too large");
+    if (v > (max - digit) / 10)
+      in.fail(std::string(what) + ": '" + std::string(tok) + "' too large");
     v = v * 10 + digit;
   }
   return v;
@@ -141,8 +142,8 @@ Certificate parse_certificate(std::string_view text) {
     const std::string_view first = text.substr(0, nl == std::string_view::npos ? text.size() : nl);
     const std::string magic = std::string(kMagic) + " ";
     if (first.substr(0, magic.size()) != magic)
-      throw NotACertificate("(file): not a skateproof certificate (first line must be '" +
-                            magic + "1')");
+      throw NotACertificate("(file): not a skateproof certificate (first line must be '" + magic +
+                            "1')");
     if (first != magic + "1")
       throw NotACertificate("(file): unsupported certificate version '" +
                             std::string(first.substr(magic.size())) + "' (this checker reads 1)");
@@ -246,8 +247,8 @@ Certificate parse_certificate(std::string_view text) {
               " boxes, more than the rest of the file holds");
     total_boxes += static_cast<std::size_t>(nboxes);
     if (total_boxes > kMaxBoxes)
-      throw TooLarge("line " + std::to_string(in.line()) + ": limit: " +
-                     std::to_string(total_boxes) + " boxes, more than the " +
+      throw TooLarge("line " + std::to_string(in.line()) +
+                     ": limit: " + std::to_string(total_boxes) + " boxes, more than the " +
                      std::to_string(kMaxBoxes) + " a certificate may have");
     r.cells.reserve(nboxes);
     for (std::uint64_t b = 0; b < nboxes; ++b) {

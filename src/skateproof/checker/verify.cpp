@@ -34,8 +34,8 @@ std::string hash_hex(std::uint64_t h) {
 }
 
 std::string case_name(const CaseRecord& r, std::size_t i) {
-  return "case " + std::to_string(i) + " (line " + std::to_string(r.line) + ", mu=" +
-         std::to_string(r.mu) + ", eps_sign=" + std::to_string(r.eps_sign) + ")";
+  return "case " + std::to_string(i) + " (line " + std::to_string(r.line) +
+         ", mu=" + std::to_string(r.mu) + ", eps_sign=" + std::to_string(r.eps_sign) + ")";
 }
 
 std::optional<std::string> read_file(const std::string& path, std::string& out) {
@@ -52,7 +52,9 @@ std::optional<std::string> read_file(const std::string& path, std::string& out) 
 }
 
 // Bit for bit: 0.0 and -0.0 differ (the sign of ε enters (35)-(37)).
-bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 std::string mu_list(const std::vector<int>& mu) {
   std::string s = "[";
@@ -73,12 +75,18 @@ std::optional<std::string> values_differ(const Certificate& c, const ParamValues
            " but " + file + " has " + hex_double(in_file) + " (a certificate for other values)";
   };
   const std::pair<const char*, std::pair<double, double>> reals[] = {
-      {"plant.m", {v.m, c.m}}, {"plant.l", {v.l, c.l}}, {"plant.J", {v.J, c.J}},
+      {"plant.m", {v.m, c.m}},
+      {"plant.l", {v.l, c.l}},
+      {"plant.J", {v.J, c.J}},
       {"plant.Jb", {v.Jb, c.Jb}},
-      {"transverse.eps1", {v.eps[0], c.eps[0]}}, {"transverse.eps2", {v.eps[1], c.eps[1]}},
-      {"transverse.eps3", {v.eps[2], c.eps[2]}}, {"transverse.eps4", {v.eps[3], c.eps[3]}},
-      {"transverse.eps5", {v.eps[4], c.eps[4]}}, {"transverse.eps6", {v.eps[5], c.eps[5]}},
-      {"domain.eta_bar (lo)", {v.eta_lo, c.eta_lo}}, {"domain.eta_bar (hi)", {v.eta_hi, c.eta_hi}},
+      {"transverse.eps1", {v.eps[0], c.eps[0]}},
+      {"transverse.eps2", {v.eps[1], c.eps[1]}},
+      {"transverse.eps3", {v.eps[2], c.eps[2]}},
+      {"transverse.eps4", {v.eps[3], c.eps[3]}},
+      {"transverse.eps5", {v.eps[4], c.eps[4]}},
+      {"transverse.eps6", {v.eps[5], c.eps[5]}},
+      {"domain.eta_bar (lo)", {v.eta_lo, c.eta_lo}},
+      {"domain.eta_bar (hi)", {v.eta_hi, c.eta_hi}},
       {"gate.min_margin", {v.min_margin, c.min_margin}}};
   for (const auto& [key, ab] : reals)
     if (auto e = real(key, ab.first, ab.second)) return e;
@@ -100,7 +108,8 @@ std::optional<std::string> params_failure(const Certificate& c, const VerifyOpti
   if (c.values_hash_computed != c.params_values_hash)
     return "params: values hash mismatch (recorded " + hash_hex(c.params_values_hash) +
            ", the param lines hash to " + hash_hex(c.values_hash_computed) + ")";
-  v = ParamValues{c.m, c.l, c.J, c.Jb, c.eps, c.mu, c.sign_switch, c.eta_lo, c.eta_hi, c.min_margin};
+  v = ParamValues{c.m,  c.l,           c.J,      c.Jb,     c.eps,
+                  c.mu, c.sign_switch, c.eta_lo, c.eta_hi, c.min_margin};
   if (!o.params_file.empty()) {
     try {
       v = read_param_values(o.params_file);
@@ -240,12 +249,13 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const CaseRecord& r = c.cases[i];
     const Cell& cell = r.cells[b];
     const UnitBox box = unit_box(cell);
-    const Confirmation k = dets[i]->confirm(box, r.det_sign, cell.bound, o.max_depth, o.max_evaluations);
+    const Confirmation k =
+        dets[i]->confirm(box, r.det_sign, cell.bound, o.max_depth, o.max_evaluations);
     evaluations += k.evaluations;
     if (k.splits > 0) ++bisected;
     if (k.confirmed) return;
-    std::string why = case_name(r, i) + ": " + describe(cell, b) + ": bound: claimed " +
-                      hex_double(cell.bound);
+    std::string why =
+        case_name(r, i) + ": " + describe(cell, b) + ": bound: claimed " + hex_double(cell.bound);
     std::array<double, 3> centre;
     for (int d = 0; d < 3; ++d) centre[d] = 0.5 * (box.lo[d] + box.hi[d]);
     const auto v = dets[i]->at_unit_point(centre);

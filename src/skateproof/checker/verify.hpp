@@ -1,5 +1,5 @@
 #pragma once
-/// The independent certificate checker (issue 4): `skateproof verify-certificate FILE`.
+/// The independent certificate checker: `skateproof verify-certificate FILE`.
 #include <cstddef>
 #include <string>
 
@@ -10,16 +10,16 @@ struct VerifyOptions {
   // checker itself) must equal the certificate's bit for bit, and give the cases and the η̄
   // domain the boxes must cover; its FNV-1a 64 is only a staleness note.
   std::string params_file;
-  int max_depth = 40;                // bisections in α allowed inside one box
+  int max_depth = 40;                  // bisections in α allowed inside one box
   std::size_t max_evaluations = 4096;  // face evaluations (α box, η̄ end) per certificate box
-  unsigned threads = 0;              // 0: oneTBB default; 1: serial
+  unsigned threads = 0;                // 0: oneTBB default; 1: serial
 };
 
 struct VerifyReport {
-  int exit_code = 2;      // 0 valid, 1 invalid, 2 unreadable / bad input
-  std::string reason;     // first failure, one line (empty when valid)
+  int exit_code = 2;   // 0 valid, 1 invalid, 2 unreadable / bad input
+  std::string reason;  // first failure, one line (empty when valid)
   std::size_t cases = 0, boxes = 0, evaluations = 0, bisected_boxes = 0;
-  double L = 0;           // the certified min |det H̄_g| over all cases (when valid)
+  double L = 0;  // the certified min |det H̄_g| over all cases (when valid)
   std::size_t bytes = 0;
   double min_margin = 0;  // [gate] min_margin of the parameter file (else the certificate's)
   std::string note;       // the file hash differs while the values agree (stale hint), else empty

@@ -28,15 +28,15 @@ void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, c
   const auto& rc = in.reference;
   os << "Appendix bounds for " << p.source << " with class " << in.source << "\n";
   if (!in.description.empty()) os << "  " << in.description << "\n";
-  os << "  reference class: |u_r| <= " << io::upper(rc.u_r_max) << ", |u_r3| <= "
-     << io::upper(rc.u_r3_max) << ", |eta_bar| <= " << io::upper(rc.eta_bar_max)
+  os << "  reference class: |u_r| <= " << io::upper(rc.u_r_max)
+     << ", |u_r3| <= " << io::upper(rc.u_r3_max) << ", |eta_bar| <= " << io::upper(rc.eta_bar_max)
      << ", |eta_bar_dot| <= " << io::upper(rc.eta_bar_dot_max) << "\n"
      << "  step-1 control (" << in.gains.step1 << "), eps5 = " << p.transverse.eps5
      << ", eps6 = " << p.transverse.eps6 << "\n\n";
   const auto& k = r.kappa;
   os << "Regime: " << r.reason << "\n"
-     << "  kappa (coupling coefficient of (" << r.step1 << "), sup over alpha, |eta_bar| <= "
-     << io::upper(r.eta_max) << ", all cases):\n"
+     << "  kappa (coupling coefficient of (" << r.step1
+     << "), sup over alpha, |eta_bar| <= " << io::upper(r.eta_max) << ", all cases):\n"
      << "    upper " << io::upper(k.upper, 7) << ", attained " << io::lower(k.attained, 7)
      << " at alpha = (" << io::nearest(k.at[0], 5) << ", " << io::nearest(k.at[1], 5)
      << "), eta_bar = " << io::nearest(k.at[2], 5) << ", mu = " << k.mu
@@ -58,8 +58,8 @@ void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, c
        << "  beta0 (sec. 6)       " << sup_text(r.beta0) << "\n";
   else
     os << "  rho22 (sec. 7)       " << sup_text(r.rho22) << "\n";
-  os << "  lambda_min(sym K_g) >= " << io::lower(r.lambda_min.lower()) << ", eps_h <= "
-     << io::upper(r.eps_h.upper()) << "\n\n"
+  os << "  lambda_min(sym K_g) >= " << io::lower(r.lambda_min.lower())
+     << ", eps_h <= " << io::upper(r.eps_h.upper()) << "\n\n"
      << "Predicted limsups (upper bounds):\n"
      << "  |x4~| <= " << io::upper(r.limsup_x4) << "   (49'): |eps5|, an identity of step 2\n"
      << "  |x5~| <= " << io::upper(r.limsup_x5) << "   (49'): sup|h2 + x4* h3|\n";

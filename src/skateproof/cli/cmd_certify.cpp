@@ -1,4 +1,4 @@
-// `skateproof certify PARAMS.toml`: hypotheses 1–2 of Prop. 4.1 (issue 3).
+// `skateproof certify PARAMS.toml`: hypotheses 1–2 of Prop. 4.1.
 #include <chrono>
 #include <iostream>
 #include <mutex>
@@ -30,8 +30,8 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
      << t.eps4 << ", " << t.eps5 << ", " << t.eps6 << "; mu in {";
   for (size_t i = 0; i < t.mu.size(); ++i) os << (i ? ", " : "") << t.mu[i];
   os << "}; sign switch " << (t.sign_switch ? "yes" : "no") << "\n"
-     << "  domain      alpha in T^2, eta_bar_r in [" << p.domain.eta_lo << ", "
-     << p.domain.eta_hi << "]\n"
+     << "  domain      alpha in T^2, eta_bar_r in [" << p.domain.eta_lo << ", " << p.domain.eta_hi
+     << "]\n"
      << "  condition (38): " << (r.condition_38 ? "satisfied" : "NOT satisfied")
      << " (sufficient, not necessary: the certificate below decides)\n\n"
      << "Hypothesis 1 of Prop. 4.1: det H_g_bar(alpha, eta_bar) != 0 (19)\n";
@@ -44,26 +44,23 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
            << outward(c.L, c.U) << ", gap " << upper(100 * (c.U - c.L) / c.U, 2) << " %";
         break;
       case Verdict::kViolated:
-        os << "VIOLATED: det > 0 at (" << c.witness->positive[0] << ", "
-           << c.witness->positive[1] << ", " << c.witness->positive[2] << "), det < 0 at ("
-           << c.witness->negative[0] << ", " << c.witness->negative[1] << ", "
-           << c.witness->negative[2] << ")";
+        os << "VIOLATED: det > 0 at (" << c.witness->positive[0] << ", " << c.witness->positive[1]
+           << ", " << c.witness->positive[2] << "), det < 0 at (" << c.witness->negative[0] << ", "
+           << c.witness->negative[1] << ", " << c.witness->negative[2] << ")";
         break;
       default:
         os << "undecided within the budget (" << c.remaining_boxes << " boxes unresolved)";
     }
     os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s]\n";
   }
-  os << "\nHypothesis 2: det H_xi(beta) in "
-     << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9) << " for all beta; eps5 eps6 / 2 = "
-     << io::nearest(t.eps5 * t.eps6 / 2, 9)
+  os << "\nHypothesis 2: det H_xi(beta) in " << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9)
+     << " for all beta; eps5 eps6 / 2 = " << io::nearest(t.eps5 * t.eps6 / 2, 9)
      << (r.det_Hxi_contains_half_eps5_eps6 ? " (inside)" : " (NOT inside)") << "\n";
   if (constants && r.verdict == Verdict::kCertified) {
     os << "\nAppendix constants (proven upper bounds):\n"
-       << "  eps_f <= " << upper(r.eps_f_upper) << "   eps_h <= "
-       << upper(r.eps_h_upper) << "   sup ||H_g_bar^-1||_2 <= "
-       << upper(r.inv_Hg_norm_upper) << "   sup ||d f_g / d eta_bar|| <= "
-       << upper(r.dfg_deta_norm_upper) << "\n";
+       << "  eps_f <= " << upper(r.eps_f_upper) << "   eps_h <= " << upper(r.eps_h_upper)
+       << "   sup ||H_g_bar^-1||_2 <= " << upper(r.inv_Hg_norm_upper)
+       << "   sup ||d f_g / d eta_bar|| <= " << upper(r.dfg_deta_norm_upper) << "\n";
   }
   double L = 1e300;
   for (const auto& c : r.cases) L = std::min(L, c.L);
@@ -120,18 +117,16 @@ void register_certify(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     std::mutex mu;
     co.progress = [&](std::size_t done, std::size_t total) {
-      const double s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (s < 1.0) return;
       std::lock_guard<std::mutex> lock(mu);
-      std::cerr << "certify: " << done << "/" << total << " cases done, " << secs(s, 2)
-                << " s\n";
+      std::cerr << "certify: " << done << "/" << total << " cases done, " << secs(s, 2) << " s\n";
     };
     const CertifyResult r = certify::certify(p, co);
     if (!o->certificate.empty()) {
       if (r.verdict != Verdict::kCertified) {
-        std::cerr << "certify: not certified, so no certificate was written to "
-                  << o->certificate << "\n";
+        std::cerr << "certify: not certified, so no certificate was written to " << o->certificate
+                  << "\n";
       } else {
         write_certificate(o->certificate, p, io::read_file(o->file),
                           certificate_cases(r, o->certificate_slack));

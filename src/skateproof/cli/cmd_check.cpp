@@ -18,8 +18,9 @@ void register_check(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
-      "check", "CI gate: verify each set's committed certificate if current, else certify; "
-               "fail on a violation or a margin below [gate] min_margin");
+      "check",
+      "CI gate: verify each set's committed certificate if current, else certify; "
+      "fail on a violation or a margin below [gate] min_margin");
   sub->add_option("PARAMS", o->files, "parameter sets (TOML, DESIGN.md)")->required();
   sub->add_option("--junit", o->junit, "also write a JUnit XML report to this file");
   sub->add_option("--certificates", o->cert_dir,

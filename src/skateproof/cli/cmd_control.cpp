@@ -1,4 +1,4 @@
-/// `skateproof control SCENARIO.toml --state STATE.json` (issue 6): the controller at one
+/// `skateproof control SCENARIO.toml --state STATE.json`: the controller at one
 /// closed-loop state, every intermediate quantity as one JSON object (DESIGN.md).
 #include <cmath>
 #include <iostream>
@@ -24,11 +24,13 @@ void register_control(CLI::App& app) {
     // A non-finite quantity is never a success (DESIGN.md exit 3: no result): the state is
     // outside where the controller's formulas evaluate in doubles (e.g. a huge eta_bar).
     std::string bad;
-    auto scan = [&bad](const auto& self, const nlohmann::ordered_json& j, const std::string& at) -> void {
+    auto scan = [&bad](const auto& self, const nlohmann::ordered_json& j,
+                       const std::string& at) -> void {
       if (!bad.empty()) return;
       if (j.is_number_float() && !std::isfinite(j.get<double>())) bad = at;
       if (j.is_array())
-        for (std::size_t i = 0; i < j.size(); ++i) self(self, j[i], at + "[" + std::to_string(i) + "]");
+        for (std::size_t i = 0; i < j.size(); ++i)
+          self(self, j[i], at + "[" + std::to_string(i) + "]");
       if (j.is_object())
         for (const auto& [k, v] : j.items()) self(self, v, at.empty() ? k : at + "." + k);
     };

@@ -1,4 +1,4 @@
-// `skateproof export-coq PARAMS.toml [--out DIR] [--certificate FILE]` (issue 5): writes the
+// `skateproof export-coq PARAMS.toml [--out DIR] [--certificate FILE]`: writes the
 // Coq development of proofs/README.md, "Kernel-checked in Coq".
 #include <filesystem>
 #include <fstream>
@@ -11,8 +11,9 @@
 
 void register_export_coq(CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "export-coq", "Write a Coq development proving det H_g_bar bounded away from 0 (18)-(19), "
-                    "(35)-(37), and det H_xi = eps5 eps6 / 2 (39)");
+      "export-coq",
+      "Write a Coq development proving det H_g_bar bounded away from 0 (18)-(19), "
+      "(35)-(37), and det H_xi = eps5 eps6 / 2 (39)");
   struct Opts {
     std::string params, out, certificate;
     int level = 2;
@@ -37,8 +38,7 @@ void register_export_coq(CLI::App& app) {
     const auto cases =
         o->certificate.empty()
             ? skateproof::coq_cases_sampled(p, o->level, o->margin)
-            : skateproof::coq_cases_from_certificate(p, text, o->certificate, o->level,
-                                                     o->margin);
+            : skateproof::coq_cases_from_certificate(p, text, o->certificate, o->level, o->margin);
     const std::string dir = o->out.empty() ? "proofs/coq/" + stem : o->out;
     skateproof::write_coq_development(dir, skateproof::coq_development(p, text, stem, cases));
     std::cout << "wrote " << dir << " (" << cases.size() << " cases)\n";

@@ -1,4 +1,4 @@
-/// `skateproof merge SHARD... [--out DIR]` (issue 7): combines the result files of
+/// `skateproof merge SHARD... [--out DIR]`: combines the result files of
 /// `montecarlo --shard I/N` runs (folders holding runs.rec, or the files) into the outputs of
 /// one unsharded run, byte-identical to them. Shards of another campaign (hash or meta),
 /// overlapping shards, missing runs and torn files are refused with one line (exit 2).
@@ -17,8 +17,7 @@ void register_merge(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("merge", "Combine montecarlo --shard outputs into one result");
-  sub->add_option("SHARD", o->shards, "shard output folders (or their runs.rec files)")
-      ->required();
+  sub->add_option("SHARD", o->shards, "shard output folders (or their runs.rec files)")->required();
   sub->add_option("--out", o->out, "output folder (default mc-out)");
   skateproof::cli::on_run(sub, [o]() -> int {
     using namespace skateproof::campaign;

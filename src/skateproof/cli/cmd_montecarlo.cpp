@@ -45,9 +45,9 @@ class Progress {
     const long fresh = done - first_done_;
     const double eta = fresh > 0 ? el / double(fresh) * double(total_ - done) : 0;
     const int w = 30, fill = total_ > 0 ? int(w * done / total_) : w;
-    std::fprintf(stderr, "%s[%.*s%*s] %ld/%ld runs, %.0f s elapsed, ETA %.0f s%s",
-                 tty_ ? "\r" : "", fill, "##############################", w - fill, "", done,
-                 total_, el, eta, tty_ ? "" : "\n");
+    std::fprintf(stderr, "%s[%.*s%*s] %ld/%ld runs, %.0f s elapsed, ETA %.0f s%s", tty_ ? "\r" : "",
+                 fill, "##############################", w - fill, "", done, total_, el, eta,
+                 tty_ ? "" : "\n");
     drawn_ = true;
   }
   void start(long already) { first_done_ = already; }

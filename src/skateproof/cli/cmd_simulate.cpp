@@ -1,4 +1,4 @@
-/// `skateproof simulate SCENARIO.toml [--out DIR] [--convergence]` (issue 6): runs the closed
+/// `skateproof simulate SCENARIO.toml [--out DIR] [--convergence]`: runs the closed
 /// loop of Sec. V, writes DIR/timeseries.csv, DIR/summary.txt and the figures (Fig. 2, Figs.
 /// 3/4 (a)–(e)) as PNG and SVG, and prints the summary.
 #include <algorithm>
@@ -13,7 +13,8 @@
 #include "skateproof/sim/scenario.hpp"
 
 void register_simulate(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("simulate", "Run the closed loop of Sec. V and write CSV and plots");
+  CLI::App* sub =
+      app.add_subcommand("simulate", "Run the closed loop of Sec. V and write CSV and plots");
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("sim-out");
   auto convergence = std::make_shared<bool>(false);
@@ -40,7 +41,10 @@ void register_simulate(CLI::App& app) {
       const std::size_t n = std::min(r.samples.size(), t.samples.size());
       for (std::size_t i = 0; i < n; ++i) {
         const double d = (r.samples[i].s - t.samples[i].s).cwiseAbs().maxCoeff();
-        if (d > dmax) { dmax = d; tmax = r.samples[i].t; }
+        if (d > dmax) {
+          dmax = d;
+          tmax = r.samples[i].t;
+        }
       }
       const double dpos = std::hypot(r.final_s(idx::x1) - t.final_s(idx::x1),
                                      r.final_s(idx::x2) - t.final_s(idx::x2));

@@ -1,5 +1,5 @@
 // `skateproof verify-certificate FILE [--params PARAMS.toml]`: the independent checker
-// (issue 4, proofs/FORMAT.md). Exit 0 valid, 1 invalid (first reason: which box, which
+//(proofs/FORMAT.md). Exit 0 valid, 1 invalid (first reason: which box, which
 // check), 2 unreadable or bad usage.
 #include <chrono>
 #include <cstdio>
@@ -31,7 +31,8 @@ void register_verify_certificate(CLI::App& app) {
     opt.threads = o->threads;
     const auto t0 = std::chrono::steady_clock::now();
     const auto rep = skateproof::checker::verify_certificate_file(o->file, opt);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rep.exit_code != 0) {
       std::cerr << o->file << ": " << rep.reason << "\n";
       return rep.exit_code;
@@ -43,8 +44,7 @@ void register_verify_certificate(CLI::App& app) {
     std::cout << o->file << ": valid: " << rep.cases << " cases, " << rep.boxes
               << " boxes, |det H_g_bar| >= " << l << " on the whole domain; " << rep.evaluations
               << " evaluations of an alpha box at an eta_bar end (" << rep.bisected_boxes
-              << " boxes bisected), " << secs
-              << " s\n";
+              << " boxes bisected), " << secs << " s\n";
     return 0;
   });
 }

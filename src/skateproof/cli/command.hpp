@@ -20,5 +20,4 @@ int& exit_code();
 /// Sets `sub`'s callback to run `body` and record its exit code.
 void on_run(CLI::App* sub, std::function<int()> body);
 
-
 }  // namespace skateproof::cli

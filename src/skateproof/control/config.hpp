@@ -10,14 +10,14 @@
 namespace skateproof {
 
 struct ControlConfig {
-  PlantParams plant;                      // m, l, J, J_b (Sec. II)
+  PlantParams plant;                                                  // m, l, J, J_b (Sec. II)
   double eps1 = 0, eps2 = 0, eps3 = 0, eps4 = 0, eps5 = 0, eps6 = 0;  // (37), (39)
-  int step1 = 24;                         // (22) or (24): x5*, α̇
-  int step2 = 33;                         // (32) or (33): u1, u2, β̇
+  int step1 = 24;                                                     // (22) or (24): x5*, α̇
+  int step2 = 33;                                                     // (32) or (33): u1, u2, β̇
   Eigen::Matrix3d K_g = Eigen::Matrix3d::Identity(), W_g = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d K_xi = Eigen::Matrix3d::Identity(), W_xi = Eigen::Matrix3d::Identity();
   double eps_g = 0.01, eps_xi = 0.01;
-  double k7 = 10;                         // (26)
+  double k7 = 10;  // (26)
   // η̄_r filter (Sec. V): η̄̈ = −a η̄̇ − b (η̄ − η*), η* = θ̇_r u_r1 / (u_r1² + reg).
   double eta_a = 2, eta_b = 1, eta_reg = 0.01;
   // θ̄ filter (Sec. V): θ̄̇ = A tanh(B (θ − θ̄)).

@@ -19,8 +19,7 @@ ControlEval evaluate_controller(const ControlConfig& c, const Mode& mode, const 
   // the state seeded by its u-free derivative and u_r by u̇_r (∂x*/∂t enters only through u_r).
   using A1 = AD<1, double>;
   ClState<A1> sa;
-  for (int i = 0; i < kStateDim; ++i)
-    sa(i) = A1(s(i), Eigen::Matrix<double, 1, 1>(e.drift(i)));
+  for (int i = 0; i < kStateDim; ++i) sa(i) = A1(s(i), Eigen::Matrix<double, 1, 1>(e.drift(i)));
   Vec3<A1> ua;
   for (int i = 0; i < 3; ++i) ua(i) = A1(u_r(i), Eigen::Matrix<double, 1, 1>(u_r_dot(i)));
   const Step1Result<A1> ra = step1(c, mode, sa, ua);
@@ -34,9 +33,15 @@ ControlEval evaluate_controller(const ControlConfig& c, const Mode& mode, const 
   e.tau_c = tau_from_u(c.plant, eta, vx, e.s2.v_xi(0), e.s2.v_xi(1));
   const double ratio = c.tau_max / std::fabs(e.tau_c);  // +∞ when τ_max = ∞ or τ_c = 0
   switch (sat) {
-    case Saturation::kAuto: e.sat_gain = ratio < 1 ? ratio : 1.0; break;
-    case Saturation::kOff: e.sat_gain = 1.0; break;
-    case Saturation::kOn: e.sat_gain = ratio; break;
+    case Saturation::kAuto:
+      e.sat_gain = ratio < 1 ? ratio : 1.0;
+      break;
+    case Saturation::kOff:
+      e.sat_gain = 1.0;
+      break;
+    case Saturation::kOn:
+      e.sat_gain = ratio;
+      break;
   }
   e.u1 = e.sat_gain * e.s2.v_xi(0);
   e.u2 = e.sat_gain * e.s2.v_xi(1);

@@ -66,11 +66,11 @@ struct Step1Result {
   TransverseValue<T> tv;  // f_g, x4* and partials at (α, η̄_r)
   Vec3<T> g, g_tilde, z_g, p_g, q_g;
   Mat3<T> B_g;
-  Vec3<T> v_g;            // (x5*, α̇)
-  T eta_star;             // Sec. V: θ̇_r u_r1/(u_r1² + reg)
-  T theta_bar_dot;        // Sec. V: A tanh(B(θ − θ̄))
-  T psi;                  // ψ from (9)
-  T x6_star;              // (26)
+  Vec3<T> v_g;      // (x5*, α̇)
+  T eta_star;       // Sec. V: θ̇_r u_r1/(u_r1² + reg)
+  T theta_bar_dot;  // Sec. V: A tanh(B(θ − θ̄))
+  T psi;            // ψ from (9)
+  T x6_star;        // (26)
   Vec3<T> x_star() const { return Vec3<T>(tv.x4_star, v_g(0), x6_star); }
 };
 
@@ -120,7 +120,7 @@ ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r
   using std::cos;
   using std::sin;
   ClState<T> d = ClState<T>::Constant(T(0));
-  d(idx::x1) = cos(s(idx::x3)) * s(idx::x5);    // (10)
+  d(idx::x1) = cos(s(idx::x3)) * s(idx::x5);  // (10)
   d(idx::x2) = sin(s(idx::x3)) * s(idx::x5);
   d(idx::x3) = s(idx::x4) * s(idx::x5);
   d(idx::x7) = s(idx::x6);
@@ -156,12 +156,12 @@ Step2Result<T> step2(const ControlConfig& c, const Vec3<T>& x456, const Vec3<T>&
                      const Vec3<T>& x_star_dot, const T& beta) {
   Step2Result<T> r;
   const HParams<T> hp{T(c.eps5), T(c.eps6)};
-  r.xi = xi(x456, x_star);                         // (27)
-  r.p_xi = p_xi(r.xi, x_star(0), x_star_dot);      // (29)
-  r.h = h_fn(hp, beta);                            // (39)
+  r.xi = xi(x456, x_star);                     // (27)
+  r.p_xi = p_xi(r.xi, x_star(0), x_star_dot);  // (29)
+  r.h = h_fn(hp, beta);                        // (39)
   r.dh = dh_dbeta(hp, beta);
-  r.z_xi = z_xi(r.xi, r.h);                        // (30)
-  r.q_xi = q_xi(r.p_xi, r.h);                      // (31)
+  r.z_xi = z_xi(r.xi, r.h);    // (30)
+  r.q_xi = q_xi(r.p_xi, r.h);  // (31)
   r.B_xi = B_xi(r.z_xi, r.h, r.dh);
   const Vec3<T> rhs = c.K_xi.template cast<T>() * r.z_xi + r.q_xi;
   r.v_xi = tf_law<T>(c.step2 == 33, r.B_xi, r.z_xi, rhs, c.W_xi.inverse(), c.eps_xi);
@@ -188,8 +188,8 @@ struct ControlEval {
   Step1Result<double> s1;
   Vec3<double> x_star, x_star_dot;
   Step2Result<double> s2;
-  double tau_c = 0;       // τ_ψ^c from the unsaturated (u1, u2) (Sec. V)
-  double sat_gain = 1;    // min(1, τ_max/|τ_ψ^c|) or as fixed by the regime
+  double tau_c = 0;                     // τ_ψ^c from the unsaturated (u1, u2) (Sec. V)
+  double sat_gain = 1;                  // min(1, τ_max/|τ_ψ^c|) or as fixed by the regime
   double u1 = 0, u2 = 0, beta_dot = 0;  // after saturation
   double tau_psi = 0, phi_dot = 0;      // physical inputs, (7)–(8)
   ClState<double> drift;                // u-free part of the closed-loop derivative

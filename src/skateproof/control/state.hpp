@@ -20,7 +20,7 @@ inline constexpr int eta = 13, eta_dot = 14, theta_bar = 15;
 
 /// Names of the state components, in order (the `state_dot` order of `skateproof control`).
 inline constexpr std::array<std::string_view, kStateDim> kStateNames = {
-    "x1", "x2", "x3", "x4", "x5", "x6", "x7", "x_r", "y_r", "theta_r",
-    "alpha1", "alpha2", "beta", "eta_bar", "eta_bar_dot", "theta_bar"};
+    "x1",  "x2",      "x3",     "x4",     "x5",   "x6",      "x7",          "x_r",
+    "y_r", "theta_r", "alpha1", "alpha2", "beta", "eta_bar", "eta_bar_dot", "theta_bar"};
 
 }  // namespace skateproof

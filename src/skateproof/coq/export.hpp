@@ -45,14 +45,11 @@ std::vector<CoqCase> coq_cases_from_certificate(const Params& p, const std::stri
 
 /// The development: file name → content (Skateproof.v, Params.v, Hxi.v, one .v per case,
 /// All.v, _CoqProject, README.md). `set_name` is the parameter file's stem.
-std::map<std::string, std::string> coq_development(const Params& p,
-                                                   const std::string& params_text,
+std::map<std::string, std::string> coq_development(const Params& p, const std::string& params_text,
                                                    const std::string& set_name,
                                                    const std::vector<CoqCase>& cases);
 
 /// Writes the files into dir (created if missing); throws InputError on I/O failure.
-void write_coq_development(const std::string& dir,
-                           const std::map<std::string, std::string>& files);
-
+void write_coq_development(const std::string& dir, const std::map<std::string, std::string>& files);
 
 }  // namespace skateproof

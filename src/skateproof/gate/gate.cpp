@@ -111,8 +111,8 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
       return done(1, file + ": FAIL: certified margin |det H_g_bar| >= " + lo(rep.L) +
                          " is below min_margin " + g(p.min_margin) + " (certificate " + cert + ")");
     return done(0, file + ": ok: " + by_theorem + "certificate " + cert + " verified, " +
-                       std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) + margin +
-                       (rep.note.empty() ? std::string() : "; " + rep.note));
+                       std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) +
+                       margin + (rep.note.empty() ? std::string() : "; " + rep.note));
   }
 
   certify::CertifyOptions co;
@@ -124,13 +124,12 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     const std::string cs = "case mu=" + std::to_string(c.mu) + " (eps1, eps3) = (" +
                            g(c.eps_sign * t.eps1) + ", " + g(c.eps_sign * t.eps3) + ")";
     if (c.verdict == certify::Verdict::kViolated && c.witness)
-      return done(1, file + ": FAIL: transversality violated (19), " +
-                         (thm_no ? std::string("not transverse by ") + certify::kRegionTheorem +
-                                       ", "
-                                 : std::string()) +
-                         cs +
-                         ": det H_g_bar > 0 at " + point(c.witness->positive) + ", < 0 at " +
-                         point(c.witness->negative));
+      return done(1,
+                  file + ": FAIL: transversality violated (19), " +
+                      (thm_no ? std::string("not transverse by ") + certify::kRegionTheorem + ", "
+                              : std::string()) +
+                      cs + ": det H_g_bar > 0 at " + point(c.witness->positive) + ", < 0 at " +
+                      point(c.witness->negative));
     if (thm_no)
       return done(1, file + ": FAIL: not transverse by " + certify::kRegionTheorem +
                          " ((eps3/eps1, eps4/(eps1 eps2)) outside the region; " + cs +
@@ -151,7 +150,6 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
   return done(0, file + ": ok: " + by_theorem + "certified now (" + std::to_string(r.cases.size()) +
                      " cases), |det H_g_bar| >= " + lo(L) + margin + note);
 }
-
 
 int exit_code(const std::vector<Outcome>& outs) {
   bool bad = false, fail = false, undecided = false;

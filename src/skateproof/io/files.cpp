@@ -55,7 +55,10 @@ void write_file_atomic(const std::string& path, std::string_view text) {
   while (ok && done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) ok = false; else done += std::size_t(n);
+    if (n <= 0)
+      ok = false;
+    else
+      done += std::size_t(n);
   }
   const int err = ok ? 0 : errno;
   // New files get the usual permissions (mkstemp makes them 0600).

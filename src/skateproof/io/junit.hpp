@@ -7,7 +7,7 @@ namespace skateproof::io {
 
 struct JUnitCase {
   std::string name;
-  int code = 0;  // DESIGN.md exit codes: 0 pass, 1 failure, 2 error (bad input), 3 skipped
+  int code = 0;         // DESIGN.md exit codes: 0 pass, 1 failure, 2 error (bad input), 3 skipped
   std::string message;  // one line
   double seconds = 0;
 };

@@ -15,7 +15,8 @@ void check_key_depth(const std::string& text, const std::string& file) {
   bool in_key = true, in_header = false;
   auto count = [&](std::size_t& n) {
     if (++n + (in_header ? 0 : header) > kMaxTomlKeyParts)
-      fail(file, "(file)", "a key path has more than " + std::to_string(kMaxTomlKeyParts) + " parts");
+      fail(file, "(file)",
+           "a key path has more than " + std::to_string(kMaxTomlKeyParts) + " parts");
   };
   const std::size_t n = text.size();
   for (std::size_t i = 0; i < n; ++i) {

@@ -40,7 +40,9 @@ std::vector<double> axis(const std::string& file, const std::string& key, const 
     const auto count = static_cast<std::size_t>(c->get());
     if (count == 1 && a0 != b0) fail(file, key + ".count", "count 1 needs start == stop");
     for (std::size_t i = 0; i < count; ++i)
-      v.push_back(count == 1 ? a0 : i + 1 == count ? b0 : a0 + (b0 - a0) * double(i) / double(count - 1));
+      v.push_back(count == 1       ? a0
+                  : i + 1 == count ? b0
+                                   : a0 + (b0 - a0) * double(i) / double(count - 1));
   } else {
     v.push_back(number(file, key, n));
   }
@@ -71,7 +73,8 @@ std::vector<Params> parse_grid(const std::string& text, const std::string& name)
   PlantParams pl;
   const std::set<std::string> plant_keys{"m", "l", "J", "Jb"};
   for (const auto& [k, v] : *plant)
-    if (!plant_keys.count(std::string(k.str()))) fail(name, "plant." + std::string(k.str()), "unknown key");
+    if (!plant_keys.count(std::string(k.str())))
+      fail(name, "plant." + std::string(k.str()), "unknown key");
   double* slots[] = {&pl.m, &pl.l, &pl.J, &pl.Jb};
   int si = 0;
   for (const char* k : {"m", "l", "J", "Jb"}) {
@@ -82,10 +85,11 @@ std::vector<Params> parse_grid(const std::string& text, const std::string& name)
     ++si;
   }
 
-  const std::set<std::string> grid_keys{"eps1", "eps2", "eps3", "eps4", "eps5", "eps6",
-                                        "mu",   "sign_switch", "eta_bar"};
+  const std::set<std::string> grid_keys{"eps1", "eps2", "eps3",        "eps4",   "eps5",
+                                        "eps6", "mu",   "sign_switch", "eta_bar"};
   for (const auto& [k, v] : *grid)
-    if (!grid_keys.count(std::string(k.str()))) fail(name, "grid." + std::string(k.str()), "unknown key");
+    if (!grid_keys.count(std::string(k.str())))
+      fail(name, "grid." + std::string(k.str()), "unknown key");
   std::vector<std::vector<double>> eps(6);
   for (int i = 0; i < 6; ++i) {
     const std::string k = "eps" + std::to_string(i + 1), key = "grid." + k;
@@ -133,16 +137,21 @@ std::vector<Params> parse_grid(const std::string& text, const std::string& name)
   }
   std::vector<Params> out;
   out.reserve(total);
-  for (double e1 : eps[0]) for (double e2 : eps[1]) for (double e3 : eps[2])
-  for (double e4 : eps[3]) for (double e5 : eps[4]) for (double e6 : eps[5])
-  for (int mu : mus) for (const Domain& d : etas) {
-    Params p;
-    p.source = name + "#" + std::to_string(out.size());
-    p.plant = pl;
-    p.transverse = TransverseConfig{e1, e2, e3, e4, e5, e6, {mu}, sign_switch};
-    p.domain = d;
-    out.push_back(std::move(p));
-  }
+  for (double e1 : eps[0])
+    for (double e2 : eps[1])
+      for (double e3 : eps[2])
+        for (double e4 : eps[3])
+          for (double e5 : eps[4])
+            for (double e6 : eps[5])
+              for (int mu : mus)
+                for (const Domain& d : etas) {
+                  Params p;
+                  p.source = name + "#" + std::to_string(out.size());
+                  p.plant = pl;
+                  p.transverse = TransverseConfig{e1, e2, e3, e4, e5, e6, {mu}, sign_switch};
+                  p.domain = d;
+                  out.push_back(std::move(p));
+                }
   return out;
 }
 

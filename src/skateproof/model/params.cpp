@@ -12,47 +12,17 @@
 namespace skateproof {
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw InputError(file + ": " + key + ": " + what);
-}
-
-// Rejects keys of `table` not in `allowed`; `prefix` names the table in messages.
-void reject_unknown(const std::string& file, const toml::table& table, const std::string& prefix,
-                    const std::set<std::string>& allowed) {
-  for (const auto& [k, v] : table) {
-    const std::string key(k.str());
-    if (!allowed.count(key)) fail(file, prefix.empty() ? key : prefix + "." + key, "unknown key");
-  }
-}
+using tomlcheck::fail;
+using tomlcheck::reject_unknown;
+using tomlcheck::require_number;
 
 const toml::table& require_table(const std::string& file, const toml::table& root,
                                  const std::string& name) {
-  const toml::node* n = root.get(name);
-  if (!n) fail(file, name, "missing table");
-  const toml::table* t = n->as_table();
-  if (!t) fail(file, name, "expected a table");
-  return *t;
+  return tomlcheck::require_table(file, root, "", name);
 }
 
 double finite_number(const std::string& file, const std::string& key, const toml::node& n) {
-  double x = 0;
-  if (const auto* f = n.as_floating_point()) {
-    x = f->get();
-  } else if (const auto* i = n.as_integer()) {
-    x = static_cast<double>(i->get());
-  } else {
-    fail(file, key, "expected a number");
-  }
-  if (!std::isfinite(x)) fail(file, key, "must be finite (got NaN or infinity)");
-  return x;
-}
-
-double require_number(const std::string& file, const toml::table& t, const std::string& table,
-                      const std::string& name) {
-  const std::string key = table + "." + name;
-  const toml::node* n = t.get(name);
-  if (!n) fail(file, key, "missing key");
-  return finite_number(file, key, *n);
+  return tomlcheck::number(file, key, n);
 }
 
 double positive(const std::string& file, const std::string& key, double x) {
@@ -132,8 +102,7 @@ Params load_params(const std::string& path) {
   if (!eba || eba->size() != 2) fail(path, "domain.eta_bar", "expected [lo, hi]");
   p.domain.eta_lo = finite_number(path, "domain.eta_bar", *eba->get(0));
   p.domain.eta_hi = finite_number(path, "domain.eta_bar", *eba->get(1));
-  if (p.domain.eta_lo > p.domain.eta_hi)
-    fail(path, "domain.eta_bar", "reversed range (lo > hi)");
+  if (p.domain.eta_lo > p.domain.eta_hi) fail(path, "domain.eta_bar", "reversed range (lo > hi)");
 
   if (const toml::node* g = root.get("gate")) {
     const toml::table* gt = g->as_table();

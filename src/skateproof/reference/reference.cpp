@@ -87,7 +87,10 @@ std::vector<double> Reference::threshold_crossings(double threshold) const {
         const bool lo_neg = ea < 0;
         while (hi - lo > 1e-14 * std::max(1.0, std::fabs(hi))) {
           const double mid = 0.5 * (lo + hi);
-          if ((e(mid) < 0) == lo_neg) lo = mid; else hi = mid;
+          if ((e(mid) < 0) == lo_neg)
+            lo = mid;
+          else
+            hi = mid;
         }
         const double tc = 0.5 * (lo + hi);
         if (tc > p.t0 + 1e-12 && tc < p.t1 - 1e-12) out.push_back(tc);
@@ -106,9 +109,8 @@ using tomlcheck::fail;
 RefTerm parse_term(const std::string& file, const std::string& key, const toml::node& n) {
   const toml::table* t = n.as_table();
   if (!t) fail(file, key, "expected a term table {coef = ..., ...}");
-  tomlcheck::reject_unknown(file, *t, key,
-                            {"coef", "coef_pi", "power", "shift", "trig", "freq", "freq_pi",
-                             "phase"});
+  tomlcheck::reject_unknown(
+      file, *t, key, {"coef", "coef_pi", "power", "shift", "trig", "freq", "freq_pi", "phase"});
   RefTerm r;
   r.coef = tomlcheck::require_number(file, *t, key, "coef");
   auto pi_power = [&](const char* name) {
@@ -159,7 +161,8 @@ Reference load_reference(const std::string& path) {
   Reference ref;
   ref.source = path;
   for (std::size_t i = 0; i < arr->size(); ++i) {
-    std::string key = "piece[";  // appended, not "lit" + string: avoids GCC 12's -Wrestrict false positive
+    std::string key =
+        "piece[";  // appended, not "lit" + string: avoids GCC 12's -Wrestrict false positive
     key += std::to_string(i);
     key += ']';
     const toml::table* t = arr->get(i)->as_table();

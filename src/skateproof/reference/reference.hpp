@@ -22,11 +22,11 @@ namespace skateproof {
 
 struct RefTerm {
   enum class Trig { kNone, kCos, kSin };
-  double coef = 0;   // π^coef_pi already folded in
+  double coef = 0;  // π^coef_pi already folded in
   int power = 0;
   double shift = 0;
   Trig trig = Trig::kNone;
-  double freq = 0;   // π^freq_pi already folded in
+  double freq = 0;  // π^freq_pi already folded in
   double phase = 0;
 
   double value(double t) const;

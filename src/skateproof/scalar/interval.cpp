@@ -26,9 +26,9 @@ namespace {
 // of an IntervalRounding object, which sets the mode upward for rounded_arith_opp.
 using Fast = bni::unprotect<Interval>::type;
 
-constexpr double kFastLimit = 0x1p20;  // |x| for the fast sin/cos reduction
-constexpr int kTrigTerms = 10;         // Taylor terms of sin, cos for |r| <= π/4
-constexpr int kAtanTerms = 8;          // Taylor terms of atan for |u| <= 1/16
+constexpr double kFastLimit = 0x1p20;   // |x| for the fast sin/cos reduction
+constexpr int kTrigTerms = 10;          // Taylor terms of sin, cos for |r| <= π/4
+constexpr int kAtanTerms = 8;           // Taylor terms of atan for |u| <= 1/16
 constexpr mpfr_prec_t kBigPrec = 1200;  // > 1024 + 64: exact quadrant of any double
 
 struct Bounds {
@@ -37,7 +37,7 @@ struct Bounds {
 
 // Thread-local MPFR scratch variables: no allocation per call, safe under oneTBB.
 struct MpfrScratch {
-  mpfr_t x, y;                 // 53-bit point evaluation
+  mpfr_t x, y;                                         // 53-bit point evaluation
   mpfr_t big_lo, big_hi, big_t, qa, qb, hp_lo, hp_hi;  // quadrants of huge arguments
   MpfrScratch() {
     mpfr_inits2(53, x, y, static_cast<mpfr_ptr>(nullptr));
@@ -49,8 +49,7 @@ struct MpfrScratch {
     mpfr_div_2ui(hp_hi, hp_hi, 1, MPFR_RNDU);
   }
   ~MpfrScratch() {
-    mpfr_clears(x, y, big_lo, big_hi, big_t, qa, qb, hp_lo, hp_hi,
-                static_cast<mpfr_ptr>(nullptr));
+    mpfr_clears(x, y, big_lo, big_hi, big_t, qa, qb, hp_lo, hp_hi, static_cast<mpfr_ptr>(nullptr));
     mpfr_free_cache();
   }
   MpfrScratch(const MpfrScratch&) = delete;
@@ -76,10 +75,10 @@ struct Tables {
   Bounds pi;
   double c1, c2;  // π/2 ≈ c1 + c2 + c3, c1 and c2 with 31 significant bits
   Bounds c3;
-  double two_over_pi;  // only steers the choice of k: any value would be sound
-  std::array<Bounds, kTrigTerms> sin_c;  // (-1)^i / (2i+1)!
-  std::array<Bounds, kTrigTerms> cos_c;  // (-1)^i / (2i)!
-  double sin_rem, cos_rem;               // 1/(2N+1)!, 1/(2N)!, rounded up
+  double two_over_pi;                     // only steers the choice of k: any value would be sound
+  std::array<Bounds, kTrigTerms> sin_c;   // (-1)^i / (2i+1)!
+  std::array<Bounds, kTrigTerms> cos_c;   // (-1)^i / (2i)!
+  double sin_rem, cos_rem;                // 1/(2N+1)!, 1/(2N)!, rounded up
   std::array<Bounds, kAtanTerms> atan_c;  // (-1)^i / (2i+1)
   double atan_rem;                        // 1/(2N+1), rounded up
   std::array<Bounds, 9> atan_j;           // atan(j/8)
@@ -206,10 +205,18 @@ bool trig_point_fast(double x, int phase, Interval* value, long* quadrant) {
   const int m = static_cast<int>(((k % 4) + 4 + phase) % 4);  // cos x = sin(x + π/2)
   Fast v;
   switch (m) {
-    case 0: v = r * horner(s, t.sin_c, t.sin_rem); break;
-    case 1: v = horner(s, t.cos_c, t.cos_rem); break;
-    case 2: v = -(r * horner(s, t.sin_c, t.sin_rem)); break;
-    default: v = -horner(s, t.cos_c, t.cos_rem); break;
+    case 0:
+      v = r * horner(s, t.sin_c, t.sin_rem);
+      break;
+    case 1:
+      v = horner(s, t.cos_c, t.cos_rem);
+      break;
+    case 2:
+      v = -(r * horner(s, t.sin_c, t.sin_rem));
+      break;
+    default:
+      v = -horner(s, t.cos_c, t.cos_rem);
+      break;
   }
   *value = Interval(v.lower() < -1.0 ? -1.0 : v.lower(), v.upper() > 1.0 ? 1.0 : v.upper());
   *quadrant = q;
@@ -257,8 +264,8 @@ Interval trig(const Interval& x, int phase) {
   const bool fa = trig_point_fast(a, phase, &va, &qa);
   if (a == b) {
     if (fa) return va;
-    const Interval v = phase == 0 ? interval_detail::sin_point_mpfr(a)
-                                  : interval_detail::cos_point_mpfr(a);
+    const Interval v =
+        phase == 0 ? interval_detail::sin_point_mpfr(a) : interval_detail::cos_point_mpfr(a);
     return Interval(std::fmax(v.lower(), -1.0), std::fmin(v.upper(), 1.0));
   }
   if (!(b - a < 6.28)) return whole;  // also infinite ends; 6.28 < 2π
@@ -278,8 +285,10 @@ Interval trig(const Interval& x, int phase) {
     m = (mpfr_get_si(s.qa, MPFR_RNDN) + 4) % 4;
   }
   if (d >= 4) return whole;
-  if (!fa) va = phase == 0 ? interval_detail::sin_point_mpfr(a) : interval_detail::cos_point_mpfr(a);
-  if (!fb) vb = phase == 0 ? interval_detail::sin_point_mpfr(b) : interval_detail::cos_point_mpfr(b);
+  if (!fa)
+    va = phase == 0 ? interval_detail::sin_point_mpfr(a) : interval_detail::cos_point_mpfr(a);
+  if (!fb)
+    vb = phase == 0 ? interval_detail::sin_point_mpfr(b) : interval_detail::cos_point_mpfr(b);
   double lo = std::fmin(va.lower(), vb.lower());
   double hi = std::fmax(va.upper(), vb.upper());
   // Boundaries kπ/2 with qa < k <= qb lie in (a, b]; sin peaks at k ≡ 1, bottoms at

@@ -1,5 +1,5 @@
 // Rigorous interval scalar for the certifier: Boost.Numeric.Interval<double> with
-// directed rounding and proven elementary functions (issue 3, part 1).
+// directed rounding and proven elementary functions.
 #pragma once
 
 // Only the Boost sub-headers we need: boost/numeric/interval.hpp would pull in
@@ -110,7 +110,8 @@ class UpwardRoundingScope {
   UpwardRoundingScope() {
     if (interval_detail::upward_scope_depth++ > 0) return;
     SseRoundingControl::get_rounding_mode(saved_);
-    SseRoundingControl::set_rounding_mode((saved_ & ~IntervalRounding::kMask) | IntervalRounding::kUp);
+    SseRoundingControl::set_rounding_mode((saved_ & ~IntervalRounding::kMask) |
+                                          IntervalRounding::kUp);
   }
   ~UpwardRoundingScope() {
     if (--interval_detail::upward_scope_depth > 0) return;
@@ -126,8 +127,7 @@ class UpwardRoundingScope {
   unsigned int saved_ = 0;
 };
 #else
-struct IntervalRounding
-    : bni::save_state<bni::rounded_arith_opp<double, SseRoundingControl>> {};
+struct IntervalRounding : bni::save_state<bni::rounded_arith_opp<double, SseRoundingControl>> {};
 /// Elsewhere a no-op: every operation sets and restores the mode itself.
 struct UpwardRoundingScope {};
 #endif
@@ -135,8 +135,7 @@ struct UpwardRoundingScope {};
 /// Checking policy: creating an empty interval (sqrt of a certainly negative interval,
 /// division by [0,0], lower > upper) or an interval from NaN throws instead of
 /// propagating a silent NaN bound into a certificate.
-struct IntervalChecking
-    : bni::checking_no_empty<double, bni::checking_catch_nan<double>> {};
+struct IntervalChecking : bni::checking_no_empty<double, bni::checking_catch_nan<double>> {};
 
 /// The certifier's scalar.
 using Interval =
@@ -153,25 +152,25 @@ using Interval =
 // make unrelated comparisons in code that sees this namespace ambiguous.
 template <typename A, typename B>
 concept IntervalOperand = std::is_same_v<A, Interval> &&
-                          (std::is_same_v<B, Interval> || std::is_arithmetic_v<B>);
+    (std::is_same_v<B, Interval> || std::is_arithmetic_v<B>);
 template <typename A, typename B>
-  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
-bool operator<(const A&, const B&) = delete;
+requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator<(const A&,
+                                                                        const B&) = delete;
 template <typename A, typename B>
-  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
-bool operator<=(const A&, const B&) = delete;
+requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator<=(const A&,
+                                                                         const B&) = delete;
 template <typename A, typename B>
-  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
-bool operator>(const A&, const B&) = delete;
+requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator>(const A&,
+                                                                        const B&) = delete;
 template <typename A, typename B>
-  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
-bool operator>=(const A&, const B&) = delete;
+requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator>=(const A&,
+                                                                         const B&) = delete;
 template <typename A, typename B>
-  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
-bool operator==(const A&, const B&) = delete;
+requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator==(const A&,
+                                                                         const B&) = delete;
 template <typename A, typename B>
-  requires(IntervalOperand<A, B> || IntervalOperand<B, A>)
-bool operator!=(const A&, const B&) = delete;
+requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator!=(const A&,
+                                                                         const B&) = delete;
 
 // ---- Constants: enclosures computed with MPFR from exact integers, never literals.
 

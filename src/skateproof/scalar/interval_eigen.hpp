@@ -58,13 +58,11 @@ struct ScalarBinaryOpTraits<double, skateproof::Interval, BinaryOp> {
 template <typename DerType>
 class AutoDiffScalar;
 template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>, double,
-                            BinaryOp> {
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>, double, BinaryOp> {
   using ReturnType = AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>;
 };
 template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>,
-                            BinaryOp> {
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>, BinaryOp> {
   using ReturnType = AutoDiffScalar<Matrix<skateproof::Interval, N, 1>>;
 };
 
@@ -78,7 +76,7 @@ namespace internal {
 template <typename T>
 struct promote_scalar_arg<skateproof::Interval, T, false> {};
 template <typename T>
-  requires std::is_arithmetic_v<T>
+requires std::is_arithmetic_v<T>
 struct promote_scalar_arg<skateproof::Interval, T, false> {
   using type = skateproof::Interval;
 };

@@ -1,6 +1,7 @@
 #pragma once
 /// The supported scalars, listed once (after Drake's default_scalars.h): double (controller,
-/// simulation), autodiff over double (exact derivatives), Interval and autodiff over Interval (certifier, mean-value forms).
+/// simulation), autodiff over double (exact derivatives), Interval and autodiff over Interval
+/// (certifier, mean-value forms).
 #include "skateproof/scalar/autodiff.hpp"
 #include "skateproof/scalar/interval.hpp"
 #include "skateproof/scalar/interval_eigen.hpp"
@@ -14,6 +15,6 @@ using ADi3 = AD<3, Interval>;
 #define SKATEPROOF_FOR_EACH_SCALAR(X) \
   X(double)                           \
   X(::skateproof::ADd1)               \
-  X(::skateproof::ADd3)                \
-  X(::skateproof::Interval)            \
+  X(::skateproof::ADd3)               \
+  X(::skateproof::Interval)           \
   X(::skateproof::ADi3)

@@ -55,9 +55,8 @@ ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
 void closed_loop_rhs(const Scenario& sc, const Regime& r, const SimVector& y, SimVector& dy,
                      double t, ControlEval* eval) {
   const ClState<double> s = to_closed_loop(sc, y);
-  const ControlEval e =
-      evaluate_controller(sc.control, r.mode, sc.reference.u_r_piece(r.piece, t),
-                          sc.reference.u_r_dot_piece(r.piece, t), s, r.sat);
+  const ControlEval e = evaluate_controller(sc.control, r.mode, sc.reference.u_r_piece(r.piece, t),
+                                            sc.reference.u_r_dot_piece(r.piece, t), s, r.sat);
   for (int i = 7; i < kStateDim; ++i) dy[i] = e.drift(i);
   dy[idx::beta] = e.beta_dot;
   if (sc.plant == PlantKind::kPhysical) {
@@ -195,7 +194,10 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
             while (hi - lo > 1e-13 * std::max(1.0, std::fabs(hi))) {
               const double mid = 0.5 * (lo + hi);
               stepper.calc_state(mid, ym);
-              if (crossed(sat_event(sc, reg, ym, mid))) hi = mid; else lo = mid;
+              if (crossed(sat_event(sc, reg, ym, mid)))
+                hi = mid;
+              else
+                lo = mid;
             }
             emit_until(hi, true);
             stepper.calc_state(hi, y);

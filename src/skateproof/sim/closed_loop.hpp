@@ -45,10 +45,10 @@ ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
 
 struct Sample {
   double t = 0;
-  ClState<double> s;         // model-(10) coordinates + controller states
-  double phi = 0, psi = 0;   // physical angles
+  ClState<double> s;        // model-(10) coordinates + controller states
+  double phi = 0, psi = 0;  // physical angles
   Vec3<double> g_tilde, z_g, z_xi;
-  Vec3<double> x_star;       // (x4*, x5*, x6*): x̃ = (x4, x5, x6) − x* (27)
+  Vec3<double> x_star;  // (x4*, x5*, x6*): x̃ = (x4, x5, x6) − x* (27)
   double u1 = 0, u2 = 0, beta_dot = 0, tau_psi = 0, phi_dot = 0, sat_gain = 1;
   double eps1 = 0, mu = 0;
 };
@@ -57,15 +57,15 @@ struct SimStats {
   long steps = 0, rhs_evals = 0;
   int segments = 0, chart_breaks = 0, mode_switches = 0, sat_on = 0, sat_off = 0;
   double seconds = 0;
-  bool stopped = false;      // max_steps reached or cancelled before t_end
+  bool stopped = false;  // max_steps reached or cancelled before t_end
 };
 
 struct SimOptions {
-  double tol_scale = 1.0;   // multiplies abs_tol and rel_tol
-  bool record = true;       // keep samples every sc.sample seconds
-  double record_from = -1e300;  // keep only the samples at t >= record_from
-  double t_end = -1;        // < 0: the scenario's t_end
-  long max_steps = 0;       // > 0: stop (stats.stopped) after this many steps
+  double tol_scale = 1.0;                     // multiplies abs_tol and rel_tol
+  bool record = true;                         // keep samples every sc.sample seconds
+  double record_from = -1e300;                // keep only the samples at t >= record_from
+  double t_end = -1;                          // < 0: the scenario's t_end
+  long max_steps = 0;                         // > 0: stop (stats.stopped) after this many steps
   const std::atomic<bool>* cancel = nullptr;  // checked every step; set: stop (stats.stopped)
 };
 

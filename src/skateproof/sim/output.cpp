@@ -30,12 +30,12 @@ void write_csv(std::ostream& os, const SimResult& r) {
 
 void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r) {
   os << "scenario " << sc.source << ": t in [" << sc.t_start << ", " << r.t_final << "], "
-     << (sc.plant == PlantKind::kPhysical ? "physical" : "nominal") << " plant, friction k = "
-     << sc.friction_k << ", tau_max = " << sc.control.tau_max << "\n";
+     << (sc.plant == PlantKind::kPhysical ? "physical" : "nominal")
+     << " plant, friction k = " << sc.friction_k << ", tau_max = " << sc.control.tau_max << "\n";
   os << "steps " << r.stats.steps << ", rhs evaluations " << r.stats.rhs_evals << ", segments "
      << r.stats.segments << " (chart breakpoints " << r.stats.chart_breaks << ", mode switches "
-     << r.stats.mode_switches << ", saturation on/off " << r.stats.sat_on << "/"
-     << r.stats.sat_off << "), " << std::setprecision(3) << r.stats.seconds << " s\n";
+     << r.stats.mode_switches << ", saturation on/off " << r.stats.sat_on << "/" << r.stats.sat_off
+     << "), " << std::setprecision(3) << r.stats.seconds << " s\n";
   os << "phase            max|g~12|  max|g~3|   end|g~12|  end|g~3|\n";
   for (const RefPiece& p : sc.reference.pieces) {
     double m12 = 0, m3 = 0, e12 = 0, e3 = 0;
@@ -94,14 +94,18 @@ bool write_plots(const std::string& dir, const std::string& title) {
   {
     std::ofstream gp(script);
     gp << "# gnuplot script written by skateproof simulate; run from this folder.\n"
-       << "set datafile separator ','\nset key autotitle columnhead\nset grid\nset termoption noenhanced\n";
+       << "set datafile separator ','\nset key autotitle columnhead\nset grid\nset termoption "
+          "noenhanced\n";
     for (const Fig& f : figs) {
       for (const char* term : {"pngcairo size 900,600", "svg size 900,600"}) {
         const bool png = term[0] == 'p';
         gp << "set terminal " << term << "\nset output '" << f.name << (png ? ".png" : ".svg")
            << "'\nset title '" << title << "' noenhanced\nset xlabel '" << f.xlabel
            << "'\nset ylabel '" << f.ylabel << "'\n";
-        if (f.name[3] == '2' || f.name[4] == 'a') gp << "set size ratio -1\n"; else gp << "set size noratio\n";
+        if (f.name[3] == '2' || f.name[4] == 'a')
+          gp << "set size ratio -1\n";
+        else
+          gp << "set size noratio\n";
         gp << f.plot << "\nunset output\n";
       }
     }

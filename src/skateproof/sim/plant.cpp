@@ -17,10 +17,7 @@ Vec7 physical_rhs(const PlantParams& p, double k, const Vec7& s, double phi_dot,
   //   Jb θ̈ + Jb ψ̈ = τ_ψ                          (6), row 4
   //   θ̈ − (tan φ / l) v̇_x = φ̇ v_x /(l cos²φ)     d/dt of (4): θ̇ = tan φ v_x / l
   Eigen::Matrix4d A;
-  A << p.m, 0, 0, -sn,
-       0, p.J + p.Jb, p.Jb, l * c,
-       0, p.Jb, p.Jb, 0,
-       -std::tan(ph) / l, 1, 0, 0;
+  A << p.m, 0, 0, -sn, 0, p.J + p.Jb, p.Jb, l * c, 0, p.Jb, p.Jb, 0, -std::tan(ph) / l, 1, 0, 0;
   const Eigen::Vector4d b(F, 0, tau_psi, phi_dot * v / (l * c * c));
   const Eigen::Vector4d a = A.partialPivLu().solve(b);
   if (lambda1) *lambda1 = a(3);
@@ -72,8 +69,8 @@ Vec7 model10_rhs(const PlantParams& p, double k, const Vec7& x, double u1, doubl
   d(1) = std::sin(x(2)) * x(4);
   d(2) = x(3) * x(4);
   d(3) = u1;
-  d(4) = x(3) * u2 + F / den;                   // proofs/friction.md
-  d(5) = u2 - p.J * x(3) * F / (p.m * den);     // proofs/friction.md
+  d(4) = x(3) * u2 + F / den;                // proofs/friction.md
+  d(5) = u2 - p.J * x(3) * F / (p.m * den);  // proofs/friction.md
   d(6) = x(5);
   return d;
 }

@@ -31,8 +31,9 @@ nlohmann::ordered_json arr(const V& v) {
 
 ControlQuery parse_control_query(const std::string& file, const std::string& text) {
   if (text.size() > kMaxStateBytes)
-    fail(file, "(file)", "too large (" + std::to_string(text.size()) + " bytes; the limit is " +
-                             std::to_string(kMaxStateBytes) + ")");
+    fail(file, "(file)",
+         "too large (" + std::to_string(text.size()) + " bytes; the limit is " +
+             std::to_string(kMaxStateBytes) + ")");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -40,8 +41,8 @@ ControlQuery parse_control_query(const std::string& file, const std::string& tex
     fail(file, "(file)", std::string("JSON syntax error: ") + e.what());
   }
   if (!j.is_object()) fail(file, "(file)", "expected one JSON object");
-  const std::set<std::string> allowed = {"t", "x", "g_r", "alpha", "beta", "eta_bar",
-                                         "eta_bar_dot", "theta_bar"};
+  const std::set<std::string> allowed = {"t",    "x",       "g_r",         "alpha",
+                                         "beta", "eta_bar", "eta_bar_dot", "theta_bar"};
   for (const auto& [k, v] : j.items())
     if (!allowed.count(k)) fail(file, k, "unknown key");
   auto get = [&](const char* k) -> const nlohmann::json& {
@@ -79,8 +80,8 @@ nlohmann::ordered_json control_report(const Scenario& sc, const ControlQuery& q)
   const int piece = sc.reference.piece_index(q.t);
   const Vec3<double> ur = sc.reference.u_r_piece(piece, q.t);
   const Mode mode = mode_for(sc.control, ur(0));
-  const ControlEval e = evaluate_controller(sc.control, mode, ur,
-                                            sc.reference.u_r_dot_piece(piece, q.t), q.s);
+  const ControlEval e =
+      evaluate_controller(sc.control, mode, ur, sc.reference.u_r_dot_piece(piece, q.t), q.s);
   const ClState<double> sd = closed_loop_state_dot(sc, e, q.s);
   nlohmann::ordered_json o;
   o["t"] = q.t;

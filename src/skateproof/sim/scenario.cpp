@@ -23,8 +23,8 @@ std::vector<double> number_array(const std::string& file, const std::string& key
 }
 
 // A 3×3 gain: either its diagonal [a, b, c] or three rows [[..], [..], [..]].
-Eigen::Matrix3d gain_matrix(const std::string& file, const toml::table& t, const std::string& prefix,
-                            const std::string& name, bool symmetric) {
+Eigen::Matrix3d gain_matrix(const std::string& file, const toml::table& t,
+                            const std::string& prefix, const std::string& name, bool symmetric) {
   const std::string key = prefix + "." + name;
   const toml::node& n = tomlcheck::require(file, t, prefix, name);
   const toml::array* a = n.as_array();
@@ -89,16 +89,19 @@ void apply_params(const Params& p, ControlConfig& c) {
 void parse_controller(const std::string& path, const toml::table& root, ControlConfig& c) {
   // [control]
   const toml::table& ct = tomlcheck::require_table(path, root, "", "control");
-  tomlcheck::reject_unknown(path, ct, "control",
-                            {"step1", "step2", "K_g", "W_g", "eps_g", "K_xi", "W_xi", "eps_xi", "k7"});
+  tomlcheck::reject_unknown(
+      path, ct, "control",
+      {"step1", "step2", "K_g", "W_g", "eps_g", "K_xi", "W_xi", "eps_xi", "k7"});
   c.step1 = choice(path, ct, "control", "step1", 22, 24);
   c.step2 = choice(path, ct, "control", "step2", 32, 33);
   c.K_g = gain_matrix(path, ct, "control", "K_g", false);
   c.K_xi = gain_matrix(path, ct, "control", "K_xi", false);
   c.W_g = gain_matrix(path, ct, "control", "W_g", true);
   c.W_xi = gain_matrix(path, ct, "control", "W_xi", true);
-  c.eps_g = positive(path, "control.eps_g", tomlcheck::require_number(path, ct, "control", "eps_g"));
-  c.eps_xi = positive(path, "control.eps_xi", tomlcheck::require_number(path, ct, "control", "eps_xi"));
+  c.eps_g =
+      positive(path, "control.eps_g", tomlcheck::require_number(path, ct, "control", "eps_g"));
+  c.eps_xi =
+      positive(path, "control.eps_xi", tomlcheck::require_number(path, ct, "control", "eps_xi"));
   c.k7 = tomlcheck::require_number(path, ct, "control", "k7");
   if (c.k7 < 0) fail(path, "control.k7", "must be non-negative");
 
@@ -113,9 +116,9 @@ void parse_controller(const std::string& path, const toml::table& root, ControlC
 
   // [filters]
   const toml::table& fl = tomlcheck::require_table(path, root, "", "filters");
-  tomlcheck::reject_unknown(path, fl, "filters",
-                            {"eta_star_reg", "eta_damping", "eta_stiffness", "theta_gain",
-                             "theta_rate"});
+  tomlcheck::reject_unknown(
+      path, fl, "filters",
+      {"eta_star_reg", "eta_damping", "eta_stiffness", "theta_gain", "theta_rate"});
   auto pos = [&](const toml::table& t, const char* table, const char* name) {
     return positive(path, std::string(table) + "." + name,
                     tomlcheck::require_number(path, t, table, name));
@@ -154,7 +157,8 @@ Scenario load_scenario(const std::string& path) {
   if (sc.friction_k < 0) fail(path, "plant.friction_k", "must be non-negative");
   ControlConfig& c = sc.control;
   if (pl.get("tau_max"))
-    c.tau_max = positive(path, "plant.tau_max", tomlcheck::require_number(path, pl, "plant", "tau_max"));
+    c.tau_max =
+        positive(path, "plant.tau_max", tomlcheck::require_number(path, pl, "plant", "tau_max"));
 
   parse_controller(path, root, c);
 
@@ -176,14 +180,19 @@ Scenario load_scenario(const std::string& path) {
   // [initial]
   const toml::table& ini = tomlcheck::require_table(path, root, "", "initial");
   tomlcheck::reject_unknown(path, ini, "initial",
-                            {"g", "g_r", "phi", "v_x", "psi", "psi_dot", "alpha", "beta",
-                             "eta_bar", "eta_bar_dot", "theta_bar"});
+                            {"g", "g_r", "phi", "v_x", "psi", "psi_dot", "alpha", "beta", "eta_bar",
+                             "eta_bar_dot", "theta_bar"});
   const auto g = number_array(path, "initial.g", tomlcheck::require(path, ini, "initial", "g"), 3);
-  const auto gr = number_array(path, "initial.g_r", tomlcheck::require(path, ini, "initial", "g_r"), 3);
-  const auto al = number_array(path, "initial.alpha", tomlcheck::require(path, ini, "initial", "alpha"), 2);
-  auto num = [&](const char* name) { return tomlcheck::require_number(path, ini, "initial", name); };
+  const auto gr =
+      number_array(path, "initial.g_r", tomlcheck::require(path, ini, "initial", "g_r"), 3);
+  const auto al =
+      number_array(path, "initial.alpha", tomlcheck::require(path, ini, "initial", "alpha"), 2);
+  auto num = [&](const char* name) {
+    return tomlcheck::require_number(path, ini, "initial", name);
+  };
   const double phi = num("phi");
-  if (!(phi > -1.5 && phi < 1.5)) fail(path, "initial.phi", "must lie in (-1.5, 1.5) rad (|φ| < π/2)");
+  if (!(phi > -1.5 && phi < 1.5))
+    fail(path, "initial.phi", "must lie in (-1.5, 1.5) rad (|φ| < π/2)");
   sc.initial_physical << g[0], g[1], g[2], phi, num("v_x"), num("psi"), num("psi_dot");
 
   // Parameter file and chart (after our own keys, so our errors come first).
@@ -193,7 +202,8 @@ Scenario load_scenario(const std::string& path) {
   sc.t_start = sc.reference.t_begin();
   if (!(sc.t_end > sc.t_start)) fail(path, "t_end", "must be greater than the chart's first t0");
   if (sc.t_end > sc.reference.t_end())
-    fail(path, "t_end", "beyond the chart's last t1 (" + std::to_string(sc.reference.t_end()) + ")");
+    fail(path, "t_end",
+         "beyond the chart's last t1 (" + std::to_string(sc.reference.t_end()) + ")");
 
   const Vec7 x10 = to_model10(c.plant, sc.initial_physical);
   sc.initial.setZero();

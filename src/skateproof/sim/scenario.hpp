@@ -23,8 +23,8 @@ struct Scenario {
   ControlConfig control;
   PlantKind plant = PlantKind::kPhysical;
   double friction_k = 0;
-  Vec7 initial_physical = Vec7::Zero();   // (x, y, θ, φ, v_x, ψ, ψ̇)
-  ClState<double> initial;                // closed-loop state in model-(10) coordinates
+  Vec7 initial_physical = Vec7::Zero();  // (x, y, θ, φ, v_x, ψ, ψ̇)
+  ClState<double> initial;               // closed-loop state in model-(10) coordinates
   double abs_tol = 1e-9, rel_tol = 1e-9, dt0 = 1e-4;
   double t_start = 0, t_end = 0;
   double sample = 0.01;

@@ -118,8 +118,7 @@ Mat3<T> B_g(const Vec3<T>& zg, const TransverseValue<T>& tv) {
 
 /// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r.
 template <typename T>
-Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot,
-            const Vec3<T>& pg) {
+Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot, const Vec3<T>& pg) {
   const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
   return rot_bar(zg(2)) * A_g(tv.f_g) * (-df_dt + rot_bar(T(-zg(2))) * pg);
 }

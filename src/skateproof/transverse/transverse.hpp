@@ -49,8 +49,8 @@ Vec4<T> f_c(const FcParams<T>& p, const FcTrig<T>& t) {
   f(0) = p.eps1 * (t.s1 + p.mu) + p.eps3 * (t.s2 + p.mu);
   f(1) = p.eps2 * t.c1;
   f(2) = p.eps1 * p.eps2 / lit<T>(4) * t.s2a1 - p.eps4 * t.c2;
-  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * sqr(t.s1) * t.c1 - p.eps3 * p.eps4 / lit<T>(4) * t.s2a2 -
-         p.eps1 * p.eps4 * t.s1 * t.c2;
+  f(3) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * sqr(t.s1) * t.c1 -
+         p.eps3 * p.eps4 / lit<T>(4) * t.s2a2 - p.eps1 * p.eps4 * t.s1 * t.c2;
   return f;
 }
 
@@ -102,8 +102,8 @@ Mat4<T> dPsi_dfc(const Vec4<T>& fc, const T& eta) {
   using std::sqrt;
   const T w = fc(2) + eta * fc(0);
   const T d = lit<T>(1) + sqr(w);
-  const T d32 = d * sqrt(d);   // (1 + w²)^{3/2}
-  const T d52 = d32 * d;       // (1 + w²)^{5/2}
+  const T d32 = d * sqrt(d);  // (1 + w²)^{3/2}
+  const T d52 = d32 * d;      // (1 + w²)^{5/2}
   const T num = fc(1) + eta;
   Mat4<T> j = Mat4<T>::Constant(lit<T>(0));
   j(0, 0) = lit<T>(1);
@@ -137,10 +137,10 @@ Vec4<T> dPsi_deta(const Vec4<T>& fc, const T& eta) {
 template <typename T>
 struct TransverseValue {
   using Scalar = T;
-  Vec3<T> f_g;             // (f1, f2, f3) of (35)
-  T x4_star;               // f4 + η̄_r
-  Mat32<T> df_g_dalpha;    // ∂f_g/∂α
-  Vec3<T> df_g_deta;       // ∂f_g/∂η̄_r  (∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r)
+  Vec3<T> f_g;           // (f1, f2, f3) of (35)
+  T x4_star;             // f4 + η̄_r
+  Mat32<T> df_g_dalpha;  // ∂f_g/∂α
+  Vec3<T> df_g_deta;     // ∂f_g/∂η̄_r  (∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r)
   Eigen::Matrix<T, 1, 2> dx4_dalpha;
   T dx4_deta;
 };
@@ -185,7 +185,8 @@ template <typename T>
 Vec3<T> h_fn(const HParams<T>& p, const T& beta) {
   using std::cos;
   using std::sin;
-  return Vec3<T>(p.eps5 * sin(beta), p.eps5 * p.eps6 / lit<T>(4) * sin(lit<T>(2) * beta), p.eps6 * cos(beta));
+  return Vec3<T>(p.eps5 * sin(beta), p.eps5 * p.eps6 / lit<T>(4) * sin(lit<T>(2) * beta),
+                 p.eps6 * cos(beta));
 }
 
 /// dh/dβ of (39), by hand.

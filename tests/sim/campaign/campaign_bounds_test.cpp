@@ -59,7 +59,8 @@ TEST_CASE("a wrong sign in K_xi is caught as a violation of (49)", "[campaign][s
   for (const auto& v : s.at("violating_runs")) {
     const long i = v.at("run").get<long>();
     char seed[24];
-    std::snprintf(seed, sizeof seed, "%016llx", (unsigned long long)run_seed(c.seed, std::uint64_t(i)));
+    std::snprintf(seed, sizeof seed, "%016llx",
+                  (unsigned long long)run_seed(c.seed, std::uint64_t(i)));
     CHECK(v.at("seed").get<std::string>() == seed);
   }
   std::ostringstream os;

@@ -1,6 +1,6 @@
-// Monte-Carlo campaigns (src/skateproof/sim/campaign/campaign.hpp): portable seeds, results independent of the
-// thread count and of the shard split, resume after an interruption, the mapping from the
-// rigorous bounds to the predicted limsups, and one-line input errors.
+// Monte-Carlo campaigns (src/skateproof/sim/campaign/campaign.hpp): portable seeds, results
+// independent of the thread count and of the shard split, resume after an interruption, the mapping
+// from the rigorous bounds to the predicted limsups, and one-line input errors.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -41,7 +41,8 @@ std::string small_campaign(const std::string& extra_top = "", long runs = 6) {
 
 struct TempDir {
   fs::path p;
-  explicit TempDir(const std::string& name) : p(fs::temp_directory_path() / ("skateproof_" + name)) {
+  explicit TempDir(const std::string& name)
+      : p(fs::temp_directory_path() / ("skateproof_" + name)) {
     fs::remove_all(p);
     fs::create_directories(p);
   }
@@ -146,7 +147,8 @@ TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[cam
   CHECK(summarize(m.meta, m.records).dump() == s1);
 
   // The files written by write_outputs are byte-identical too.
-  write_outputs(o1.out, campaign_meta(c, p), r1.records, summarize(campaign_meta(c, p), r1.records));
+  write_outputs(o1.out, campaign_meta(c, p), r1.records,
+                summarize(campaign_meta(c, p), r1.records));
   const std::string mo = t.dir("merged");
   fs::create_directories(mo);
   write_merged_records(mo, m);
@@ -160,8 +162,9 @@ TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[cam
 
   SECTION("merge refuses overlapping, missing and mismatched shards") {
     CHECK_THROWS_WITH(merge_record_files({files[0], files[1]}),
-                      files[0] + ": shard: 2 of 6 runs missing (first: run 4): a shard is "
-                                 "absent or unfinished");
+                      files[0] +
+                          ": shard: 2 of 6 runs missing (first: run 4): a shard is "
+                          "absent or unfinished");
     CHECK_THROWS_WITH(merge_record_files({files[0], files[1], files[2], files[1]}),
                       files[1] + ": shard: run 2 is also in " + files[1] + " (overlapping shards)");
     const Campaign other = load_campaign(t.file("d.toml", small_campaign("# changed\n")));
@@ -170,8 +173,9 @@ TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[cam
     o.shard_i = 3;
     o.shard_n = 3;
     execute(other, p, o);
-    CHECK_THROWS_WITH(merge_record_files({files[0], files[1], o.out + "/runs.rec"}),
-                      Catch::StartsWith(o.out + "/runs.rec: hash: another campaign than " + files[0]));
+    CHECK_THROWS_WITH(
+        merge_record_files({files[0], files[1], o.out + "/runs.rec"}),
+        Catch::StartsWith(o.out + "/runs.rec: hash: another campaign than " + files[0]));
   }
 }
 
@@ -200,7 +204,8 @@ TEST_CASE("resume after an interruption gives the uninterrupted result", "[campa
   // A kill in the middle of a write leaves a torn last line: detected, dropped on resume.
   { std::ofstream(rec, std::ios::app) << "R 5 0123 ok 0x1p-1"; }
   CHECK(read_record_file(rec).torn_tail);
-  CHECK_THROWS_WITH(merge_record_files({rec}), Catch::StartsWith(rec + ": (file): last record torn"));
+  CHECK_THROWS_WITH(merge_record_files({rec}),
+                    Catch::StartsWith(rec + ": (file): last record torn"));
 
   ExecOptions again = o;
   again.cancel = nullptr;
@@ -219,7 +224,8 @@ TEST_CASE("resume after an interruption gives the uninterrupted result", "[campa
 
   SECTION("resume refuses another campaign's or another shard's file") {
     const Campaign other = load_campaign(t.file("d.toml", small_campaign("# changed\n")));
-    CHECK_THROWS_WITH(execute(other, p, again), Catch::StartsWith(rec + ": hash: written for another campaign"));
+    CHECK_THROWS_WITH(execute(other, p, again),
+                      Catch::StartsWith(rec + ": hash: written for another campaign"));
     ExecOptions sh = again;
     sh.shard_n = 2;
     CHECK_THROWS_WITH(execute(c, p, sh), rec + ": shard: written for shard 1/1");
@@ -333,7 +339,8 @@ TEST_CASE("bad campaign input: one line FILE: KEY: problem", "[campaign]") {
   CHECK(err(replace("runs = 6", "runs = 0")) == "runs: must be at least 1");
   CHECK(err(replace("tail = 2.0", "tail = 7.0")) == "tail: must be shorter than t_end");
   CHECK(err(replace("x = [-1.0, 1.0]", "x = [1.0, -1.0]")) == "initial.x: needs lo <= hi");
-  CHECK(err(replace("x = [-1.0, 1.0]", "x = [-1.0, 1.0, 2.0]")) == "initial.x: expected a number or [lo, hi]");
+  CHECK(err(replace("x = [-1.0, 1.0]", "x = [-1.0, 1.0, 2.0]")) ==
+        "initial.x: expected a number or [lo, hi]");
   CHECK(err(replace("phi = [-0.2, 0.2]", "phi = [-0.2, 1.6]")) ==
         "initial.phi: must lie in (-1.5, 1.5) rad (|phi| < pi/2)");
   CHECK(err(replace("v_x = 0.0\n", "")) == "initial.v_x: missing key");
@@ -344,7 +351,8 @@ TEST_CASE("bad campaign input: one line FILE: KEY: problem", "[campaign]") {
   CHECK(err(replace("u_r3_max = 1.0", "u_r3_max = 2.0")) == "reference.u_r3_max: exceeds u_r_max");
   CHECK(err(replace("fixed = 1.0", "fixd = 1.0")) == "reference.kinds.fixd: unknown key");
   CHECK(err(replace("eps_g = 0.01", "eps_g = -0.01")) == "control.eps_g: must be positive");
-  CHECK(err(replace("max_steps = 1000000", "max_steps = 1.5")) == "integrator.max_steps: expected an integer");
+  CHECK(err(replace("max_steps = 1000000", "max_steps = 1.5")) ==
+        "integrator.max_steps: expected an integer");
   const std::string bounds = kSrc + "/data/bounds/paper-section5.toml";
   const std::string with_bounds = "bounds = \"" + bounds + "\"\n";
   CHECK(err(small_campaign(with_bounds)) == "no error");

@@ -6,12 +6,6 @@
 
 namespace skateproof::campaign {
 
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
-
 RunSpec draw_run(const Campaign& c, long index) {
   RunSpec r;
   r.index = index;
@@ -39,14 +33,23 @@ RunSpec draw_run(const Campaign& c, long index) {
     double u1 = 0, u2 = 0, u3 = 0;
     const double M = rs.u_r_max;
     switch (static_cast<RefKind>(kind)) {
-      case RefKind::kFixed: break;
-      case RefKind::kRotation: u3 = rs.u_r3_max * w; break;
-      case RefKind::kFeasible: u1 = M * a; u3 = rs.u_r3_max * w; break;
+      case RefKind::kFixed:
+        break;
+      case RefKind::kRotation:
+        u3 = rs.u_r3_max * w;
+        break;
+      case RefKind::kFeasible:
+        u1 = M * a;
+        u3 = rs.u_r3_max * w;
+        break;
       case RefKind::kInfeasible: {
         u1 = M * a;
         u2 = M * b;
         const double n = std::hypot(u1, u2);
-        if (n > M) { u1 *= M / n; u2 *= M / n; }
+        if (n > M) {
+          u1 *= M / n;
+          u2 *= M / n;
+        }
         u3 = rs.u_r3_max * w;
         break;
       }

@@ -28,7 +28,8 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
   ExecResult res;
   res.slice_runs = hi - lo;
   std::vector<bool> done(std::size_t(hi - lo), false);
-  const std::string header = header_lines(c.hash, c.runs, campaign_meta(c, p), o.shard_i, o.shard_n);
+  const std::string header =
+      header_lines(c.hash, c.runs, campaign_meta(c, p), o.shard_i, o.shard_n);
   if (fs::exists(rec)) {
     if (!o.resume)
       throw InputError(rec + ": (file): exists; use --resume to continue it, or another --out");
@@ -63,9 +64,11 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
       return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const std::optional<RunRecord> r = run_one(
-        c, i, o.hooks, o.cancel, [&p](double delta, double z_g_t1) { return window_bound(p, delta, z_g_t1); });
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::optional<RunRecord> r =
+        run_one(c, i, o.hooks, o.cancel,
+                [&p](double delta, double z_g_t1) { return window_bound(p, delta, z_g_t1); });
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r) {
       stop = true;
       return;
@@ -78,8 +81,7 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
     if (o.progress) o.progress(finished, res.slice_runs, secs);
   };
   {
-    const int threads = o.threads > 0 ? o.threads
-                                      : tbb::info::default_concurrency();
+    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
                            static_cast<std::size_t>(threads));
     tbb::parallel_for(

@@ -26,7 +26,7 @@ struct ExecOptions {
 struct ExecResult {
   std::vector<RunRecord> records;  // sorted by index: all finished runs of the slice
   long slice_runs = 0;
-  long resumed = 0;   // records found in the file at start
+  long resumed = 0;  // records found in the file at start
   bool interrupted = false;
 };
 

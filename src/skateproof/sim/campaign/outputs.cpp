@@ -25,8 +25,8 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
   csv << ",z_g_t1,z_xi_t1,violation\n";
   csv.precision(17);
   for (const RunRecord& r : rs) {
-    csv << r.index << ',' << io::hex64(r.seed) << ',' << to_string(r.status) << ',' << r.kinds << ','
-        << r.steps << ',' << r.t_reached;
+    csv << r.index << ',' << io::hex64(r.seed) << ',' << to_string(r.status) << ',' << r.kinds
+        << ',' << r.steps << ',' << r.t_reached;
     for (double x : r.observed) csv << ',' << x;
     for (std::size_t q = 0; q < kQuantities; ++q) {
       csv << ',';
@@ -70,7 +70,8 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
          << "'\nset ylabel 'runs'\nset boxwidth " << hi / double(counts.size()) * 0.9 << "\n"
          << (ratio ? "set arrow 1 from 1, graph 0 to 1, graph 1 nohead lc rgb 'red' lw 2\n"
                    : "unset arrow 1\n")
-         << "plot 'histograms.dat' index " << block << " using 1:2 with boxes notitle\nunset output\n";
+         << "plot 'histograms.dat' index " << block
+         << " using 1:2 with boxes notitle\nunset output\n";
     }
     ++block;
   }

@@ -47,8 +47,8 @@ Predicted predict(const Campaign& c, int threads, double kappa_scale) {
   const certify::CertifyResult cr = certify::certify(c.params, co);
   if (cr.verdict != certify::Verdict::kCertified)
     fail(c.source, "params",
-         std::string("hypothesis 1 of Prop. 4.1 is ") + certify::to_string(cr.verdict) +
-             " for " + c.params_path + ": no Appendix bounds");
+         std::string("hypothesis 1 of Prop. 4.1 is ") + certify::to_string(cr.verdict) + " for " +
+             c.params_path + ": no Appendix bounds");
   bounds::Options bo;
   bo.kappa_scale = kappa_scale;
   return predicted_from(bounds::compute(c.params, cr, in, bo), c.nominal(), c.lambda_xi);

@@ -18,7 +18,7 @@ struct Predicted {
   std::string regime = "none";  // "proven", "outside", "undecided" or "none" (no bounds file)
   std::string reason;           // the verdict's reason, e.g. "proven: kappa |eps5| <= 0.41 < 1"
   double kappa_upper = 0, kappa_attained = 0, kappa_eps5_upper = 0;
-  double lambda_xi = 0;         // the campaign's λ_ξ (lower bound)
+  double lambda_xi = 0;  // the campaign's λ_ξ (lower bound)
   /// The rigorous result the finite-window bounds are computed from (absent without a bounds
   /// file, and in a Predicted read back from a result file's meta).
   std::optional<bounds::BoundsResult> sharp;

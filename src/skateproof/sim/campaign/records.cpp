@@ -132,13 +132,14 @@ RecordFile read_record_file(const std::string& path) {
   long runs = 0;
   int si = 0, sn = 0;
   char fmt[64];
-  if (!h || std::sscanf(h->c_str(), "%63s hash=%llx runs=%ld shard=%d/%d", fmt, &hash, &runs, &si,
-                        &sn) != 5 ||
+  if (!h ||
+      std::sscanf(h->c_str(), "%63s hash=%llx runs=%ld shard=%d/%d", fmt, &hash, &runs, &si, &sn) !=
+          5 ||
       std::string(fmt) != kRecordFormat)
     bad_line(path, 1, "not a skateproof montecarlo result file (or a damaged header)");
   if (runs < 1 || runs > kMaxRuns || sn < 1 || si < 1 || si > sn)
-    bad_line(path, 1, "runs must be in 1.." + std::to_string(kMaxRuns) +
-                          " and shard I/N have 1 <= I <= N");
+    bad_line(path, 1,
+             "runs must be in 1.." + std::to_string(kMaxRuns) + " and shard I/N have 1 <= I <= N");
   rf.hash = hash;
   rf.runs = runs;
   rf.shard_i = si;
@@ -174,10 +175,14 @@ RecordFile read_record_file(const std::string& path) {
     const auto sd = io::parse_hex64(seed);
     if (!sd) bad_line(path, i + 1, "malformed seed '" + seed + "'");
     r.seed = *sd;
-    if (status == "ok") r.status = RunStatus::kOk;
-    else if (status == "budget") r.status = RunStatus::kBudget;
-    else if (status == "nonfinite") r.status = RunStatus::kNonFinite;
-    else bad_line(path, i + 1, "unknown run status '" + status + "'");
+    if (status == "ok")
+      r.status = RunStatus::kOk;
+    else if (status == "budget")
+      r.status = RunStatus::kBudget;
+    else if (status == "nonfinite")
+      r.status = RunStatus::kNonFinite;
+    else
+      bad_line(path, i + 1, "unknown run status '" + status + "'");
     for (std::size_t q = 0; q < kQuantities; ++q) {
       const auto v = parse_value(x[q]);
       if (!v) bad_line(path, i + 1, "malformed value '" + x[q] + "'");
@@ -196,8 +201,9 @@ RecordFile read_record_file(const std::string& path) {
     if (!tr) bad_line(path, i + 1, "malformed time '" + treached + "'");
     r.t_reached = *tr;
     if (r.index < lo || r.index >= hi)
-      bad_line(path, i + 1, "run " + std::to_string(r.index) + " is outside shard " +
-                                std::to_string(si) + "/" + std::to_string(sn));
+      bad_line(path, i + 1,
+               "run " + std::to_string(r.index) + " is outside shard " + std::to_string(si) + "/" +
+                   std::to_string(sn));
     if (seen[std::size_t(r.index - lo)])
       bad_line(path, i + 1, "run " + std::to_string(r.index) + " recorded twice");
     seen[std::size_t(r.index - lo)] = true;
@@ -213,8 +219,9 @@ Merged merge_record_files(const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     RecordFile rf = read_record_file(path);
     if (rf.torn_tail)
-      throw InputError(path + ": (file): last record torn (interrupted run): finish it with "
-                              "`montecarlo --resume` first");
+      throw InputError(path +
+                       ": (file): last record torn (interrupted run): finish it with "
+                       "`montecarlo --resume` first");
     if (first_path.empty()) {
       first_path = path;
       m.hash = rf.hash;

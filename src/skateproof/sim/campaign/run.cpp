@@ -13,9 +13,12 @@ namespace skateproof::campaign {
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::kOk: return "ok";
-    case RunStatus::kBudget: return "budget";
-    case RunStatus::kNonFinite: return "nonfinite";
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kBudget:
+      return "budget";
+    case RunStatus::kNonFinite:
+      return "nonfinite";
   }
   return "?";
 }
@@ -28,8 +31,8 @@ bool RunRecord::operator==(const RunRecord& o) const {
     if (!(u == w || (std::isnan(u) && std::isnan(w)))) return false;
   }
   return index == o.index && seed == o.seed && status == o.status && steps == o.steps &&
-         t_reached == o.t_reached && kinds == o.kinds &&
-         window_violations == o.window_violations && z_g_t1 == o.z_g_t1 && z_xi_t1 == o.z_xi_t1;
+         t_reached == o.t_reached && kinds == o.kinds && window_violations == o.window_violations &&
+         z_g_t1 == o.z_g_t1 && z_xi_t1 == o.z_xi_t1;
 }
 
 std::array<double, kQuantities> WindowBound::at(double tau) const {
@@ -84,8 +87,8 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
   for (const Sample& s : res.samples) {
     if (s.t < t_tail) continue;
     const std::array<double, kQuantities> v = {std::fabs(s.s(idx::x4) - s.x_star(0)),
-                                               std::fabs(s.s(idx::x5) - s.x_star(1)),
-                                               s.z_g.norm(), s.g_tilde.norm()};
+                                               std::fabs(s.s(idx::x5) - s.x_star(1)), s.z_g.norm(),
+                                               s.g_tilde.norm()};
     if (!wb) {  // the window starts at its first sample, after the last switch (spec.cpp)
       t1 = s.t;
       r.z_g_t1 = v[2];

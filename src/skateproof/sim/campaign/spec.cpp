@@ -85,7 +85,8 @@ void check_against_bounds(const Campaign& c, const bounds::BoundsInput& b) {
   const double sb = std::sqrt(c.control.eta_b);
   if (c.control.eta_a != 2 * sb)
     fail(f, "filters.eta_damping",
-         "the class bound on eta_bar needs a critically damped filter (eta_damping = 2 sqrt(eta_stiffness))");
+         "the class bound on eta_bar needs a critically damped filter (eta_damping = 2 "
+         "sqrt(eta_stiffness))");
   if (r.eta_star_max > bc.eta_bar_max)
     fail(f, "reference.eta_star_max", "exceeds eta_bar_max of " + b.source);
   if (2 * sb / std::exp(1.0) * r.eta_star_max > bc.eta_bar_dot_max)
@@ -99,10 +100,10 @@ bool Campaign::nominal() const { return friction_k == 0 && !std::isfinite(contro
 
 Campaign load_campaign(const std::string& path) {
   const toml::table root = tomlcheck::parse(path);
-  tomlcheck::reject_unknown(path, root, "",
-                            {"description", "params", "bounds", "seed", "runs", "t_end", "tail",
-                             "plant", "control", "switching", "filters", "integrator", "initial",
-                             "reference"});
+  tomlcheck::reject_unknown(
+      path, root, "",
+      {"description", "params", "bounds", "seed", "runs", "t_end", "tail", "plant", "control",
+       "switching", "filters", "integrator", "initial", "reference"});
   Campaign c;
   c.source = path;
   if (const toml::node* d = root.get("description")) {
@@ -144,9 +145,9 @@ Campaign load_campaign(const std::string& path) {
     fail(path, "initial.phi", "must lie in (-1.5, 1.5) rad (|phi| < pi/2)");
 
   const toml::table& rf = tomlcheck::require_table(path, root, "", "reference");
-  tomlcheck::reject_unknown(path, rf, "reference",
-                            {"pieces", "piece_duration", "u_r_max", "u_r3_max", "eta_star_max",
-                             "kinds"});
+  tomlcheck::reject_unknown(
+      path, rf, "reference",
+      {"pieces", "piece_duration", "u_r_max", "u_r3_max", "eta_star_max", "kinds"});
   ReferenceSpec& r = c.reference;
   r.pieces = static_cast<int>(count(path, rf, "reference", "pieces", 0));
   r.piece_duration = range(path, rf, "reference", "piece_duration");
@@ -161,9 +162,8 @@ Campaign load_campaign(const std::string& path) {
                             {kRefKindNames.begin(), kRefKindNames.end()});
   double wsum = 0;
   for (std::size_t k = 0; k < 4; ++k) {
-    r.weights[k] = kt.get(kRefKindNames[k])
-                       ? nonneg(path, kt, "reference.kinds", kRefKindNames[k])
-                       : 0.0;
+    r.weights[k] =
+        kt.get(kRefKindNames[k]) ? nonneg(path, kt, "reference.kinds", kRefKindNames[k]) : 0.0;
     wsum += r.weights[k];
   }
   if (!(wsum > 0)) fail(path, "reference.kinds", "needs a positive weight");

@@ -74,7 +74,7 @@ struct Campaign {
   std::array<Range, 10> initial{};
   ReferenceSpec reference;
   std::uint64_t hash = 0;  // of the campaign, parameter and bounds files (format version too)
-  double lambda_xi = 0;    // lower bound of λ_min((K_ξ + K_ξᵀ)/2) (Gershgorin): the rate of (34)
+  double lambda_xi = 0;  // lower bound of λ_min((K_ξ + K_ξᵀ)/2) (Gershgorin): the rate of (34)
 
   /// The case the Appendix is about: model (10) without friction or saturation.
   bool nominal() const;

@@ -104,22 +104,21 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
         wr.push_back(r.window_ratio[q]);
     std::sort(wr.begin(), wr.end());
     if (!wr.empty())
-      e["window_ratio"] = {{"p50", quantile(wr, 0.5)}, {"p90", quantile(wr, 0.9)},
-                           {"max", wr.back()}};
+      e["window_ratio"] = {
+          {"p50", quantile(wr, 0.5)}, {"p90", quantile(wr, 0.9)}, {"max", wr.back()}};
     else
       e["window_ratio"] = nullptr;
     if (!v.empty()) {
       double sum = 0;
       for (double x : v) sum += x;  // ascending order: deterministic
-      e["observed"] = {{"min", v.front()}, {"p50", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)},
-                       {"p99", quantile(v, 0.99)}, {"max", v.back()},
-                       {"mean", sum / double(v.size())}};
+      e["observed"] = {{"min", v.front()},        {"p50", quantile(v, 0.5)},
+                       {"p90", quantile(v, 0.9)}, {"p99", quantile(v, 0.99)},
+                       {"max", v.back()},         {"mean", sum / double(v.size())}};
       if (has) {
         std::vector<double> rt;
         for (double x : v) rt.push_back(x / p.upper[q]);
-        e["ratio_observed_over_predicted"] = {{"p50", quantile(rt, 0.5)},
-                                              {"p90", quantile(rt, 0.9)},
-                                              {"max", rt.back()}};
+        e["ratio_observed_over_predicted"] = {
+            {"p50", quantile(rt, 0.5)}, {"p90", quantile(rt, 0.9)}, {"max", rt.back()}};
         e["histogram_ratio"] = wr.empty() ? histogram(rt, true) : histogram(wr, true);
       } else {
         e["ratio_observed_over_predicted"] = nullptr;
@@ -138,8 +137,7 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
 int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
   char line[256];
   os << "campaign " << s.at("campaign").get<std::string>() << " (hash "
-     << s.at("hash").get<std::string>() << "): " << s.at("description").get<std::string>()
-     << "\n";
+     << s.at("hash").get<std::string>() << "): " << s.at("description").get<std::string>() << "\n";
   const std::string regime = s.at("regime").get<std::string>();
   os << "  bounds: "
      << (regime == "none" ? std::string("none predicted (no bounds file)")
@@ -174,9 +172,9 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
   }
   const long v = s.at("violations").get<long>();
   for (const auto& r : s.at("violating_runs")) {
-    os << "VIOLATION: run " << r.at("run").get<long>() << " seed " << r.at("seed").get<std::string>()
-       << " (" << r.at("status").get<std::string>() << ", reference " << r.at("kinds").get<std::string>()
-       << "):";
+    os << "VIOLATION: run " << r.at("run").get<long>() << " seed "
+       << r.at("seed").get<std::string>() << " (" << r.at("status").get<std::string>()
+       << ", reference " << r.at("kinds").get<std::string>() << "):";
     for (const char* q : kQuantityNames)
       if (r.at("window_ratio").contains(q)) {
         const auto& x = r.at("window_ratio").at(q);
@@ -190,8 +188,8 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
     os << v << " run(s) violate a proven bound: a bug in the code or in the paper\n";
     return 1;
   }
-  const long expected = s.contains("shard_runs") ? s.at("shard_runs").get<long>()
-                                                 : s.at("runs").get<long>();
+  const long expected =
+      s.contains("shard_runs") ? s.at("shard_runs").get<long>() : s.at("runs").get<long>();
   if (s.at("finished").get<long>() < expected || s.at("budget_exhausted").get<long>() > 0 ||
       s.at("nonfinite").get<long>() > 0)
     return 3;
