@@ -10,7 +10,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev libboost-dev libcgal-de
           libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev libtbb-dev
           libtomlplusplus-dev libcli11-dev nlohmann-json3-dev gnuplot-nox
           coq libcoq-interval libcoq-coquelicot
-          clang libclang-rt-14-dev clang-format)
+          clang libclang-rt-14-dev clang-format libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
