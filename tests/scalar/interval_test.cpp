@@ -239,7 +239,7 @@ static_assert(CertainlyComparable<Interval>);
 
 TEST_CASE("directed rounding works at run time", "[interval]") {
   REQUIRE(skateproof::rounding_self_test());
-  REQUIRE(std::fegetround() == FE_TONEAREST);
+  REQUIRE(skateproof::current_rounding_mode() == FE_TONEAREST);  // MXCSR, not x87
 }
 
 TEST_CASE("explicit comparisons decide only what is certain", "[interval]") {
@@ -556,7 +556,7 @@ TEST_CASE("elementary functions are thread-safe", "[interval]") {
   for (auto& th : threads) th.join();
   CHECK(results[0] == results[2]);
   CHECK(results[1] == results[3]);
-  REQUIRE(std::fegetround() == FE_TONEAREST);
+  REQUIRE(skateproof::current_rounding_mode() == FE_TONEAREST);  // MXCSR, not x87
 }
 
 TEST_CASE("UpwardRoundingScope: the same enclosures, and the caller's mode restored",

@@ -318,6 +318,11 @@ bool cos_point_fast(double x, Interval* out) {
 bool atan_point_fast(double x, Interval* out) {
   if (std::isnan(x)) return false;
   const Tables& t = tables();
+  if (std::isinf(x)) {  // the infinite end of [a, +inf] or [-inf, b]: atan's limit ±π/2
+    *out =
+        x > 0 ? Interval(0.5 * t.pi.lo, 0.5 * t.pi.hi) : Interval(-0.5 * t.pi.hi, -0.5 * t.pi.lo);
+    return true;
+  }
   const bool neg = std::signbit(x);
   const double ax = std::fabs(x);
   const bool big = ax > 1.0;
@@ -421,6 +426,31 @@ bool brackets_strictly(const Interval& i, const mpfr_t v) {
 
 }  // namespace
 
+namespace interval_detail {
+void throw_nan_bound() {
+  throw std::invalid_argument("interval: an operation gave a NaN bound (an infinite operand)");
+}
+}  // namespace interval_detail
+
+int current_rounding_mode() {
+#if defined(__x86_64__) && defined(__SSE2__)
+  unsigned int m = 0;
+  SseRoundingControl::get_rounding_mode(m);
+  switch (m & IntervalRounding::kMask) {
+    case 0x0000u:
+      return FE_TONEAREST;
+    case 0x2000u:
+      return FE_DOWNWARD;
+    case 0x4000u:
+      return FE_UPWARD;
+    default:
+      return FE_TOWARDZERO;
+  }
+#else
+  return std::fegetround();
+#endif
+}
+
 bool rounding_self_test() {
   // volatile operands: the compiler cannot fold these operations at compile time.
   volatile double v_one = 1.0;
@@ -431,8 +461,13 @@ bool rounding_self_test() {
   const double two = v_two;
   const double three = v_three;
   const double tiny = v_tiny;
-  const int mode_before = std::fegetround();
-  bool ok = true;
+  const int mode_before = current_rounding_mode();
+#if defined(__x86_64__) && defined(__SSE2__)
+  const bool in_scope = interval_detail::upward_scope_depth > 0;
+#else
+  const bool in_scope = false;
+#endif
+  bool ok = mode_before == (in_scope ? FE_UPWARD : FE_TONEAREST);
   mpfr_t e;
   mpfr_init2(e, 256);
 
@@ -476,7 +511,7 @@ bool rounding_self_test() {
   ok = ok && brackets_strictly(interval_pi(), e);
 
   mpfr_clear(e);
-  ok = ok && std::fegetround() == mode_before;
+  ok = ok && current_rounding_mode() == mode_before;
   return ok;
 }
 

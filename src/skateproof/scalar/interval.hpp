@@ -16,9 +16,12 @@
 #include <boost/numeric/interval/utility.hpp>
 #include <boost/numeric/interval/compare/explicit.hpp>
 
+#include <cfenv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <ostream>
+#include <stdexcept>
 #include <type_traits>
 
 namespace skateproof {
@@ -66,6 +69,29 @@ using SseRoundingControl = bni::rounding_control<double>;
 /// arguments are associated namespaces). rounded_arith_opp keeps the rounding mode
 /// upward and obtains downward results by negation; bench_interval measures opp against
 /// rounded_arith_std: opp is faster (one mode switch instead of two); both are sound.
+namespace interval_detail {
+[[noreturn]] void throw_nan_bound();
+inline double checked(double r) {
+  if (r != r) [[unlikely]]
+    throw_nan_bound();
+  return r;
+}
+/// The rounded operations Boost's interval arithmetic calls, each result checked: a NaN
+/// bound (0·inf, inf − inf, inf/inf: only from an infinite double operand, since valid
+/// interval operands never form these, IntervalChecking) throws instead of being returned.
+template <class Base>
+struct NanChecked : Base {
+  double add_down(const double& x, const double& y) { return checked(Base::add_down(x, y)); }
+  double add_up(const double& x, const double& y) { return checked(Base::add_up(x, y)); }
+  double sub_down(const double& x, const double& y) { return checked(Base::sub_down(x, y)); }
+  double sub_up(const double& x, const double& y) { return checked(Base::sub_up(x, y)); }
+  double mul_down(const double& x, const double& y) { return checked(Base::mul_down(x, y)); }
+  double mul_up(const double& x, const double& y) { return checked(Base::mul_up(x, y)); }
+  double div_down(const double& x, const double& y) { return checked(Base::div_down(x, y)); }
+  double div_up(const double& x, const double& y) { return checked(Base::div_up(x, y)); }
+};
+}  // namespace interval_detail
+
 #if defined(__x86_64__) && defined(__SSE2__)
 namespace interval_detail {
 /// Depth of UpwardRoundingScope on this thread (MXCSR is per thread, so is this).
@@ -77,7 +103,8 @@ inline thread_local int upward_scope_depth = 0;
 /// operations touch MXCSR not at all. Boost's save_state reads and writes MXCSR on every
 /// operation, and those accesses (stmxcsr stalls too) were 40 % and then 29 % of the
 /// certifier's time (perf on bench_certify).
-struct IntervalRounding : bni::rounded_arith_opp<double, SseRoundingControl> {
+struct IntervalRounding
+    : interval_detail::NanChecked<bni::rounded_arith_opp<double, SseRoundingControl>> {
   IntervalRounding() {
     if (interval_detail::upward_scope_depth > 0) return;
     get_rounding_mode(saved_);
@@ -127,7 +154,9 @@ class UpwardRoundingScope {
   unsigned int saved_ = 0;
 };
 #else
-struct IntervalRounding : bni::save_state<bni::rounded_arith_opp<double, SseRoundingControl>> {};
+struct IntervalRounding : interval_detail::NanChecked<
+                              bni::save_state<bni::rounded_arith_opp<double, SseRoundingControl>>> {
+};
 /// Elsewhere a no-op: every operation sets and restores the mode itself.
 struct UpwardRoundingScope {};
 #endif
@@ -135,9 +164,36 @@ struct UpwardRoundingScope {};
 /// Checking policy: creating an empty interval (sqrt of a certainly negative interval,
 /// division by [0,0], lower > upper) or an interval from NaN throws instead of
 /// propagating a silent NaN bound into a certificate.
-struct IntervalChecking : bni::checking_no_empty<double, bni::checking_catch_nan<double>> {};
+///
+/// Infinite bounds. [a, +inf], [-inf, b] and [-inf, +inf] are sets of reals and arise as
+/// results (overflow, division by an interval containing 0); [+inf, +inf] and [-inf, -inf]
+/// (Interval(INF), or a bound that is NaN) are not, and Boost would turn them into NaN
+/// bounds ([0, 1] * [inf, inf] = [nan, inf]). Boost passes every operand of every
+/// operation and comparison through is_empty (detail::test_input), so that is where they are
+/// refused: using one throws. No NaN bound can arise otherwise: from operands with
+/// lower < +inf and upper > -inf, every Boost operation and every function of interval.cpp
+/// gives such a result again (a lower bound is rounded down, so a finite one never becomes
+/// +inf), and Boost's sign-case products and quotients never form 0·inf, inf/inf or inf − inf
+/// (tests/scalar: every operation on every pair of intervals with ends among
+/// {±inf, ±DBL_MAX, ±1, ±tiny, ±0}). An infinite double operand (x * INF) gives either a
+/// NaN bound, refused by IntervalRounding at once, or a point at infinity, refused when used.
+struct IntervalChecking : bni::checking_no_empty<double, bni::checking_catch_nan<double>> {
+  static bool is_empty(const double& l, const double& u) {
+    if (!(l < std::numeric_limits<double>::infinity()) ||
+        !(u > -std::numeric_limits<double>::infinity()))
+      throw std::invalid_argument("interval: an infinite point or a NaN bound is no set of reals");
+    return false;
+  }
+};
 
 /// The certifier's scalar.
+///
+/// Division: x / y with 0 in y is Boost's, which returns the whole line when x touches 0 too
+/// ([-30, 0] / [0, 3]; tight would be [-inf, 0]): sound, only loose. The certifier never
+/// divides by an interval that can contain 0: its divisors are 1 + w² ≥ 1 and its powers
+/// (det_H_g_bar_closed, Ψ (36) and ∂Ψ), ν + w̃² ≥ ν > 0 (the scaled closed form), 1 + x²
+/// (autodiff's atan), constants, and a proven L > 0 (sup ‖H̄_g⁻¹‖ in certify.cpp). Elsewhere
+/// a divisor containing 0 can only make a bound infinite, never wrong.
 using Interval =
     boost::numeric::interval<double, bni::policies<IntervalRounding, IntervalChecking>>;
 
@@ -171,6 +227,33 @@ requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator==(const A
 template <typename A, typename B>
 requires(IntervalOperand<A, B> || IntervalOperand<B, A>) bool operator!=(const A&,
                                                                          const B&) = delete;
+
+// Boost's explicit comparisons do not check their operands; these exact-match overloads
+// (preferred to Boost's templates) refuse a point at infinity or a NaN bound as every
+// operation does (IntervalChecking), so cergt([inf, inf], 0) cannot answer "certainly".
+#define SKATEPROOF_CHECKED_COMPARISON(name)                \
+  inline bool name(const Interval& x, const Interval& y) { \
+    IntervalChecking::is_empty(x.lower(), x.upper());      \
+    IntervalChecking::is_empty(y.lower(), y.upper());      \
+    return bni::name(x, y);                                \
+  }                                                        \
+  inline bool name(const Interval& x, double y) {          \
+    IntervalChecking::is_empty(x.lower(), x.upper());      \
+    return bni::name(x, y);                                \
+  }                                                        \
+  inline bool name(double x, const Interval& y) {          \
+    IntervalChecking::is_empty(y.lower(), y.upper());      \
+    return bni::name(x, y);                                \
+  }
+SKATEPROOF_CHECKED_COMPARISON(cerlt)
+SKATEPROOF_CHECKED_COMPARISON(cerle)
+SKATEPROOF_CHECKED_COMPARISON(cergt)
+SKATEPROOF_CHECKED_COMPARISON(cerge)
+SKATEPROOF_CHECKED_COMPARISON(poslt)
+SKATEPROOF_CHECKED_COMPARISON(posle)
+SKATEPROOF_CHECKED_COMPARISON(posgt)
+SKATEPROOF_CHECKED_COMPARISON(posge)
+#undef SKATEPROOF_CHECKED_COMPARISON
 
 // ---- Constants: enclosures computed with MPFR from exact integers, never literals.
 
@@ -212,10 +295,18 @@ inline double sqr(double x) { return x * x; }
 /// Prints [lower, upper] with 17 significant digits (enough to read back the doubles).
 std::ostream& operator<<(std::ostream& os, const Interval& x);
 
+/// The rounding mode of double arithmetic on this thread: FE_TONEAREST, FE_UPWARD,
+/// FE_DOWNWARD or FE_TOWARDZERO. On x86-64 it is read from MXCSR, the register SSE doubles
+/// round by and the only one this library switches; glibc's fegetround() reads the x87
+/// control word there, so it cannot see a mode set by ldmxcsr or _mm_setcsr.
+int current_rounding_mode();
+
 /// Checks at run time that directed rounding works (1/3, sqrt 2 and an inexact sum are
 /// bracketed strictly, verified with exact MPFR arithmetic; elementary functions bracket
-/// MPFR values; the caller's rounding mode is restored). certify refuses to run when it
-/// returns false.
+/// MPFR values), that the caller's mode is to nearest (upward inside an
+/// UpwardRoundingScope): decimal input and printed values assume it, so another mode means
+/// something changed it for good; and that the caller's mode is restored. Modes are read by
+/// current_rounding_mode(). certify refuses to run when it returns false.
 bool rounding_self_test();
 
 namespace interval_detail {
