@@ -191,3 +191,140 @@ TEST_CASE("results do not depend on the thread count", "[certify]") {
     CHECK(r1.cases[i].leaves.size() == r2.cases[i].leaves.size());
   }
 }
+
+namespace {
+struct Sq {  // (x − 1/3)²
+  template <typename T>
+  T operator()(const std::array<T, 1>& x) const {
+    return sqr(T(x[0] - lit<T>(1.0) / lit<T>(3.0)));
+  }
+};
+}  // namespace
+
+TEST_CASE("a box at the depth limit does not end the search and is reported as such", "[certify]") {
+  // (x − 1/3)² on [0, 1]: the box holding 1/3 (not dyadic) keeps the bound 0 below the target
+  // U(1 − tol) > 0 at every level; at level kMaxLevel it is set aside and the rest of [0, 1]
+  // is searched to the end. Neither budget is reached.
+  BoxDomain<1> d;
+  d.axis[0] = Axis{Interval(0.0), Interval(1.0)};
+  EngineOptions o;
+  o.tolerance = 0.01;
+  o.max_boxes = 100'000;
+  o.max_seconds = 1e9;
+  const auto r = minimize<1>(Sq{}, d, o);
+  CHECK(r.stop == Stop::kDepthLimit);
+  CHECK(r.depth_limited >= 1);
+  CHECK(r.depth_limited <= 2);
+  CHECK(r.boxes < o.max_boxes);
+  CHECK(r.L <= 0.0);  // the true minimum is 0
+  CHECK(r.U > 0.0);
+  int deep = 0;
+  for (const auto& l : r.leaves) deep += l.cell.level[0] == kMaxLevel;
+  CHECK(deep >= 1);
+}
+
+namespace {
+
+// |det H̄_g| at a point by the 3×3 determinant (not the closed form the certifier uses), in
+// interval arithmetic: the lower end of |enclosure| is below the true |det|.
+double abs_det_lower(const Params& p, int mu, int eps_sign, const std::array<double, 3>& q) {
+  const auto& t = p.transverse;
+  const FcParams<Interval> fp{Interval(eps_sign * t.eps1), Interval(t.eps2),
+                              Interval(eps_sign * t.eps3), Interval(t.eps4), Interval(double(mu))};
+  const Interval v = det_H_g_bar(fp, Interval(q[0]), Interval(q[1]), Interval(q[2]));
+  return v.lower() > 0 ? v.lower() : v.upper() < 0 ? -v.upper() : 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("undecided results: U is an upper bound of |det| at its point, the reason is exact",
+          "[certify]") {
+  SECTION("eps ~ 1e-82: det underflows, its sign guess too") {
+    // N(α) ≈ ε1ε2ε3ε4/4 + (ε1²ε2ε4/3) s1 s2 ~ 1e-329 is below binary64's smallest subnormal
+    // (at 1e-81 it is ~1e-322, a few hundred subnormal ulps: certified, rightly): no enclosure
+    // separates det from 0. ε4 < 0 makes det < 0, so the sign guess + is wrong; its signed
+    // point values used to give U <= 0 < |det|.
+    const Params p = make_params(0.15e-82, 2e-82, 0.8e-82, -0.64e-82, -1.0, 1.0);
+    CertifyOptions o = small_budget();
+    o.max_boxes = 20'000;
+    const CertifyResult r = certify::certify(p, o);
+    CHECK(r.verdict == Verdict::kUndecided);
+    CHECK(exit_code(r.verdict) == 3);
+    for (const auto& c : r.cases) {
+      INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << c.undecided_reason);
+      CHECK(c.verdict == Verdict::kUndecided);
+      CHECK(c.U > 0.0);
+      CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+      CHECK(c.undecided_reason.find("underflow") != std::string::npos);
+      // x = 16/3 and z = −2.1e82: transverse by the theorem, and the message says so.
+      CHECK(c.undecided_reason.find("the set is transverse") != std::string::npos);
+    }
+  }
+  SECTION("a budget that is reached is named") {
+    const Params p = make_params(0.15, 2.0, 0.8, 0.64, -1.0, 1.0);
+    CertifyOptions o = small_budget();
+    o.tolerance = 1e-9;
+    o.max_boxes = 64;
+    const CertifyResult r = certify::certify(p, o);
+    for (const auto& c : r.cases) {
+      if (c.verdict != Verdict::kUndecided) continue;  // certified despite the budget
+      CHECK(c.stop == Stop::kBoxBudget);
+      CHECK(c.undecided_reason.find("box budget reached (64 boxes per case") == 0);
+      CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+    }
+  }
+}
+
+TEST_CASE("a thin region: U stays above |det| at its point", "[certify]") {
+  // ε3 within a few ulps of 4ε1/3, the region's edge |x| = 4/3: det H̄_g (nearly) vanishes on a
+  // sliver, far below the enclosures' resolution. Whatever the verdict, U is never below |det|
+  // at U's point, a violation has a witness, and undecided says why.
+  const double e1 = 0.15;
+  double e3 = 0.2;
+  for (int k = 0; k < 3; ++k) e3 = std::nextafter(e3, 0.0);
+  int undecided = 0;
+  for (int k = 0; k < 7; ++k, e3 = std::nextafter(e3, 1.0)) {
+    Params p = make_params(e1, 2.0, e3, 0.64, -1.0, 1.0);
+    p.transverse.mu = {1};
+    p.transverse.sign_switch = false;
+    CertifyOptions o = small_budget();
+    o.max_boxes = 20'000;
+    const CertifyResult r = certify::certify(p, o);
+    const CaseResult& c = r.cases.at(0);
+    INFO("eps3 " << e3 << " verdict " << to_string(c.verdict) << " U " << c.U << ": "
+                 << c.undecided_reason);
+    if (c.verdict == Verdict::kViolated) {
+      CHECK(c.witness);
+      CHECK(c.U == 0.0);
+    } else {
+      CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+      if (c.verdict == Verdict::kUndecided) {
+        // The sliver's boxes reach the depth limit long before the box budget: the search goes
+        // on elsewhere and says so (it used to stop at the first such box, "budget").
+        ++undecided;
+        CHECK(c.stop == Stop::kDepthLimit);
+        CHECK(c.depth_limited > 0);
+        CHECK(c.boxes < o.max_boxes);
+        CHECK(c.undecided_reason.find("boxes at the depth limit (dyadic level 31") !=
+              std::string::npos);
+      }
+    }
+  }
+  CHECK(undecided > 0);  // measured: 6 of the 7 sets
+}
+
+TEST_CASE("eps ~ 1e100: scaled by homogeneity, the transverse set is certified", "[certify]") {
+  // ε1, ε3, ε4 of the paper times 2^332 ≈ 8.7e99: the same x = ε3/ε1 and z = ε4/(ε1ε2), so
+  // transverse; unscaled, N(α) and w² overflow binary64.
+  const double k = std::ldexp(1.0, 332);
+  const Params p = make_params(0.15 * k, 2.0, 0.8 * k, 0.64 * k, -1.0, 1.0);
+  const CertifyResult r = certify::certify(p, small_budget());
+  CHECK(r.verdict == Verdict::kCertified);
+  for (const auto& c : r.cases) {
+    INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << c.undecided_reason);
+    CHECK(c.verdict == Verdict::kCertified);
+    CHECK(c.L > 0);
+    CHECK(c.L <= c.U);
+    CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+  }
+}

@@ -1,13 +1,17 @@
 #include "skateproof/certify/certify.hpp"
 
 #include <atomic>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "skateproof/certify/region.hpp"
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 #include "skateproof/transverse/second_subsystem.hpp"
 
@@ -32,16 +36,81 @@ struct SignedDet {
 
 // sign · det H̄_g(α, η_lo) and sign · det H̄_g(α, η_hi) over α ∈ T²: where both are
 // positive, s·N(α) > 0 and their minimum is min over η̄ ∈ [η_lo, η_hi] of s·det H̄_g(α, η̄)
-// (det_H_g_bar_closed_ends), so a 2-D search bounds the whole 3-D domain.
+// (det_H_g_bar_closed_ends), so a 2-D search bounds the whole 3-D domain. In the scaled
+// form: p, η_lo, η_hi are ε̃, η̃ and the values are κ·det H̄_g (Scaling below).
 struct SignedDetEnds {
   FcParams<double> p;
-  double s, eta_lo, eta_hi;
+  double s, eta_lo, eta_hi, nu;
   template <typename T>
   std::array<T, 2> operator()(const std::array<T, 2>& a) const {
-    const auto d = det_H_g_bar_closed_ends(lift<T>(p), a[0], a[1], lit<T>(eta_lo), lit<T>(eta_hi));
+    const auto d =
+        det_H_g_bar_closed_ends(lift<T>(p), a[0], a[1], lit<T>(eta_lo), lit<T>(eta_hi), lit<T>(nu));
     return {lit<T>(s) * d[0], lit<T>(s) * d[1]};
   }
 };
+
+// λ = 2^a ≈ |ε1| and κ = 2^b ≈ |ε2| of det_H_g_bar_closed_ends' homogeneity: the scaled set
+// ε̃ = (ε1/λ, ε2/κ, ε3/λ, ε4/(λκ)) has |ε̃1|, |ε̃2| ∈ [1, 2), ε̃3/ε̃1 = x and ε̃4/(ε̃1ε̃2) = z,
+// so a set like ε ~ 1e100, whose N(α) and w² overflow binary64, is searched in range. Used
+// only where every scaled value is exact (a power-of-two scaling that stays normal), so the
+// scaled search is about the very same set; for ordinary sets it gives bit for bit the
+// unscaled results times powers of two.
+struct Scaling {
+  int a = 0, b = 0;
+  FcParams<double> p;  // ε̃, μ
+  double eta_lo = 0, eta_hi = 0, nu = 1;
+  double inv_kappa() const { return std::ldexp(1.0, -b); }
+};
+
+bool exact_scale(double x, int k, double& out) {
+  out = std::ldexp(x, -k);
+  return std::isfinite(out) && std::ldexp(out, k) == x && (out == 0 || std::isnormal(out));
+}
+
+Scaling scaling_for(const FcParams<double>& p, double eta_lo, double eta_hi) {
+  Scaling sc;
+  const int a = p.eps1 != 0 && std::isfinite(p.eps1) ? std::ilogb(p.eps1) : 0;
+  const int b = p.eps2 != 0 && std::isfinite(p.eps2) ? std::ilogb(p.eps2) : 0;
+  sc.p = p;
+  sc.eta_lo = eta_lo;
+  sc.eta_hi = eta_hi;
+  if (std::abs(a + b) > 500 || std::abs(b) > 1000) return sc;  // ν = 2^(−2(a+b)) normal
+  Scaling t = sc;
+  t.a = a;
+  t.b = b;
+  t.nu = std::ldexp(1.0, -2 * (a + b));
+  if (exact_scale(p.eps1, a, t.p.eps1) && exact_scale(p.eps2, b, t.p.eps2) &&
+      exact_scale(p.eps3, a, t.p.eps3) && exact_scale(p.eps4, a + b, t.p.eps4) &&
+      exact_scale(eta_lo, b, t.eta_lo) && exact_scale(eta_hi, b, t.eta_hi))
+    return t;
+  return sc;
+}
+
+// |v| ≤ this for every v in x: the upper end of |x|.
+double mag(const Interval& x) { return std::max(std::fabs(x.lower()), std::fabs(x.upper())); }
+
+// x·2^(−b) rounded down / up (exact unless it leaves the normal range).
+double scaled_down(double x, const Scaling& sc) {
+  return std::isfinite(x) ? (Interval(x) * Interval(sc.inv_kappa())).lower() : x;
+}
+double scaled_up(double x, const Scaling& sc) {
+  return std::isfinite(x) ? (Interval(x) * Interval(sc.inv_kappa())).upper() : x;
+}
+
+const char* stop_text(Stop s) {
+  switch (s) {
+    case Stop::kConverged:
+      return "converged";
+    case Stop::kNegative:
+      return "negative point";
+    case Stop::kBoxBudget:
+      return "box budget";
+    case Stop::kTimeBudget:
+      return "time budget";
+    default:
+      return "depth limit";
+  }
+}
 
 // −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
 struct NegFgSq {
@@ -109,8 +178,12 @@ struct NegHSq {
   }
 };
 
-// Proven upper bound of sqrt(x) for x ≥ 0 given as a double.
-double sqrt_up(double x) { return sqrt(Interval(std::max(0.0, x))).upper(); }
+// Proven upper bound of sqrt(x) for x ≥ 0 given as a double (+inf stays +inf: no bound).
+double sqrt_up(double x) {
+  if (!(x < std::numeric_limits<double>::infinity()))
+    return std::numeric_limits<double>::infinity();
+  return sqrt(Interval(std::max(0.0, x))).upper();
+}
 
 BoxDomain<3> torus_domain(const Params& prm) {
   BoxDomain<3> d;
@@ -151,39 +224,37 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
   const FcParams<double> p{eps_sign * tr.eps1, tr.eps2, eps_sign * tr.eps3, tr.eps4, double(mu)};
   const BoxDomain<3> dom = torus_domain(prm);
 
-  // The sign to prove: that of det at the domain's centre (if undecided there, try +).
-  const std::array<Interval, 3> centre{interval_pi(), interval_pi(),
-                                       Interval(0.5 * (prm.domain.eta_lo + prm.domain.eta_hi))};
-  const Interval d0 = SignedDet{p, 1.0}(centre);
-  const double s = cerlt(d0, 0.0) ? -1.0 : 1.0;
-
-  // Hypothesis 1 over α ∈ T² only, with η̄ at the ends of its range (SignedDetEnds).
+  // Hypothesis 1 over α ∈ T² only, with η̄ at the ends of its range (SignedDetEnds), on the
+  // scaled set (Scaling): its values are κ·det H̄_g.
+  const Scaling sc = scaling_for(p, prm.domain.eta_lo, prm.domain.eta_hi);
+  const double eta_lo = prm.domain.eta_lo, eta_hi = prm.domain.eta_hi;
+  // The sign to prove: that of N(α) at the centre of T² (the sign of det, closed form); if
+  // undecided there, try +, and the other sign if det < 0 is then proven at a point.
+  const Interval n0 = det_H_g_bar_numerator(lift<Interval>(sc.p), interval_pi(), interval_pi());
+  double s = cerlt(n0, 0.0) ? -1.0 : 1.0;
   BoxDomain<2> dom2;
   dom2.axis = {dom.axis[0], dom.axis[1]};
   EngineOptions e = engine_options(o, prm, o.tolerance);
   e.init_levels = {3, 3};
   e.stop_when_negative = true;
-  const double eta_lo = prm.domain.eta_lo, eta_hi = prm.domain.eta_hi;
-  EngineResult<2> r = minimize<2>(SignedDetEnds{p, s, eta_lo, eta_hi}, dom2, e);
-  c.boxes = r.boxes;
-  c.stop = r.stop;
-  // det H̄_g at (α, η_lo) and (α, η_hi), rigorous.
+  // κ·det H̄_g at (α, η_lo) and (α, η_hi), rigorous.
   auto at_ends = [&](const std::array<double, 2>& q) {
-    return SignedDetEnds{p, 1.0, eta_lo,
-                         eta_hi}(std::array<Interval, 2>{Interval(q[0]), Interval(q[1])});
+    return SignedDetEnds{sc.p, 1.0, sc.eta_lo, sc.eta_hi,
+                         sc.nu}(std::array<Interval, 2>{Interval(q[0]), Interval(q[1])});
   };
-  {
-    // U: the end with the smaller |det| at the point found.
-    const auto v = at_ends(r.u_point);
-    const bool hi_smaller = (Interval(s) * v[1]).upper() < (Interval(s) * v[0]).upper();
-    c.U = r.U;
-    c.U_point = {r.u_point[0], r.u_point[1], hi_smaller ? eta_hi : eta_lo};
-  }
-  if (r.stop == Stop::kNegative) {
+  // Points where det was evaluated rigorously, from every search made.
+  std::vector<std::array<double, 2>> pts;
+  EngineResult<2> r;
+  std::optional<std::array<double, 3>> pos, neg;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    r = minimize<2>(SignedDetEnds{sc.p, s, sc.eta_lo, sc.eta_hi, sc.nu}, dom2, e);
+    c.boxes += r.boxes;
+    pts.push_back(r.u_point);
+    pts.push_back(r.max_point);
+    if (r.stop != Stop::kNegative) break;
     // Two points where det H̄_g has opposite signs, each re-verified by an interval
     // evaluation at the point: det H̄_g is not invertible somewhere between them.
-    std::optional<std::array<double, 3>> pos, neg;
-    for (const auto& q : {r.u_point, r.max_point}) {
+    for (const auto& q : pts) {
       const auto v = at_ends(q);
       for (int k = 0; k < 2; ++k) {
         const std::array<double, 3> pt{q[0], q[1], k == 0 ? eta_lo : eta_hi};
@@ -191,35 +262,87 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
         if (!neg && cerlt(v[k], 0.0)) neg = pt;
       }
     }
-    if (pos && neg) {
-      c.verdict = Verdict::kViolated;
-      c.witness = Witness{*pos, *neg};
+    if (pos && neg) break;
+    s = -s;  // s·det < 0 proven at a point, no point of the other sign yet: try the other sign
+  }
+  c.stop = r.stop;
+  // U: the smallest |det H̄_g| proven at a point, the upper end of |enclosure| (never the
+  // signed upper end, which is below |det| where the sign is not the one searched for).
+  c.U = std::numeric_limits<double>::infinity();
+  for (const auto& q : pts) {
+    const auto v = at_ends(q);
+    for (int k = 0; k < 2; ++k) {
+      const double u = scaled_up(mag(v[k]), sc);
+      if (u < c.U) c.U = u, c.U_point = {q[0], q[1], k == 0 ? eta_lo : eta_hi};
     }
-    c.U = 0;
-  } else if (r.L > 0) {
+  }
+  const double L = scaled_down(r.L, sc);
+  if (pos && neg) {
+    c.verdict = Verdict::kViolated;
+    c.witness = Witness{*pos, *neg};
+    c.U = 0;  // det changes sign, so it vanishes in between: min |det H̄_g| = 0
+  } else if (r.stop != Stop::kNegative && r.L > 0 && L > 0) {
     c.verdict = Verdict::kCertified;
     c.sign = int(s);
-    c.L = r.L;
+    c.L = L;
     // Each α cell with the whole η̄ range (level 0): the bound holds on cell × [η_lo, η_hi].
     c.leaves.reserve(r.leaves.size());
     for (const auto& l : r.leaves) {
       Leaf<3> l3;
       l3.cell.level = {l.cell.level[0], l.cell.level[1], 0};
       l3.cell.index = {l.cell.index[0], l.cell.index[1], 0};
-      l3.lower = l.lower;
+      l3.lower = scaled_down(l.lower, sc);
       c.leaves.push_back(l3);
     }
   } else {
     for (const auto& l : r.leaves)
       if (!(l.lower > 0)) ++c.remaining_boxes;
+    c.depth_limited = r.depth_limited;
+    // Why the search stopped, exactly, and what is known.
+    std::string why;
+    switch (r.stop) {
+      case Stop::kBoxBudget:
+        why =
+            "box budget reached (" + std::to_string(o.max_boxes) + " boxes per case, --max-boxes)";
+        break;
+      case Stop::kTimeBudget:
+        why =
+            "time budget reached (" + io::nearest(o.max_seconds, 6) + " s per case, --max-seconds)";
+        break;
+      case Stop::kDepthLimit:
+        why = std::to_string(r.depth_limited) + " boxes at the depth limit (dyadic level " +
+              std::to_string(kMaxLevel) +
+              " in every dimension) where the enclosure does not exclude det = 0; every other "
+              "box was searched to the end";
+        break;
+      case Stop::kNegative:
+        why = "det H_g_bar < 0 is proven at a point, but no point with det > 0 was verified";
+        break;
+      default:
+        why = "the tolerance was reached with a lower bound L <= 0";
+    }
+    if (r.L > 0 && !(L > 0))
+      why +=
+          "; sign*det H_g_bar > 0 is proven on every box (scaled), but the margin L "
+          "underflows binary64, so no positive margin can be stated";
+    else if (c.U < DBL_MIN)
+      why += "; |det H_g_bar| <= " + io::upper(c.U) +
+             " at a point, below binary64's normal range (2.2e-308): enclosures cannot "
+             "separate det from 0 there (underflow)";
+    if (!std::isfinite(r.L) && !(r.L > 0))
+      why += "; the enclosures of det H_g_bar overflow binary64 at these eps";
+    const RegionVerdict rv = region_verdict(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
+    if (rv != RegionVerdict::kUndecided)
+      why += std::string("; by ") + kRegionTheorem + " the set is " +
+             (rv == RegionVerdict::kTransverse ? "transverse" : "not transverse");
+    c.undecided_reason = why;
   }
-
   if (o.constants && c.verdict == Verdict::kCertified) {
     c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
     c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
     c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
-    c.inv_Hg_norm_upper =
-        (Interval(sqrt_up(sup_of_neg(NegAdjSq{p}, dom, o, prm))) / Interval(c.L)).upper();
+    const double adj = sqrt_up(sup_of_neg(NegAdjSq{p}, dom, o, prm));
+    c.inv_Hg_norm_upper = std::isfinite(adj) ? (Interval(adj) / Interval(c.L)).upper() : adj;
     c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
   }
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -410,6 +533,9 @@ nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
     cj["boxes"] = c.boxes;
     cj["leaves"] = c.leaves.size();
     cj["remaining_boxes"] = c.remaining_boxes;
+    cj["stop"] = stop_text(c.stop);
+    cj["undecided_reason"] =
+        c.verdict == Verdict::kUndecided ? nlohmann::json(c.undecided_reason) : nlohmann::json();
     cj["seconds"] = c.seconds;
     j["cases"].push_back(cj);
   }

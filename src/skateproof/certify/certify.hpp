@@ -41,15 +41,18 @@ struct CaseResult {
   Verdict verdict = Verdict::kUndecided;
   int sign = 0;  // proven sign of det H̄_g when certified, else 0
   double L = 0;  // proven: |det H̄_g| ≥ L on the domain (certified only)
-  double U = 0;  // smallest |det H̄_g| proven at a point
+  double U = 0;  // smallest |det H̄_g| proven at a point: upper end of |enclosure| there
+                 // (0 when violated: det changes sign, so it vanishes)
   std::array<double, 3> U_point{};
   double max_abs_upper = 0;  // proven: |det H̄_g| ≤ this (certified, with constants)
   std::optional<Witness> witness;
   std::uint64_t boxes = 0;
   std::uint64_t remaining_boxes = 0;  // undecided: boxes not yet proven
+  std::uint64_t depth_limited = 0;    // undecided: of those, boxes at the depth limit
+  std::string undecided_reason;       // undecided: why the search stopped, and what is known
   double seconds = 0;
-  Stop stop = Stop::kBudget;
-  std::vector<Leaf<3>> leaves;  // the partition, with proven bounds on sign·det
+  Stop stop = Stop::kBoxBudget;  // why the branch and bound stopped
+  std::vector<Leaf<3>> leaves;   // the partition, with proven bounds on sign·det
   // Appendix suprema over the domain (upper bounds, proven), with constants.
   double f_g_sup = 0, x4_star_sup = 0, inv_Hg_norm_upper = 0, dfg_deta_norm_upper = 0;
 };

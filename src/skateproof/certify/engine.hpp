@@ -23,6 +23,7 @@
 #include <tuple>
 #include <type_traits>
 #include <queue>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 #include <vector>
@@ -76,7 +77,16 @@ struct EngineOptions {
   bool stop_when_negative = false;  // stop as soon as a point with F < 0 is proven
 };
 
-enum class Stop { kConverged, kBudget, kNegative };
+/// Why a search stopped. kConverged: every box's bound is within the tolerance of U.
+/// kNegative: a point with F < 0 is proven (stop_when_negative). kBoxBudget, kTimeBudget:
+/// max_boxes, max_seconds reached. kDepthLimit: every box still below the target is a cell
+/// of level kMaxLevel in every dimension (it cannot be split further); all other boxes were
+/// searched to the end.
+enum class Stop { kConverged, kNegative, kBoxBudget, kTimeBudget, kDepthLimit };
+
+/// Deepest dyadic level of a cell in one dimension (2^31 cells: the index stays a uint32
+/// when split; on [0, 2π] a cell is then 2.9e-9 wide, far above an ulp).
+inline constexpr int kMaxLevel = 31;
 
 template <int D>
 struct Leaf {
@@ -91,9 +101,10 @@ struct EngineResult {
   std::array<double, D> u_point{};                                    // where U was found
   double max_point_lower = -std::numeric_limits<double>::infinity();  // F(p) ≥ this at p
   std::array<double, D> max_point{};
-  Stop stop = Stop::kBudget;
-  std::uint64_t boxes = 0;      // box evaluations
-  std::vector<Leaf<D>> leaves;  // the final partition with its proven bounds
+  Stop stop = Stop::kBoxBudget;
+  std::uint64_t boxes = 0;          // box evaluations
+  std::uint64_t depth_limited = 0;  // leaves at kMaxLevel in every dimension, below the target
+  std::vector<Leaf<D>> leaves;      // the final partition with its proven bounds
 };
 
 /// The components of a value of F: F may return one scalar, or std::array<T, K> when the
@@ -158,7 +169,13 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
     return fq;
   };
   auto merge = [&](const Out& out) {
+    // The heap's order (Greater) and U need ordered doubles; the interval layer never gives a
+    // NaN bound (interval.hpp, IntervalChecking), so one here is a bug, not a result.
+    if (std::isnan(out.node.lower))
+      throw std::logic_error("branch and bound: a NaN lower bound from the interval layer");
     for (int i = 0; i < out.npts; ++i) {
+      if (std::isnan(out.pts[i].lo) || std::isnan(out.pts[i].up))
+        throw std::logic_error("branch and bound: a NaN point value from the interval layer");
       const PointRec& r = out.pts[i];
       if (r.up < res.U) res.U = r.up, res.u_point = r.q;
       if (r.lo > res.max_point_lower) res.max_point_lower = r.lo, res.max_point = r.q;
@@ -336,30 +353,49 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
   // the batch depends only on the heap, never on the thread count.
   constexpr std::size_t kBatch = 32;
   std::vector<Node> parents;
+  // Boxes at kMaxLevel in every dimension: they keep their proven bounds (in L and the
+  // leaves) while the search goes on with the others.
+  std::vector<Node> stuck;
+  double target = -std::numeric_limits<double>::infinity();
   for (;;) {
     if (opt.stop_when_negative && res.U < 0) {
       res.stop = Stop::kNegative;
       break;
     }
-    const double target = res.U - opt.tolerance * std::fabs(res.U);
-    if (heap.top().lower >= target) {
+    target = res.U - opt.tolerance * std::fabs(res.U);
+    if (heap.empty() || heap.top().lower >= target) {
       res.stop = Stop::kConverged;
+      for (const Node& n : stuck)
+        if (n.lower < target) res.stop = Stop::kDepthLimit;
       break;
     }
-    if (res.boxes >= opt.max_boxes) break;
+    if (res.boxes >= opt.max_boxes) {
+      res.stop = Stop::kBoxBudget;
+      break;
+    }
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (secs > opt.max_seconds) break;
+    if (secs > opt.max_seconds) {
+      res.stop = Stop::kTimeBudget;
+      break;
+    }
     parents.clear();
     cells.clear();
     while (parents.size() < kBatch && !heap.empty() && heap.top().lower < target) {
-      const Node n = heap.top();
+      Node n = heap.top();
       heap.pop();
-      const int d = n.split;
-      if (n.cell.level[d] >= 31) {  // cannot refine this dimension further
-        heap.push(Node{n.cell, n.lower, (d + 1) % D});
-        break;
+      if (n.cell.level[n.split] >= kMaxLevel) {
+        // This dimension cannot be refined: split the least refined one that can.
+        int d2 = -1;
+        for (int d = 0; d < D; ++d)
+          if (n.cell.level[d] < kMaxLevel && (d2 < 0 || n.cell.level[d] < n.cell.level[d2])) d2 = d;
+        if (d2 < 0) {
+          stuck.push_back(n);
+          continue;
+        }
+        n.split = d2;
       }
+      const int d = n.split;
       parents.push_back(n);
       for (std::uint32_t half = 0; half < 2; ++half) {
         Cell<D> c = n.cell;
@@ -368,7 +404,7 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
         cells.push_back(c);
       }
     }
-    if (cells.empty()) break;
+    if (cells.empty()) continue;  // only depth-limited boxes were taken: decide at the top
     evaluate_all(cells, target);
     for (std::size_t i = 0; i < outs.size(); ++i) {
       merge(outs[i]);
@@ -378,8 +414,13 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       heap.push(child);
     }
   }
-  res.L = heap.top().lower;
-  res.leaves.reserve(heap.size());
+  res.L = heap.empty() ? std::numeric_limits<double>::infinity() : heap.top().lower;
+  res.leaves.reserve(heap.size() + stuck.size());
+  for (const Node& n : stuck) {
+    res.L = std::min(res.L, n.lower);
+    if (n.lower < target) ++res.depth_limited;
+    res.leaves.push_back(Leaf<D>{n.cell, n.lower});
+  }
   while (!heap.empty()) {
     res.leaves.push_back(Leaf<D>{heap.top().cell, heap.top().lower});
     heap.pop();

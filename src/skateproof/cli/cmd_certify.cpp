@@ -49,7 +49,8 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
            << c.witness->negative[1] << ", " << c.witness->negative[2] << ")";
         break;
       default:
-        os << "undecided within the budget (" << c.remaining_boxes << " boxes unresolved)";
+        os << "undecided: " << c.undecided_reason << " (" << c.remaining_boxes
+           << " boxes unresolved; smallest |det| proven at a point <= " << upper(c.U) << ")";
     }
     os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s]\n";
   }

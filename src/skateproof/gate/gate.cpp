@@ -135,7 +135,8 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
                          " ((eps3/eps1, eps4/(eps1 eps2)) outside the region; " + cs +
                          ": no witness found by the branch and bound)");
     if (c.verdict == certify::Verdict::kUndecided)
-      return done(3, file + ": UNDECIDED: " + by_theorem + cs + " not decided within the budget (" +
+      return done(3, file + ": UNDECIDED: " + by_theorem + cs +
+                         " not decided: " + c.undecided_reason + " (" +
                          std::to_string(c.remaining_boxes) + " boxes unresolved)");
     if (c.L < L) L = c.L;
     if (c.L < p.min_margin)

@@ -89,7 +89,8 @@ T det_H_g_bar_closed(const FcParams<T>& p, const T& a1, const T& a2, const T& et
   const FcTrig<T> t = fc_trig(a1, a2);
   const Vec4<T> fc = f_c(p, t);
   const T w = fc(2) + eta * fc(0);
-  const T d = lit<T>(1) + sqr(w);  // sqr: an interval square is ≥ 0
+  const T d = lit<T>(1) + sqr(w);  // sqr: an interval square is ≥ 0, so d ≥ 1: never a divisor
+                                   // touching 0 (the loose division of interval.hpp)
   return det_H_g_bar_numerator(p, t) / (d * sqrt(d));
 }
 
@@ -98,15 +99,24 @@ T det_H_g_bar_closed(const FcParams<T>& p, const T& a1, const T& a2, const T& et
 /// |w| and (1 + w²)^{3/2} are convex in η̄_r and largest at an end: where s·N(α) > 0,
 ///   min_{η̄ ∈ [η_lo, η_hi]} s·det H̄_g(α, η̄) = min(s·det H̄_g(α, η_lo), s·det H̄_g(α, η_hi)).
 /// The certifier therefore searches over α only.
+///
+/// Scaling (homogeneity): with λ, κ > 0 and ε̃ = (ε1/λ, ε2/κ, ε3/λ, ε4/(λκ)) (the same
+/// x = ε3/ε1 and z = ε4/(ε1ε2) as the region theorem), N(α) = λ³κ² Ñ(α) and
+/// w(α, η̄) = λκ w̃(α, η̄/κ), so
+///   det H̄_g(ε; α, η̄) = κ⁻¹ Ñ(α) / (ν + w̃(α, η̄/κ)²)^{3/2},  ν = (λκ)⁻².
+/// `nu` is that ν (1 for the unscaled form): for λ, κ powers of two every rounded operation
+/// scales exactly, and sets whose N or w² over- or underflow binary64 stay in range.
+/// Divisors are ≥ ν > 0: never the loose division of interval.hpp.
 template <typename T>
 std::array<T, 2> det_H_g_bar_closed_ends(const FcParams<T>& p, const T& a1, const T& a2,
-                                         const T& eta_lo, const T& eta_hi) {
+                                         const T& eta_lo, const T& eta_hi,
+                                         const T& nu = lit<T>(1)) {
   using std::sqrt;
   const FcTrig<T> t = fc_trig(a1, a2);
   const Vec4<T> fc = f_c(p, t);
   const T n = det_H_g_bar_numerator(p, t);
-  const T d_lo = lit<T>(1) + sqr(T(fc(2) + eta_lo * fc(0)));
-  const T d_hi = lit<T>(1) + sqr(T(fc(2) + eta_hi * fc(0)));
+  const T d_lo = nu + sqr(T(fc(2) + eta_lo * fc(0)));
+  const T d_hi = nu + sqr(T(fc(2) + eta_hi * fc(0)));
   return {n / (d_lo * sqrt(d_lo)), n / (d_hi * sqrt(d_hi))};
 }
 

@@ -34,7 +34,7 @@ namespace skateproof {
   template T det_H_g_bar_numerator<T>(const FcParams<T>&, const T&, const T&);                  \
   template T det_H_g_bar_closed<T>(const FcParams<T>&, const T&, const T&, const T&);           \
   template std::array<T, 2> det_H_g_bar_closed_ends<T>(const FcParams<T>&, const T&, const T&,  \
-                                                       const T&, const T&);                     \
+                                                       const T&, const T&, const T&);           \
   template Mat3<T> B_g<T>(const Vec3<T>&, const TransverseValue<T>&);                           \
   template Vec3<T> q_g<T>(const Vec3<T>&, const TransverseValue<T>&, const T&, const Vec3<T>&); \
   template Vec3<T> xi<T>(const Vec3<T>&, const Vec3<T>&);                                       \
