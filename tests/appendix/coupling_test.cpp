@@ -4,10 +4,14 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "skateproof/appendix/coupling.hpp"
+#include "skateproof/appendix/suprema.hpp"
 #include "skateproof/control/controller.hpp"
 
 namespace {
@@ -166,4 +170,81 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
     CHECK(std::fabs(1 - ratio) <= 0.01 / (s * s));
     if (s == 1000.0) CHECK(std::fabs(1 - ratio) < 1e-8);
   }
+}
+
+// proofs/appendix-bounds.md §4, "η̄ at the ends": H̄_g⁻¹e3 = (A d^{3/2}, B d, C d)/N(α) with
+// A, B, C functions of α only (d = 1 + w², w = f_c3 + η̄ f_c1), so that κ(α, ·) is largest at
+// an end of [−E, E] when (W_g)₁₁(W_g⁻¹)₁₁ ≤ 25, and |f_12| (convex in η̄) too. Dense η̄
+// sampling at many α, every case, several W_g: never above the larger end value.
+TEST_CASE("coupling: the eta_bar-end reduction of kappa (24) and |f_12|", "[appendix]") {
+  const ControlConfig c = config();
+  std::mt19937_64 gen(20261218);
+  // Diagonal W_g of Sec. V, a full one with W11 (W^-1)11 ≈ 2, and one near the limit 25.
+  std::vector<Mat3<double>> Ws;
+  Ws.push_back(c.W_g);
+  Mat3<double> W1;
+  W1 << 1.0, 0.05, -0.03, 0.05, 0.02, 0.004, -0.03, 0.004, 0.015;
+  Ws.push_back(W1);
+  Mat3<double> W2;  // W11 (W^-1)11 = 1/(1 − ρ²) with ρ = 0.979: ≈ 24.0
+  W2 << 1.0, 0.979 * 0.1, 0.0, 0.979 * 0.1, 0.01, 0.0, 0.0, 0.0, 0.01;
+  Ws.push_back(W2);
+  for (const Mat3<double>& W : Ws) {
+    const double w11_inv = W.inverse()(0, 0);
+    REQUIRE(W(0, 0) * w11_inv <= 25.0);
+    REQUIRE(eta_end_reducible(Quantity::kKappa24, W));
+  }
+  int checked = 0;
+  double closed_err = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const int mu = int(gen() & 1u);
+    const double sg = (gen() & 2u) ? 1.0 : -1.0;
+    const Mode m{sg * c.eps1, sg * c.eps3, double(mu)};
+    const FcParams<double> p = fc_params<double>(c, m);
+    const double a1 = 2 * M_PI * u01(gen), a2 = 2 * M_PI * u01(gen);
+    const double E = i % 2 ? 0.89 : 1.0;
+    const FcTrig<double> t = fc_trig(a1, a2);
+    const Vec4<double> fc = f_c(p, t);
+    const Mat42<double> dfc = df_c_dalpha(p, a1, a2);
+    const double N = det_H_g_bar_numerator(p, t), sign = N > 0 ? 1.0 : -1.0;
+    // The α-only factors: a = ∂f_c1/∂α, b = ∂f_c4/∂α.
+    const double A = dfc(0, 0) * dfc(3, 1) - dfc(0, 1) * dfc(3, 0);
+    const double B = dfc(3, 1) - dfc(0, 1) * fc(2), C = dfc(0, 0) * fc(2) - dfc(3, 0);
+    // The first row, ((P + η̄Q)√d, −(a × c)√d, A d^{3/2})/N, c = ∂f_c3/∂α (no reduction).
+    const auto cross = [&](int i, int j) { return dfc(i, 0) * dfc(j, 1) - dfc(i, 1) * dfc(j, 0); };
+    const double P = cross(3, 2), Q = cross(3, 0) + fc(0) * cross(0, 2);
+    auto at = [&](double eta, const Mat3<double>& W, double w11_inv) {
+      const HgPoint<double> h = hg_point(p, a1, a2, eta, sign, 0.0);
+      const double w = fc(2) + eta * fc(0), d = 1 + w * w, sd = std::sqrt(d);
+      const Vec3<double> closed(A * d * sd / N, B * d / N, C * d / N);
+      closed_err = std::max(closed_err, (closed - h.inv.col(2)).norm() / closed.norm());
+      const Vec3<double> row1((P + eta * Q) * sd / N, -cross(0, 2) * sd / N, A * d * sd / N);
+      closed_err = std::max(closed_err, (row1 - h.inv.row(0).transpose()).norm() / row1.norm());
+      const auto br = kappa24_branches(h.inv, W, w11_inv);
+      return std::array<double, 2>{std::max(br[0], br[1]), std::hypot(h.tv.f_g(0), h.tv.f_g(1))};
+    };
+    for (const Mat3<double>& W : Ws) {
+      const double w11_inv = W.inverse()(0, 0);
+      const auto lo = at(-E, W, w11_inv), hi = at(E, W, w11_inv);
+      for (int k = 1; k < 200; ++k) {
+        const auto v = at(-E + 2 * E * k / 200.0, W, w11_inv);
+        // Sums of a few dozen roundings of O(κ) terms: 1e-12 relative is far above them.
+        CHECK(v[0] <= std::max(lo[0], hi[0]) * (1 + 1e-12));
+        CHECK(v[1] <= std::max(lo[1], hi[1]) * (1 + 1e-12));
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked == 2000 * 3 * 199);
+  CHECK(closed_err < 1e-9);  // the closed form of H̄_g⁻¹e3 (relative, conditioning ≲ 1e4)
+}
+
+// The condition matters: for W11 (W⁻¹)11 > 25 the end reduction of κ is not claimed, and
+// suprema() falls back to the search over (α, η̄).
+TEST_CASE("coupling: no eta_bar-end reduction of kappa beyond W11 (W^-1)11 = 25", "[appendix]") {
+  Mat3<double> W;  // ρ = 0.99: W11 (W^-1)11 = 1/(1 − ρ²) ≈ 50.3
+  W << 1.0, 0.099, 0.0, 0.099, 0.01, 0.0, 0.0, 0.0, 0.01;
+  CHECK(!eta_end_reducible(Quantity::kKappa24, W));
+  CHECK(eta_end_reducible(Quantity::kF12, W));
+  CHECK(!eta_end_reducible(Quantity::kX4, Mat3<double>::Identity()));
+  CHECK(!eta_end_reducible(Quantity::kInvHg, Mat3<double>::Identity()));
 }

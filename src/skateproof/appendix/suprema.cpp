@@ -82,6 +82,26 @@ struct NegPointwise {
   }
 };
 
+// The η̄-end reduction (proofs/appendix-bounds.md §4, "η̄ at the ends"): for fixed α the
+// quantity is the largest of its values at η̄ = −E and η̄ = E, so the search is over α ∈ T²
+// only, with both ends in every evaluation (the branches of `f` at the two ends, as the
+// engine's min_k of negated values). Valid for:
+// - κ(α, η̄) of (24) when (W_g)₁₁(W_g⁻¹)₁₁ ≤ 25: H̄_g⁻¹e3 = (A d^{3/2}, B d, C d)/N(α) with
+//   A, B, C functions of α only and d = 1 + w², w = f_c3 + η̄ f_c1 (cofactors of H̄_g's first
+//   two rows, (18)–(19), (35)–(37)), and κ is then nondecreasing in d, which is convex in η̄;
+// - |f_12| = |(f_c1, f_c4 + η̄ f_c1²/2)|, the norm of an affine function of η̄, hence convex.
+struct NegPointwiseEnds {
+  NegPointwise f;
+  double eta_lo, eta_hi;
+  template <typename T>
+  std::array<T, 4> operator()(const std::array<T, 2>& a) const {
+    const auto lo = f(std::array<T, 3>{a[0], a[1], lit<T>(eta_lo)});
+    const auto hi = f(std::array<T, 3>{a[0], a[1], lit<T>(eta_hi)});
+    // κ's two branches are slots 0 and 1 (2 and 3 repeat them); |f_12| fills all four.
+    return {lo[0], lo[1], hi[0], hi[1]};
+  }
+};
+
 // (W⁻¹)₁₁ = cofactor₁₁/det W, enclosed.
 Interval w11_inverse(const Mat3<double>& W) {
   const auto w = [&](int i, int j) { return Interval(W(i, j)); };
@@ -113,6 +133,15 @@ double inv_norm2_lower(const FcParams<double>& p, const CaseSpec& c,
 
 }  // namespace
 
+bool eta_end_reducible(Quantity q, const Mat3<double>& W) {
+  if (q == Quantity::kF12) return true;
+  if (q != Quantity::kKappa24) return false;
+  // d/dt [t⁴ xᵀWx], x = (A t, B, C), t = √d, is 2t³ xᵀ(2W + (e1 e1ᵀW + W e1 e1ᵀ)/2) x, and
+  // min over unit y = W^{1/2}x of (e1ᵀW^{-1/2}y)(e1ᵀW^{1/2}y) is (1 − sqrt(W11 (W⁻¹)11))/2:
+  // the derivative is ≥ 0 for every x iff W11 (W⁻¹)11 ≤ 25 (W symmetric positive definite).
+  return (Interval(W(0, 0)) * w11_inverse(W)).upper() <= 25.0;
+}
+
 std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr) {
   std::vector<CaseSpec> out;
   for (const auto& c : cr.cases) {
@@ -143,26 +172,60 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
     for (int j = 0; j < 3; ++j) W(i, j) = Interval(o.W_g(i, j));
   const Vec3<Interval> kd(Interval(o.K_diag(0)), Interval(o.K_diag(1)), Interval(o.K_diag(2)));
   const auto& tr = prm.transverse;
+  const bool ends = o.eta_max > 0 && !o.full_search && eta_end_reducible(q, o.W_g);
+  BoxDomain<2> dom2;
+  dom2.axis = {dom.axis[0], dom.axis[1]};
+  EngineOptions e2 = e;
+  e2.init_levels = {3, 3};
   for (const CaseSpec& c : cases) {
     const FcParams<double> p{c.eps_sign * tr.eps1, tr.eps2, c.eps_sign * tr.eps3, tr.eps4,
                              double(c.mu)};
     const NegPointwise fn{q, p, double(c.sign), c.L, W, w11_inverse(o.W_g), kd, o.k, kDelta};
-    const auto r = minimize<3>(fn, dom, e);
-    // The value proven at the best point, of the exact expression (δ = 0): a lower bound.
+    double L = 0;
+    std::array<double, 3> best{};
+    if (ends) {
+      const auto r = minimize<2>(NegPointwiseEnds{fn, -o.eta_max, o.eta_max}, dom2, e2);
+      L = r.L;
+      best = {r.u_point[0], r.u_point[1], -o.eta_max};
+      s.boxes += r.boxes;
+      s.converged = s.converged && r.stop == certify::Stop::kConverged;
+      if (o.keep_leaves) {
+        // −F ≤ −lower on each leaf: an upper bound of the δ-form, hence of the quantity.
+        std::vector<SupLeaf> cells;
+        cells.reserve(r.leaves.size());
+        for (const auto& l : r.leaves)
+          cells.push_back(SupLeaf{l.cell.level, l.cell.index, -l.lower});
+        s.leaves.push_back(std::move(cells));
+      }
+    } else {
+      const auto r = minimize<3>(fn, dom, e);
+      L = r.L;
+      best = r.u_point;
+      s.boxes += r.boxes;
+      s.converged = s.converged && r.stop == certify::Stop::kConverged;
+    }
+    // The value proven at the best point, of the exact expression (δ = 0): a lower bound
+    // (with the end reduction, at the better of the two ends).
     NegPointwise exact = fn;
     exact.delta = 0;
-    const auto v = exact(std::array<Interval, 3>{Interval(r.u_point[0]), Interval(r.u_point[1]),
-                                                 Interval(r.u_point[2])});
-    double best_upper = v[0].upper();
-    for (const Interval& b : v) best_upper = std::min(best_upper, b.upper());
-    s.boxes += r.boxes;
-    s.converged = s.converged && r.stop == certify::Stop::kConverged;
-    s.upper = std::max(s.upper, -r.L);
-    double att = -best_upper;
-    if (q == Quantity::kInvHg) att = inv_norm2_lower(p, c, r.u_point);
+    auto attained_at = [&](const std::array<double, 3>& pt) {
+      const auto v =
+          exact(std::array<Interval, 3>{Interval(pt[0]), Interval(pt[1]), Interval(pt[2])});
+      double best_upper = v[0].upper();
+      for (const Interval& b : v) best_upper = std::min(best_upper, b.upper());
+      return -best_upper;
+    };
+    double att = attained_at(best);
+    if (ends) {
+      const std::array<double, 3> other{best[0], best[1], o.eta_max};
+      const double a2 = attained_at(other);
+      if (a2 > att) att = a2, best = other;
+    }
+    s.upper = std::max(s.upper, -L);
+    if (q == Quantity::kInvHg) att = inv_norm2_lower(p, c, best);
     if (att > s.attained) {
       s.attained = att;
-      s.at = r.u_point;
+      s.at = best;
       s.mu = c.mu;
       s.eps_sign = c.eps_sign;
     }

@@ -45,6 +45,19 @@ struct SupOptions {
   Mat3<double> W_g = Mat3<double>::Identity();
   Vec3<double> K_diag = Vec3<double>::Ones();  // (22) only
   ClassConstants k{};
+  /// Search over (α, η̄) even where the η̄-end reduction is valid (tests compare the two).
+  bool full_search = false;
+  /// Keep the final α partition of each case with its proven upper bounds (end-reduced
+  /// quantities only: the certificate's constant records, docs/certificate.md).
+  bool keep_leaves = false;
+};
+
+/// A dyadic α cell (level, index per α_i, as certify/engine.hpp) with a proven upper bound
+/// of the quantity on cell × [−E, E].
+struct SupLeaf {
+  std::array<std::uint8_t, 2> level{};
+  std::array<std::uint32_t, 2> index{};
+  double upper = 0;
 };
 
 struct Supremum {
@@ -54,7 +67,13 @@ struct Supremum {
   int mu = 0, eps_sign = 1;
   std::uint64_t boxes = 0;
   bool converged = true;  // every case reached its tolerance within the box budget
+  std::vector<std::vector<SupLeaf>> leaves;  // per case, with SupOptions::keep_leaves
 };
+
+/// Whether the supremum of q over η̄ ∈ [−E, E] is, for every α, the larger of the values at
+/// η̄ = ±E (proofs/appendix-bounds.md §4): κ of (24) when (W_g)₁₁(W_g⁻¹)₁₁ ≤ 25 (proven in
+/// interval arithmetic), and |f_12|. supremum() then searches over α only.
+bool eta_end_reducible(Quantity q, const Mat3<double>& W);
 
 /// The supremum of one quantity over every case.
 Supremum supremum(Quantity q, const Params& p, const std::vector<CaseSpec>& cases,
