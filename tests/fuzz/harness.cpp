@@ -28,8 +28,8 @@ const std::string& scratch_dir() {
     const fs::path root = fs::temp_directory_path() /
                           ("skateproof-fuzz-" + std::to_string(static_cast<long>(::getpid())));
     fs::create_directories(root / "in");
-    for (const char* sub :
-         {"params", "references", "bounds", "scenarios", "campaigns", "grids", "maps", "slices"}) {
+    for (const char* sub : {"params", "references", "bounds", "controllers", "scenarios",
+                            "campaigns", "grids", "maps", "slices"}) {
       std::error_code ec;
       fs::create_directory_symlink(fs::path(data_dir()) / sub, root / sub, ec);
     }

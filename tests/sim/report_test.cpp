@@ -16,9 +16,22 @@ const char* kState = R"({"t": 7.25, "x": [0.1, -0.2, 0.3, 0.4, 1.1, 0.05, -0.02]
   "g_r": [0.5, 0.1, 0.2], "alpha": [0.3, -1.0], "beta": 0.7,
   "eta_bar": 0.2, "eta_bar_dot": 0.01, "theta_bar": 0.25})";
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The shipped scenario made self-contained (its controller file's tables inline, where the
+// edits below reach them; tests/control/controller_file_test.cpp checks the same errors in a
+// controller file), with `from` replaced by `to`.
 std::string scenario_error(const std::string& from, const std::string& to) {
-  std::ifstream in(kScenario);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = slurp(kScenario);
+  const std::string line = "controller = \"../controllers/paper-section5.toml\"\n";
+  const auto ref = text.find(line);
+  REQUIRE(ref != std::string::npos);
+  text.erase(ref, line.size());
+  const std::string ctl = slurp(SKATEPROOF_SOURCE_DIR "/data/controllers/paper-section5.toml");
+  text += "\n" + ctl.substr(ctl.find("[control]"));
   const auto pos = text.find(from);
   REQUIRE(pos != std::string::npos);
   text.replace(pos, from.size(), to);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "skateproof/control/controller_file.hpp"
 #include "skateproof/model/params.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/toml_check.hpp"
@@ -52,7 +53,8 @@ Interval sym(const Mat3& a, std::size_t i, std::size_t j) {
 
 BoundsInput load_bounds_input(const std::string& path) {
   const toml::table root = tomlcheck::parse(path);
-  tomlcheck::reject_unknown(path, root, "", {"description", "reference_class", "control"});
+  tomlcheck::reject_unknown(path, root, "",
+                            {"description", "reference_class", "controller", "control"});
   BoundsInput in;
   in.source = path;
   if (const toml::node* d = root.get("description")) {
@@ -72,6 +74,19 @@ BoundsInput load_bounds_input(const std::string& path) {
   r.u_r3_max = up_one_ulp(r.u_r3_max);
   r.eta_bar_dot_max = up_one_ulp(r.eta_bar_dot_max);
 
+  if (root.get("controller")) {
+    // The step-1 gains of the controller file the scenarios and campaigns use (one source).
+    ControlConfig c;
+    controller_of(path, root, c);
+    in.gains.step1 = c.step1;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) {
+        in.gains.K_g[i][j] = c.K_g(i, j);
+        in.gains.W_g[i][j] = c.step1 == 24 ? c.W_g(i, j) : double(i == j);
+      }
+    if (c.step1 == 24) in.gains.eps_g = up_one_ulp(c.eps_g);
+    return in;
+  }
   const toml::table& ct = tomlcheck::require_table(path, root, "", "control");
   tomlcheck::reject_unknown(path, ct, "control", {"step1", "K_g", "W_g", "eps_g"});
   const long long s =

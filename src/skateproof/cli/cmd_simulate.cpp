@@ -1,16 +1,80 @@
-/// `skateproof simulate SCENARIO.toml [--out DIR] [--convergence]`: runs the closed
-/// loop of Sec. V, writes DIR/timeseries.csv, DIR/summary.txt and the figures (Fig. 2, Figs.
-/// 3/4 (a)–(e)) as PNG and SVG, and prints the summary.
+/// `skateproof simulate SCENARIO.toml [--out DIR] [--t-end T] [--no-plots] [--convergence]`:
+/// runs the closed loop of Sec. V, writes DIR/timeseries.csv (docs/simulate-csv.md),
+/// DIR/summary.txt and the figures (Fig. 2, Figs. 3/4 (a)–(e)) as PNG and SVG with their
+/// gnuplot script, and prints the summary.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/io/error.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/sim/closed_loop.hpp"
 #include "skateproof/sim/output.hpp"
 #include "skateproof/sim/scenario.hpp"
+
+namespace {
+
+// The integrated state's components, as named in the CSV (docs/simulate-csv.md).
+constexpr const char* kComponent[skateproof::kStateDim][2] = {
+    {"x", "m"},          {"y", "m"},         {"theta", "rad"},
+    {"eta", "1/m"},      {"v_x", "m/s"},     {"psibar_dot", "m^2/s"},
+    {"psibar", "m^2"},   {"x_r", "m"},       {"y_r", "m"},
+    {"theta_r", "rad"},  {"alpha1", "rad"},  {"alpha2", "rad"},
+    {"beta", "rad"},     {"eta_bar", "1/m"}, {"eta_bar_dot", "1/(m s)"},
+    {"theta_bar", "rad"}};
+
+// A component has converged when the run and the 100x tighter rerun differ by less than
+// kPixel times its range over the run (floor: the scenario's abs_tol): one pixel of the
+// 650-pixel-high figures. Returns false when some component has not.
+bool check_convergence(std::ostream& os, const skateproof::Scenario& sc,
+                       const skateproof::SimResult& r, const skateproof::SimOptions& base) {
+  using namespace skateproof;
+  constexpr double kPixel = 1e-3;
+  SimOptions o = base;
+  o.tol_scale = 0.01;
+  const SimResult t = simulate(sc, o);
+  if (t.samples.size() != r.samples.size())
+    throw std::logic_error("--convergence: the reruns have different sample counts");
+  double worst = -1, worst_d = 0, worst_t = 0, worst_thr = 0;
+  int wi = 0;
+  for (int i = 0; i < kStateDim; ++i) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, d = 0, td = 0;
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      lo = std::min(lo, r.samples[k].s(i));
+      hi = std::max(hi, r.samples[k].s(i));
+      const double e = std::fabs(r.samples[k].s(i) - t.samples[k].s(i));
+      if (!(e <= d)) {  // NaN counts as the worst
+        d = e;
+        td = r.samples[k].t;
+      }
+    }
+    const double thr = std::max(kPixel * (hi - lo), sc.abs_tol);
+    const double ratio = std::isfinite(d) ? d / thr : std::numeric_limits<double>::infinity();
+    if (ratio > worst) {
+      worst = ratio;
+      worst_d = d;
+      worst_t = td;
+      worst_thr = thr;
+      wi = i;
+    }
+  }
+  const bool ok = worst <= 1;
+  os << std::setprecision(3) << "convergence (rerun at 100x tighter tolerances, " << t.stats.seconds
+     << " s): worst component " << kComponent[wi][0] << ", difference " << worst_d << " "
+     << kComponent[wi][1] << " at t = " << worst_t << " s against its threshold " << worst_thr
+     << " " << kComponent[wi][1]
+     << " (0.1 % of its range over the run): " << (ok ? "converged" : "NOT converged") << "\n";
+  return ok;
+}
+
+}  // namespace
 
 void register_simulate(CLI::App& app) {
   CLI::App* sub =
@@ -18,48 +82,42 @@ void register_simulate(CLI::App& app) {
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("sim-out");
   auto convergence = std::make_shared<bool>(false);
+  auto no_plots = std::make_shared<bool>(false);
+  auto t_end = std::make_shared<double>(std::numeric_limits<double>::quiet_NaN());
   sub->add_option("scenario", *scenario, "scenario TOML file")->required();
   sub->add_option("--out", *out, "output folder (default sim-out)");
+  sub->add_option("--t-end", *t_end,
+                  "end time in s (default: the scenario's t_end; at most the chart's last t1)");
+  sub->add_flag("--no-plots", *no_plots, "write the CSV and the summary only (no gnuplot)");
   sub->add_flag("--convergence", *convergence,
-                "rerun at 100x tighter tolerances and report the largest state difference");
-  skateproof::cli::on_run(sub, [scenario, out, convergence]() -> int {
+                "rerun at 100x tighter tolerances; name the worst state component and its "
+                "threshold (0.1 % of its range); exit 3 if it is not converged");
+  skateproof::cli::on_run(sub, [scenario, out, convergence, no_plots, t_end]() -> int {
     using namespace skateproof;
-    const Scenario sc = load_scenario(*scenario);  // validates everything before any output
-    const SimResult r = simulate(sc);
+    Scenario sc = load_scenario(*scenario);  // validates everything before any output
+    if (!std::isnan(*t_end)) {
+      if (!(*t_end > sc.t_start && *t_end <= sc.reference.t_end()))
+        throw InputError("--t-end: must be > " + std::to_string(sc.t_start) +
+                         " and <= " + std::to_string(sc.reference.t_end()) + " s (the chart of " +
+                         sc.reference_path + ")");
+      sc.t_end = *t_end;
+    }
+    SimOptions opt;
+    opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)
+    const SimResult r = simulate(sc, opt);
     std::filesystem::create_directories(*out);
     {
-      std::ofstream csv(*out + "/timeseries.csv");
+      std::ostringstream csv;
       write_csv(csv, r);
+      io::write_file_atomic(*out + "/timeseries.csv", csv.str());
     }
     std::ostringstream summary;
     write_summary(summary, sc, r);
-    if (*convergence) {
-      SimOptions o;
-      o.tol_scale = 0.01;
-      const SimResult t = simulate(sc, o);
-      double dmax = 0, tmax = 0;
-      const std::size_t n = std::min(r.samples.size(), t.samples.size());
-      for (std::size_t i = 0; i < n; ++i) {
-        const double d = (r.samples[i].s - t.samples[i].s).cwiseAbs().maxCoeff();
-        if (d > dmax) {
-          dmax = d;
-          tmax = r.samples[i].t;
-        }
-      }
-      const double dpos = std::hypot(r.final_s(idx::x1) - t.final_s(idx::x1),
-                                     r.final_s(idx::x2) - t.final_s(idx::x2));
-      summary << "convergence (100x tighter tolerances, " << t.stats.seconds
-              << " s): largest sampled state difference " << dmax << " at t = " << tmax
-              << ", final position difference " << dpos << " m, final heading difference "
-              << std::fabs(r.final_s(idx::x3) - t.final_s(idx::x3)) << " rad\n";
-    }
-    {
-      std::ofstream s(*out + "/summary.txt");
-      s << summary.str();
-    }
+    const bool converged = !*convergence || check_convergence(summary, sc, r, opt);
+    io::write_file_atomic(*out + "/summary.txt", summary.str());
     std::cout << summary.str();
-    if (!write_plots(*out, std::filesystem::path(sc.source).filename().string()))
+    if (!*no_plots && !write_plots(*out, sc, r))
       std::cerr << "skateproof simulate: gnuplot failed; the script is " << *out << "/plots.gp\n";
-    return 0;
+    return converged ? 0 : 3;
   });
 }

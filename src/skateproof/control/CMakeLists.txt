@@ -1,2 +1,3 @@
-skateproof_layer(control SOURCES controller.cpp
-                 DEPS skateproof::transverse skateproof::reference skateproof::model Eigen3::Eigen)
+skateproof_layer(control SOURCES controller.cpp controller_file.cpp
+                 DEPS skateproof::transverse skateproof::reference skateproof::model skateproof::io
+                      tomlplusplus::tomlplusplus Eigen3::Eigen)

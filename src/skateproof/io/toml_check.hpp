@@ -3,6 +3,7 @@
 /// becomes one InputError line `FILE: KEY: problem`.
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -97,6 +98,14 @@ inline std::string require_string(const std::string& file, const toml::table& t,
   const auto* s = n.as_string();
   if (!s) fail(file, join(prefix, name), "expected a string");
   return s->get();
+}
+
+/// `rel` resolved against the folder of `file`, the file that names it (absolute paths
+/// unchanged): a path written in a data file means the same from any working directory.
+inline std::string resolve_path(const std::string& file, const std::string& rel) {
+  const std::filesystem::path p(rel);
+  if (p.is_absolute()) return rel;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
 }  // namespace skateproof::tomlcheck

@@ -4,6 +4,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace skateproof {
 
@@ -79,10 +80,13 @@ Sample make_sample(const Scenario& sc, const Regime& r, const SimVector& y, doub
   const Vec7 p = from_model10(sc.control.plant, m.s.head<7>());
   m.phi = p(pidx::phi);
   m.psi = p(pidx::psi);
+  m.psi_dot = p(pidx::psi_dot);
   m.g_tilde = e.s1.g_tilde;
   m.z_g = e.s1.z_g;
   m.z_xi = e.s2.z_xi;
   m.x_star = e.x_star;
+  m.alpha_dot1 = e.s1.v_g(1);  // v_g = (x5*, α̇1, α̇2) of (24)/(22)
+  m.alpha_dot2 = e.s1.v_g(2);
   m.u1 = e.u1;
   m.u2 = e.u2;
   m.beta_dot = e.beta_dot;
@@ -135,8 +139,15 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
   long n_samples = 0;  // sample instants passed (recorded or before record_from)
   long rhs_evals = 0;
   Regime reg;
+  // With breakpoint_rows, grid samples within hold_tol of the breakpoint that ends the
+  // segment wait: the two one-sided rows written after the segment replace them.
+  double hold = std::numeric_limits<double>::infinity();
   auto emit_until = [&](double t_hi, bool inclusive) {
     if (!opt.record) return;
+    if (t_hi >= hold) {
+      t_hi = hold;
+      inclusive = false;
+    }
     while (next_sample < t_hi || (inclusive && next_sample <= t_hi)) {
       if (next_sample >= opt.record_from) {
         SimVector ys;
@@ -158,6 +169,9 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
 
   for (std::size_t bi = 0; bi < bounds.size(); ++bi) {
     const double b = bounds[bi];
+    const bool jump = opt.breakpoint_rows && bi + 1 < bounds.size();
+    const double hold_tol = 1e-9 * std::max(1.0, std::fabs(b));  // far below any sample period
+    hold = jump ? b - hold_tol : std::numeric_limits<double>::infinity();
     bool init = true;
     while (t < b) {
       reg = regime_between(sc, t, b, sat);
@@ -223,6 +237,19 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
     }
     if (res.stats.stopped) break;
     t = b;
+    if (jump && opt.record) {
+      emit_until(b, false);
+      while (next_sample <= b + hold_tol)
+        next_sample = sc.t_start + sc.sample * double(++n_samples);
+      if (b >= opt.record_from) {
+        Sample left = make_sample(sc, reg, y, b);
+        left.side = -1;
+        res.samples.push_back(left);
+        Sample right = make_sample(sc, regime_between(sc, b, bounds[bi + 1], sat), y, b);
+        right.side = 1;
+        res.samples.push_back(right);
+      }
+    }
   }
   res.stats.rhs_evals = rhs_evals;
   res.final_y = y;

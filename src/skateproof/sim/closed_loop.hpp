@@ -45,10 +45,15 @@ ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
 
 struct Sample {
   double t = 0;
-  ClState<double> s;        // model-(10) coordinates + controller states
-  double phi = 0, psi = 0;  // physical angles
+  /// At a breakpoint of the chart or a mode switch (the controls jump there) a run has two
+  /// rows: −1 the left limit (the regime that ends), +1 the right limit (the one that starts,
+  /// as `skateproof control` reports). 0: an ordinary sample.
+  int side = 0;
+  ClState<double> s;                     // model-(10) coordinates + controller states
+  double phi = 0, psi = 0, psi_dot = 0;  // physical angles (8)-(9), ψ̇ in rad/s
   Vec3<double> g_tilde, z_g, z_xi;
-  Vec3<double> x_star;  // (x4*, x5*, x6*): x̃ = (x4, x5, x6) − x* (27)
+  Vec3<double> x_star;                    // (x4*, x5*, x6*): x̃ = (x4, x5, x6) − x* (27)
+  double alpha_dot1 = 0, alpha_dot2 = 0;  // α̇ of (24) or (22)
   double u1 = 0, u2 = 0, beta_dot = 0, tau_psi = 0, phi_dot = 0, sat_gain = 1;
   double eps1 = 0, mu = 0;
 };
@@ -65,6 +70,7 @@ struct SimOptions {
   bool record = true;                         // keep samples every sc.sample seconds
   double record_from = -1e300;                // keep only the samples at t >= record_from
   double t_end = -1;                          // < 0: the scenario's t_end
+  bool breakpoint_rows = false;               // both one-sided samples at each jump (Sample)
   long max_steps = 0;                         // > 0: stop (stats.stopped) after this many steps
   const std::atomic<bool>* cancel = nullptr;  // checked every step; set: stop (stats.stopped)
 };

@@ -3,28 +3,161 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
 
+#include "skateproof/io/files.hpp"
 #include "skateproof/io/process.hpp"
 
 namespace skateproof {
+namespace {
+
+// One CSV column: its header (name and unit) and its value in a sample. The order is the
+// file's (docs/simulate-csv.md): the plots below find their columns here by name.
+struct Column {
+  const char* name;
+  const char* unit;  // "" for a pure number
+  double (*value)(const Sample&);
+};
+
+#define SP_STATE(NAME, UNIT, I)                        \
+  {                                                    \
+    NAME, UNIT, [](const Sample& m) { return m.s(I); } \
+  }
+const Column kColumns[] = {
+    {"t", "s", [](const Sample& m) { return m.t; }},
+    {"side", "", [](const Sample& m) { return double(m.side); }},
+    // Model-(10) coordinates (x1..x7 of (10), (8)-(9)); x, y in the inertial frame.
+    SP_STATE("x", "m", idx::x1),
+    SP_STATE("y", "m", idx::x2),
+    SP_STATE("theta", "rad", idx::x3),
+    SP_STATE("eta", "1/m", idx::x4),
+    SP_STATE("v_x", "m/s", idx::x5),
+    SP_STATE("psibar_dot", "m^2/s", idx::x6),
+    SP_STATE("psibar", "m^2", idx::x7),
+    // Controller states: reference frame (inertial), α, β, the two filters of Sec. V.
+    SP_STATE("x_r", "m", idx::xr),
+    SP_STATE("y_r", "m", idx::yr),
+    SP_STATE("theta_r", "rad", idx::thr),
+    SP_STATE("alpha1", "rad", idx::a1),
+    SP_STATE("alpha2", "rad", idx::a2),
+    SP_STATE("beta", "rad", idx::beta),
+    SP_STATE("eta_bar", "1/m", idx::eta),
+    SP_STATE("eta_bar_dot", "1/(m s)", idx::eta_dot),
+    SP_STATE("theta_bar", "rad", idx::theta_bar),
+    // Physical angles of the skateboard (Sec. II).
+    {"phi", "rad", [](const Sample& m) { return m.phi; }},
+    {"psi", "rad", [](const Sample& m) { return m.psi; }},
+    {"psi_dot", "rad/s", [](const Sample& m) { return m.psi_dot; }},
+    // Errors: g~ in the reference frame (12), z_g (15), z_xi (30).
+    {"gt1", "m", [](const Sample& m) { return m.g_tilde(0); }},
+    {"gt2", "m", [](const Sample& m) { return m.g_tilde(1); }},
+    {"gt3", "rad", [](const Sample& m) { return m.g_tilde(2); }},
+    {"zg1", "m", [](const Sample& m) { return m.z_g(0); }},
+    {"zg2", "m", [](const Sample& m) { return m.z_g(1); }},
+    {"zg3", "rad", [](const Sample& m) { return m.z_g(2); }},
+    {"zxi1", "", [](const Sample& m) { return m.z_xi(0); }},
+    {"zxi2", "", [](const Sample& m) { return m.z_xi(1); }},
+    {"zxi3", "", [](const Sample& m) { return m.z_xi(2); }},
+    // Step 1: x* of (35)/(24)/(26) (model-(10) coordinates x4, x5, x6) and α̇ of (24).
+    {"x4_star", "1/m", [](const Sample& m) { return m.x_star(0); }},
+    {"x5_star", "m/s", [](const Sample& m) { return m.x_star(1); }},
+    {"x6_star", "m^2/s", [](const Sample& m) { return m.x_star(2); }},
+    {"alpha1_dot", "rad/s", [](const Sample& m) { return m.alpha_dot1; }},
+    {"alpha2_dot", "rad/s", [](const Sample& m) { return m.alpha_dot2; }},
+    // Step 2 (33) after saturation, and the physical inputs (7)-(8).
+    {"u1", "1/(m s)", [](const Sample& m) { return m.u1; }},
+    {"u2", "m^2/s^2", [](const Sample& m) { return m.u2; }},
+    {"beta_dot", "rad/s", [](const Sample& m) { return m.beta_dot; }},
+    {"tau_psi", "N m", [](const Sample& m) { return m.tau_psi; }},
+    {"phi_dot", "rad/s", [](const Sample& m) { return m.phi_dot; }},
+    {"sat_gain", "", [](const Sample& m) { return m.sat_gain; }},
+    {"eps1", "", [](const Sample& m) { return m.eps1; }},
+    {"mu", "", [](const Sample& m) { return m.mu; }},
+};
+#undef SP_STATE
+
+// gnuplot's 1-based column of a CSV column.
+int col(const std::string& name) {
+  int i = 1;
+  for (const Column& c : kColumns) {
+    if (name == c.name) return i;
+    ++i;
+  }
+  throw std::logic_error("simulate CSV: no column " + name);
+}
+
+std::string using_cols(const char* a, const char* b) {
+  return "using " + std::to_string(col(a)) + ":" + std::to_string(col(b));
+}
+
+// A gnuplot single-quoted string: '' is a quote; control characters become spaces.
+std::string gp_string(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) {
+    if (c == '\'')
+      o += "''";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      o += ' ';
+    else
+      o += c;
+  }
+  return o + "'";
+}
+
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+// The phase [p.t0, p.t1) of a sample: a left-limit row at t1 belongs to it, a right-limit row
+// at t0 too, the other rows at the ends to the neighbours.
+bool in_phase(const Sample& s, double t0, double t1) {
+  if (s.t > t0 && s.t < t1) return true;
+  if (s.t == t0) return s.side >= 0;
+  if (s.t == t1) return s.side < 0;
+  return false;
+}
+
+// The scale of the readable panel of a spiky signal: the 99th percentile of |v| times 1.3,
+// at least `floor`. Returns 0 when the largest |v| is within it (one panel is enough).
+double clip_scale(const std::vector<Sample>& ss, double (*v)(const Sample&), double floor) {
+  std::vector<double> a;
+  a.reserve(ss.size());
+  for (const Sample& s : ss) a.push_back(std::fabs(v(s)));
+  if (a.empty()) return 0;
+  const double top = *std::max_element(a.begin(), a.end());
+  const std::size_t k = (a.size() - 1) * 99 / 100;
+  std::nth_element(a.begin(), a.begin() + k, a.end());
+  const double y = std::max(1.3 * a[k], floor);
+  return top > 1.5 * y ? y : 0;
+}
+
+}  // namespace
+
+std::string csv_header() {
+  std::string h;
+  for (const Column& c : kColumns) {
+    if (!h.empty()) h += ',';
+    h += c.name;
+    if (c.unit[0]) h += std::string(" [") + c.unit + "]";
+  }
+  return h;
+}
 
 void write_csv(std::ostream& os, const SimResult& r) {
-  os << "t,x,y,theta,eta,v_x,psibar_dot,psibar,x_r,y_r,theta_r,alpha1,alpha2,beta,eta_bar,"
-        "eta_bar_dot,theta_bar,phi,psi,gt1,gt2,gt3,zg1,zg2,zg3,zxi1,zxi2,zxi3,u1,u2,beta_dot,"
-        "tau_psi,phi_dot,sat_gain,eps1,mu\n";
-  os << std::setprecision(12);
+  os << csv_header() << '\n' << std::setprecision(12);
   for (const Sample& m : r.samples) {
-    os << m.t;
-    for (int i = 0; i < kStateDim; ++i) os << ',' << m.s(i);
-    os << ',' << m.phi << ',' << m.psi;
-    for (int i = 0; i < 3; ++i) os << ',' << m.g_tilde(i);
-    for (int i = 0; i < 3; ++i) os << ',' << m.z_g(i);
-    for (int i = 0; i < 3; ++i) os << ',' << m.z_xi(i);
-    os << ',' << m.u1 << ',' << m.u2 << ',' << m.beta_dot << ',' << m.tau_psi << ',' << m.phi_dot
-       << ',' << m.sat_gain << ',' << m.eps1 << ',' << m.mu << '\n';
+    bool first = true;
+    for (const Column& c : kColumns) {
+      if (!first) os << ',';
+      first = false;
+      os << c.value(m);  // side prints as -1, 0, 1
+    }
+    os << '\n';
   }
 }
 
@@ -41,7 +174,7 @@ void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r) {
     double m12 = 0, m3 = 0, e12 = 0, e3 = 0;
     bool any = false;
     for (const Sample& s : r.samples) {
-      if (s.t < p.t0 || s.t >= p.t1) continue;
+      if (!in_phase(s, p.t0, p.t1)) continue;
       any = true;
       e12 = std::hypot(s.g_tilde(0), s.g_tilde(1));
       e3 = std::fabs(s.g_tilde(2));
@@ -63,53 +196,113 @@ void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r) {
   }
   os << std::setprecision(4) << "max|psi| " << mpsi << " rad, max|phi| " << mphi
      << " rad, max|tau_psi| " << mtau << " N m, max|phi_dot| " << mphid
-     << " rad/s (over the samples, period " << sc.sample << " s)\n";
+     << " rad/s (over the samples, period " << sc.sample
+     << " s, and both one-sided values at each jump)\n";
 }
 
-bool write_plots(const std::string& dir, const std::string& title) {
-  struct Fig {
-    const char* name;
-    const char* xlabel;
-    const char* ylabel;
-    const char* plot;
-  };
-  const Fig figs[] = {
-      {"fig2_reference", "x_r (m)", "y_r (m)",
-       "plot 'timeseries.csv' using 9:10 with lines lc rgb 'black' title 'reference frame'"},
-      {"fig_a_trajectory", "x (m)", "y (m)",
-       "plot 'timeseries.csv' using 2:3 with lines lc rgb 'blue' title 'skateboard', "
-       "'' using 9:10 with lines dt 3 lc rgb 'black' title 'reference'"},
-      {"fig_b_pose_errors", "t (s)", "pose error",
-       "plot 'timeseries.csv' using 1:20 with lines title 'g~_1 (m)', '' using 1:21 with lines "
-       "title 'g~_2 (m)', '' using 1:22 with lines title 'g~_3 (rad)'"},
-      {"fig_c_angles", "t (s)", "angle (rad)",
-       "plot 'timeseries.csv' using 1:19 with lines title 'psi', '' using 1:18 with lines "
-       "title 'phi'"},
-      {"fig_d_torque", "t (s)", "tau_psi (N m)",
-       "plot 'timeseries.csv' using 1:32 with lines lc rgb 'blue' notitle"},
-      {"fig_e_phi_dot", "t (s)", "phi dot (rad/s)",
-       "plot 'timeseries.csv' using 1:33 with lines lc rgb 'blue' notitle"},
-  };
-  const std::string script = dir + "/plots.gp";
-  {
-    std::ofstream gp(script);
-    gp << "# gnuplot script written by skateproof simulate; run from this folder.\n"
-       << "set datafile separator ','\nset key autotitle columnhead\nset grid\nset termoption "
-          "noenhanced\n";
-    for (const Fig& f : figs) {
-      for (const char* term : {"pngcairo size 900,600", "svg size 900,600"}) {
-        const bool png = term[0] == 'p';
-        gp << "set terminal " << term << "\nset output '" << f.name << (png ? ".png" : ".svg")
-           << "'\nset title '" << title << "' noenhanced\nset xlabel '" << f.xlabel
-           << "'\nset ylabel '" << f.ylabel << "'\n";
-        if (f.name[3] == '2' || f.name[4] == 'a')
-          gp << "set size ratio -1\n";
-        else
-          gp << "set size noratio\n";
-        gp << f.plot << "\nunset output\n";
-      }
+std::string plot_script(const Scenario& sc, const SimResult& r) {
+  const std::string file = sc.source.substr(sc.source.find_last_of('/') + 1);
+  std::string what = sc.description.empty() ? file : sc.description + " (" + file + ")";
+  if (r.t_final < sc.t_end) what += ", t in [" + num(sc.t_start) + ", " + num(r.t_final) + "] s";
+  const bool saturating = std::isfinite(sc.control.tau_max);
+  const std::string fig = saturating ? "Fig. 4" : "Fig. 3";
+  std::ostringstream gp;
+  gp << "# gnuplot script written by skateproof simulate; run from this folder: gnuplot plots.gp\n"
+     << "# Columns of timeseries.csv: docs/simulate-csv.md. At each jump of the reference chart\n"
+     << "# or of the (eps1, eps3, mu) mode there are two rows at the same t (side -1, +1), so\n"
+     << "# the lines draw the jump of the controls as a vertical segment.\n"
+     << "set datafile separator ','\nset grid\nset key box opaque\n"
+     << "set offsets 0, 0, graph 0.06, graph 0.06  # no curve on the frame (e.g. +-tau_max)\n"
+     << "set lmargin 12  # the same left edge for both panels of a two-panel figure\n";
+  // Breakpoints of the chart, drawn on every time plot.
+  std::string marks;
+  for (double b : sc.reference.breakpoints())
+    if (b > sc.t_start && b <= r.t_final)
+      marks += "set arrow from " + num(b) + ", graph 0 to " + num(b) +
+               ", graph 1 nohead dt 3 lw 1 lc rgb 'gray50' back\n";
+  const std::string marks_note =
+      marks.empty() ? "" : " (dotted: the breakpoints of the reference chart)";
+  const std::string csv = "'timeseries.csv' ";
+  auto plot = [&](const std::string& name, const std::string& title, bool time_axis,
+                  const std::string& body) {
+    for (const char* term : {"pngcairo size 1000,650 font ',12'", "svg size 1000,650 font ',12'"}) {
+      const bool png = term[0] == 'p';
+      // noenhanced after `set terminal`, which resets it: names with _ and ~ print as written.
+      gp << "\nset terminal " << term << "\nset termoption noenhanced\nset output '" << name
+         << (png ? ".png" : ".svg") << "'\nset title " << gp_string(title) << " . \"\\n\" . "
+         << gp_string(what) << "\nunset arrow\n"
+         << "set size noratio 1,1\nset origin 0,0\n"
+         << (time_axis ? marks : "") << body << "unset multiplot\nunset output\n";
     }
-  }
+  };
+  plot("fig2_reference", "Fig. 2: reference frame trajectory (x_r, y_r)", false,
+       "set size ratio -1\nset xlabel 'x_r (m)'\nset ylabel 'y_r (m)'\nset key top left\nplot " +
+           csv + using_cols("x_r", "y_r") +
+           " with lines lw 2 lc rgb 'black' title 'reference frame position'\n");
+  plot("fig_a_trajectory", fig + "(a): skateboard position (x, y) and reference position", false,
+       "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset key top left\nplot " + csv +
+           using_cols("x", "y") + " with lines lw 2 lc rgb 'blue' title 'skateboard (x, y)', " +
+           csv + using_cols("x_r", "y_r") +
+           " with lines dt 3 lw 2 lc rgb 'black' title 'reference frame (x_r, y_r)'\n");
+  plot("fig_b_pose_errors",
+       fig + "(b): pose error g~ = (g~1, g~2, g~3), in the reference frame" + marks_note, true,
+       "set xlabel 't (s)'\nset ylabel 'g~1, g~2 (m);  g~3 (rad)'\nset key top right\nplot " + csv +
+           using_cols("t", "gt1") + " with lines lw 1.5 lc rgb 'blue' title 'g~1 (m)', " + csv +
+           using_cols("t", "gt2") + " with lines lw 1.5 lc rgb 'red' title 'g~2 (m)', " + csv +
+           using_cols("t", "gt3") + " with lines lw 1.5 lc rgb 'dark-green' title 'g~3 (rad)'\n");
+  plot("fig_c_angles",
+       fig + "(c): momentum bar angle psi and driving wheels angle phi" + marks_note, true,
+       "set xlabel 't (s)'\nset ylabel 'angle (rad)'\nset key top right\nplot " + csv +
+           using_cols("t", "psi") + " with lines lw 1.5 lc rgb 'blue' title 'psi (rad)', " + csv +
+           using_cols("t", "phi") + " with lines lw 1.5 lc rgb 'red' title 'phi (rad)'\n");
+
+  // Spiky signals: the full range on top, a readable scale below (clipped, said in the key).
+  auto spiky = [&](const std::string& name, const std::string& title, const char* column,
+                   const char* label, const char* unit, double (*v)(const Sample&), double floor,
+                   const std::string& extra) {
+    double top = 0, t_top = 0;
+    for (const Sample& s : r.samples)
+      if (std::fabs(v(s)) > top) {
+        top = std::fabs(v(s));
+        t_top = s.t;
+      }
+    const double y = clip_scale(r.samples, v, floor);
+    const std::string yl = std::string("set ylabel '") + label + " (" + unit + ")'\n";
+    const std::string line =
+        std::string(" with lines lw 1.2 lc rgb 'blue' title '") + label + " (" + unit + ")";
+    std::string body = "set xlabel 't (s)'\n" + yl + "set key top right\n";
+    if (y == 0) {
+      body += "plot " + csv + using_cols("t", column) + line + "'" + extra + "\n";
+    } else {
+      body += "set multiplot layout 2,1\nset size 1,0.4\nset origin 0,0.6\nset title " +
+              gp_string(title) + " . \"\\n\" . " + gp_string(what) + "\nunset xlabel\nplot " + csv +
+              using_cols("t", column) + line + ", full range: largest |" + label + "| " + num(top) +
+              " " + unit + " at t = " + num(t_top) + " s'" + extra +
+              "\nset size 1,0.6\nset origin 0,0\nunset title\nset xlabel 't (s)'\n"
+              "set yrange [" +
+              num(-y) + ":" + num(y) + "]\nplot " + csv + using_cols("t", column) + line +
+              ", clipped to +-" + num(y) + " " + unit + " (impulsive values leave the frame)'" +
+              extra + "\nset autoscale y\n";
+    }
+    plot(name, title + marks_note, true, body);
+  };
+  std::string tau_extra;
+  if (saturating)
+    tau_extra = ", " + num(sc.control.tau_max) + " with lines dt 2 lw 1.5 lc rgb 'red' title " +
+                gp_string("+-tau_max = " + num(sc.control.tau_max) + " N m") + ", " +
+                num(-sc.control.tau_max) + " with lines dt 2 lw 1.5 lc rgb 'red' notitle";
+  spiky(
+      "fig_d_torque", fig + "(d): torque tau_psi applied to the momentum bar", "tau_psi", "tau_psi",
+      "N m", [](const Sample& s) { return s.tau_psi; },
+      saturating ? 1.15 * sc.control.tau_max : 1.0, tau_extra);
+  spiky(
+      "fig_e_phi_dot", fig + "(e): driving wheels angle velocity phi_dot", "phi_dot", "phi_dot",
+      "rad/s", [](const Sample& s) { return s.phi_dot; }, 0.1, "");
+  return gp.str();
+}
+
+bool write_plots(const std::string& dir, const Scenario& sc, const SimResult& r) {
+  io::write_file_atomic(dir + "/plots.gp", plot_script(sc, r));
   return io::run_gnuplot(dir, "plots.gp");
 }
 

@@ -16,8 +16,9 @@ namespace skateproof {
 enum class PlantKind { kPhysical, kNominal };
 
 struct Scenario {
-  std::string source;
+  std::string source, description;          // description: "" when the file has none
   std::string params_path, reference_path;  // resolved against the scenario's folder
+  std::string controller_path;              // "" when the controller tables are inline
   Params params;
   Reference reference;
   ControlConfig control;

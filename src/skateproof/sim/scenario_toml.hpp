@@ -13,9 +13,11 @@ namespace skateproof {
 /// `rel` resolved against the folder of `file` (absolute paths unchanged).
 std::string resolve_path(const std::string& file, const std::string& rel);
 
-/// Parses the [control], [switching] and [filters] tables of `root` (keys of
-/// data/scenarios/*.toml) into c; throws InputError `FILE: KEY: problem`.
-void parse_controller(const std::string& path, const toml::table& root, ControlConfig& c);
+/// The controller of a scenario or campaign file: the controller file it names
+/// (`controller = "FILE"`, control/controller_file.hpp) or its own [control], [switching] and
+/// [filters] tables; throws InputError `FILE: KEY: problem`. Returns the controller file's
+/// resolved path ("" for inline tables).
+std::string parse_controller(const std::string& path, const toml::table& root, ControlConfig& c);
 
 /// Copies the plant constants and ε1..ε6 of a parameter set into the controller's config.
 void apply_params(const Params& p, ControlConfig& c);

@@ -1,5 +1,6 @@
 #include "skateproof/sim/campaign/outputs.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -46,7 +47,7 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
   // Histograms from the summary's bins (ratio observed/predicted where a bound exists).
   std::ostringstream dat, gp;
   gp << "# gnuplot script written by skateproof montecarlo; run from this folder.\n"
-     << "set style fill solid 0.6 border -1\nset grid\nset termoption noenhanced\n";
+     << "set style fill solid 0.6 border -1\nset grid\nset key top right box opaque\n";
   int block = 0;
   for (std::size_t q = 0; q < kQuantities; ++q) {
     const auto& e = summary.at("quantities").at(kQuantityNames[q]);
@@ -59,19 +60,32 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
     for (std::size_t b = 0; b < counts.size(); ++b)
       dat << (double(b) + 0.5) * hi / double(counts.size()) << ' ' << counts[b] << '\n';
     dat << "\n\n";
+    long top = 1;
+    for (long n : counts) top = std::max(top, n);
+    const bool claimed = e.contains("claimed") && e.at("claimed").get<bool>();
+    // The bound is ratio 1 (the tail max equals the predicted limsup bound), drawn as a line
+    // with its own key entry so that a reader can tell the bound from the bins.
+    const std::string bound =
+        ratio ? ", $bound_" + std::to_string(block) +
+                    " using 1:2 with lines lw 2.5 lc rgb 'red' title 'bound (ratio 1): " +
+                    (claimed ? "the claimed limsup bound" : "predicted limsup, evidence only") +
+                    "'"
+              : "";
+    if (ratio)
+      gp << "$bound_" << block << " << EOD\n1 0\n1 " << top * 1.1 << "\nEOD\n";
     for (const char* term : {"pngcairo size 800,500", "svg size 800,500"}) {
       const bool png = term[0] == 'p';
-      gp << "set terminal " << term << "\nset output 'hist_" << kQuantityNames[q]
-         << (png ? ".png" : ".svg") << "'\nset title '" << kQuantityNames[q] << ": "
-         << summary.at("ok").get<long>() << " runs, " << meta.at("regime").get<std::string>()
-         << " regime' noenhanced\nset xrange [0:*]\nset xlabel '"
-         << (ratio ? std::string("tail max / predicted limsup bound")
+      // noenhanced after `set terminal`, which resets it: x4_tilde prints as written.
+      gp << "set terminal " << term << "\nset termoption noenhanced\nset output 'hist_"
+         << kQuantityNames[q] << (png ? ".png" : ".svg") << "'\nset title '"
+         << kQuantityNames[q] << ": tail maxima of " << summary.at("ok").get<long>()
+         << " runs, " << meta.at("regime").get<std::string>()
+         << " regime'\nset xrange [0:*]\nset yrange [0:*]\nset xlabel '"
+         << (ratio ? std::string("tail max / predicted limsup bound (ratio)")
                    : std::string("tail max (no bound predicted)"))
-         << "'\nset ylabel 'runs'\nset boxwidth " << hi / double(counts.size()) * 0.9 << "\n"
-         << (ratio ? "set arrow 1 from 1, graph 0 to 1, graph 1 nohead lc rgb 'red' lw 2\n"
-                   : "unset arrow 1\n")
-         << "plot 'histograms.dat' index " << block
-         << " using 1:2 with boxes notitle\nunset output\n";
+         << "'\nset ylabel 'runs per bin'\nset boxwidth " << hi / double(counts.size()) * 0.9
+         << "\nplot 'histograms.dat' index " << block << " using 1:2 with boxes title 'runs'"
+         << bound << "\nunset output\n";
     }
     ++block;
   }

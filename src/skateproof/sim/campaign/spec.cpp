@@ -102,8 +102,8 @@ Campaign load_campaign(const std::string& path) {
   const toml::table root = tomlcheck::parse(path);
   tomlcheck::reject_unknown(
       path, root, "",
-      {"description", "params", "bounds", "seed", "runs", "t_end", "tail", "plant", "control",
-       "switching", "filters", "integrator", "initial", "reference"});
+      {"description", "params", "bounds", "controller", "seed", "runs", "t_end", "tail", "plant",
+       "control", "switching", "filters", "integrator", "initial", "reference"});
   Campaign c;
   c.source = path;
   if (const toml::node* d = root.get("description")) {
@@ -124,7 +124,7 @@ Campaign load_campaign(const std::string& path) {
   tomlcheck::reject_unknown(path, pl, "plant", {"friction_k", "tau_max"});
   c.friction_k = nonneg(path, pl, "plant", "friction_k");
   if (pl.get("tau_max")) c.control.tau_max = positive(path, pl, "plant", "tau_max");
-  parse_controller(path, root, c.control);
+  c.controller_path = parse_controller(path, root, c.control);
 
   const toml::table& in = tomlcheck::require_table(path, root, "", "integrator");
   tomlcheck::reject_unknown(path, in, "integrator",
@@ -188,6 +188,8 @@ Campaign load_campaign(const std::string& path) {
   }
   std::string hashed =
       std::string(kRecordFormat) + "\n" + io::read_file(path) + "\n" + io::read_file(c.params_path);
+  // The gains are part of what a record was computed with, also when they live in another file.
+  if (!c.controller_path.empty()) hashed += "\n" + io::read_file(c.controller_path);
   if (!c.bounds_path.empty()) {
     const bounds::BoundsInput b = bounds::load_bounds_input(c.bounds_path);
     check_against_bounds(c, b);

@@ -63,6 +63,7 @@ struct ReferenceSpec {
 struct Campaign {
   std::string source, description;
   std::string params_path, bounds_path;  // bounds_path empty: no bound predicted
+  std::string controller_path;           // empty: [control], ... inline
   Params params;
   ControlConfig control;
   double friction_k = 0;
