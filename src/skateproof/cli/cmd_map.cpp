@@ -104,13 +104,11 @@ void register_map(CLI::App& app) {
           fixed += "eps" + std::to_string(k) + " = " + io::nearest(s.eps[k - 1], 6) + ", ";
       std::string mus;
       for (int mu : s.mu) mus += (mus.empty() ? "" : ", ") + std::to_string(mu);
-      const std::string title =
-          "Transversality of the slice " + s.x.name + " x " + s.y.name + " at " + fixed +
-          "mu in {" + mus + "}" + (s.sign_switch ? " with sign switch" : "") + ", eta_bar in [" +
-          io::nearest(s.domain.eta_lo, 6) + ", " + io::nearest(s.domain.eta_hi, 6) +
-          "]: " + std::to_string(n[0]) + " transverse, " + std::to_string(n[1]) +
-          " not transverse, " + std::to_string(n[2]) + " undecided of " +
-          std::to_string(m.leaves.size()) + " cells";
+      // One line (the counts are on stdout and in the CSV header; the colours show them).
+      const std::string title = "Transversality at " + fixed + "mu in {" + mus + "}" +
+                                (s.sign_switch ? " with sign switch" : "") + ", eta_bar in [" +
+                                io::nearest(s.domain.eta_lo, 6) + ", " +
+                                io::nearest(s.domain.eta_hi, 6) + "]";
       io::write_file_atomic(
           gp, certify::map_gnuplot(s, m, png + ".tmp", terminal, svg + ".tmp", title));
       const bool ok = io::run_gnuplot("", gp);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
 #include "skateproof/io/process.hpp"
@@ -69,17 +70,19 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
         ratio ? ", $bound_" + std::to_string(block) +
                     " using 1:2 with lines lw 2.5 lc rgb 'red' title 'bound (ratio 1): " +
                     (claimed ? "the claimed limsup bound" : "predicted limsup, evidence only") +
+                    (e.contains("predicted_upper") && e.at("predicted_upper").is_number()
+                         ? " " + io::upper(e.at("predicted_upper").get<double>(), 4)
+                         : std::string()) +
                     "'"
               : "";
-    if (ratio)
-      gp << "$bound_" << block << " << EOD\n1 0\n1 " << top * 1.1 << "\nEOD\n";
+    if (ratio) gp << "$bound_" << block << " << EOD\n1 0\n1 " << top * 1.1 << "\nEOD\n";
     for (const char* term : {"pngcairo size 800,500", "svg size 800,500"}) {
       const bool png = term[0] == 'p';
       // noenhanced after `set terminal`, which resets it: x4_tilde prints as written.
       gp << "set terminal " << term << "\nset termoption noenhanced\nset output 'hist_"
-         << kQuantityNames[q] << (png ? ".png" : ".svg") << "'\nset title '"
-         << kQuantityNames[q] << ": tail maxima of " << summary.at("ok").get<long>()
-         << " runs, " << meta.at("regime").get<std::string>()
+         << kQuantityNames[q] << (png ? ".png" : ".svg") << "'\nset title '" << kQuantityNames[q]
+         << ": tail maxima of " << summary.at("ok").get<long>() << " runs, "
+         << meta.at("regime").get<std::string>()
          << " regime'\nset xrange [0:*]\nset yrange [0:*]\nset xlabel '"
          << (ratio ? std::string("tail max / predicted limsup bound (ratio)")
                    : std::string("tail max (no bound predicted)"))
