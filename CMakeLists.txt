@@ -53,6 +53,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 QUIET)
 find_package(nlohmann_json 3 REQUIRED)
+# MPI (docs/mpi.md): montecarlo, table and map across the ranks of mpirun/srun. ON when found;
+# the program then links libmpi but initialises MPI only when an MPI launcher started it.
+find_package(MPI COMPONENTS C QUIET)
+option(SKATEPROOF_MPI "Distribute montecarlo, table and map over MPI ranks (docs/mpi.md)"
+       ${MPI_C_FOUND})
+if(SKATEPROOF_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "SKATEPROOF_MPI=ON: MPI not found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 include(GNUInstallDirs)
 add_subdirectory(src)

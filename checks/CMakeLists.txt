@@ -132,3 +132,6 @@ add_test(NAME cli:non-finite-is-not-success
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.cmake)
 set_tests_properties(cli:non-finite-is-not-success PROPERTIES LABELS cli TIMEOUT 60)
+
+# MPI runs against one process (label mpi).
+include(${CMAKE_CURRENT_SOURCE_DIR}/mpi_tests.cmake)

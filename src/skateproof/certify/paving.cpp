@@ -422,23 +422,26 @@ MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t
   return c;
 }
 
-MapResult build_map(const Slice& s) {
+MapResult build_map(const Slice& s, const ClassifyLevel& classify) {
   if (!rounding_self_test())
     throw std::runtime_error(
         "directed rounding does not work on this machine or build: refusing to certify");
   MapResult m;
-  struct Id {
-    std::uint32_t ix, iy;
-  };
+  using Id = std::array<std::uint32_t, 2>;
   std::vector<Id> level;
   const std::uint32_t n0 = 1u << s.initial_depth;
   for (std::uint32_t i = 0; i < n0; ++i)
     for (std::uint32_t j = 0; j < n0; ++j) level.push_back({i, j});
   for (int depth = s.initial_depth; !level.empty(); ++depth) {
     std::vector<MapCell> out(level.size());
-    tbb::parallel_for(std::size_t(0), level.size(), [&](std::size_t k) {
-      out[k] = classify_cell(s, depth, level[k].ix, level[k].iy);
-    });
+    if (classify) {
+      out = classify(depth, level);
+      if (out.size() != level.size()) throw std::logic_error("build_map: cells per round");
+    } else {
+      tbb::parallel_for(std::size_t(0), level.size(), [&](std::size_t k) {
+        out[k] = classify_cell(s, depth, level[k][0], level[k][1]);
+      });
+    }
     m.cells_classified += level.size();
     std::vector<Id> next;
     for (const MapCell& c : out) {

@@ -15,6 +15,7 @@
 /// bound supplies the margin and the witnesses, and a cell where the two disagree is an error.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,10 +89,16 @@ struct MapResult {
   std::uint64_t boxes = 0;
 };
 
+/// The cells (ix, iy) of one depth, classified (classify_cell) and returned in the same order.
+using ClassifyLevel = std::function<std::vector<MapCell>(
+    int depth, const std::vector<std::array<std::uint32_t, 2>>& cells)>;
+
 /// The adaptive paving: all cells of `initial_depth`, then every undecided cell split in four
-/// until `max_depth`. Cells of one depth are classified in parallel (oneTBB); the result does
-/// not depend on the thread count. Throws std::runtime_error if directed rounding fails.
-MapResult build_map(const Slice& s);
+/// until `max_depth`, one round per depth. `classify` does a round: by default the cells are
+/// classified in parallel (oneTBB); the MPI ranks of cli/distributed.hpp are another. Either
+/// way the result does not depend on the thread or rank count. Throws std::runtime_error if
+/// directed rounding fails.
+MapResult build_map(const Slice& s, const ClassifyLevel& classify = {});
 
 /// CSV: `# ` header lines, then x_lo,x_hi,y_lo,y_hi,status,depth,sign,margin_N,det_lower,
 /// boxes,a1_pos,a2_pos,a1_neg,a2_neg (empty fields where they do not apply). Numbers %.17g

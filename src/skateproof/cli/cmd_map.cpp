@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/distributed.hpp"
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/certify/region.hpp"
 #include "skateproof/certify/table.hpp"
@@ -38,6 +39,7 @@ void register_map(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--no-plot", o->no_plot, "write the CSV only (no gnuplot needed)");
   cli::on_run(sub, [o]() -> int {
+    const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     // gnuplot first: when it is missing, nothing is computed and nothing is written.
     std::string terminal;
     if (!o->no_plot) {
@@ -57,7 +59,9 @@ void register_map(CLI::App& app) {
       gc.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o->threads));
 
     const auto t0 = std::chrono::steady_clock::now();
-    const certify::MapResult m = certify::build_map(s);
+    const auto dist_map = cli::run_map(mpi, s, o->threads);
+    if (!dist_map) return 0;  // an MPI worker: rank 0 writes the map
+    const certify::MapResult& m = *dist_map;
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::size_t n[3] = {0, 0, 0};

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/distributed.hpp"
 #include "skateproof/sim/campaign/campaign.hpp"
 
 namespace {
@@ -65,6 +66,24 @@ class Progress {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
 
+// The runs of [lo, hi) without a record, as ranges: "3-5,9".
+std::string missing_runs(long lo, long hi, const std::vector<skateproof::campaign::RunRecord>& rs) {
+  std::vector<bool> have(std::size_t(hi - lo), false);
+  for (const auto& r : rs) have[std::size_t(r.index - lo)] = true;
+  std::string out;
+  for (long i = lo; i < hi;) {
+    if (have[std::size_t(i - lo)]) {
+      ++i;
+      continue;
+    }
+    long j = i;
+    while (j + 1 < hi && !have[std::size_t(j + 1 - lo)]) ++j;
+    out += (out.empty() ? "" : ",") + std::to_string(i) + (j > i ? "-" + std::to_string(j) : "");
+    i = j + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 void register_montecarlo(CLI::App& app) {
@@ -87,6 +106,7 @@ void register_montecarlo(CLI::App& app) {
   sub->add_option("--test-hook", o->test_hooks, "")->group("");  // hidden: see above
   skateproof::cli::on_run(sub, [o]() -> int {
     using namespace skateproof;
+    const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     using namespace skateproof::campaign;
     int si = 0, sn = 0;
     char extra = 0;
@@ -127,9 +147,11 @@ void register_montecarlo(CLI::App& app) {
     };
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    const ExecResult r = execute(c, p, eo);
+    const std::optional<ExecResult> run = cli::run_campaign(mpi, c, p, eo);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    if (!run) return 0;  // an MPI worker: rank 0 writes the outputs
+    const ExecResult& r = *run;
     bar.finish();
     const nlohmann::ordered_json meta = campaign_meta(c, p);
     nlohmann::ordered_json s = summarize(meta, r.records);
@@ -137,6 +159,8 @@ void register_montecarlo(CLI::App& app) {
       s["shard"] = o->shard;
       s["shard_runs"] = r.slice_runs;
     }
+    const std::string missing = missing_runs(lo, hi, r.records);
+    if (!missing.empty()) s["missing_runs"] = missing;
     if (!write_outputs(o->out, meta, r.records, s))
       std::cerr << "skateproof montecarlo: gnuplot failed; the script is " << o->out
                 << "/histograms.gp\n";
@@ -144,8 +168,8 @@ void register_montecarlo(CLI::App& app) {
     if (r.resumed > 0) std::cout << "resumed: " << r.resumed << " runs were already recorded\n";
     if (r.interrupted) {
       std::cout << "interrupted: " << r.records.size() << " of " << r.slice_runs
-                << " runs recorded in " << o->out
-                << "/runs.rec; run the same command with --resume to continue\n";
+                << " runs recorded in " << o->out << "/runs.rec (missing: " << missing
+                << "); run the same command with --resume to continue\n";
       return code == 1 ? 1 : 3;
     }
     return code;

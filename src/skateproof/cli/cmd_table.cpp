@@ -14,6 +14,7 @@
 
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/distributed.hpp"
 #include "skateproof/model/grid.hpp"
 #include "skateproof/certify/table.hpp"
 #include "skateproof/io/decimal.hpp"
@@ -42,6 +43,7 @@ void register_table(CLI::App& app) {
   sub->add_flag("--constants", o->constants,
                 "also prove max |det H_g_bar| (about 2 s per set instead of ~0.1 s)");
   cli::on_run(sub, [o]() -> int {
+    const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     const std::vector<Params> sets = load_grid(o->grid);
     if (!std::filesystem::is_directory(o->out))
       throw InputError(o->out + ": --out: not a directory");
@@ -56,7 +58,9 @@ void register_table(CLI::App& app) {
       gc.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o->threads));
 
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<certify::TableRow> rows = certify::build_table(sets, co);
+    const auto dist_rows = cli::run_table(mpi, sets, co, o->threads);
+    if (!dist_rows) return 0;  // an MPI worker: rank 0 writes the table
+    const std::vector<certify::TableRow>& rows = *dist_rows;
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

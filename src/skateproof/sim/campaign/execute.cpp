@@ -17,7 +17,7 @@
 
 namespace skateproof::campaign {
 
-ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) {
+RecordLog::RecordLog(const Campaign& c, const Predicted& p, const ExecOptions& o) {
   namespace fs = std::filesystem;
   if (o.shard_n < 1 || o.shard_i < 1 || o.shard_i > o.shard_n)
     throw InputError("--shard: " + std::to_string(o.shard_i) + "/" + std::to_string(o.shard_n) +
@@ -25,7 +25,7 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
   fs::create_directories(o.out);
   const std::string rec = o.out + "/runs.rec";
   const auto [lo, hi] = shard_range(c.runs, o.shard_i, o.shard_n);
-  ExecResult res;
+  ExecResult& res = res_;
   res.slice_runs = hi - lo;
   std::vector<bool> done(std::size_t(hi - lo), false);
   const std::string header =
@@ -50,13 +50,29 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
   } else {
     io::write_file_atomic(rec, header);
   }
-  std::vector<long> pending;
   for (long i = lo; i < hi; ++i)
-    if (!done[std::size_t(i - lo)]) pending.push_back(i);
+    if (!done[std::size_t(i - lo)]) pending_.push_back(i);
 
-  std::ofstream out(rec, std::ios::binary | std::ios::app);
+  out_.open(rec, std::ios::binary | std::ios::app);
+}
+
+void RecordLog::append(const RunRecord& r) {
+  out_ << format_record(r);
+  out_.flush();
+  res_.records.push_back(r);
+}
+
+ExecResult RecordLog::finish(bool interrupted) {
+  res_.interrupted = interrupted;
+  std::sort(res_.records.begin(), res_.records.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  return std::move(res_);
+}
+
+ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) {
+  RecordLog log(c, p, o);
+  const std::vector<long>& pending = log.pending();
   std::mutex mu;
-  long finished = res.resumed;
   std::atomic<bool> stop{false};
   auto body = [&](long i) {
     if (stop.load() || (o.cancel && o.cancel->load())) {
@@ -74,11 +90,8 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
       return;
     }
     std::lock_guard<std::mutex> lock(mu);
-    out << format_record(*r);
-    out.flush();
-    res.records.push_back(*r);
-    ++finished;
-    if (o.progress) o.progress(finished, res.slice_runs, secs);
+    log.append(*r);
+    if (o.progress) o.progress(log.finished(), log.slice_runs(), secs);
   };
   {
     const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
@@ -91,10 +104,7 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
         },
         tbb::simple_partitioner());
   }
-  res.interrupted = stop.load();
-  std::sort(res.records.begin(), res.records.end(),
-            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
-  return res;
+  return log.finish(stop.load());
 }
 
 }  // namespace skateproof::campaign

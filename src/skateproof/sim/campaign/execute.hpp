@@ -1,6 +1,7 @@
 #pragma once
 /// Running a campaign, or one shard of it, on oneTBB, with resume and progress.
 #include <atomic>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <utility>
@@ -30,9 +31,30 @@ struct ExecResult {
   bool interrupted = false;
 };
 
-/// Runs the campaign's slice in parallel, appending each finished run to OUT/runs.rec.
-/// Without `resume`, an existing OUT/runs.rec is an error (InputError); with it, the file must
-/// belong to the same campaign (hash) and slice.
+/// OUT/runs.rec of the campaign's slice, open for appending: written fresh with its header, or
+/// (with `resume`) checked to belong to the same campaign (hash) and slice and rewritten without
+/// a torn last line. Without `resume`, an existing OUT/runs.rec is an error (InputError).
+/// What execute() runs on, and what rank 0 of an MPI job writes through (cli/distribute.hpp).
+class RecordLog {
+ public:
+  RecordLog(const Campaign& c, const Predicted& p, const ExecOptions& o);
+  /// The runs of the slice not yet recorded, in index order.
+  const std::vector<long>& pending() const { return pending_; }
+  /// Appends one finished run and flushes it (not thread-safe: callers serialise).
+  void append(const RunRecord& r);
+  long finished() const { return long(res_.records.size()); }
+  long slice_runs() const { return res_.slice_runs; }
+  /// The records sorted by index; `interrupted` as given.
+  ExecResult finish(bool interrupted);
+
+ private:
+  ExecResult res_;
+  std::vector<long> pending_;
+  std::ofstream out_;
+};
+
+/// Runs the campaign's slice in parallel, appending each finished run to OUT/runs.rec
+/// (RecordLog).
 ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o);
 
 }  // namespace skateproof::campaign

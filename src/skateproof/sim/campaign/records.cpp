@@ -46,6 +46,48 @@ std::optional<double> parse_value(const std::string& s) {
   throw InputError(file + ": line " + std::to_string(line) + ": " + what);
 }
 
+// The fields of a record line's body (its checksum already checked).
+RunRecord parse_body(const std::string& body, const std::string& path, std::size_t line) {
+  std::istringstream is(body);
+  std::string tag, seed, status, x[kQuantities], treached, w[kQuantities], zg1, zxi1;
+  RunRecord r;
+  is >> tag >> r.index >> seed >> status;
+  for (auto& s : x) is >> s;
+  is >> r.steps >> treached >> r.kinds;
+  for (auto& s : w) is >> s;
+  is >> r.window_violations >> zg1 >> zxi1;
+  if (!is || tag != "R") bad_line(path, line, "malformed record");
+  const auto sd = io::parse_hex64(seed);
+  if (!sd) bad_line(path, line, "malformed seed '" + seed + "'");
+  r.seed = *sd;
+  if (status == "ok")
+    r.status = RunStatus::kOk;
+  else if (status == "budget")
+    r.status = RunStatus::kBudget;
+  else if (status == "nonfinite")
+    r.status = RunStatus::kNonFinite;
+  else
+    bad_line(path, line, "unknown run status '" + status + "'");
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    const auto v = parse_value(x[q]);
+    if (!v) bad_line(path, line, "malformed value '" + x[q] + "'");
+    r.observed[q] = *v;
+  }
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    const auto v = parse_value(w[q]);
+    if (!v) bad_line(path, line, "malformed ratio '" + w[q] + "'");
+    r.window_ratio[q] = *v;
+  }
+  const auto zg = parse_value(zg1), zx = parse_value(zxi1);
+  if (!zg || !zx) bad_line(path, line, "malformed window start");
+  r.z_g_t1 = *zg;
+  r.z_xi_t1 = *zx;
+  const auto tr = parse_value(treached);
+  if (!tr) bad_line(path, line, "malformed time '" + treached + "'");
+  r.t_reached = *tr;
+  return r;
+}
+
 }  // namespace
 
 nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
@@ -163,43 +205,7 @@ RecordFile read_record_file(const std::string& path) {
       }
       bad_line(path, i + 1, "damaged record (checksum); only the last line may be torn");
     }
-    std::istringstream is(*body);
-    std::string tag, seed, status, x[kQuantities], treached, w[kQuantities], zg1, zxi1;
-    RunRecord r;
-    is >> tag >> r.index >> seed >> status;
-    for (auto& s : x) is >> s;
-    is >> r.steps >> treached >> r.kinds;
-    for (auto& s : w) is >> s;
-    is >> r.window_violations >> zg1 >> zxi1;
-    if (!is || tag != "R") bad_line(path, i + 1, "malformed record");
-    const auto sd = io::parse_hex64(seed);
-    if (!sd) bad_line(path, i + 1, "malformed seed '" + seed + "'");
-    r.seed = *sd;
-    if (status == "ok")
-      r.status = RunStatus::kOk;
-    else if (status == "budget")
-      r.status = RunStatus::kBudget;
-    else if (status == "nonfinite")
-      r.status = RunStatus::kNonFinite;
-    else
-      bad_line(path, i + 1, "unknown run status '" + status + "'");
-    for (std::size_t q = 0; q < kQuantities; ++q) {
-      const auto v = parse_value(x[q]);
-      if (!v) bad_line(path, i + 1, "malformed value '" + x[q] + "'");
-      r.observed[q] = *v;
-    }
-    for (std::size_t q = 0; q < kQuantities; ++q) {
-      const auto v = parse_value(w[q]);
-      if (!v) bad_line(path, i + 1, "malformed ratio '" + w[q] + "'");
-      r.window_ratio[q] = *v;
-    }
-    const auto zg = parse_value(zg1), zx = parse_value(zxi1);
-    if (!zg || !zx) bad_line(path, i + 1, "malformed window start");
-    r.z_g_t1 = *zg;
-    r.z_xi_t1 = *zx;
-    const auto tr = parse_value(treached);
-    if (!tr) bad_line(path, i + 1, "malformed time '" + treached + "'");
-    r.t_reached = *tr;
+    const RunRecord r = parse_body(*body, path, i + 1);
     if (r.index < lo || r.index >= hi)
       bad_line(path, i + 1,
                "run " + std::to_string(r.index) + " is outside shard " + std::to_string(si) + "/" +
@@ -210,6 +216,14 @@ RecordFile read_record_file(const std::string& path) {
     rf.records.push_back(r);
   }
   return rf;
+}
+
+RunRecord parse_record(const std::string& line) {
+  const std::string l =
+      !line.empty() && line.back() == '\n' ? line.substr(0, line.size() - 1) : line;
+  const auto body = checked_body(l);
+  if (!body) bad_line("(record)", 1, "damaged record (checksum)");
+  return parse_body(*body, "(record)", 1);
 }
 
 Merged merge_record_files(const std::vector<std::string>& paths) {

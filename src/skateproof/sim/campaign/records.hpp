@@ -31,6 +31,8 @@ struct RecordFile {
 std::string header_lines(std::uint64_t hash, long runs, const nlohmann::ordered_json& meta,
                          int shard_i, int shard_n);
 std::string format_record(const RunRecord& r);
+/// One line of format_record back (checksum checked); throws InputError otherwise.
+RunRecord parse_record(const std::string& line);
 /// Reads and validates; throws InputError (`FILE: line N: problem`).
 RecordFile read_record_file(const std::string& path);
 /// The runs of several shard files of one campaign, checked: same hash, runs and meta; no

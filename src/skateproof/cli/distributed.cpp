@@ -1,0 +1,215 @@
+#include "skateproof/cli/distributed.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <bit>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "skateproof/io/hash.hpp"
+#include "skateproof/scalar/interval.hpp"
+#include "skateproof/sim/campaign/records.hpp"
+
+namespace skateproof::cli {
+namespace {
+
+// Results travel between ranks of one job (same build), doubles as their exact bits.
+std::string bits(double x) { return io::hex64(std::bit_cast<std::uint64_t>(x)); }
+
+class Fields {
+ public:
+  explicit Fields(const std::string& s) : is_(s) {}
+  std::string word() {
+    std::string w;
+    if (!(is_ >> w)) throw std::logic_error("distribute: short result message");
+    return w;
+  }
+  double real() {
+    const auto u = io::parse_hex64(word());
+    if (!u) throw std::logic_error("distribute: malformed number in a result message");
+    return std::bit_cast<double>(*u);
+  }
+  std::optional<double> maybe() {
+    const std::string w = word();
+    if (w == "-") return std::nullopt;
+    const auto u = io::parse_hex64(w);
+    if (!u) throw std::logic_error("distribute: malformed number in a result message");
+    return std::bit_cast<double>(*u);
+  }
+  unsigned long long whole() { return std::stoull(word()); }
+
+ private:
+  std::istringstream is_;
+};
+
+std::string encode_row(const certify::TableRow& r) {
+  const auto opt = [](const std::optional<double>& x) { return x ? bits(*x) : std::string("-"); };
+  return std::to_string(int(r.condition_38)) + ' ' + r.verdict + ' ' + opt(r.L) + ' ' + opt(r.U) +
+         ' ' + opt(r.max_abs_upper) + ' ' + std::to_string(r.boxes) + ' ' + bits(r.seconds);
+}
+
+certify::TableRow decode_row(const std::string& s, const Params& p) {
+  Fields f(s);
+  certify::TableRow r;
+  r.params = p;
+  r.condition_38 = f.whole() != 0;
+  r.verdict = f.word();
+  r.L = f.maybe();
+  r.U = f.maybe();
+  r.max_abs_upper = f.maybe();
+  r.boxes = f.whole();
+  r.seconds = f.real();
+  return r;
+}
+
+std::string encode_cell(const certify::MapCell& c) {
+  std::ostringstream o;
+  o << c.depth << ' ' << c.ix << ' ' << c.iy << ' ' << bits(c.x_lo) << ' ' << bits(c.x_hi) << ' '
+    << bits(c.y_lo) << ' ' << bits(c.y_hi) << ' ' << int(c.status) << ' ' << c.sign << ' '
+    << bits(c.margin) << ' ' << bits(c.det_lower) << ' ' << bits(c.alpha_pos[0]) << ' '
+    << bits(c.alpha_pos[1]) << ' ' << bits(c.alpha_neg[0]) << ' ' << bits(c.alpha_neg[1]) << ' '
+    << c.boxes << ' ' << int(c.by_theorem) << ' ' << int(c.bnb_decided);
+  return o.str();
+}
+
+certify::MapCell decode_cell(const std::string& s) {
+  Fields f(s);
+  certify::MapCell c;
+  c.depth = int(f.whole());
+  c.ix = std::uint32_t(f.whole());
+  c.iy = std::uint32_t(f.whole());
+  c.x_lo = f.real();
+  c.x_hi = f.real();
+  c.y_lo = f.real();
+  c.y_hi = f.real();
+  const auto st = f.whole();
+  if (st > 2) throw std::logic_error("distribute: malformed cell status");
+  c.status = certify::CellStatus(st);
+  c.sign = std::stoi(f.word());
+  c.margin = f.real();
+  c.det_lower = f.real();
+  c.alpha_pos = {f.real(), f.real()};
+  c.alpha_neg = {f.real(), f.real()};
+  c.boxes = f.whole();
+  c.by_theorem = f.whole() != 0;
+  c.bnb_decided = f.whole() != 0;
+  return c;
+}
+
+// A unit that is an index: its decimal spelling.
+std::vector<std::string> index_units(std::size_t n) {
+  std::vector<std::string> u;
+  u.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) u.push_back(std::to_string(i));
+  return u;
+}
+
+// The chunk's units computed in parallel on this process's oneTBB pool.
+template <class F>
+std::vector<std::string> each(const std::vector<std::string>& units, F&& f) {
+  std::vector<std::string> out(units.size());
+  tbb::parallel_for(std::size_t(0), units.size(), [&](std::size_t k) { out[k] = f(units[k]); });
+  return out;
+}
+
+}  // namespace
+
+long worker_threads(int threads) {
+  return threads > 0 ? threads : long(tbb::info::default_concurrency());
+}
+
+std::optional<campaign::ExecResult> run_campaign(const dist::Session& s,
+                                                 const campaign::Campaign& c,
+                                                 const campaign::Predicted& p,
+                                                 const campaign::ExecOptions& o) {
+  using namespace campaign;
+  if (!s.distributed()) return execute(c, p, o);
+  const auto window = [&p](double delta, double z_g_t1) { return window_bound(p, delta, z_g_t1); };
+  if (s.rank() != 0) {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
+                           std::size_t(worker_threads(o.threads)));
+    dist::serve(s, worker_threads(o.threads), [&](const std::vector<std::string>& units) {
+      return each(units, [&](const std::string& u) {
+        const std::optional<RunRecord> r = run_one(c, std::stol(u), o.hooks, o.cancel, window);
+        return r ? format_record(*r) : std::string();
+      });
+    });
+    return std::nullopt;
+  }
+  // The dispatcher first: if the record file is refused (exit 2), its destructor still sends
+  // the waiting workers home.
+  std::optional<dist::Dispatcher> d(std::in_place, s);
+  RecordLog log(c, p, o);
+  std::vector<std::string> units;
+  for (long i : log.pending()) units.push_back(std::to_string(i));
+  const bool complete = d->round(
+      units,
+      [&](std::size_t, std::string&& line) {
+        log.append(parse_record(line));
+        if (o.progress) o.progress(log.finished(), log.slice_runs(), 0.0);
+      },
+      o.cancel);
+  d.reset();
+  return log.finish(!complete);
+}
+
+std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
+                                                        const std::vector<Params>& sets,
+                                                        const certify::CertifyOptions& co,
+                                                        int threads) {
+  if (!s.distributed()) return certify::build_table(sets, co);
+  if (s.rank() != 0) {
+    dist::serve(s, worker_threads(threads), [&](const std::vector<std::string>& units) {
+      return each(units, [&](const std::string& u) {
+        return encode_row(certify::table_row(sets.at(std::stoul(u)), co));
+      });
+    });
+    return std::nullopt;
+  }
+  std::vector<certify::TableRow> rows(sets.size());
+  dist::Dispatcher d(s);
+  if (!d.round(index_units(sets.size()),
+               [&](std::size_t k, std::string&& r) { rows[k] = decode_row(r, sets[k]); }))
+    throw std::logic_error("distribute: a table row came back unfinished");
+  return rows;
+}
+
+std::optional<certify::MapResult> run_map(const dist::Session& s, const certify::Slice& slice,
+                                          int threads) {
+  if (!s.distributed()) return certify::build_map(slice);
+  if (s.rank() != 0) {
+    const bool rounding = rounding_self_test();  // as build_map does before classifying
+    // A unit is "depth ix iy"; the worker needs no other state of the round.
+    dist::serve(s, worker_threads(threads), [&](const std::vector<std::string>& units) {
+      if (!rounding)  // serve aborts the job (exit 4)
+        throw std::runtime_error(
+            "directed rounding does not work on this machine or build: refusing to certify");
+      return each(units, [&](const std::string& u) {
+        std::istringstream is(u);
+        int depth = 0;
+        std::uint32_t ix = 0, iy = 0;
+        if (!(is >> depth >> ix >> iy)) throw std::logic_error("distribute: malformed cell unit");
+        return encode_cell(certify::classify_cell(slice, depth, ix, iy));
+      });
+    });
+    return std::nullopt;
+  }
+  dist::Dispatcher d(s);
+  return certify::build_map(
+      slice, [&](int depth, const std::vector<std::array<std::uint32_t, 2>>& cells) {
+        std::vector<std::string> units;
+        for (const auto& c : cells)
+          units.push_back(std::to_string(depth) + ' ' + std::to_string(c[0]) + ' ' +
+                          std::to_string(c[1]));
+        std::vector<certify::MapCell> out(cells.size());
+        if (!d.round(units, [&](std::size_t k, std::string&& r) { out[k] = decode_cell(r); }))
+          throw std::logic_error("distribute: a map cell came back unfinished");
+        return out;
+      });
+}
+
+}  // namespace skateproof::cli
