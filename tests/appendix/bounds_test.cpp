@@ -121,6 +121,34 @@ TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima",
   CHECK(kappa.converged);
 }
 
+// The η̄-end reduction (proofs/appendix-bounds.md §4) against the search over (α, η̄): the
+// two enclosures of each supremum overlap, and the reduced search uses fewer boxes.
+TEST_CASE("suprema: the eta_bar-end reduction agrees with the (alpha, eta_bar) search",
+          "[appendix]") {
+  const Params p = paper(0.04, 0.6);
+  certify::CertifyOptions co;
+  co.constants = false;
+  const certify::CertifyResult cr = certify::certify(p, co);
+  REQUIRE(cr.verdict == certify::Verdict::kCertified);
+  const auto cases = appendix::certified_cases(cr);
+  appendix::SupOptions o;
+  o.eta_max = 0.3;
+  o.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
+  using appendix::Quantity;
+  for (Quantity q : {Quantity::kKappa24, Quantity::kF12}) {
+    REQUIRE(appendix::eta_end_reducible(q, o.W_g));
+    appendix::SupOptions full = o;
+    full.full_search = true;
+    const appendix::Supremum a = appendix::supremum(q, p, cases, o);
+    const appendix::Supremum b = appendix::supremum(q, p, cases, full);
+    CHECK(a.upper >= b.attained);
+    CHECK(b.upper >= a.attained);
+    CHECK(a.boxes < b.boxes);
+    // The maximiser is at an end of the η̄ range.
+    CHECK(std::fabs(a.at[2]) == 0.3);
+  }
+}
+
 TEST_CASE("relax: the small-gain coefficients of section 8 by hand", "[appendix]") {
   BoundsResult r;
   r.step1 = 24;
