@@ -9,6 +9,13 @@ skateproof_test(checker_test
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # genuine certificates from the branch and bound (~45 s).
+if(TARGET skateproof::appendix)
+  skateproof_test(checker_kappa_test
+    SOURCES kappa_test.cpp
+    LIBS skateproof::checker skateproof::appendix skateproof::certify skateproof::model
+    LABELS slow)
+  target_compile_definitions(checker_kappa_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 if(TARGET skateproof::certify)
   skateproof_test(checker_mutation_test
     SOURCES mutation_test.cpp binding_test.cpp

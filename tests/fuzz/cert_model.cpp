@@ -69,8 +69,66 @@ double nudge(double x, std::mt19937_64& rng) {
   }
 }
 
+// One box split in two along one axis (the same bound holds on each half).
+void split_box(std::vector<CertBox>& bx, std::mt19937_64& rng) {
+  if (bx.empty()) return;
+  const std::size_t i = pick(rng, bx.size());
+  const int d = static_cast<int>(pick(rng, 3));
+  if (bx[i].level[d] >= 32) return;
+  CertBox lo = bx[i];
+  ++lo.level[d];
+  lo.index[d] *= 2;
+  CertBox hi = lo;
+  ++hi.index[d];
+  bx[i] = lo;
+  bx.push_back(hi);
+}
+
+// A constant record: one bound, every bound scaled, W_g, the η̄ range, a cell dropped, split
+// or moved out of the η̄-spanning form, the case it names.
+void mutate_constant(CertConstant& k, std::mt19937_64& rng) {
+  auto& bx = k.boxes;
+  switch (pick(rng, 7)) {
+    case 0:
+      if (!bx.empty()) {
+        CertBox& b = bx[pick(rng, bx.size())];
+        b.bound = nudge(b.bound, rng);
+      }
+      break;
+    case 1: {  // every bound a little lower: the claim gets tight at the supremum
+      const double f = 1 - std::ldexp(1.0, -1 - static_cast<int>(pick(rng, 40)));
+      for (auto& b : bx) b.bound *= f;
+      break;
+    }
+    case 2: {
+      double& w = k.W[pick(rng, std::size_t{6})];
+      w = nudge(w, rng);
+      break;
+    }
+    case 3:
+      if (pick(rng, 2))
+        k.eta_lo = nudge(k.eta_lo, rng);
+      else
+        k.eta_hi = nudge(k.eta_hi, rng);
+      break;
+    case 4:
+      if (!bx.empty()) bx.erase(bx.begin() + static_cast<long>(pick(rng, bx.size())));
+      break;
+    case 5:  // split in α (a valid refinement), or in η̄ (not allowed)
+      split_box(bx, rng);
+      break;
+    default:
+      k.case_index = pick(rng, std::size_t{5});
+      break;
+  }
+}
+
 void mutate_once(CertModel& c, std::mt19937_64& rng) {
   if (c.cases.empty()) return;
+  if (!c.constants.empty() && pick(rng, 3) == 0) {
+    mutate_constant(c.constants[pick(rng, c.constants.size())], rng);
+    return;
+  }
   CertCase& cs = c.cases[pick(rng, c.cases.size())];
   auto& bx = cs.boxes;
   switch (pick(rng, 14)) {
@@ -87,19 +145,7 @@ void mutate_once(CertModel& c, std::mt19937_64& rng) {
       break;
     }
     case 3:  // split a box in two along one axis (the same bound holds on each half)
-      if (!bx.empty()) {
-        const std::size_t i = pick(rng, bx.size());
-        const int d = static_cast<int>(pick(rng, 3));
-        if (bx[i].level[d] < 32) {
-          CertBox lo = bx[i];
-          ++lo.level[d];
-          lo.index[d] *= 2;
-          CertBox hi = lo;
-          ++hi.index[d];
-          bx[i] = lo;
-          bx.push_back(hi);
-        }
-      }
+      split_box(bx, rng);
       break;
     case 4:
     case 5:  // merge a box with its sibling, if present, into their parent (a claim to check)
@@ -250,6 +296,22 @@ std::string param_lines(const CertModel& c) {
   return s;
 }
 
+namespace {
+// One box line `l1 l2 l3 k1 k2 k3 bound` (levels up to 40: the model accepts more than the
+// checker).
+bool box_line(const std::vector<std::string>* t, CertBox& box) {
+  if (!t || t->size() != 7 || !real((*t)[6], box.bound)) return false;
+  for (int d = 0; d < 3; ++d) {
+    long long lv = 0, ix = 0;
+    if (!integer((*t)[d], lv) || !integer((*t)[3 + d], ix) || lv < 0 || lv > 40 || ix < 0)
+      return false;
+    box.level[d] = static_cast<unsigned>(lv);
+    box.index[d] = static_cast<std::uint64_t>(ix);
+  }
+  return true;
+}
+}  // namespace
+
 std::optional<CertModel> parse_model(std::string_view text) {
   std::vector<std::vector<std::string>> lines;
   for (std::size_t pos = 0; pos < text.size();) {
@@ -318,19 +380,33 @@ std::optional<CertModel> parse_model(std::string_view text) {
     cs.eps_sign = es < 0 ? -1 : 1;
     cs.det_sign = ds < 0 ? -1 : 1;
     for (long long b = 0; b < nb; ++b) {
-      t = line();
       CertBox box;
-      if (!t || t->size() != 7 || !real((*t)[6], box.bound)) return std::nullopt;
-      for (int d = 0; d < 3; ++d) {
-        long long lv = 0, ix = 0;
-        if (!integer((*t)[d], lv) || !integer((*t)[3 + d], ix) || lv < 0 || lv > 40 || ix < 0)
-          return std::nullopt;
-        box.level[d] = static_cast<unsigned>(lv);
-        box.index[d] = static_cast<std::uint64_t>(ix);
-      }
+      if (!box_line(line(), box)) return std::nullopt;
       cs.boxes.push_back(box);
     }
     c.cases.push_back(std::move(cs));
+  }
+  t = line();
+  long long nk = 0;
+  if (!t || t->size() != 2 || (*t)[0] != "constants" || !integer((*t)[1], nk) || nk < 0 || nk > 64)
+    return c;  // no constants section (or one the oracle need not read: the checker rejects it)
+  for (long long k = 0; k < nk; ++k) {
+    t = line();
+    CertConstant kc;
+    long long ci = 0, nb = 0;
+    if (!t || t->size() != 19 || !integer((*t)[4], ci) || ci < 0 || !real((*t)[6], kc.eta_lo) ||
+        !real((*t)[7], kc.eta_hi) || !real((*t)[16], kc.upper) || !integer((*t)[18], nb) ||
+        nb < 0 || static_cast<std::size_t>(nb) > lines.size())
+      return std::nullopt;
+    kc.case_index = static_cast<std::size_t>(ci);
+    for (std::size_t j = 0; j < 6; ++j)
+      if (!real((*t)[9 + j], kc.W[j])) return std::nullopt;
+    for (long long b = 0; b < nb; ++b) {
+      CertBox box;
+      if (!box_line(line(), box)) return std::nullopt;
+      kc.boxes.push_back(box);
+    }
+    c.constants.push_back(std::move(kc));
   }
   return c;
 }
@@ -352,6 +428,13 @@ std::string serialise(CertModel c, bool repair) {
       result = std::min(result, cs.L);
     }
     if (!c.cases.empty()) c.result_L = result;
+    for (auto& k : c.constants) {
+      std::stable_sort(k.boxes.begin(), k.boxes.end(),
+                       [](const CertBox& a, const CertBox& b) { return corner(a) < corner(b); });
+      double hi = 0;
+      for (const auto& b : k.boxes) hi = std::max(hi, b.bound);
+      k.upper = hi;
+    }
   }
   std::string s = "skateproof-certificate 1\nclaim det_Hg_bar_bounded_away_from_zero\n";
   s += "params_file_fnv1a64 " + c.file_hash + "\n";
@@ -367,6 +450,19 @@ std::string serialise(CertModel c, bool repair) {
          std::to_string(cs.eps_sign) + " det_sign " + std::to_string(cs.det_sign) + " L " +
          hex(cs.L) + " U " + hex(cs.U) + " boxes " + std::to_string(cs.boxes.size()) + "\n";
     for (const auto& b : cs.boxes) {
+      for (int d = 0; d < 3; ++d) s += std::to_string(b.level[d]) + " ";
+      for (int d = 0; d < 3; ++d) s += std::to_string(b.index[d]) + " ";
+      s += hex(b.bound) + "\n";
+    }
+  }
+  if (!c.constants.empty()) s += "constants " + std::to_string(c.constants.size()) + "\n";
+  for (std::size_t i = 0; i < c.constants.size(); ++i) {
+    const CertConstant& k = c.constants[i];
+    s += "constant " + std::to_string(i) + " kappa24 case " + std::to_string(k.case_index) +
+         " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi) + " W_g";
+    for (double w : k.W) s += " " + hex(w);
+    s += " upper " + hex(k.upper) + " boxes " + std::to_string(k.boxes.size()) + "\n";
+    for (const auto& b : k.boxes) {
       for (int d = 0; d < 3; ++d) s += std::to_string(b.level[d]) + " ";
       for (int d = 0; d < 3; ++d) s += std::to_string(b.index[d]) + " ";
       s += hex(b.bound) + "\n";

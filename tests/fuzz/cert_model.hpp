@@ -25,6 +25,15 @@ struct CertCase {
   std::vector<CertBox> boxes;
 };
 
+/// A kappa24 constant record (docs/certificate.md): κ ≤ bound on each α cell (l3 = 0).
+struct CertConstant {
+  std::size_t case_index = 0;
+  double eta_lo = 0, eta_hi = 0;
+  std::array<double, 6> W{};  // w11 w12 w13 w22 w23 w33
+  double upper = 0;
+  std::vector<CertBox> boxes;
+};
+
 struct CertModel {
   std::string file_hash = "0000000000000000";  // kept verbatim (no params file when fuzzing)
   std::uint64_t values_hash = 0;               // as recorded
@@ -36,6 +45,7 @@ struct CertModel {
   double domain_lo = 0, domain_hi = 0;  // the `domain` line
   double result_L = 0;
   std::vector<CertCase> cases;
+  std::vector<CertConstant> constants;  // the optional constants section
 };
 
 /// FNV-1a 64 (the format's hash), a third implementation (certify and checker have theirs).
@@ -50,11 +60,12 @@ std::optional<CertModel> parse_model(std::string_view text);
 
 /// The text of c. With `repair`: boxes in canonical order, each case's L the minimum of its
 /// bounds, U ≥ L, result L the minimum over cases, the domain line equal to domain.eta_bar and
-/// the values hash recomputed, so that a mutation reaches the checker's expensive checks.
+/// the values hash recomputed, and each constant record's boxes in order with `upper` their
+/// largest bound, so that a mutation reaches the checker's expensive checks.
 std::string serialise(CertModel c, bool repair);
 
 /// Applies one to three structure-aware mutations (box bounds, box splits and merges, cells,
-/// cases, parameter values).
+/// cases, parameter values, constant records).
 void mutate(CertModel& c, std::mt19937_64& rng);
 
 /// Lower corners on the 2^-32 grid: the canonical order's key.

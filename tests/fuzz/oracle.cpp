@@ -58,6 +58,55 @@ R det_at(const CaseData& k, const UnitPoint& p) {
   return nc / (q * sqrt(q));
 }
 
+/// κ of controller (24) at (α, η̄) (docs/certificate.md), from the raw H̄_g of (18)–(19) with
+/// f = Ψ(f_c(α), η̄) (35)–(37): columns (cos f3, sin f3, x4*) and −∂f_g/∂α, where
+/// f_g = (f_c1, f_c4 + η̄ f_c1²/2, atan w), x4* = (f_c2 + η̄)/(1 + w²)^{3/2}; c = H̄_g⁻¹e3 by
+/// cofactors and the determinant, κ = (sqrt((W⁻¹)₁₁ cᵀWc) + |c1|)/2. Not the closed form the
+/// checker uses: this transcription is the definition.
+template <class R>
+R kappa_at(const CaseData& k, const std::array<double, 6>& Wd, const UnitPoint& p) {
+  using std::atan;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const R two_pi = 2 * boost::math::constants::pi<R>();
+  const R a1 = two_pi * to_r<R>(p.u[0]), a2 = two_pi * to_r<R>(p.u[1]);
+  const R lo(k.eta_lo), hi(k.eta_hi);
+  const R eta = lo + (hi - lo) * to_r<R>(p.u[2]);
+  const R e1(k.e1), e2(k.e2), e3(k.e3), e4(k.e4), mu(k.mu);
+  const R s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
+  const R fc1 = e1 * (s1 + mu) + e3 * (s2 + mu), fc2 = e2 * c1;
+  const R fc3 = e1 * e2 / 4 * sin(2 * a1) - e4 * c2;
+  // ∂f_c1/∂α, ∂f_c3/∂α, ∂f_c4/∂α of (37).
+  const R da[2] = {e1 * c1, e3 * c2};
+  const R dc[2] = {e1 * e2 / 2 * cos(2 * a1), e4 * s2};
+  const R db[2] = {e1 * e1 * e2 / 6 * (2 * s1 * c1 * c1 - s1 * s1 * s1) - e1 * e4 * c1 * c2,
+                   -e3 * e4 / 2 * cos(2 * a2) + e1 * e4 * s1 * s2};
+  const R w = fc3 + eta * fc1, q = 1 + w * w;
+  const R f3 = atan(w), x4 = (fc2 + eta) / (q * sqrt(q));
+  R h[3][3];
+  h[0][0] = cos(f3), h[1][0] = sin(f3), h[2][0] = x4;
+  for (int j = 0; j < 2; ++j) {
+    h[0][1 + j] = -da[j];
+    h[1][1 + j] = -(db[j] + eta * fc1 * da[j]);
+    h[2][1 + j] = -(dc[j] + eta * da[j]) / q;
+  }
+  const R det = h[0][0] * (h[1][1] * h[2][2] - h[1][2] * h[2][1]) -
+                h[0][1] * (h[1][0] * h[2][2] - h[1][2] * h[2][0]) +
+                h[0][2] * (h[1][0] * h[2][1] - h[1][1] * h[2][0]);
+  // H̄⁻¹e3 = (row 1 × row 2)/det.
+  const R c[3] = {(h[0][1] * h[1][2] - h[0][2] * h[1][1]) / det,
+                  (h[0][2] * h[1][0] - h[0][0] * h[1][2]) / det,
+                  (h[0][0] * h[1][1] - h[0][1] * h[1][0]) / det};
+  const R W11(Wd[0]), W12(Wd[1]), W13(Wd[2]), W22(Wd[3]), W23(Wd[4]), W33(Wd[5]);
+  const R cwc = W11 * c[0] * c[0] + W22 * c[1] * c[1] + W33 * c[2] * c[2] +
+                2 * (W12 * c[0] * c[1] + W13 * c[0] * c[2] + W23 * c[1] * c[2]);
+  const R detW =
+      W11 * (W22 * W33 - W23 * W23) - W12 * (W12 * W33 - W23 * W13) + W13 * (W12 * W23 - W22 * W13);
+  const R w11_inv = (W22 * W33 - W23 * W23) / detW;
+  return (sqrt(w11_inv * cwc) + abs(c[0])) / 2;
+}
+
 std::string point_text(const UnitPoint& p) {
   return "(" + p.u[0].get_str() + ", " + p.u[1].get_str() + ", " + p.u[2].get_str() + ")";
 }
@@ -151,6 +200,49 @@ std::vector<UnitPoint> samples(const CertBox& b, std::size_t seed) {
   return pts;
 }
 
+// A kappa24 record's claim: its case exists, its η̄ range lies in the domain, W_g is
+// positive definite, its cells span the η̄ range and tile T², `upper` is the largest bound,
+// and κ ≤ bound at sample points of each cell, η̄ sampled inside the range too (so the
+// η̄-end reduction the checker relies on is tested, not assumed).
+std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) {
+  const CertConstant& k = c.constants[ki];
+  const std::string name = "constant " + std::to_string(ki);
+  if (k.case_index >= c.cases.size()) return name + ": accepted for a case that does not exist";
+  if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < c.eta_lo || k.eta_hi > c.eta_hi)
+    return name + ": accepted with an eta_bar range outside the domain";
+  {
+    using R = Fast;
+    const R W11(k.W[0]), W12(k.W[1]), W13(k.W[2]), W22(k.W[3]), W23(k.W[4]), W33(k.W[5]);
+    const R m2 = W11 * W22 - W12 * W12;
+    const R detW = W11 * (W22 * W33 - W23 * W23) - W12 * (W12 * W33 - W23 * W13) +
+                   W13 * (W12 * W23 - W22 * W13);
+    if (!(W11 > 0 && m2 > 0 && detW > 0)) return name + ": accepted with W_g not positive definite";
+  }
+  CertCase as_case;
+  double hi = 0;
+  for (const CertBox& b : k.boxes) {
+    if (b.level[2] != 0 || b.index[2] != 0) return name + ": accepted with a cell inside eta_bar";
+    hi = std::max(hi, b.bound);
+    as_case.boxes.push_back(b);
+  }
+  if (k.upper != hi) return name + ": accepted with upper not the largest bound";
+  if (auto e = tiling_failure(as_case, ki)) return name + ": " + *e;
+  const CertCase& cs = c.cases[k.case_index];
+  const double s = cs.eps_sign;
+  const CaseData d{s * c.eps[0], c.eps[1], s * c.eps[2], c.eps[3], cs.mu, k.eta_lo, k.eta_hi};
+  for (std::size_t bi = 0; bi < k.boxes.size(); ++bi) {
+    const CertBox& b = k.boxes[bi];
+    for (const UnitPoint& p : samples(b, 7777777 + ki * 1000003 + bi)) {
+      if (kappa_at<Fast>(d, k.W, p) <= b.bound) continue;
+      const Exact v = kappa_at<Exact>(d, k.W, p);
+      if (v <= b.bound) continue;
+      return name + " box " + std::to_string(bi) + ": kappa = " + v.str(20) +
+             " above the bound at unit point " + point_text(p);
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> oracle_failure(const CertModel& c) {
@@ -188,6 +280,8 @@ std::optional<std::string> oracle_failure(const CertModel& c) {
       }
     }
   }
+  for (std::size_t ki = 0; ki < c.constants.size(); ++ki)
+    if (auto e = constant_failure(c, ki)) return e;
   return std::nullopt;
 }
 

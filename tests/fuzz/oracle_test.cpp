@@ -2,6 +2,7 @@
 // claims of each kind are caught.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -26,6 +27,7 @@ CertModel one_case() {
   c.cases.resize(1);
   c.mu = {0};
   c.sign_switch = false;
+  c.constants.resize(std::min<std::size_t>(c.constants.size(), 1));  // case 0's kappa24 record
   return c;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "skateproof/control/controller_file.hpp"
 #include "skateproof/model/params.hpp"
@@ -218,7 +219,9 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
     return s;
   };
   const bool s24 = in.gains.step1 == 24;
+  so.keep_leaves = o.keep_kappa_leaves;
   r.kappa = sup(s24 ? Quantity::kKappa24 : Quantity::kKappa22);
+  so.keep_leaves = false;
   r.inv_Hg = sup(Quantity::kInvHg);
   r.sigma1 = sup(Quantity::kSigma1);
   r.f12 = sup(Quantity::kF12);
@@ -343,6 +346,31 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
                  {"eps_g", in.gains.eps_g}};
   j["boxes"] = r.boxes;
   return j;
+}
+
+std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
+                                               double slack) {
+  if (r.step1 != 24) throw std::invalid_argument("kappa records exist for controller (24) only");
+  if (r.kappa.leaves.empty())
+    throw std::invalid_argument("kappa was not bounded with the eta_bar-end reduction");
+  if (!r.kappa.converged) throw std::invalid_argument("kappa's search stopped at its box budget");
+  const Interval raise = Interval(1.0) + Interval(slack);
+  std::vector<ConstantCertificate> ks;
+  for (std::size_t i = 0; i < r.kappa.leaves.size(); ++i) {
+    ConstantCertificate k;
+    k.case_index = i;
+    k.eta_lo = -r.eta_max;
+    k.eta_hi = r.eta_max;
+    const Mat3& W = in.gains.W_g;
+    k.W = {W[0][0], W[0][1], W[0][2], W[1][1], W[1][2], W[2][2]};
+    for (const appendix::SupLeaf& l : r.kappa.leaves[i]) {
+      const double b = (Interval(std::max(0.0, l.upper)) * raise).upper();
+      if (!std::isfinite(b)) throw std::invalid_argument("kappa has an unbounded box");
+      k.boxes.push_back(CertBox{{l.level[0], l.level[1], 0}, {l.index[0], l.index[1], 0}, b});
+    }
+    ks.push_back(std::move(k));
+  }
+  return ks;
 }
 
 }  // namespace skateproof::bounds

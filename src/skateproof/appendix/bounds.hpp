@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,8 @@ struct Options {
   /// Test hook: the κ used by the bounds is κ_upper · kappa_scale (a deliberately wrong bound
   /// when ≠ 1, which the campaigns must catch). 1 in every real use.
   double kappa_scale = 1.0;
+  /// Keep κ's α partition per case (Supremum::leaves) for the certificate's constant records.
+  bool keep_kappa_leaves = false;
 };
 
 /// The small-gain inequality |z| d|z|/dt ≤ −a|z|² + b1|z| + b0 for |x̃4| ≤ X4, |x̃5| ≤ X5
@@ -94,5 +97,13 @@ BoundsResult compute(const Params& p, const certify::CertifyResult& cr, const Bo
                      const Options& o = {});
 
 nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in);
+
+/// The certificate's kappa24 records (docs/certificate.md), one per case of `cr`: κ's α
+/// partition (from compute with Options::keep_kappa_leaves) with each proven box bound raised
+/// by the relative `slack`, rounded up (still proven; room for the independent checker).
+/// Throws std::invalid_argument (why none can be written) for controller (22), a κ found
+/// without the η̄-end reduction, or a search stopped by its box budget.
+std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
+                                               double slack);
 
 }  // namespace skateproof::bounds

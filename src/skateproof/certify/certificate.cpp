@@ -71,10 +71,24 @@ void check_box(const CertBox& b) {
   }
 }
 
+// Box lines in canonical order.
+void put_boxes(std::string& s, std::vector<CertBox> boxes) {
+  for (const auto& b : boxes) check_box(b);
+  std::stable_sort(boxes.begin(), boxes.end(),
+                   [](const CertBox& a, const CertBox& b) { return order_key(a) < order_key(b); });
+  for (const auto& b : boxes) {
+    for (int d = 0; d < 3; ++d) s += std::to_string(b.level[d]) + ' ';
+    for (int d = 0; d < 3; ++d) s += std::to_string(b.index[d]) + ' ';
+    s += hex(b.bound);
+    s += '\n';
+  }
+}
+
 }  // namespace
 
 std::string certificate_text(const Params& params, const std::string& params_file_text,
-                             const std::vector<CaseCertificate>& cases) {
+                             const std::vector<CaseCertificate>& cases,
+                             const std::vector<ConstantCertificate>& constants) {
   const std::string plines = param_lines(params);
   std::string s;
   s.reserve(64 * 1024);
@@ -89,7 +103,6 @@ std::string certificate_text(const Params& params, const std::string& params_fil
   for (const auto& c : cases) result = std::min(result, c.L);
   s += "result L " + hex(result) + "\n";
   s += "cases " + std::to_string(cases.size()) + "\n";
-  std::vector<CertBox> boxes;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseCertificate& c = cases[i];
     if (c.mu != 0 && c.mu != 1) throw std::invalid_argument("certificate: mu must be 0 or 1");
@@ -98,16 +111,27 @@ std::string certificate_text(const Params& params, const std::string& params_fil
     s += "case " + std::to_string(i) + " mu " + std::to_string(c.mu) + " eps_sign " +
          std::to_string(c.eps_sign) + " det_sign " + std::to_string(c.det_sign) + " L " + hex(c.L) +
          " U " + hex(c.U) + " boxes " + std::to_string(c.boxes.size()) + "\n";
-    boxes = c.boxes;
-    for (const auto& b : boxes) check_box(b);
-    std::stable_sort(boxes.begin(), boxes.end(), [](const CertBox& a, const CertBox& b) {
-      return order_key(a) < order_key(b);
-    });
-    for (const auto& b : boxes) {
-      for (int d = 0; d < 3; ++d) s += std::to_string(b.level[d]) + ' ';
-      for (int d = 0; d < 3; ++d) s += std::to_string(b.index[d]) + ' ';
-      s += hex(b.bound);
-      s += '\n';
+    put_boxes(s, c.boxes);
+  }
+  if (!constants.empty()) {
+    s += "constants " + std::to_string(constants.size()) + "\n";
+    for (std::size_t i = 0; i < constants.size(); ++i) {
+      const ConstantCertificate& k = constants[i];
+      if (k.case_index >= cases.size())
+        throw std::invalid_argument("certificate: constant record names no case");
+      double upper = 0;
+      for (const auto& b : k.boxes) {
+        if (!(b.bound >= 0)) throw std::invalid_argument("certificate: negative constant bound");
+        if (b.level[2] != 0 || b.index[2] != 0)
+          throw std::invalid_argument(
+              "certificate: constant cell not over the whole eta_bar range");
+        upper = std::max(upper, b.bound);
+      }
+      s += "constant " + std::to_string(i) + " kappa24 case " + std::to_string(k.case_index) +
+           " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi) + " W_g";
+      for (double w : k.W) s += " " + hex(w);
+      s += " upper " + hex(upper) + " boxes " + std::to_string(k.boxes.size()) + "\n";
+      put_boxes(s, k.boxes);
     }
   }
   s += "end\n";
@@ -116,8 +140,9 @@ std::string certificate_text(const Params& params, const std::string& params_fil
 
 void write_certificate(const std::string& path, const Params& params,
                        const std::string& params_file_text,
-                       const std::vector<CaseCertificate>& cases) {
-  const std::string text = certificate_text(params, params_file_text, cases);
+                       const std::vector<CaseCertificate>& cases,
+                       const std::vector<ConstantCertificate>& constants) {
+  const std::string text = certificate_text(params, params_file_text, cases, constants);
   io::write_file_atomic(path, text);
 }
 

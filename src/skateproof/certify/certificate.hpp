@@ -24,16 +24,28 @@ struct CaseCertificate {
   double U;      // smallest |det| found at a point (informative)
   std::vector<CertBox> boxes;
 };
+/// An Appendix constant (docs/certificate.md): κ of controller (24) on case `case_index`,
+/// for W_g (upper triangle w11 w12 w13 w22 w23 w33) and η̄ ∈ [eta_lo, eta_hi]. Each box is an
+/// α cell with level 0 and index 0 in η̄ (the whole range) and claims κ ≤ bound on it.
+struct ConstantCertificate {
+  std::size_t case_index = 0;
+  double eta_lo = 0, eta_hi = 0;
+  std::array<double, 6> W{};
+  std::vector<CertBox> boxes;
+};
 struct Params;  // from "model/params.hpp"
 /// Writes the certificate atomically (temp file + rename); throws InputError on I/O failure.
 void write_certificate(const std::string& path, const Params& params,
                        const std::string& params_file_text,
-                       const std::vector<CaseCertificate>& cases);
+                       const std::vector<CaseCertificate>& cases,
+                       const std::vector<ConstantCertificate>& constants = {});
 
 /// The certificate text write_certificate writes (boxes sorted canonically). Throws
 /// std::invalid_argument for a cell the format cannot hold (level > 32, index ≥ 2^level,
-/// non-finite bound) or a case with mu ∉ {0,1} or a sign ∉ {−1,+1}.
+/// non-finite bound), a case with mu ∉ {0,1} or a sign ∉ {−1,+1}, or a constant record
+/// naming no case, with a negative bound or a cell not over the whole η̄ range.
 std::string certificate_text(const Params& params, const std::string& params_file_text,
-                             const std::vector<CaseCertificate>& cases);
+                             const std::vector<CaseCertificate>& cases,
+                             const std::vector<ConstantCertificate>& constants = {});
 
 }  // namespace skateproof

@@ -113,6 +113,40 @@ std::uint64_t parse_hash(const Lines& in, std::string_view tok) {
   return h;
 }
 
+// The box count `tok` of record i (`kind`: case or constant), then its box lines
+// `l1 l2 l3 k1 k2 k3 bound`; `total` counts the boxes of all records against kMaxBoxes.
+void read_boxes(Lines& in, std::size_t text_size, std::string_view tok, const char* kind,
+                std::uint64_t i, std::size_t& total, std::vector<Cell>& cells) {
+  const std::string what = std::string(kind) + " " + std::to_string(i);
+  const std::uint64_t n = parse_uint(in, tok, std::uint64_t{1} << 40, "boxes");
+  // A box line has at least 16 bytes: a larger count than the rest of the file can hold
+  // means it was cut (and must not drive a huge allocation).
+  if (n > (text_size - in.pos()) / 16)
+    in.fail("truncated: " + std::string(kind) + " declares " + std::to_string(n) +
+            " boxes, more than the rest of the file holds");
+  total += static_cast<std::size_t>(n);
+  if (total > kMaxBoxes)
+    throw TooLarge("line " + std::to_string(in.line()) + ": limit: " + std::to_string(total) +
+                   " boxes, more than the " + std::to_string(kMaxBoxes) +
+                   " a certificate may have");
+  cells.reserve(n);
+  for (std::uint64_t b = 0; b < n; ++b) {
+    const std::string_view l = in.next("a box line");
+    if (l == "end" || l.substr(0, 5) == "case " || l.substr(0, 8) == "constant")
+      in.fail(what + " declares " + std::to_string(n) + " boxes but has " + std::to_string(b));
+    const auto bt = split(in, l);
+    expect_count(in, bt, 7, "box");
+    Cell cell;
+    cell.line = in.line();
+    for (int d = 0; d < 3; ++d)
+      cell.level[d] = static_cast<unsigned>(parse_uint(in, bt[d], kMaxLevel, "box level"));
+    for (int d = 0; d < 3; ++d)
+      cell.index[d] = parse_uint(in, bt[3 + d], (std::uint64_t{1} << kMaxLevel) - 1, "box index");
+    cell.bound = parse_hex(in, bt[6], "box bound");
+    cells.push_back(cell);
+  }
+}
+
 }  // namespace
 
 std::uint64_t fnv1a64(std::string_view bytes) {
@@ -239,40 +273,41 @@ Certificate parse_certificate(std::string_view text) {
     expect_word(in, t[10], "U");
     r.U = parse_hex(in, t[11], "case U");
     expect_word(in, t[12], "boxes");
-    const std::uint64_t nboxes = parse_uint(in, t[13], std::uint64_t{1} << 40, "boxes");
-    // A box line has at least 16 bytes: a larger count than the rest of the file can hold
-    // means it was cut (and must not drive a huge allocation).
-    if (nboxes > (text.size() - in.pos()) / 16)
-      in.fail("truncated: case declares " + std::to_string(nboxes) +
-              " boxes, more than the rest of the file holds");
-    total_boxes += static_cast<std::size_t>(nboxes);
-    if (total_boxes > kMaxBoxes)
-      throw TooLarge("line " + std::to_string(in.line()) +
-                     ": limit: " + std::to_string(total_boxes) + " boxes, more than the " +
-                     std::to_string(kMaxBoxes) + " a certificate may have");
-    r.cells.reserve(nboxes);
-    for (std::uint64_t b = 0; b < nboxes; ++b) {
-      const std::string_view l = in.next("a box line");
-      if (l == "end" || l.substr(0, 5) == "case ")
-        in.fail("case " + std::to_string(i) + " declares " + std::to_string(nboxes) +
-                " boxes but has " + std::to_string(b));
-      const auto bt = split(in, l);
-      expect_count(in, bt, 7, "box");
-      Cell cell;
-      cell.line = in.line();
-      for (int d = 0; d < 3; ++d)
-        cell.level[d] = static_cast<unsigned>(parse_uint(in, bt[d], kMaxLevel, "box level"));
-      for (int d = 0; d < 3; ++d)
-        cell.index[d] = parse_uint(in, bt[3 + d], (std::uint64_t{1} << kMaxLevel) - 1, "box index");
-      cell.bound = parse_hex(in, bt[6], "box bound");
-      r.cells.push_back(cell);
-    }
+    read_boxes(in, text.size(), t[13], "case", i, total_boxes, r.cells);
     c.cases.push_back(std::move(r));
   }
-  {
-    const std::string_view l = in.next("end");
-    if (l != "end") in.fail("expected 'end' (more boxes than declared, or more cases?)");
+  std::string_view l = in.next("end");
+  if (l.substr(0, 10) == "constants ") {
+    // Appendix constants (docs/certificate.md): at least one record when the section exists.
+    const auto t = split(in, l);
+    expect_count(in, t, 2, "constants");
+    const std::uint64_t n = parse_uint(in, t[1], 64, "constants");
+    if (n == 0) in.fail("constants: 0 records (leave the section out instead)");
+    for (std::uint64_t i = 0; i < n; ++i) {
+      ConstantRecord k;
+      const auto u = split(in, in.next("constant"));
+      k.line = in.line();
+      expect_count(in, u, 19, "constant");
+      expect_word(in, u[0], "constant");
+      if (parse_uint(in, u[1], 64, "constant number") != i)
+        in.fail("constant number out of sequence");
+      expect_word(in, u[2], "kappa24");
+      expect_word(in, u[3], "case");
+      k.case_index = static_cast<std::size_t>(parse_uint(in, u[4], 64, "constant case"));
+      expect_word(in, u[5], "eta_bar");
+      k.eta_lo = parse_hex(in, u[6], "constant eta_bar");
+      k.eta_hi = parse_hex(in, u[7], "constant eta_bar");
+      expect_word(in, u[8], "W_g");
+      for (std::size_t j = 0; j < 6; ++j) k.W[j] = parse_hex(in, u[9 + j], "constant W_g");
+      expect_word(in, u[15], "upper");
+      k.upper = parse_hex(in, u[16], "constant upper");
+      expect_word(in, u[17], "boxes");
+      read_boxes(in, text.size(), u[18], "constant", i, total_boxes, k.cells);
+      c.constants.push_back(std::move(k));
+    }
+    l = in.next("end");
   }
+  if (l != "end") in.fail("expected 'end' (more boxes than declared, or more cases?)");
   if (!in.at_end()) in.fail("content after 'end'");
   return c;
 }

@@ -28,6 +28,18 @@ struct CaseRecord {
   std::size_t line = 0;
 };
 
+/// An Appendix constant (docs/certificate.md): κ of controller (24) for the case
+/// `case_index`, W_g (upper triangle) and η̄ ∈ [eta_lo, eta_hi]; each cell (l3 = 0: the whole
+/// η̄ range) claims κ ≤ bound on it, and `upper` is the largest bound.
+struct ConstantRecord {
+  std::size_t case_index = 0;
+  double eta_lo = 0, eta_hi = 0;
+  std::array<double, 6> W{};
+  double upper = 0;
+  std::vector<Cell> cells;
+  std::size_t line = 0;
+};
+
 struct Certificate {
   std::uint64_t params_file_hash = 0;      // recorded
   std::uint64_t params_values_hash = 0;    // recorded
@@ -40,6 +52,7 @@ struct Certificate {
   double domain_eta_lo = 0, domain_eta_hi = 0;  // the `domain` line
   double result_L = 0;
   std::vector<CaseRecord> cases;
+  std::vector<ConstantRecord> constants;  // optional section
 };
 
 /// Malformed content: the certificate is invalid (exit 1). what() is "line N: format: ...".

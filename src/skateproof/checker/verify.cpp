@@ -18,6 +18,7 @@
 
 #include "skateproof/checker/coverage.hpp"
 #include "skateproof/checker/det_closed.hpp"
+#include "skateproof/checker/kappa.hpp"
 #include "skateproof/checker/param_values.hpp"
 #include "skateproof/checker/reader.hpp"
 
@@ -194,6 +195,69 @@ UnitBox unit_box(const Cell& cell) {
   return b;
 }
 
+std::string constant_name(const ConstantRecord& k, std::size_t i) {
+  return "constant " + std::to_string(i) + " (line " + std::to_string(k.line) + ", kappa24)";
+}
+
+// The structure of the Appendix constant records: a known case, an η̄ range inside the
+// domain, cells over the whole η̄ range covering T² exactly, in order, finite bounds ≥ 0,
+// `upper` their maximum.
+std::optional<std::string> constants_structure_failure(const Certificate& c, const ParamValues& v) {
+  for (std::size_t i = 0; i < c.constants.size(); ++i) {
+    const ConstantRecord& k = c.constants[i];
+    const std::string name = constant_name(k, i) + ": ";
+    if (k.case_index >= c.cases.size())
+      return name + "case: " + std::to_string(k.case_index) + " is not a case of the certificate";
+    if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < v.eta_lo || k.eta_hi > v.eta_hi)
+      return name + "eta_bar: [" + hex_double(k.eta_lo) + ", " + hex_double(k.eta_hi) +
+             "] is not a range inside domain.eta_bar";
+    for (std::size_t b = 0; b < k.cells.size(); ++b)
+      if (k.cells[b].level[2] != 0 || k.cells[b].index[2] != 0)
+        return name + describe(k.cells[b], b) +
+               ": cell: must span the whole eta_bar range (level 0, index 0)";
+    if (auto e = coverage_failure(k.cells)) return name + *e;
+    if (auto e = order_failure(k.cells)) return name + *e;
+    double max_bound = 0;
+    for (std::size_t b = 0; b < k.cells.size(); ++b) {
+      if (!(k.cells[b].bound >= 0))
+        return name + describe(k.cells[b], b) + ": bound: " + hex_double(k.cells[b].bound) +
+               " is negative";
+      max_bound = std::max(max_bound, k.cells[b].bound);
+    }
+    if (k.upper != max_bound)
+      return name + "upper: claimed " + hex_double(k.upper) + " but the largest box bound is " +
+             hex_double(max_bound);
+  }
+  return std::nullopt;
+}
+
+// Runs check(w) for w in [0, n), serially or in parallel; check returns why item w fails, or
+// nothing. The reported failure is the first in file order whatever the threads (later items
+// are skipped once an earlier one failed).
+template <class Check>
+std::optional<std::string> first_failure(std::size_t n, unsigned threads, const Check& check) {
+  std::atomic<std::size_t> first{n};
+  std::vector<std::string> reasons(n);
+  auto run = [&](std::size_t w) {
+    if (w > first.load(std::memory_order_relaxed)) return;  // an earlier item already failed
+    std::optional<std::string> why = check(w);
+    if (!why) return;
+    reasons[w] = std::move(*why);
+    std::size_t cur = first.load();
+    while (w < cur && !first.compare_exchange_weak(cur, w)) {
+    }
+  };
+  if (threads == 1) {
+    for (std::size_t w = 0; w < n; ++w) run(w);
+  } else {
+    std::optional<tbb::global_control> limit;
+    if (threads > 1) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::parallel_for(std::size_t{0}, n, run);
+  }
+  if (first < n) return reasons[first];
+  return std::nullopt;
+}
+
 }  // namespace
 
 VerifyReport verify_certificate_text(const std::string& text, const VerifyOptions& o) {
@@ -240,11 +304,8 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
                    values.eta_lo, values.eta_hi}));
     for (std::size_t b = 0; b < r.cells.size(); ++b) work.emplace_back(i, b);
   }
-  std::atomic<std::size_t> first_fail{work.size()};
   std::atomic<std::size_t> evaluations{0}, bisected{0};
-  std::vector<std::string> reasons(work.size());
-  auto check = [&](std::size_t w) {
-    if (w > first_fail.load(std::memory_order_relaxed)) return;  // an earlier box already failed
+  auto check = [&](std::size_t w) -> std::optional<std::string> {
     const auto [i, b] = work[w];
     const CaseRecord& r = c.cases[i];
     const Cell& cell = r.cells[b];
@@ -253,7 +314,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
         dets[i]->confirm(box, r.det_sign, cell.bound, o.max_depth, o.max_evaluations);
     evaluations += k.evaluations;
     if (k.splits > 0) ++bisected;
-    if (k.confirmed) return;
+    if (k.confirmed) return std::nullopt;
     std::string why =
         case_name(r, i) + ": " + describe(cell, b) + ": bound: claimed " + hex_double(cell.bound);
     std::array<double, 3> centre;
@@ -269,24 +330,68 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     else
       why += " not confirmed (weakest lower bound " + hex_double(k.best) + " after " +
              std::to_string(k.evaluations) + " evaluations)";
-    reasons[w] = why;
-    std::size_t cur = first_fail.load();
-    while (w < cur && !first_fail.compare_exchange_weak(cur, w)) {
-    }
+    return why;
   };
-  if (o.threads == 1) {
-    for (std::size_t w = 0; w < work.size(); ++w) check(w);
-  } else {
-    std::optional<tbb::global_control> limit;
-    if (o.threads > 1) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
-    tbb::parallel_for(std::size_t{0}, work.size(), check);
-  }
+  const std::optional<std::string> det_failure = first_failure(work.size(), o.threads, check);
   rep.evaluations = evaluations;
   rep.bisected_boxes = bisected;
-  if (first_fail < work.size()) {
-    rep.reason = reasons[first_fail];
+  if (det_failure) {
+    rep.reason = *det_failure;
     return rep;
   }
+
+  // The Appendix constants, once every case's det bound is proven (κ's transcription floors
+  // sign·N(α) at the case's L: |N| = |det H̄_g|(1 + w²)^{3/2} ≥ L).
+  if (auto e = constants_structure_failure(c, values)) {
+    rep.reason = *e;
+    return rep;
+  }
+  std::vector<std::unique_ptr<Kappa>> kappas;
+  std::vector<std::pair<std::size_t, std::size_t>> kwork;  // (record, box) in file order
+  for (std::size_t i = 0; i < c.constants.size(); ++i) {
+    const ConstantRecord& k = c.constants[i];
+    const CaseRecord& r = c.cases[k.case_index];
+    kappas.push_back(
+        std::make_unique<Kappa>(CaseParams{values.eps[0], values.eps[1], values.eps[2],
+                                           values.eps[3], r.mu, r.eps_sign, k.eta_lo, k.eta_hi},
+                                k.W, r.det_sign, r.L));
+    if (!kappas.back()->end_reduction_valid()) {
+      rep.reason = constant_name(k, i) +
+                   ": W_g: not proven positive definite with W11 (W^-1)11 <= 25 (the eta_bar-end "
+                   "reduction of kappa needs both)";
+      return rep;
+    }
+    for (std::size_t b = 0; b < k.cells.size(); ++b) kwork.emplace_back(i, b);
+  }
+  auto kcheck = [&](std::size_t w) -> std::optional<std::string> {
+    const auto [i, b] = kwork[w];
+    const ConstantRecord& k = c.constants[i];
+    const Cell& cell = k.cells[b];
+    const Confirmation r =
+        kappas[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
+    evaluations += r.evaluations;
+    if (r.splits > 0) ++bisected;
+    if (r.confirmed) return std::nullopt;
+    std::string why = constant_name(k, i) + ": " + describe(cell, b) + ": bound: claimed " +
+                      hex_double(cell.bound);
+    if (r.refuted)
+      why += " is false: kappa >= " + hex_double(r.value) + " at unit point (" +
+             hex_double(r.point[0]) + ", " + hex_double(r.point[1]) + ") at the eta_bar " +
+             (r.point[2] == 0 ? "lower" : "upper") + " end";
+    else
+      why += " not confirmed (weakest upper bound " + hex_double(r.best) + " after " +
+             std::to_string(r.evaluations) + " evaluations)";
+    return why;
+  };
+  const std::optional<std::string> kappa_failure = first_failure(kwork.size(), o.threads, kcheck);
+  rep.evaluations = evaluations;
+  rep.bisected_boxes = bisected;
+  if (kappa_failure) {
+    rep.reason = *kappa_failure;
+    return rep;
+  }
+  rep.constants = c.constants.size();
+  for (const ConstantRecord& k : c.constants) rep.kappa_upper = std::max(rep.kappa_upper, k.upper);
   rep.exit_code = 0;
   rep.L = c.result_L;
   return rep;

@@ -23,12 +23,15 @@ struct VerifyReport {
   std::size_t bytes = 0;
   double min_margin = 0;  // [gate] min_margin of the parameter file (else the certificate's)
   std::string note;       // the file hash differs while the values agree (stale hint), else empty
+  std::size_t constants = 0;  // Appendix constant records re-verified (docs/certificate.md)
+  double kappa_upper = 0;     // the largest `upper` of the kappa24 records (when valid)
 };
 
 /// Checks a certificate given as text, in the order: syntax, parameter hashes, cases,
 /// coverage, order, claimed minima, then every box's bound (closed form of det H̄_g,
 /// det_closed.hpp: the costly step, in parallel;
-/// the reported failure is the first in file order regardless of threads).
+/// the reported failure is the first in file order regardless of threads), then the Appendix
+/// constant records, box by box (kappa.hpp).
 VerifyReport verify_certificate_text(const std::string& text, const VerifyOptions& options);
 
 /// Reads FILE (exit 2 when unreadable) and checks it.

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include <tbb/global_control.h>
 
@@ -13,6 +14,7 @@
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/decimal.hpp"
+#include "skateproof/io/files.hpp"
 
 namespace {
 
@@ -89,6 +91,8 @@ void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, c
 void register_bounds(CLI::App& app) {
   struct Opts {
     std::string params, reference;
+    std::string certificate;
+    double certificate_slack = 1e-3;
     bool json = false, require_proven = false;
     std::uint64_t max_boxes = 400'000;
     int threads = 0;
@@ -102,6 +106,13 @@ void register_bounds(CLI::App& app) {
       ->required();
   sub->add_flag("--json", o->json, "print a JSON object");
   sub->add_flag("--require-proven", o->require_proven, "exit 1 when the regime is not proven");
+  sub->add_option("--certificate", o->certificate,
+                  "write a proof certificate (docs/certificate.md): det H_g_bar's cases and "
+                  "kappa's records, for verify-certificate");
+  sub->add_option("--certificate-slack", o->certificate_slack,
+                  "relative amount by which kappa's box bounds are raised, so that the "
+                  "independent checker confirms them (det's bounds: 1e-9, as certify)")
+      ->check(CLI::Range(0.0, 0.5));
   sub->add_option("--max-boxes", o->max_boxes, "box budget per case and supremum")
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
@@ -122,7 +133,21 @@ void register_bounds(CLI::App& app) {
     }
     bounds::Options bo;
     bo.max_boxes = o->max_boxes;
+    bo.keep_kappa_leaves = !o->certificate.empty();
     const bounds::BoundsResult r = bounds::compute(p, cr, in, bo);
+    if (!o->certificate.empty()) {
+      // Hypothesis 1's cases as certify writes them (slack 1e-9), then κ's records.
+      std::vector<ConstantCertificate> ks;
+      try {
+        ks = bounds::kappa_records(r, in, o->certificate_slack);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "bounds: " << e.what() << ", so no certificate was written to "
+                  << o->certificate << "\n";
+        return 3;
+      }
+      write_certificate(o->certificate, p, io::read_file(o->params),
+                        certify::certificate_cases(cr, 1e-9), ks);
+    }
     if (o->json) {
       nlohmann::json j = bounds::to_json(r, in);
       j["params"] = p.source;

@@ -45,6 +45,11 @@ void register_verify_certificate(CLI::App& app) {
               << " boxes, |det H_g_bar| >= " << l << " on the whole domain; " << rep.evaluations
               << " evaluations of an alpha box at an eta_bar end (" << rep.bisected_boxes
               << " boxes bisected), " << secs << " s\n";
+    // The Appendix constant records (docs/certificate.md), rounded up: upper bounds stay so.
+    if (rep.constants > 0)
+      std::cout << o->file << ": valid: " << rep.constants << " kappa24 records, kappa of (24) <= "
+                << skateproof::io::upper(rep.kappa_upper, 9)
+                << " over their cases and eta_bar ranges\n";
     return 0;
   });
 }

@@ -1,0 +1,248 @@
+#include "skateproof/checker/kappa.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "skateproof/checker/ball.hpp"
+
+namespace skateproof::checker {
+namespace {
+
+using D2 = DualN<2>;
+
+/// Constants of (37) and of N (Coq Nc), ε1, ε3 carrying the case's sign.
+struct KConsts {
+  Ball e1, e3, e4;
+  Ball mu_term;  // (ε1 + ε3) μ: f_c1 = ε1 (s1 + μ) + ε3 (s2 + μ)
+  Ball k3;       // ε1ε2/2: f_c3 = (ε1ε2/2) s1 c1 − ε4 c2
+  Ball n0, n1, n2;
+  // f_c4 = (ε1²ε2/6) s1² c1 − (ε3ε4/4) sin 2α2 − ε1ε4 s1 c2, so
+  // ∂f_c4/∂α1 = (ε1²ε2/6)(2 s1 c1² − s1³) − ε1ε4 c1 c2, ∂f_c4/∂α2 = −(ε3ε4/2)(c2² − s2²) + ε1ε4 s1
+  // s2.
+  Ball p1;  // ε1²ε2/6
+  Ball p2;  // ε3ε4/2
+  Ball p3;  // ε1ε4
+};
+
+struct WConsts {
+  Ball w11, w12, w13, w22, w23, w33, w11_inv;  // w11_inv = (W⁻¹)₁₁
+};
+
+/// sign·N intersected with [L, ∞) (L ≤ |det H̄_g| ≤ |N|, the case's verified bound): the
+/// value part only (for a dual, the function is unchanged, so its derivative stays valid).
+Ball floor_at(const Ball& x, double L) {
+  const double lo = lower_of(x, 1);
+  if (lo >= L) return x;
+  const double hi = upper_of(x, 1);
+  if (!std::isfinite(hi) || hi < L) return x;  // an empty intersection is impossible: keep x
+  return interval(L, hi);
+}
+D2 floor_at(const D2& x, double L) { return {floor_at(x.v, L), x.d}; }
+
+/// c·|N| = (A d^{3/2}, B d, C d) divided by sign·N, and the two smooth parts of κ:
+/// x0 = c1 and q = cᵀ W c.
+template <class S>
+struct KParts {
+  S x0, q;
+};
+
+template <class S>
+KParts<S> kparts(const S& s1, const S& c1, const S& s2, const S& c2, const Ball& eta,
+                 const KConsts& k, const WConsts& w, int sign, double L) {
+  const Ball sg(static_cast<double>(sign));
+  const S n = floor_at(sg * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))), L);
+  const S fc1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
+  const S fc3 = k.k3 * (s1 * c1) - k.e4 * c2;
+  const S a0 = k.e1 * c1, a1 = k.e3 * c2;
+  const S b0 = k.p1 * (s1 * (Ball(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2);
+  const S b1 = k.p3 * (s1 * s2) - k.p2 * (sqr(c2) - sqr(s2));
+  const S A = a0 * b1 - a1 * b0, B = b1 - a1 * fc3, C = a0 * fc3 - b0;
+  const S wv = fc3 + eta * fc1;
+  const S d = at_least_one(Ball(1.0) + sqr(wv));
+  const S x0 = A * d * sqrt(d) / n, x1 = B * d / n, x2 = C * d / n;
+  const S q = w.w11 * sqr(x0) + w.w22 * sqr(x1) + w.w33 * sqr(x2) +
+              Ball(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2));
+  return {x0, q};
+}
+
+void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.get(), kPrec); }
+
+// κ from upper bounds of cᵀWc and |c1|: (sqrt((W⁻¹)₁₁ q) + |c1|)/2, rounded up.
+double kappa_upper(double q_up, double x0_abs_up, const WConsts& w) {
+  if (!(std::isfinite(q_up) && std::isfinite(x0_abs_up)))
+    return std::numeric_limits<double>::infinity();
+  const Ball q = Ball(std::max(q_up, 0.0));
+  return upper_of((sqrt(w.w11_inv * q) + Ball(x0_abs_up)) / Ball(2.0), 1);
+}
+
+}  // namespace
+
+struct Kappa::Impl {
+  KConsts k;
+  WConsts w;
+  bool valid = false;
+  int sign = 1;
+  double L = 0;
+  Ball two_pi, eta[2];
+
+  KParts<Ball> at_point(double u1, double u2, int e) const {
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * Ball(u1), s1, c1);
+    sin_cos(two_pi * Ball(u2), s2, c2);
+    return kparts<Ball>(s1, c1, s2, c2, eta[e], k, w, sign, L);
+  }
+
+  struct Face {
+    double upper = std::numeric_limits<double>::infinity();
+    int widest = 0;
+    bool refuted = false;
+    double u1 = 0, u2 = 0, value = 0;
+  };
+
+  // Upper bound of κ on the α box [lo, hi] (unit coordinates) at the η̄ end e: the better of
+  // the natural extension and the mean-value form at the centre, for q and c1 each.
+  Face face(const std::array<double, 2>& lo, const std::array<double, 2>& hi, int e,
+            double bound) const {
+    Face out;
+    std::array<double, 2> mid, rad;
+    for (int d = 0; d < 2; ++d) {
+      mid[d] = 0.5 * (lo[d] + hi[d]);  // exact: dyadic
+      rad[d] = 0.5 * (hi[d] - lo[d]);
+    }
+    out.widest = rad[1] > rad[0] ? 1 : 0;
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * interval(lo[0], hi[0]), s1, c1);
+    sin_cos(two_pi * interval(lo[1], hi[1]), s2, c2);
+    const Ball z;
+    const D2 ds1{s1, {c1, z}}, dc1{c1, {-s1, z}}, ds2{s2, {z, c2}}, dc2{c2, {z, -s2}};
+    const KParts<D2> nat = kparts<D2>(ds1, dc1, ds2, dc2, eta[e], k, w, sign, L);
+    double q_up = upper_of(nat.q.v, 1), x_up = upper_abs_d(nat.x0.v);
+    out.upper = kappa_upper(q_up, x_up, w);
+    if (out.upper <= bound) return out;
+    // Mean-value form about the centre m: f(X) ⊂ f(m) + Σ ∇f(X)_d · 2π[−r_d, r_d].
+    const KParts<Ball> cm = at_point(mid[0], mid[1], e);
+    {
+      // κ(m) from below: a claim under it is false.
+      Ball ax;
+      arb_abs(ax.get(), cm.x0.get());
+      const double kap = lower_of((sqrt(w.w11_inv * cm.q) + ax) / Ball(2.0), 1);
+      if (kap > bound) {
+        out.refuted = true;
+        out.u1 = mid[0];
+        out.u2 = mid[1];
+        out.value = kap;
+        return out;
+      }
+    }
+    Ball q_mv = cm.q, x_mv = cm.x0;
+    for (int d = 0; d < 2; ++d) {
+      const Ball delta = zero_pm(two_pi * Ball(rad[d]));
+      q_mv = q_mv + nat.q.d[static_cast<std::size_t>(d)] * delta;
+      x_mv = x_mv + nat.x0.d[static_cast<std::size_t>(d)] * delta;
+    }
+    q_up = std::min(q_up, upper_of(q_mv, 1));
+    x_up = std::min(x_up, upper_abs_d(x_mv));
+    out.upper = std::min(out.upper, kappa_upper(q_up, x_up, w));
+    return out;
+  }
+
+  void confirm(const std::array<double, 2>& lo, const std::array<double, 2>& hi,
+               std::array<bool, 2> want, double bound, int depth, std::size_t max_eval,
+               Confirmation& c) const {
+    std::array<bool, 2> left{false, false};
+    int split = -1;
+    for (int e = 0; e < 2; ++e) {
+      if (!want[e]) continue;
+      const Face f = face(lo, hi, e, bound);
+      ++c.evaluations;
+      if (f.refuted) {
+        c.refuted = true;
+        c.confirmed = false;
+        c.point = {f.u1, f.u2, static_cast<double>(e)};
+        c.value = f.value;
+        return;
+      }
+      if (f.upper <= bound) continue;
+      if (depth == 0 || c.evaluations >= max_eval) {
+        c.best = std::max(c.best, f.upper);
+        c.confirmed = false;
+        return;
+      }
+      left[static_cast<std::size_t>(e)] = true;
+      if (split < 0) split = f.widest;
+    }
+    if (split < 0) return;
+    ++c.splits;
+    std::array<double, 2> lo2 = lo, hi1 = hi;
+    const double m = 0.5 * (lo[static_cast<std::size_t>(split)] +
+                            hi[static_cast<std::size_t>(split)]);  // exact (dyadic)
+    hi1[static_cast<std::size_t>(split)] = m;
+    lo2[static_cast<std::size_t>(split)] = m;
+    confirm(lo, hi1, left, bound, depth - 1, max_eval, c);
+    if (!c.confirmed || c.refuted) return;
+    confirm(lo2, hi, left, bound, depth - 1, max_eval, c);
+  }
+};
+
+Kappa::Kappa(const CaseParams& p, const SymMat3& W, int det_sign, double L) : impl_(new Impl) {
+  KConsts& k = impl_->k;
+  const double s = p.eps_sign > 0 ? 1.0 : -1.0;
+  const Ball e1(s * p.eps1), e2(p.eps2), e3(s * p.eps3), e4(p.eps4);  // sign flip is exact
+  k.e1 = e1;
+  k.e3 = e3;
+  k.e4 = e4;
+  k.mu_term = (e1 + e3) * Ball(static_cast<double>(p.mu));
+  k.k3 = e1 * e2 / Ball(2.0);
+  k.n0 = e1 * e2 * e3 * e4 / Ball(4.0);
+  k.n1 = e1 * e1 * e2 * e4 / Ball(3.0);
+  k.n2 = e1 * e1 * e2 * e2 * e3 / Ball(12.0);
+  k.p1 = e1 * e1 * e2 / Ball(6.0);
+  k.p2 = e3 * e4 / Ball(2.0);
+  k.p3 = e1 * e4;
+  WConsts& w = impl_->w;
+  w.w11 = Ball(W[0]), w.w12 = Ball(W[1]), w.w13 = Ball(W[2]);
+  w.w22 = Ball(W[3]), w.w23 = Ball(W[4]), w.w33 = Ball(W[5]);
+  const Ball cof11 = w.w22 * w.w33 - w.w23 * w.w23;
+  const Ball m2 = w.w11 * w.w22 - w.w12 * w.w12;
+  const Ball det = w.w11 * cof11 - w.w12 * (w.w12 * w.w33 - w.w23 * w.w13) +
+                   w.w13 * (w.w12 * w.w23 - w.w22 * w.w13);
+  const bool pd =
+      arb_is_positive(w.w11.get()) && arb_is_positive(m2.get()) && arb_is_positive(det.get());
+  if (pd) {
+    w.w11_inv = cof11 / det;
+    impl_->valid = upper_of(w.w11 * w.w11_inv, 1) <= 25.0;
+  }
+  impl_->sign = det_sign > 0 ? 1 : -1;
+  impl_->L = L;
+  arb_const_pi(impl_->two_pi.get(), kPrec);
+  arb_mul_2exp_si(impl_->two_pi.get(), impl_->two_pi.get(), 1);
+  impl_->eta[0] = Ball(p.eta_lo);
+  impl_->eta[1] = Ball(p.eta_hi);
+}
+
+Kappa::~Kappa() { delete impl_; }
+
+bool Kappa::end_reduction_valid() const { return impl_->valid; }
+
+std::array<double, 2> Kappa::at_unit_point(double u1, double u2, int e) const {
+  const KParts<Ball> v = impl_->at_point(u1, u2, e);
+  Ball ax;
+  arb_abs(ax.get(), v.x0.get());
+  const Ball kap = (sqrt(impl_->w.w11_inv * v.q) + ax) / Ball(2.0);
+  return {lower_of(kap, 1), upper_of(kap, 1)};
+}
+
+Confirmation Kappa::confirm(const UnitBox& box, double bound, int max_depth,
+                            std::size_t max_evaluations) const {
+  Confirmation c;
+  if (!impl_->valid || !(bound >= 0) || !std::isfinite(bound)) return c;
+  c.confirmed = true;
+  c.best = -std::numeric_limits<double>::infinity();
+  impl_->confirm({box.lo[0], box.lo[1]}, {box.hi[0], box.hi[1]}, {true, true}, bound, max_depth,
+                 max_evaluations, c);
+  if (c.refuted) c.confirmed = false;
+  return c;
+}
+
+}  // namespace skateproof::checker

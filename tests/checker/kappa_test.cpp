@@ -1,0 +1,225 @@
+// The kappa24 constant records of the certificate (docs/certificate.md): genuine records
+// from the branch and bound of `bounds` are accepted; the checker's own transcription of κ
+// agrees with the certifier's at random points; mutated records are all rejected, each with
+// the reason its kind calls for.
+#include <catch2/catch.hpp>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "skateproof/appendix/bounds.hpp"
+#include "skateproof/appendix/coupling.hpp"
+#include "skateproof/certify/certificate.hpp"
+#include "skateproof/certify/certify.hpp"
+#include "skateproof/checker/kappa.hpp"
+#include "skateproof/checker/reader.hpp"
+#include "skateproof/checker/verify.hpp"
+#include "skateproof/model/params.hpp"
+#include "scaffold.hpp"
+
+namespace {
+
+using namespace skateproof;
+
+const std::string kSrc = SKATEPROOF_SOURCE_DIR;
+
+// What `bounds data/params/proven-regime.toml --reference data/bounds/proven-regime.toml
+// --certificate FILE` writes, through the library.
+struct Genuine {
+  Params p;
+  std::string params_text;
+  std::vector<CaseCertificate> cases;
+  std::vector<ConstantCertificate> ks;
+  bounds::BoundsResult r;
+  std::string text;
+};
+
+const Genuine& genuine() {
+  static const Genuine g = [] {
+    Genuine out;
+    out.p = load_params(kSrc + "/data/params/proven-regime.toml");
+    out.params_text = test::slurp(out.p.source);
+    const bounds::BoundsInput in =
+        bounds::load_bounds_input(kSrc + "/data/bounds/proven-regime.toml");
+    certify::CertifyOptions co;
+    co.constants = false;
+    co.max_seconds = 1e9;
+    const certify::CertifyResult cr = certify::certify(out.p, co);
+    REQUIRE(cr.verdict == certify::Verdict::kCertified);
+    bounds::Options bo;
+    bo.keep_kappa_leaves = true;
+    out.r = bounds::compute(out.p, cr, in, bo);
+    out.cases = certify::certificate_cases(cr, 1e-9);
+    out.ks = bounds::kappa_records(out.r, in, 1e-3);
+    out.text = certificate_text(out.p, out.params_text, out.cases, out.ks);
+    return out;
+  }();
+  return g;
+}
+
+checker::VerifyReport verify(const std::string& text) {
+  return checker::verify_certificate_text(text, checker::VerifyOptions{});
+}
+
+std::string text_with(const std::vector<ConstantCertificate>& ks) {
+  const Genuine& g = genuine();
+  return certificate_text(g.p, g.params_text, g.cases, ks);
+}
+
+// Replace the n-th occurrence of `from` after position `start`.
+std::string replace_after(std::string t, std::size_t start, const std::string& from,
+                          const std::string& to) {
+  const std::size_t i = t.find(from, start);
+  REQUIRE(i != std::string::npos);
+  return t.replace(i, from.size(), to);
+}
+
+void require_rejected(const std::string& text, const std::string& reason) {
+  const checker::VerifyReport rep = verify(text);
+  INFO(rep.reason);
+  CHECK(rep.exit_code == 1);
+  CHECK(rep.reason.find(reason) != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("kappa24 records: the genuine records are accepted, quickly", "[checker][slow]") {
+  const Genuine& g = genuine();
+  REQUIRE(g.ks.size() == 4);
+  const auto t0 = std::chrono::steady_clock::now();
+  checker::VerifyOptions one;
+  one.threads = 1;
+  const checker::VerifyReport rep = checker::verify_certificate_text(g.text, one);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO(rep.reason);
+  REQUIRE(rep.exit_code == 0);
+  CHECK(rep.constants == 4);
+  // The records prove κ ≤ upper, the branch and bound's bound raised by the slack 1e-3.
+  CHECK(rep.kappa_upper >= g.r.kappa.upper);
+  CHECK(rep.kappa_upper <= g.r.kappa.upper * (1 + 1.1e-3));
+  CHECK(rep.kappa_upper >= g.r.kappa.attained);
+  WARN("verify (det and kappa records), one thread: " << secs << " s, " << rep.evaluations
+                                                      << " evaluations");
+}
+
+TEST_CASE("kappa24: the checker's transcription agrees with the certifier's", "[checker]") {
+  const Params p = load_params(kSrc + "/data/params/proven-regime.toml");
+  const auto& t = p.transverse;
+  const checker::SymMat3 W{1.0, 0.05, -0.03, 0.02, 0.004, 0.015};
+  Mat3<double> Wm;
+  Wm << W[0], W[1], W[2], W[1], W[3], W[4], W[2], W[4], W[5];
+  const double w11_inv = Wm.inverse()(0, 0);
+  std::mt19937_64 gen(20261218);
+  double worst = 0;
+  for (int mu = 0; mu < 2; ++mu)
+    for (int es : {1, -1}) {
+      const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
+      // The sign of N(α) (constant: the set is transverse), floor 0 for the checker.
+      const double sign = det_H_g_bar_numerator(fp, 0.3, 0.4) > 0 ? 1 : -1;
+      const checker::Kappa k({t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, W, int(sign),
+                             0.0);
+      REQUIRE(k.end_reduction_valid());
+      for (int i = 0; i < 500; ++i) {
+        const double u1 = double(gen() >> 11) * 0x1.0p-53, u2 = double(gen() >> 11) * 0x1.0p-53;
+        const int e = int(gen() & 1u);
+        const double a1 = 2 * M_PI * u1, a2 = 2 * M_PI * u2, eta = e ? 0.89 : -0.89;
+        const appendix::HgPoint<double> h = appendix::hg_point(fp, a1, a2, eta, sign, 0.0);
+        const auto br = appendix::kappa24_branches(h.inv, Wm, w11_inv);
+        const double mine = std::max(br[0], br[1]);
+        const auto theirs = k.at_unit_point(u1, u2, e);
+        REQUIRE(theirs[0] <= theirs[1]);
+        // Double evaluation of the raw inverse (conditioning ≲ 1e4) against a 64-bit ball.
+        worst = std::max(worst, std::fabs(mine - 0.5 * (theirs[0] + theirs[1])) / mine);
+      }
+    }
+  CHECK(worst < 1e-9);
+}
+
+TEST_CASE("kappa24 records: mutations are rejected with their reason", "[checker][slow]") {
+  const Genuine& g = genuine();
+  const std::size_t sec = g.text.find("constants 4\n");
+  REQUIRE(sec != std::string::npos);
+  const auto& t = g.p.transverse;
+
+  SECTION("a box bound below kappa at its centre") {
+    auto ks = g.ks;
+    CertBox& b = ks[1].boxes[ks[1].boxes.size() / 2];
+    const checker::Kappa k({t.eps1, t.eps2, t.eps3, t.eps4, 0, -1, -0.89, 0.89},
+                           {1.0, 0.0, 0.0, 0.01, 0.0, 0.01}, g.cases[1].det_sign, g.cases[1].L);
+    const double w = std::ldexp(1.0, -b.level[0]), v = std::ldexp(1.0, -b.level[1]);
+    const auto at = k.at_unit_point((b.index[0] + 0.5) * w, (b.index[1] + 0.5) * v, 0);
+    b.bound = 0.5 * at[0];
+    require_rejected(text_with(ks), "constant 1");
+    require_rejected(text_with(ks), "is false");
+  }
+  SECTION("every bound scaled down by 2 %: kappa's upper end is attained") {
+    auto ks = g.ks;
+    for (auto& k : ks)
+      for (auto& b : k.boxes) b.bound *= 0.98;
+    require_rejected(text_with(ks), "bound: claimed");
+  }
+  SECTION("upper is not the largest box bound") {
+    std::string txt = g.text;
+    const std::size_t i = txt.find(" upper ", sec);
+    const std::size_t j = txt.find(" boxes ", i);
+    txt.replace(i, j - i, " upper " + checker::hex_double(0.5));
+    require_rejected(txt, "upper: claimed");
+  }
+  SECTION("W_g with more weight on z_g2: kappa grows, the claims fail") {
+    auto ks = g.ks;
+    for (auto& k : ks) k.W[3] = 1.0;
+    require_rejected(text_with(ks), "bound: claimed");
+  }
+  SECTION("W_g outside W11 (W^-1)11 <= 25") {
+    auto ks = g.ks;
+    ks[2].W[1] = 0.099;  // ρ = 0.99: W11 (W^-1)11 ≈ 50
+    require_rejected(text_with(ks), "W_g: not proven");
+  }
+  SECTION("W_g not positive definite") {
+    auto ks = g.ks;
+    ks[0].W[5] = -0.01;
+    require_rejected(text_with(ks), "W_g: not proven");
+  }
+  SECTION("a box left out") {
+    auto ks = g.ks;
+    ks[3].boxes.erase(ks[3].boxes.begin() + 3);
+    require_rejected(text_with(ks), "coverage");
+  }
+  SECTION("a cell over part of the eta_bar range") {
+    // The writer refuses such a cell: edit the text.
+    std::string bad = g.text;
+    const std::size_t c0 = bad.find("constant 0 ");
+    const std::size_t l0 = bad.find('\n', c0) + 1;  // the first box line
+    const std::size_t sp1 = bad.find(' ', l0), sp2 = bad.find(' ', sp1 + 1);
+    bad.replace(sp2 + 1, 1, "1");  // l3 = 1
+    require_rejected(bad, "must span the whole eta_bar range");
+  }
+  SECTION("a case that does not exist") {
+    require_rejected(replace_after(g.text, sec, "kappa24 case 3 ", "kappa24 case 4 "),
+                     "is not a case");
+  }
+  SECTION("the eta_bar range beyond the domain") {
+    require_rejected(
+        replace_after(g.text, sec,
+                      "eta_bar " + checker::hex_double(-0.89) + " " + checker::hex_double(0.89),
+                      "eta_bar " + checker::hex_double(-0.89) + " " + checker::hex_double(1.5)),
+        "is not a range inside domain.eta_bar");
+  }
+  SECTION("the eta_bar range widened inside the domain: kappa grows, the claims fail") {
+    auto ks = g.ks;
+    for (auto& k : ks) k.eta_lo = -1.0, k.eta_hi = 1.0;
+    require_rejected(text_with(ks), "bound: claimed");
+  }
+  SECTION("format: an empty section, numbers out of sequence, a wrong name") {
+    std::string none = g.text.substr(0, sec) + "constants 0\nend\n";
+    require_rejected(none, "constants: 0 records");
+    require_rejected(replace_after(g.text, sec, "constant 1 ", "constant 2 "),
+                     "constant number out of sequence");
+    require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa22 "), "expected 'kappa24'");
+  }
+}
