@@ -133,5 +133,19 @@ add_test(NAME cli:non-finite-is-not-success
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.cmake)
 set_tests_properties(cli:non-finite-is-not-success PROPERTIES LABELS cli TIMEOUT 60)
 
+# README.md: every command block runs in a scratch copy of the repository and must print what
+# the README shows, timings masked (checks/readme.cmake); an altered copy must be refused.
+foreach(_mode run must-fail)
+  set(_mf OFF)
+  if(_mode STREQUAL "must-fail")
+    set(_mf ON)
+  endif()
+  add_test(NAME readme:${_mode}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme-${_mode} -DMUST_FAIL=${_mf}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
+  set_tests_properties(readme:${_mode} PROPERTIES LABELS readme TIMEOUT 300)
+endforeach()
+
 # MPI runs against one process (label mpi).
 include(${CMAKE_CURRENT_SOURCE_DIR}/mpi_tests.cmake)
