@@ -69,7 +69,6 @@ class Dispatcher {
   int size_;
   std::vector<long> concurrency_;  // per rank; 0 until its first message
   std::vector<bool> idle_;         // its request is waiting for a chunk
-  bool stopped_ = false;
   DispatchStats stats_;
 };
 

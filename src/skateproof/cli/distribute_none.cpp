@@ -7,7 +7,7 @@
 namespace skateproof::cli::dist {
 
 Session::Session() = default;
-Session::~Session() = default;
+Session::~Session() { (void)initialised_; }  // never set without MPI
 
 Dispatcher::Dispatcher(const Session& s) : size_(s.size()) {
   throw std::logic_error("distribute: built without MPI");
