@@ -15,7 +15,7 @@ function(skateproof_test name)
                        PROPERTIES LABELS "${T_LABELS};slow")
 endfunction()
 
-foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim)
+foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -15,6 +15,7 @@
 
 #include "skateproof/certify/engine.hpp"
 #include "skateproof/certify/region.hpp"
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/toml_check.hpp"
 #include "skateproof/scalar/interval.hpp"
@@ -477,7 +478,8 @@ std::string map_csv(const MapResult& m, const std::vector<std::string>& header) 
     if (c.status == CellStatus::kTransverse && !c.bnb_decided)
       os << c.sign << ",,";
     else if (c.status == CellStatus::kTransverse)
-      os << c.sign << ',' << num(c.margin, "%.9g") << ',' << num(c.det_lower, "%.9g");
+      // Both are lower bounds (of s N and of |det H_g_bar|): rounded down.
+      os << c.sign << ',' << io::lower(c.margin, 9) << ',' << io::lower(c.det_lower, 9);
     else
       os << ",,";
     os << ',' << c.boxes << ',';

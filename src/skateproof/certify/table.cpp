@@ -4,38 +4,39 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "skateproof/io/decimal.hpp"
 
 namespace skateproof::certify {
 namespace {
 
-std::string num(double x, const char* f = "%.9g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
-std::string opt(const std::optional<double>& x, const char* f = "%.9g") {
-  return x ? num(*x, f) : std::string();
-}
-
+// Parameters are values: the shortest decimal that reads back as the same double. L is a lower
+// bound, U and max |det| are upper bounds: each is rounded outward at the shown digits.
 std::vector<std::string> cells(const TableRow& r, bool md) {
   const auto& t = r.params.transverse;
-  const char* f = md ? "%.6g" : "%.9g";
-  return {num(t.eps1, f),
-          num(t.eps2, f),
-          num(t.eps3, f),
-          num(t.eps4, f),
-          num(t.eps5, f),
-          num(t.eps6, f),
+  const int digits = md ? 6 : 9;
+  const auto v = [](double x) { return io::shortest(x); };
+  const auto lo = [&](const std::optional<double>& x) {
+    return x ? io::lower(*x, digits) : std::string();
+  };
+  const auto up = [&](const std::optional<double>& x) {
+    return x ? io::upper(*x, digits) : std::string();
+  };
+  return {v(t.eps1),
+          v(t.eps2),
+          v(t.eps3),
+          v(t.eps4),
+          v(t.eps5),
+          v(t.eps6),
           std::to_string(t.mu.empty() ? 0 : t.mu.front()),
           t.sign_switch ? "yes" : "no",
-          num(r.params.domain.eta_lo, f),
-          num(r.params.domain.eta_hi, f),
+          v(r.params.domain.eta_lo),
+          v(r.params.domain.eta_hi),
           r.condition_38 ? "yes" : "no",
           r.verdict,
-          opt(r.L, f),
-          opt(r.U, f),
-          opt(r.max_abs_upper, f),
+          lo(r.L),
+          up(r.U),
+          up(r.max_abs_upper),
           std::to_string(r.boxes)};
 }
 

@@ -33,8 +33,8 @@ void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, c
   os << "  reference class: |u_r| <= " << io::upper(rc.u_r_max)
      << ", |u_r3| <= " << io::upper(rc.u_r3_max) << ", |eta_bar| <= " << io::upper(rc.eta_bar_max)
      << ", |eta_bar_dot| <= " << io::upper(rc.eta_bar_dot_max) << "\n"
-     << "  step-1 control (" << in.gains.step1 << "), eps5 = " << p.transverse.eps5
-     << ", eps6 = " << p.transverse.eps6 << "\n\n";
+     << "  step-1 control (" << in.gains.step1 << "), eps5 = " << io::shortest(p.transverse.eps5)
+     << ", eps6 = " << io::shortest(p.transverse.eps6) << "\n\n";
   const auto& k = r.kappa;
   os << "Regime: " << r.reason << "\n"
      << "  kappa (coupling coefficient of (" << r.step1
@@ -100,7 +100,7 @@ void register_bounds(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "bounds", "Rigorous Appendix constants (kappa, eps5_bar), regime and predicted limsups");
-  sub->add_option("PARAMS", o->params, "parameter set (TOML, DESIGN.md)")->required();
+  sub->add_option("PARAMS", o->params, "parameter set (TOML, docs/formats.md)")->required();
   sub->add_option("--reference", o->reference,
                   "reference class and step-1 gains (TOML, e.g. data/bounds/*.toml)")
       ->required();
@@ -116,7 +116,7 @@ void register_bounds(CLI::App& app) {
   sub->add_option("--max-boxes", o->max_boxes, "box budget per case and supremum")
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(skateproof::cli::thread_count());
   cli::on_run(sub, [o]() {
     const Params p = load_params(o->params);
     const bounds::BoundsInput in = bounds::load_bounds_input(o->reference);

@@ -23,30 +23,34 @@ std::string secs(double s, int digits = 3) { return io::nearest(s, digits); }
 
 void print_human(const CertifyResult& r, const Params& p, bool constants, std::ostream& os) {
   const auto& t = p.transverse;
+  // Values (parameters, witness points) are shown as the shortest decimal of the exact double,
+  // so a printed witness is still a witness.
+  const auto v = [](double x) { return io::shortest(x); };
   os << "Parameter set " << p.source << "\n"
-     << "  plant       m = " << p.plant.m << " kg, l = " << p.plant.l << " m, J = " << p.plant.J
-     << " kg m^2, Jb = " << p.plant.Jb << " kg m^2\n"
-     << "  transverse  eps1..eps6 = " << t.eps1 << ", " << t.eps2 << ", " << t.eps3 << ", "
-     << t.eps4 << ", " << t.eps5 << ", " << t.eps6 << "; mu in {";
+     << "  plant       m = " << v(p.plant.m) << " kg, l = " << v(p.plant.l)
+     << " m, J = " << v(p.plant.J) << " kg m^2, Jb = " << v(p.plant.Jb) << " kg m^2\n"
+     << "  transverse  eps1..eps6 = " << v(t.eps1) << ", " << v(t.eps2) << ", " << v(t.eps3) << ", "
+     << v(t.eps4) << ", " << v(t.eps5) << ", " << v(t.eps6) << "; mu in {";
   for (size_t i = 0; i < t.mu.size(); ++i) os << (i ? ", " : "") << t.mu[i];
   os << "}; sign switch " << (t.sign_switch ? "yes" : "no") << "\n"
-     << "  domain      alpha in T^2, eta_bar_r in [" << p.domain.eta_lo << ", " << p.domain.eta_hi
-     << "]\n"
+     << "  domain      alpha in T^2, eta_bar_r in [" << v(p.domain.eta_lo) << ", "
+     << v(p.domain.eta_hi) << "]\n"
      << "  condition (38): " << (r.condition_38 ? "satisfied" : "NOT satisfied")
      << " (sufficient, not necessary: the certificate below decides)\n\n"
      << "Hypothesis 1 of Prop. 4.1: det H_g_bar(alpha, eta_bar) != 0 (19)\n";
   for (const auto& c : r.cases) {
-    os << "  mu=" << c.mu << " (eps1, eps3) = (" << c.eps_sign * t.eps1 << ", "
-       << c.eps_sign * t.eps3 << "): ";
+    os << "  mu=" << c.mu << " (eps1, eps3) = (" << v(c.eps_sign * t.eps1) << ", "
+       << v(c.eps_sign * t.eps3) << "): ";
     switch (c.verdict) {
       case Verdict::kCertified:
         os << "certified, det " << (c.sign > 0 ? "> 0" : "< 0") << ", min |det| in "
            << outward(c.L, c.U) << ", gap " << upper(100 * (c.U - c.L) / c.U, 2) << " %";
         break;
       case Verdict::kViolated:
-        os << "VIOLATED: det > 0 at (" << c.witness->positive[0] << ", " << c.witness->positive[1]
-           << ", " << c.witness->positive[2] << "), det < 0 at (" << c.witness->negative[0] << ", "
-           << c.witness->negative[1] << ", " << c.witness->negative[2] << ")";
+        os << "VIOLATED: det > 0 at (" << v(c.witness->positive[0]) << ", "
+           << v(c.witness->positive[1]) << ", " << v(c.witness->positive[2]) << "), det < 0 at ("
+           << v(c.witness->negative[0]) << ", " << v(c.witness->negative[1]) << ", "
+           << v(c.witness->negative[2]) << ")";
         break;
       default:
         os << "undecided: " << c.undecided_reason << " (" << c.remaining_boxes
@@ -85,24 +89,24 @@ void register_certify(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "certify", "Prove or refute hypotheses 1-2 of Prop. 4.1 (det H_g_bar, det H_xi != 0)");
-  sub->add_option("PARAMS", o->file, "parameter set (TOML, DESIGN.md)")->required();
-  sub->add_flag("--json", o->json, "print the JSON object of DESIGN.md");
+  sub->add_option("PARAMS", o->file, "parameter set (TOML, docs/formats.md)")->required();
+  sub->add_flag("--json", o->json, "print the JSON object of docs/formats-outputs.md");
   sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U")
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(skateproof::cli::real_in(1e-9, 1.0));
   sub->add_option("--max-boxes", o->max_boxes, "box budget per case");
-  sub->add_option("--max-seconds", o->max_seconds, "time budget per case")
+  sub->add_option("--max-seconds", o->max_seconds, "time budget per case, in seconds of wall time")
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(skateproof::cli::thread_count());
   sub->add_option("--form", o->form, "enclosure: natural, mean-value, best or taylor2")
       ->check(CLI::IsMember({"natural", "mean-value", "best", "taylor2"}));
   sub->add_flag("--no-constants", o->no_constants, "skip the Appendix suprema");
   sub->add_option("--certificate", o->certificate,
-                  "write a proof certificate (proofs/FORMAT.md) when certified");
+                  "write a proof certificate (docs/certificate.md) when certified");
   sub->add_option("--certificate-slack", o->certificate_slack,
                   "relative amount by which certificate bounds are weakened, so that the "
                   "independent checker (a looser enclosure) can confirm them")
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(skateproof::cli::real_in(0.0, 0.5));
   cli::on_run(sub, [o]() {
     const Params p = load_params(o->file);
     CertifyOptions co;

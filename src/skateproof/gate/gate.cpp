@@ -19,13 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Lower and upper bounds as shown: rounded outward; other values (points, inputs) nearest.
+// Lower and upper bounds as shown: rounded outward; values (points, inputs) exactly.
 std::string lo(double x) { return io::lower(x, 6); }
 std::string up(double x) { return io::upper(x, 6); }
-std::string g(double x) { return io::nearest(x, 6); }
+std::string g(double x) { return io::shortest(x); }  // a value (parameter), exact
 
+// A witness point: the shortest decimal of each exact double, so it is still a witness.
 std::string point(const std::array<double, 3>& p) {
-  return "(alpha1, alpha2, eta_bar) = (" + g(p[0]) + ", " + g(p[1]) + ", " + g(p[2]) + ")";
+  const auto v = [](double x) { return io::shortest(x); };
+  return "(alpha1, alpha2, eta_bar) = (" + v(p[0]) + ", " + v(p[1]) + ", " + v(p[2]) + ")";
 }
 
 bool read_text(const std::string& path, std::string& out) {
@@ -43,9 +45,12 @@ std::string certificate_for(const std::string& params_path, const std::string& d
   if (!dir.empty()) return (fs::path(dir) / (p.stem().string() + ".cert")).string();
   const fs::path parent = fs::absolute(p).parent_path();
   if (parent.filename() != "params" || parent.parent_path().filename() != "data") return {};
-  return (parent.parent_path().parent_path() / "proofs" / "certificates" /
-          (p.stem().string() + ".cert"))
-      .string();
+  const fs::path cert = parent.parent_path().parent_path() / "proofs" / "certificates" /
+                        (p.stem().string() + ".cert");
+  // Shown relative to the working directory when it lies below it (no machine path in output).
+  std::error_code ec;
+  const fs::path rel = fs::relative(cert, fs::current_path(ec), ec);
+  return !ec && !rel.empty() && *rel.begin() != ".." ? rel.string() : cert.string();
 }
 
 // The certificate's recorded params_file_fnv1a64 (proofs/FORMAT.md, line 3), or 0.

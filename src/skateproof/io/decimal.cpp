@@ -1,5 +1,6 @@
 #include "skateproof/io/decimal.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <mpfr.h>
@@ -27,6 +28,13 @@ std::string spell(double x, int significant, char mode) {
 std::string lower(double x, int significant) { return spell(x, significant, 'D'); }
 std::string upper(double x, int significant) { return spell(x, significant, 'U'); }
 std::string nearest(double x, int significant) { return spell(x, significant, 'N'); }
+std::string shortest(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, x);
+  return std::string(b, r.ptr);
+}
 std::string outward(double lo, double hi, int significant) {
   return "[" + lower(lo, significant) + ", " + upper(hi, significant) + "]";
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/io/hash.hpp"
 #include "skateproof/io/json.hpp"
 #include "skateproof/sim/campaign/records.hpp"
@@ -150,11 +151,13 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
         "p50 / p90 / max  viol\n";
   for (const char* q : kQuantityNames) {
     const auto& e = s.at("quantities").at(q);
+    // Observations and their ratios are estimates (nearest); the predicted limsup is an upper
+    // bound (rounded up).
     const auto num = [](const nlohmann::ordered_json& j) {
-      char b[32];
-      if (j.is_null()) return std::string("-");
-      std::snprintf(b, sizeof b, "%.4g", j.get<double>());
-      return std::string(b);
+      return j.is_null() ? std::string("-") : io::nearest(j.get<double>(), 4);
+    };
+    const auto up = [](const nlohmann::ordered_json& j) {
+      return j.is_null() ? std::string("-") : io::upper(j.get<double>(), 4);
     };
     const auto& ob = e.at("observed");
     const auto& wr = e.at("window_ratio");
@@ -162,7 +165,7 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
     for (const auto& r : s.at("violating_runs"))
       if (r.at("window_ratio").contains(q)) ++nv;
     std::snprintf(line, sizeof line, "  %-9s  %10s  %-7s  %8s / %-8s  %8s / %-8s / %-8s  %ld\n", q,
-                  num(e.at("predicted_upper")).c_str(), e.at("claimed").get<bool>() ? "yes" : "no",
+                  up(e.at("predicted_upper")).c_str(), e.at("claimed").get<bool>() ? "yes" : "no",
                   ob.is_null() ? "-" : num(ob.at("p50")).c_str(),
                   ob.is_null() ? "-" : num(ob.at("max")).c_str(),
                   wr.is_null() ? "-" : num(wr.at("p50")).c_str(),
