@@ -133,6 +133,21 @@ add_test(NAME cli:non-finite-is-not-success
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.cmake)
 set_tests_properties(cli:non-finite-is-not-success PROPERTIES LABELS cli TIMEOUT 60)
 
+# Undecided is said exactly (underflow, box or time budget), and eps ~ 1e100 is scaled.
+add_test(NAME cli:certify-undecided-reasons
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DEXPECT_SCRIPT=${_expect}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/undecided-work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/certify_undecided.cmake)
+set_tests_properties(cli:certify-undecided-reasons PROPERTIES LABELS "cli;gate" TIMEOUT 120)
+
+# The exit-code contract for the usual mistakes (--out a file or /proc/self, a directory as a
+# certificate, a mistyped subcommand, out-of-range options) and hostile output paths.
+add_test(NAME cli:exit-codes
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-exit-codes
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.cmake)
+set_tests_properties(cli:exit-codes PROPERTIES LABELS cli TIMEOUT 300)
+
 # README.md: every command block runs in a scratch copy of the repository and must print what
 # the README shows, timings masked (checks/readme.cmake); an altered copy must be refused.
 foreach(_mode run must-fail)

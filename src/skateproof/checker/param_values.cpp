@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
@@ -50,6 +51,11 @@ double real(const std::string& file, const std::string& key, const toml::node* n
 }  // namespace
 
 ParamValues read_param_values(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))  // a directory would throw in the read
+    fail(path, "(file)",
+         std::filesystem::exists(path, ec) ? "cannot read file (not a regular file)"
+                                           : "cannot read file (not found)");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "(file)", "cannot read file");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -41,6 +41,9 @@ std::string case_name(const CaseRecord& r, std::size_t i) {
 
 std::optional<std::string> read_file(const std::string& path, std::string& out) {
   std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))  // a directory would throw in the read
+    return path + ": (file): cannot read file (" +
+           (std::filesystem::exists(path, ec) ? "not a regular file" : "not found") + ")";
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxCertificateBytes)
     return path + ": (file): too large (" + std::to_string(size) + " bytes; the limit is " +

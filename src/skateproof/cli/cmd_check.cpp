@@ -1,6 +1,8 @@
 // `skateproof check PARAMS... [--junit FILE]`: the CI gate (skateproof/gate/gate.hpp).
 // Exit: 0 all pass, 1 some set violated (or below its margin, or its certificate is invalid),
-// 3 some set undecided, 2 bad input (takes precedence: the gate cannot judge that file).
+// 3 some set undecided (or interrupted), 2 bad input (takes precedence: the gate cannot judge that
+// file).
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,6 +11,11 @@
 #include "skateproof/cli/command.hpp"
 #include "skateproof/gate/gate.hpp"
 #include "skateproof/io/junit.hpp"
+
+namespace {
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+}  // namespace
 
 void register_check(CLI::App& app) {
   struct Opts {
@@ -21,14 +28,19 @@ void register_check(CLI::App& app) {
       "check",
       "CI gate: verify each set's committed certificate if current, else certify; "
       "fail on a violation or a margin below [gate] min_margin");
-  sub->add_option("PARAMS", o->files, "parameter sets (TOML, DESIGN.md)")->required();
+  sub->add_option("PARAMS", o->files, "parameter sets (TOML, docs/formats.md)")->required();
   sub->add_option("--junit", o->junit, "also write a JUnit XML report to this file");
   sub->add_option("--certificates", o->cert_dir,
                   "look for <stem>.cert here (default: proofs/certificates beside data/params)");
   sub->add_flag("--certify", o->certify_only, "ignore committed certificates; certify every set");
   skateproof::cli::on_run(sub, [o]() -> int {
     std::vector<skateproof::gate::Outcome> outs;
+    // Each verdict line is printed as it is reached (the progress). Ctrl-C stops after the
+    // file in hand: the verdicts so far are kept, in the JUnit report too, and the exit is 3.
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
     for (const auto& f : o->files) {
+      if (g_interrupted) break;
       outs.push_back(skateproof::gate::check_one(f, o->cert_dir, o->certify_only));
       // A verdict (ok, FAIL, UNDECIDED) is the result: stdout. Bad input is a diagnostic:
       // stderr, one line.
@@ -38,6 +50,12 @@ void register_check(CLI::App& app) {
       std::vector<skateproof::io::JUnitCase> cases;
       for (const auto& x : outs) cases.push_back({x.file, x.code, x.message, x.seconds});
       skateproof::io::write_junit(o->junit, "skateproof check", "skateproof.check", cases);
+    }
+    if (outs.size() < o->files.size()) {
+      std::cerr << "skateproof check: interrupted after " << outs.size() << " of "
+                << o->files.size() << " files\n";
+      const int c = skateproof::gate::exit_code(outs);
+      return c == 0 ? 3 : c;  // incomplete, unless a verdict already says more
     }
     return skateproof::gate::exit_code(outs);
   });

@@ -4,6 +4,8 @@
 // PREFIX.png and PREFIX.svg (gnuplot) with the boundary of condition (38) overlaid. Every output is
 // written to a temporary file and renamed only when all of them exist, so a failure leaves nothing
 // half-done. Exit 0 when written, 2 bad input or gnuplot missing.
+#include <unistd.h>
+
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -33,10 +35,10 @@ void register_map(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "map", "Certified transversality map of a 2-D parameter slice (CSV + PNG + SVG)");
-  sub->add_option("SLICE", o->slice, "slice file (TOML, data/maps/README.md)")->required();
+  sub->add_option("SLICE", o->slice, "slice file (TOML, docs/formats.md)")->required();
   sub->add_option("--out", o->out, "output prefix: PREFIX.csv, .png, .svg (default: ./<stem>)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(skateproof::cli::thread_count());
   sub->add_flag("--no-plot", o->no_plot, "write the CSV only (no gnuplot needed)");
   cli::on_run(sub, [o]() -> int {
     const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
@@ -51,9 +53,7 @@ void register_map(CLI::App& app) {
     const certify::Slice s = certify::load_slice(o->slice);
     const std::string prefix =
         o->out.empty() ? std::filesystem::path(o->slice).stem().string() : o->out;
-    const auto dir = std::filesystem::path(prefix).parent_path();
-    if (!dir.empty() && !std::filesystem::is_directory(dir))
-      throw InputError(prefix + ": --out: directory " + dir.string() + " does not exist");
+    io::prepare_output_prefix(prefix);  // before any work
     std::optional<tbb::global_control> gc;
     if (o->threads > 0)
       gc.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o->threads));
@@ -100,7 +100,6 @@ void register_map(CLI::App& app) {
     const std::string csv = prefix + ".csv", png = prefix + ".png", svg = prefix + ".svg";
     io::write_file_atomic(csv + ".part", certify::map_csv(m, header));  // renamed below
     if (!o->no_plot) {
-      const std::string gp = prefix + ".gp.tmp";
       // The title names what is held fixed: the ε's no axis sets, μ, the sign switch, η̄.
       std::string fixed;
       for (int k = 1; k <= 4; ++k)
@@ -113,18 +112,26 @@ void register_map(CLI::App& app) {
                                 (s.sign_switch ? " with sign switch" : "") + ", eta_bar in [" +
                                 io::nearest(s.domain.eta_lo, 6) + ", " +
                                 io::nearest(s.domain.eta_hi, 6) + "]";
-      io::write_file_atomic(
-          gp, certify::map_gnuplot(s, m, png + ".tmp", terminal, svg + ".tmp", title));
-      const bool ok = io::run_gnuplot("", gp);
+      // gnuplot runs in the output directory and writes files of fixed, plain names there, which
+      // are renamed afterwards: no part of the user's path (a quote, a newline) is in the script.
+      const std::filesystem::path dir = std::filesystem::path(prefix).has_parent_path()
+                                            ? std::filesystem::path(prefix).parent_path()
+                                            : std::filesystem::path(".");
+      const std::string tag = ".skateproof-map-" + std::to_string(::getpid());
+      const std::string png_tmp = tag + ".png", svg_tmp = tag + ".svg";
+      io::write_file_atomic((dir / (tag + ".gp")).string(),
+                            certify::map_gnuplot(s, m, png_tmp, terminal, svg_tmp, title));
+      const bool ok = io::run_gnuplot(dir.string(), tag + ".gp");
       std::error_code ec;
-      std::filesystem::remove(gp, ec);
-      if (!ok || !std::filesystem::exists(png + ".tmp") || !std::filesystem::exists(svg + ".tmp")) {
-        for (const auto& f : {csv + ".part", png + ".tmp", svg + ".tmp"})
+      std::filesystem::remove(dir / (tag + ".gp"), ec);
+      if (!ok || !std::filesystem::exists(dir / png_tmp) ||
+          !std::filesystem::exists(dir / svg_tmp)) {
+        for (const auto& f : {std::filesystem::path(csv + ".part"), dir / png_tmp, dir / svg_tmp})
           std::filesystem::remove(f, ec);
         throw InputError("gnuplot: failed to draw " + png + " / " + svg + "; nothing written");
       }
-      std::filesystem::rename(png + ".tmp", png);
-      std::filesystem::rename(svg + ".tmp", svg);
+      std::filesystem::rename(dir / png_tmp, png);
+      std::filesystem::rename(dir / svg_tmp, svg);
     }
     std::filesystem::rename(csv + ".part", csv);
     std::cout << prefix << (o->no_plot ? ".csv: " : ".{csv,png,svg}: ") << counts << " in "

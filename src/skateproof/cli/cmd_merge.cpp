@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/sim/campaign/campaign.hpp"
 
 void register_merge(CLI::App& app) {
@@ -25,8 +26,8 @@ void register_merge(CLI::App& app) {
     std::vector<std::string> paths;
     for (const std::string& s : o->shards)
       paths.push_back(fs::is_directory(s) ? s + "/runs.rec" : s);
+    skateproof::io::prepare_output_dir(o->out);  // before any work
     const Merged m = merge_record_files(paths);
-    fs::create_directories(o->out);
     write_merged_records(o->out, m);
     const nlohmann::ordered_json s = summarize(m.meta, m.records);
     if (!write_outputs(o->out, m.meta, m.records, s))

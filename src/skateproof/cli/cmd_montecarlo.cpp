@@ -10,6 +10,8 @@
 /// kappa-scale=S` computes the bounds with κ·S (a deliberately wrong bound), `--test-hook
 /// negate-K_g` runs the loop with −K_g in step 1 (a broken controller) against the bounds of
 /// the stated K_g. Both must make a campaign exit 1.
+#include <charconv>
+#include <cmath>
 #include <unistd.h>
 
 #include <atomic>
@@ -22,6 +24,7 @@
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/cli/distributed.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/sim/campaign/campaign.hpp"
 
 namespace {
@@ -96,11 +99,10 @@ void register_montecarlo(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "montecarlo", "Monte-Carlo campaign of closed-loop runs against the Appendix bounds");
-  sub->add_option("CAMPAIGN", o->campaign, "campaign file (TOML, data/campaigns/README.md)")
-      ->required();
+  sub->add_option("CAMPAIGN", o->campaign, "campaign file (TOML, docs/formats.md)")->required();
   sub->add_option("--out", o->out, "output folder (default mc-out)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(skateproof::cli::thread_count());
   sub->add_option("--shard", o->shard, "run slice I of N (1 <= I <= N) of the runs; see `merge`");
   sub->add_flag("--resume", o->resume, "continue the runs recorded in OUT/runs.rec");
   sub->add_option("--test-hook", o->test_hooks, "")->group("");  // hidden: see above
@@ -114,11 +116,16 @@ void register_montecarlo(CLI::App& app) {
         si > sn)
       throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N");
     const Campaign c = load_campaign(o->campaign);
+    io::prepare_output_dir(o->out);  // before any work
     double kappa_scale = 1.0;
     RunHooks hooks;
     for (const std::string& h : o->test_hooks) {
       if (h.rfind("kappa-scale=", 0) == 0) {
-        kappa_scale = std::stod(h.substr(12));
+        const std::string v = h.substr(12);
+        const auto r = std::from_chars(v.data(), v.data() + v.size(), kappa_scale);
+        if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(kappa_scale) ||
+            kappa_scale == 0)
+          throw InputError("--test-hook: " + h + ": S must be a finite non-zero number");
       } else if (h == "negate-K_g") {
         hooks.mutate_control = [](ControlConfig& cc) { cc.K_g = -cc.K_g; };
       } else {

@@ -102,6 +102,7 @@ void register_simulate(CLI::App& app) {
                          sc.reference_path + ")");
       sc.t_end = *t_end;
     }
+    io::prepare_output_dir(*out);  // and the output folder before any work
     SimOptions opt;
     opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)
     const SimResult r = simulate(sc, opt);

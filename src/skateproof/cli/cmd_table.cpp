@@ -33,20 +33,19 @@ void register_table(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "table", "Table of certified bounds of |det H_g_bar| over a parameter grid (CSV + Markdown)");
-  sub->add_option("GRID", o->grid, "grid file (TOML, data/grids/README.md)")->required();
+  sub->add_option("GRID", o->grid, "grid file (TOML, docs/formats.md)")->required();
   sub->add_option("--out", o->out, "output directory (default: current)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(skateproof::cli::thread_count());
   sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U per case")
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(skateproof::cli::real_in(1e-9, 1.0));
   sub->add_option("--max-boxes", o->max_boxes, "box budget per case (default 200000)");
   sub->add_flag("--constants", o->constants,
                 "also prove max |det H_g_bar| (about 2 s per set instead of ~0.1 s)");
   cli::on_run(sub, [o]() -> int {
     const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     const std::vector<Params> sets = load_grid(o->grid);
-    if (!std::filesystem::is_directory(o->out))
-      throw InputError(o->out + ": --out: not a directory");
+    io::prepare_output_dir(o->out);  // before any work
     certify::CertifyOptions co;
     co.constants = o->constants;
     co.tolerance = o->tolerance;

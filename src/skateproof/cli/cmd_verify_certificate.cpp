@@ -1,5 +1,5 @@
 // `skateproof verify-certificate FILE [--params PARAMS.toml]`: the independent checker
-//(proofs/FORMAT.md). Exit 0 valid, 1 invalid (first reason: which box, which
+//(docs/certificate.md). Exit 0 valid, 1 invalid (first reason: which box, which
 // check), 2 unreadable or bad usage.
 #include <chrono>
 #include <cstdio>
@@ -18,13 +18,14 @@ void register_verify_certificate(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
       "verify-certificate",
-      "Check a proof certificate independently of the certifier (proofs/FORMAT.md)");
+      "Check a proof certificate independently of the certifier (docs/certificate.md)");
   sub->add_option("FILE", o->file, "the certificate")->required();
   sub->add_option("--params", o->params,
                   "also require that the certificate is about this parameter file's values, bit "
                   "for bit, and covers exactly its cases and eta_bar domain (a differing file "
                   "hash alone is only noted)");
-  sub->add_option("--threads", o->threads, "worker threads (0: all cores)");
+  sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
+      ->check(skateproof::cli::thread_count());
   skateproof::cli::on_run(sub, [o]() -> int {
     skateproof::checker::VerifyOptions opt;
     opt.params_file = o->params;

@@ -1,7 +1,12 @@
 #include "skateproof/cli/command.hpp"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <iostream>
+#include <numeric>
 
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace skateproof::cli {
@@ -23,6 +28,67 @@ void on_run(CLI::App* sub, std::function<int()> body) {
       exit_code() = 4;
     }
   });
+}
+
+const char* const kExitCodes =
+    "Exit codes: 0 success (certified, verified, ok), 1 a checked property is violated, 2 bad "
+    "input or usage, 3 undecided or incomplete (a budget, an unfinished run, a non-finite "
+    "result), 4 internal error (a bug: please report it).";
+
+CLI::Validator real_in(double lo, double hi, bool lo_open) {
+  const std::string range =
+      (lo_open ? "> " : ">= ") + io::shortest(lo) + " and <= " + io::shortest(hi);
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        double x = 0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+        if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(x))
+          return "must be a number " + range + ", got '" + s + "'";
+        if ((lo_open ? !(x > lo) : !(x >= lo)) || !(x <= hi))
+          return "must be " + range + ", got " + s;
+        return "";
+      },
+      std::string(lo_open ? "in (" : "in [") + io::shortest(lo) + ", " + io::shortest(hi) + "]");
+}
+
+CLI::Validator whole_in(long long lo, long long hi) {
+  const std::string range = "from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        long long x = 0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+        if (r.ec != std::errc() || r.ptr != s.data() + s.size() || x < lo || x > hi)
+          return "must be a whole number " + range + ", got '" + s + "'";
+        return "";
+      },
+      range);
+}
+
+CLI::Validator thread_count() { return whole_in(0, 4096); }
+
+std::string nearest_name(const std::string& typed, const std::vector<std::string>& names) {
+  // Levenshtein distance, one row at a time.
+  const auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    std::iota(row.begin(), row.end(), std::size_t{0});
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  std::size_t best_d = 4;
+  for (const auto& n : names) {
+    const std::size_t d = distance(typed, n);
+    if (d < best_d) best = n, best_d = d;
+  }
+  return best;
 }
 
 }  // namespace skateproof::cli

@@ -11,6 +11,8 @@
 /// reported as an internal error with exit code 4 (a bug, never a verdict).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace skateproof::cli {
 
@@ -19,5 +21,21 @@ int& exit_code();
 
 /// Sets `sub`'s callback to run `body` and record its exit code.
 void on_run(CLI::App* sub, std::function<int()> body);
+
+/// The exit-code contract, shown at the foot of every --help.
+extern const char* const kExitCodes;
+
+/// A real number in [lo, hi], or (lo, hi] when lo_open: the message names the range the
+/// option accepts, e.g. "must be > 0 and <= 1, got 0".
+CLI::Validator real_in(double lo, double hi, bool lo_open = false);
+
+/// A whole number in [lo, hi], read as written (no wrap-around of "-1" into an unsigned).
+CLI::Validator whole_in(long long lo, long long hi);
+
+/// The worker-thread option's check: 0 (all cores) to 4096.
+CLI::Validator thread_count();
+
+/// The subcommand nearest to a mistyped one (edit distance at most 3), or "".
+std::string nearest_name(const std::string& typed, const std::vector<std::string>& names);
 
 }  // namespace skateproof::cli

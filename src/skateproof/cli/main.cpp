@@ -1,5 +1,8 @@
 /// `skateproof`: one executable, one subcommand per artefact (DESIGN.md).
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "skateproof/cli/command.hpp"
 
@@ -26,6 +29,9 @@ int main(int argc, char** argv) {
       "skateproof"};
   app.set_version_flag("--version", std::string("skateproof ") + SKATEPROOF_VERSION);
   app.require_subcommand(1);
+  app.footer(skateproof::cli::kExitCodes);
+  // Every option's --help line shows its default (subcommands inherit this).
+  app.option_defaults()->always_capture_default();
   register_certify(app);
   register_verify_certificate(app);
   register_export_coq(app);
@@ -37,6 +43,21 @@ int main(int argc, char** argv) {
   register_table(app);
   register_map(app);
   register_check(app);
+  // A mistyped subcommand: name the nearest one rather than CLI11's "extra arguments".
+  std::vector<std::string> names;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    names.push_back(sub->get_name());
+    sub->footer(skateproof::cli::kExitCodes);
+  }
+  if (argc >= 2 && argv[1][0] != '-') {
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::string near = skateproof::cli::nearest_name(argv[1], names);
+      std::cerr << "skateproof: unknown subcommand '" << argv[1] << "'"
+                << (near.empty() ? "" : "; did you mean '" + near + "'?")
+                << " (skateproof --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

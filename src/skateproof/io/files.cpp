@@ -74,4 +74,55 @@ void write_file_atomic(const std::string& path, std::string_view text) {
   }
 }
 
+namespace {
+
+// Whether a file can be created in dir: "" or the reason it cannot.
+std::string probe_writable(const fs::path& dir) {
+  std::string tmpl = (dir / ".skateproof-probe.XXXXXX").string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) return std::strerror(errno);
+  ::close(fd);
+  std::remove(tmpl.c_str());
+  return "";
+}
+
+}  // namespace
+
+void prepare_output_dir(const std::string& dir, const std::string& option) {
+  if (dir.empty()) throw InputError("(empty): " + option + ": an empty directory name");
+  std::error_code ec;
+  const auto st = fs::status(dir, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw InputError(dir + ": " + option + ": exists and is not a directory");
+  if (!fs::exists(st)) {
+    fs::create_directories(dir, ec);
+    if (ec)
+      throw InputError(dir + ": " + option + ": cannot create the directory (" + ec.message() +
+                       ")");
+  }
+  if (const std::string why = probe_writable(dir); !why.empty())
+    throw InputError(dir + ": " + option + ": cannot write in this directory (" + why + ")");
+}
+
+void prepare_output_prefix(const std::string& prefix, const std::string& option) {
+  if (prefix.empty()) throw InputError("(empty): " + option + ": an empty output prefix");
+  const fs::path p(prefix);
+  std::error_code ec;
+  if (fs::is_directory(p, ec))
+    throw InputError(prefix + ": " + option + ": is a directory; give a prefix such as " +
+                     (p / "map").string());
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(prefix + ": " + option + ": " + dir.string() + " is not a directory");
+  if (!fs::exists(dir, ec)) {  // created, as prepare_output_dir creates its directory
+    fs::create_directories(dir, ec);
+    if (ec)
+      throw InputError(prefix + ": " + option + ": cannot create the directory " + dir.string() +
+                       " (" + ec.message() + ")");
+  }
+  if (const std::string why = probe_writable(dir); !why.empty())
+    throw InputError(prefix + ": " + option + ": cannot write in " + dir.string() + " (" + why +
+                     ")");
+}
+
 }  // namespace skateproof::io

@@ -17,4 +17,14 @@ std::string read_file(const std::string& path, std::size_t max_bytes = std::size
 /// removing the temporary file.
 void write_file_atomic(const std::string& path, std::string_view text);
 
+/// Checks an output directory before any work starts: creates it (and its parents) when
+/// missing, then requires a directory in which a file can really be created (a probe file is
+/// made and removed, so /proc/self, a read-only mount or a file in the way are all caught).
+/// Throws InputError `DIR: OPTION: problem`.
+void prepare_output_dir(const std::string& dir, const std::string& option = "--out");
+
+/// The same for an output prefix (PREFIX.csv, PREFIX.png, ...): its directory is created when
+/// missing and must be writable, and PREFIX itself must not be a directory.
+void prepare_output_prefix(const std::string& prefix, const std::string& option = "--out");
+
 }  // namespace skateproof::io

@@ -1,0 +1,78 @@
+# cmake -DEXE=<skateproof> -DROOT=<repo> -DWORK=<dir> -P cli_exit_codes.cmake
+# The exit-code contract (docs/, DESIGN.md: 0 success, 1 violated, 2 bad input or usage,
+# 3 undecided or incomplete, 4 a bug) for the usual user mistakes: each case must give its code,
+# one line on stderr that matches, and no output written. Output paths that a shell would
+# misread (a quote, $(...), spaces, a newline) must work, and run nothing.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(_failures "")
+
+# expect(<name> <code> <stderr regex> <arg>...)
+function(expect name code match)
+  execute_process(COMMAND "${EXE}" ${ARGN} WORKING_DIRECTORY "${ROOT}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL code OR NOT err MATCHES "${match}")
+    set(_failures "${_failures}\n${name}: exit ${rc} (want ${code}), stderr '${err}'" PARENT_SCOPE)
+  endif()
+endfunction()
+
+set(_scen "${ROOT}/data/scenarios/paper-section5-nominal.toml")
+set(_camp "${ROOT}/data/campaigns/paper-section5.toml")
+file(WRITE "${WORK}/a-file" "not a directory\n")
+
+# --out that cannot be an output directory: refused before any work, exit 2, one line.
+expect(simulate-out-is-file 2 "a-file: --out: exists and is not a directory\n$"
+       simulate "${_scen}" --out "${WORK}/a-file")
+expect(montecarlo-out-is-file 2 "a-file: --out: exists and is not a directory\n$"
+       montecarlo "${_camp}" --out "${WORK}/a-file")
+expect(table-out-proc-self 2 "/proc/self: --out: cannot write in this directory"
+       table "${ROOT}/data/grids/small.toml" --out /proc/self)
+expect(map-out-proc-self 2 "/proc/self/map: --out: cannot write in /proc/self"
+       map "${ROOT}/data/slices/small.toml" --out /proc/self/map --no-plot)
+expect(merge-out-is-file 2 "a-file: --out: exists and is not a directory\n$"
+       merge "${WORK}/a-file" --out "${WORK}/a-file")
+expect(export-coq-out-is-file 2 "a-file: --out: exists and is not a directory\n$"
+       export-coq "${ROOT}/data/params/paper-section5.toml" --out "${WORK}/a-file")
+# A directory where a file is expected.
+expect(verify-certificate-directory 2 "not a regular file"
+       verify-certificate "${WORK}")
+expect(verify-params-directory 2 "not a regular file"
+       verify-certificate "${ROOT}/proofs/certificates/paper-section5.cert" --params "${WORK}")
+# Usage: a mistyped subcommand names the nearest one; ranges say what they accept.
+expect(mistyped-subcommand 2 "unknown subcommand 'certfy'; did you mean 'certify'\\?" certfy x)
+expect(tolerance-zero 2 "--tolerance: must be >= 1e-09 and <= 1, got 0"
+       certify "${ROOT}/data/params/paper-section5.toml" --tolerance 0)
+expect(threads-negative 2 "--threads: must be a whole number from 0 to 4096, got '-1'"
+       certify "${ROOT}/data/params/paper-section5.toml" --threads -1)
+expect(threads-huge 2 "--threads: must be a whole number from 0 to 4096, got '1e300'"
+       table "${ROOT}/data/grids/small.toml" --threads 1e300)
+file(GLOB _left "${WORK}/a-file*")
+list(LENGTH _left _n)
+if(NOT _n EQUAL 1)
+  set(_failures "${_failures}\nrefused commands left files beside a-file: ${_left}")
+endif()
+
+# Hostile output paths: gnuplot gets an argument vector, so the plot is made and nothing runs.
+set(_odd "${WORK}/it's $(touch pwned) a dir\nwith a newline")
+file(MAKE_DIRECTORY "${_odd}")
+execute_process(COMMAND "${EXE}" map "${ROOT}/data/slices/small.toml" --out "${_odd}/small"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${_odd}/small.csv" OR NOT EXISTS "${_odd}/small.png")
+  set(_failures "${_failures}\nmap into an odd directory: exit ${rc}, stderr '${err}'")
+endif()
+execute_process(COMMAND "${EXE}" simulate "${_scen}" --out "${_odd}/sim"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+file(GLOB _pngs "${_odd}/sim/*.png")
+if(NOT rc EQUAL 0 OR NOT _pngs)
+  set(_failures "${_failures}\nsimulate into an odd directory: exit ${rc}, stderr '${err}'")
+endif()
+if(EXISTS "${WORK}/pwned" OR EXISTS "${ROOT}/pwned")
+  set(_failures "${_failures}\na shell ran part of an output path")
+endif()
+
+if(_failures)
+  message(FATAL_ERROR "exit-code contract broken:${_failures}")
+endif()
+message("every case gave its exit code and message")
