@@ -107,10 +107,10 @@ nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
   m["tau_max"] = io::number_or_null(c.control.tau_max);
   m["regime"] = p.regime;
   m["reason"] = p.reason;
-  m["kappa_upper"] = p.kappa_upper;
-  m["kappa_attained"] = p.kappa_attained;
-  m["kappa_eps5_upper"] = p.kappa_eps5_upper;
-  m["lambda_xi_lower"] = p.lambda_xi;
+  m["kappa_upper"] = io::number_or_null(p.kappa_upper);
+  m["kappa_attained"] = io::number_or_null(p.kappa_attained);
+  m["kappa_eps5_upper"] = io::number_or_null(p.kappa_eps5_upper);
+  m["lambda_xi_lower"] = io::number_or_null(p.lambda_xi);
   nlohmann::ordered_json pr;
   for (std::size_t q = 0; q < kQuantities; ++q)
     pr[kQuantityNames[q]] = {{"upper", io::number_or_null(p.upper[q])}, {"claimed", p.claimed[q]}};
@@ -118,14 +118,56 @@ nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
   return m;
 }
 
+namespace {
+
+// A number written by number_or_null: null stands for a value that is not finite.
+double number(const nlohmann::ordered_json& j, double if_null) {
+  return j.is_null() ? if_null : j.get<double>();
+}
+
+}  // namespace
+
+std::optional<std::string> meta_problem(const nlohmann::ordered_json& meta) {
+  if (!meta.is_object()) return "the meta line is not a JSON object";
+  using T = nlohmann::ordered_json::value_t;
+  const auto has = [&](const char* k, std::initializer_list<T> types) {
+    if (!meta.contains(k)) return false;
+    const T t = meta.at(k).type();
+    for (T u : types)
+      if (t == u || (u == T::number_float && (t == T::number_integer || t == T::number_unsigned)))
+        return true;
+    return false;
+  };
+  for (const char* k : {"campaign", "description", "hash", "params", "regime", "reason"})
+    if (!has(k, {T::string})) return std::string("meta: '") + k + "' missing or not a string";
+  if (!has("bounds", {T::string, T::null})) return "meta: 'bounds' missing or not a string/null";
+  if (!has("nominal", {T::boolean})) return "meta: 'nominal' missing or not a boolean";
+  if (!has("runs", {T::number_unsigned, T::number_integer}))
+    return "meta: 'runs' missing or not an integer";
+  for (const char* k : {"kappa_upper", "kappa_attained", "kappa_eps5_upper", "lambda_xi_lower"})
+    if (!has(k, {T::number_float, T::null}))
+      return std::string("meta: '") + k + "' missing or not a number/null";
+  if (!has("predicted", {T::object})) return "meta: 'predicted' missing or not an object";
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    const auto& pr = meta.at("predicted");
+    if (!pr.contains(kQuantityNames[q]) || !pr.at(kQuantityNames[q]).is_object())
+      return std::string("meta: predicted.") + kQuantityNames[q] + " missing";
+    const auto& e = pr.at(kQuantityNames[q]);
+    if (!e.contains("upper") || !(e.at("upper").is_number() || e.at("upper").is_null()) ||
+        !e.contains("claimed") || !e.at("claimed").is_boolean())
+      return std::string("meta: predicted.") + kQuantityNames[q] + " needs upper and claimed";
+  }
+  return std::nullopt;
+}
+
 Predicted predicted_from_meta(const nlohmann::ordered_json& meta) {
   Predicted p;
   p.regime = meta.at("regime").get<std::string>();
   p.reason = meta.at("reason").get<std::string>();
-  p.kappa_upper = meta.at("kappa_upper").get<double>();
-  p.kappa_attained = meta.at("kappa_attained").get<double>();
-  p.kappa_eps5_upper = meta.at("kappa_eps5_upper").get<double>();
-  p.lambda_xi = meta.at("lambda_xi_lower").get<double>();
+  p.kappa_upper = number(meta.at("kappa_upper"), kInf);
+  p.kappa_attained = number(meta.at("kappa_attained"), std::nan(""));
+  p.kappa_eps5_upper = number(meta.at("kappa_eps5_upper"), kInf);
+  p.lambda_xi = number(meta.at("lambda_xi_lower"), std::nan(""));
   for (std::size_t q = 0; q < kQuantities; ++q) {
     const auto& e = meta.at("predicted").at(kQuantityNames[q]);
     p.upper[q] = e.at("upper").is_null() ? kInf : e.at("upper").get<double>();
@@ -193,6 +235,7 @@ RecordFile read_record_file(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     bad_line(path, 2, std::string("damaged meta line (") + e.what() + ")");
   }
+  if (const auto problem = meta_problem(rf.meta)) bad_line(path, 2, *problem);
   const auto [lo, hi] = shard_range(runs, si, sn);
   std::vector<bool> seen(static_cast<std::size_t>(std::max(0L, hi - lo)), false);
   for (std::size_t i = 2; i < lines.size(); ++i) {

@@ -2,6 +2,7 @@
 /// The runs.rec format (append-only, one checksummed line per run), and merging the
 /// record files of shards.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,10 @@ namespace skateproof::campaign {
 /// Campaign facts stored in every result file, so `merge` needs only the shards.
 nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p);
 Predicted predicted_from_meta(const nlohmann::ordered_json& meta);
+
+/// What is wrong with a meta line read from a file (a key missing or of the wrong type), or
+/// nullopt: read_record_file rejects such a file with exit 2, so no reader meets it later.
+std::optional<std::string> meta_problem(const nlohmann::ordered_json& meta);
 
 /// An append-only result file (DIR/runs.rec): a header line, a meta line (JSON), then one
 /// line per finished run, each line ending in its own FNV-1a checksum. A torn last line (a
