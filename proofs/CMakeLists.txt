@@ -38,6 +38,12 @@ if(NOT SKATEPROOF_COQC OR NOT SKATEPROOF_COQ_MAKEFILE)
   return()
 endif()
 
+# The Admitted/axiom checks of every Coq test can fail (proofs/coq/assumptions.cmake).
+add_test(NAME coq_assumption_checks_must_fail
+         COMMAND ${CMAKE_COMMAND} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/assumptions-selftest
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/coq/assumptions_selftest.cmake)
+set_tests_properties(coq_assumption_checks_must_fail PROPERTIES LABELS proofs TIMEOUT 60)
+
 file(GLOB _coq_projects CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coq/*/_CoqProject)
 foreach(_proj ${_coq_projects})
   get_filename_component(_dir ${_proj} DIRECTORY)
@@ -46,6 +52,7 @@ foreach(_proj ${_coq_projects})
   add_test(NAME coq_check_${_set}
            COMMAND ${CMAKE_COMMAND} -DSRC=${_dir} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/coq/${_set}
                    -DCOQ_MAKEFILE=${SKATEPROOF_COQ_MAKEFILE} -DMAKE=${CMAKE_MAKE_PROGRAM}
+                   -DASSUMPTIONS_FILE=All.v
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/coq/check_coq.cmake)
   # The paper's set takes about a minute on 2 cores; the timeout leaves room for a slow runner.
   set_tests_properties(coq_check_${_set} PROPERTIES LABELS coq TIMEOUT 600 PROCESSORS 2)

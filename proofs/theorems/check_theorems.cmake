@@ -8,23 +8,13 @@
 # MODE=assumptions: re-runs Assumptions.v in the checked copy and fails unless every
 #   `Print Assumptions` lists only the axioms of Coq's classical reals below (an Admitted
 #   lemma or a user Axiom/Parameter would be listed by name, and fail).
-set(_allowed
-    ClassicalDedekindReals.sig_forall_dec
-    ClassicalDedekindReals.sig_not_dec
-    FunctionalExtensionality.functional_extensionality_dep
-    Classical_Prop.classic)
+include(${CMAKE_CURRENT_LIST_DIR}/../coq/assumptions.cmake)
 set(_dir ${WORK}/theorems)
 
 if(MODE STREQUAL "check")
   # Nothing may be assumed in the development itself.
   file(GLOB _vs ${THEOREMS}/*.v)
-  foreach(_v ${_vs})
-    file(STRINGS ${_v} _bad REGEX
-         "(^|[^A-Za-z_])(Admitted|admit)([^A-Za-z_]|$)|^[ \t]*(Axiom|Axioms|Parameter|Parameters|Conjecture)[ \t]")
-    if(_bad)
-      message(FATAL_ERROR "${_v}: assumes something: ${_bad}")
-    endif()
-  endforeach()
+  refuse_admitted(${_vs})
   file(REMOVE_RECURSE ${WORK})
   file(MAKE_DIRECTORY ${WORK}/coq/paper-section5)
   file(COPY ${DEFS}/Skateproof.v DESTINATION ${WORK}/coq/paper-section5)
@@ -47,42 +37,7 @@ elseif(MODE STREQUAL "assumptions")
   message(STATUS "Print Assumptions output:\n${_out}")
   file(STRINGS ${THEOREMS}/Assumptions.v _prints REGEX "^Print Assumptions ")
   list(LENGTH _prints _nprints)
-  # One header per `Print Assumptions`: "Axioms:" or "Closed under the global context".
-  string(REGEX MATCHALL "(^|\n)(Axioms:|Closed under the global context)" _headers "${_out}")
-  list(LENGTH _headers _nheaders)
-  if(NOT _nheaders EQUAL _nprints)
-    message(FATAL_ERROR "expected ${_nprints} Print Assumptions results, found ${_nheaders}")
-  endif()
-  # Within an "Axioms:" block, a line starting in column 0 names an assumption
-  # ("name : type" or "name" with its type on the next, indented, line).
-  string(REPLACE ";" "\\;" _out "${_out}")
-  string(REPLACE "\n" ";" _lines "${_out}")
-  set(_in FALSE)
-  set(_seen "")
-  set(_bad "")
-  foreach(_l IN LISTS _lines)
-    if(_l MATCHES "^Axioms:")
-      set(_in TRUE)
-    elseif(_l MATCHES "^(Closed under|COQC|COQDEP|make)")
-      set(_in FALSE)
-    elseif(_in AND _l MATCHES "^([^ \t:][^ \t:]*)( :|$)")
-      set(_name ${CMAKE_MATCH_1})
-      list(FIND _allowed ${_name} _i)
-      if(_i LESS 0)
-        list(APPEND _bad ${_name})
-      else()
-        list(APPEND _seen ${_name})
-      endif()
-    elseif(_in AND _l MATCHES "^[^ \t]")
-      list(APPEND _bad "unparsed line: ${_l}")
-    endif()
-  endforeach()
-  if(_bad)
-    list(REMOVE_DUPLICATES _bad)
-    message(FATAL_ERROR "assumptions outside Coq's classical reals: ${_bad}")
-  endif()
-  list(REMOVE_DUPLICATES _seen)
-  message(STATUS "only the axioms of Coq's classical reals: ${_seen}")
+  check_assumptions("${_out}" ${_nprints} "${SKATEPROOF_COQ_REALS_AXIOMS}")
 else()
   message(FATAL_ERROR "MODE must be check or assumptions")
 endif()
