@@ -430,6 +430,9 @@ namespace interval_detail {
 void throw_nan_bound() {
   throw std::invalid_argument("interval: an operation gave a NaN bound (an infinite operand)");
 }
+void throw_point_at_infinity() {
+  throw std::invalid_argument("interval: an infinite point or a NaN bound is no set of reals");
+}
 }  // namespace interval_detail
 
 int current_rounding_mode() {

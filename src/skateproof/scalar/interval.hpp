@@ -71,6 +71,8 @@ using SseRoundingControl = bni::rounding_control<double>;
 /// rounded_arith_std: opp is faster (one mode switch instead of two); both are sound.
 namespace interval_detail {
 [[noreturn]] void throw_nan_bound();
+/// Out of line, so that the check every operand gets stays two compares (bench_interval).
+[[noreturn]] void throw_point_at_infinity();
 inline double checked(double r) {
   if (r != r) [[unlikely]]
     throw_nan_bound();
@@ -180,8 +182,8 @@ struct UpwardRoundingScope {};
 struct IntervalChecking : bni::checking_no_empty<double, bni::checking_catch_nan<double>> {
   static bool is_empty(const double& l, const double& u) {
     if (!(l < std::numeric_limits<double>::infinity()) ||
-        !(u > -std::numeric_limits<double>::infinity()))
-      throw std::invalid_argument("interval: an infinite point or a NaN bound is no set of reals");
+        !(u > -std::numeric_limits<double>::infinity())) [[unlikely]]
+      interval_detail::throw_point_at_infinity();
     return false;
   }
 };
