@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Set up, build, run every test; then the whole suite once more under AddressSanitizer + UBSan.
+# Set up, build, run every test; then the suite once more in a clang build under AddressSanitizer
+# + UBSan, which also holds the libFuzzer targets: their regressions are replayed and each target
+# is fuzzed for a bounded time (docs/fuzzing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -14,10 +16,17 @@ git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
 # has passed once in full.
 (cd build && ctest -j"$jobs" --output-on-failure -LE claims)
 
-# Sanitizer pass: everything but the Coq kernel checks (no C++ runs there), the re-verification
-# of committed certificates and the mutation campaign (the same code as checker_test, 10x slower
-# under ASan), and the benchmarks. Intervals are fine under ASan/UBSan (they keep the rounding mode; valgrind does not).
-bash scripts/setup.sh build-asan -DSKATEPROOF_SANITIZE="address;undefined" \
+# Sanitizer pass, in the clang build of the fuzz targets (-ffp-model=strict: the interval code's
+# rounding tests run under clang's folding rules too). Skipped: the Coq kernel checks (no C++
+# runs there), the re-verification of committed certificates and the mutation campaign (the same
+# code as checker_test, 10x slower under ASan), the slow cases, and the tests that drive the
+# command line from outside (README, ledger, MPI: the same code as the unit tests).
+# Intervals are fine under ASan/UBSan (they keep the rounding mode; valgrind does not).
+CC=clang CXX=clang++ bash scripts/setup.sh build-fuzz -DSKATEPROOF_FUZZ=ON \
   -DSKATEPROOF_BUILD_BENCHMARKS=OFF -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
-(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest -j"$jobs" --output-on-failure -LE "coq|certificate|slow")
+(cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest -j"$jobs" --output-on-failure -LE "coq|certificate|slow|claims|readme|mpi|package")
+
+# Fuzzing: every target for a bounded time (the whole step about 5 min on 2 cores).
+SKATEPROOF_FUZZ_BUILD=build-fuzz SKATEPROOF_FUZZ_SECONDS=${SKATEPROOF_FUZZ_SECONDS:-45} \
+  bash scripts/fuzz.sh
