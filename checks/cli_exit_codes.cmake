@@ -46,6 +46,14 @@ expect(threads-negative 2 "--threads: must be a whole number from 0 to 4096, got
        certify "${ROOT}/data/params/paper-section5.toml" --threads -1)
 expect(threads-huge 2 "--threads: must be a whole number from 0 to 4096, got '1e300'"
        table "${ROOT}/data/grids/small.toml" --threads 1e300)
+# A non-finite trajectory (absurd integrator tolerances) is no result: exit 3, never "0.0000".
+file(READ "${_scen}" _text)
+string(REPLACE "\"../" "\"${ROOT}/data/" _text "${_text}")
+string(REGEX REPLACE "abs_tol = [^\n]*" "abs_tol = 1e6" _text "${_text}")
+string(REGEX REPLACE "rel_tol = [^\n]*" "rel_tol = 1e6" _text "${_text}")
+file(WRITE "${WORK}/absurd.toml" "${_text}")
+expect(simulate-nonfinite 3 "absurd.toml: \\(result\\): (the trajectory is not finite|the final state is not finite|the run stopped)"
+       simulate "${WORK}/absurd.toml" --out "${WORK}/absurd-out" --no-plots)
 file(GLOB _left "${WORK}/a-file*")
 list(LENGTH _left _n)
 if(NOT _n EQUAL 1)

@@ -14,6 +14,7 @@
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/error.hpp"
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/sim/closed_loop.hpp"
 #include "skateproof/sim/output.hpp"
@@ -106,6 +107,24 @@ void register_simulate(CLI::App& app) {
     SimOptions opt;
     opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)
     const SimResult r = simulate(sc, opt);
+    // A non-finite trajectory is no result (exit 3), however it came about (absurd tolerances,
+    // an overflow): the first sample where a shown quantity is not finite is named.
+    std::string nonfinite;
+    for (const Sample& q : r.samples) {
+      const double shown[] = {q.phi,        q.psi,       q.psi_dot,   q.u1,         q.u2,
+                              q.tau_psi,    q.phi_dot,   q.beta_dot,  q.g_tilde[0], q.g_tilde[1],
+                              q.g_tilde[2], q.z_g[0],    q.z_g[1],    q.z_g[2],     q.z_xi[0],
+                              q.z_xi[1],    q.z_xi[2],   q.x_star[0], q.x_star[1],  q.x_star[2],
+                              q.alpha_dot1, q.alpha_dot2};
+      bool finite = std::isfinite(q.t);
+      for (double v : shown) finite = finite && std::isfinite(v);
+      if (!finite) {
+        nonfinite = "the trajectory is not finite from t = " + io::nearest(q.t, 6) + " s";
+        break;
+      }
+    }
+    for (double v : r.final_y)
+      if (nonfinite.empty() && !std::isfinite(v)) nonfinite = "the final state is not finite";
     std::filesystem::create_directories(*out);
     {
       std::ostringstream csv;
@@ -119,6 +138,16 @@ void register_simulate(CLI::App& app) {
     std::cout << summary.str();
     if (!*no_plots && !write_plots(*out, sc, r))
       std::cerr << "skateproof simulate: gnuplot failed; the script is " << *out << "/plots.gp\n";
+    if (!nonfinite.empty()) {
+      std::cerr << *scenario << ": (result): " << nonfinite
+                << "; no result (tighten abs_tol/rel_tol, or see " << *out << "/timeseries.csv)\n";
+      return 3;
+    }
+    if (r.stats.stopped) {
+      std::cerr << *scenario << ": (result): the run stopped at t = " << io::nearest(r.t_final, 6)
+                << " s before t_end (step budget): incomplete\n";
+      return 3;
+    }
     return converged ? 0 : 3;
   });
 }
