@@ -138,7 +138,8 @@ add_test(NAME cli:certify-undecided-reasons
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DEXPECT_SCRIPT=${_expect}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/undecided-work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/certify_undecided.cmake)
-set_tests_properties(cli:certify-undecided-reasons PROPERTIES LABELS "cli;gate" TIMEOUT 120)
+# ~60 s (the eps ~ 1e100 set: 30 ms a box), hence slow: the sanitizer pass skips it.
+set_tests_properties(cli:certify-undecided-reasons PROPERTIES LABELS "cli;gate;slow" TIMEOUT 300)
 
 # The exit-code contract for the usual mistakes (--out a file or /proc/self, a directory as a
 # certificate, a mistyped subcommand, out-of-range options) and hostile output paths.

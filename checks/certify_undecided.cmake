@@ -14,7 +14,9 @@ function(params name e1 e2 e3 e4)
 endfunction()
 params(tiny 0.15e-82 2e-82 0.8e-82 -0.64e-82)
 params(huge 1.5e99 2.0 8e99 6.4e99)
-params(dip 0.15 2.0 0.8 0.05)
+# near: transverse (z = eps4/(eps1 eps2) = 0.173 > 0.1694, the region's bound at x = 16/3) but thin,
+# so a small budget leaves it undecided; certified with the default budget.
+params(near 0.15 2.0 0.8 0.052)
 
 function(expect code match)
   execute_process(COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} "-DCMD=${ARGN}" "-DMATCH=${match}"
@@ -26,10 +28,10 @@ endfunction()
 
 expect(3 "undecided: .*below binary64's normal range.*\\(underflow\\).*the set is transverse"
        "${EXE}|certify|${WORK}/tiny.toml|--max-boxes|20000")
-expect(0 "Verdict: certified" "${EXE}|certify|${WORK}/huge.toml")
+expect(0 "Verdict: certified" "${EXE}|certify|${WORK}/huge.toml|--no-constants")
 expect(3 "undecided: box budget reached \\(64 boxes per case, --max-boxes\\)"
-       "${EXE}|certify|${WORK}/dip.toml|--max-boxes|64")
+       "${EXE}|certify|${WORK}/near.toml|--max-boxes|64")
 expect(3 "undecided: time budget reached \\(1e-06 s per case, --max-seconds\\)"
-       "${EXE}|certify|${WORK}/dip.toml|--max-seconds|0.000001")
+       "${EXE}|certify|${WORK}/near.toml|--max-seconds|0.000001")
 expect(3 "tiny.toml: UNDECIDED: .* not decided: .*\\(underflow\\)"
        "${EXE}|check|--certify|${WORK}/tiny.toml")

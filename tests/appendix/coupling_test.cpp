@@ -210,7 +210,7 @@ TEST_CASE("coupling: the eta_bar-end reduction of kappa (24) and |f_12|", "[appe
     const double A = dfc(0, 0) * dfc(3, 1) - dfc(0, 1) * dfc(3, 0);
     const double B = dfc(3, 1) - dfc(0, 1) * fc(2), C = dfc(0, 0) * fc(2) - dfc(3, 0);
     // The first row, ((P + η̄Q)√d, −(a × c)√d, A d^{3/2})/N, c = ∂f_c3/∂α (no reduction).
-    const auto cross = [&](int i, int j) { return dfc(i, 0) * dfc(j, 1) - dfc(i, 1) * dfc(j, 0); };
+    const auto cross = [&](int r, int s) { return dfc(r, 0) * dfc(s, 1) - dfc(r, 1) * dfc(s, 0); };
     const double P = cross(3, 2), Q = cross(3, 0) + fc(0) * cross(0, 2);
     auto at = [&](double eta, const Mat3<double>& W, double w11_inv) {
       const HgPoint<double> h = hg_point(p, a1, a2, eta, sign, 0.0);

@@ -89,14 +89,18 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, no wall time"
   b.U = 0.0;
   std::ostringstream os;
   certify::write_csv(os, {a, b}, {"hello"});
+  // Bounds are rounded outward at the shown digits (9 in CSV, 6 in Markdown): the double 0.00325
+  // is 0.0032499999999999998508..., so L shows as 0.00324999999; the double 0.0032912 is
+  // 0.0032912000000000002017..., so U shows as 0.00329120001 (Markdown: 0.00324999, 0.00329121).
+  // Parameters show as the shortest decimal of their double.
   CHECK(os.str() ==
         "# hello\n"
         "eps1,eps2,eps3,eps4,eps5,eps6,mu,sign_switch,eta_lo,eta_hi,condition_38,verdict,L,U,"
         "max_abs_det,boxes\n"
-        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,yes,certified,0.00325,0.0032912,,1234\n"
+        "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,yes,certified,0.00324999999,0.00329120001,,1234\n"
         "0.15,2,0.8,0.64,0.6,0.6,1,yes,-1,1,no,violated,,0,,1234\n");
   std::ostringstream md;
   certify::write_markdown(md, {a}, {"hello"});
   CHECK(md.str().find("| 0.15 | 2 | 0.8 | 0.64 | 0.6 | 0.6 | 1 | yes | -1 | 1 | yes | certified | "
-                      "0.00325 | 0.0032912 |  | 1234 |") != std::string::npos);
+                      "0.00324999 | 0.00329121 |  | 1234 |") != std::string::npos);
 }

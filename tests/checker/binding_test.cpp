@@ -123,7 +123,8 @@ TEST_CASE("binding: the shipped certificate against its own file", "[checker][bi
   // An unreadable or malformed parameter file is bad input, one line FILE: KEY: problem.
   const auto missing = verify(cert, (w.dir / "absent.toml").string());
   CHECK(missing.exit_code == 2);
-  CHECK(missing.reason == (w.dir / "absent.toml").string() + ": (file): cannot read file");
+  CHECK(missing.reason ==
+        (w.dir / "absent.toml").string() + ": (file): cannot read file (not found)");
   const std::string bad = w.set("unknown", replaced(params, "eps4 =", "esp4 = 1\neps4 ="), "");
   const auto unknown = verify(cert, bad);
   CHECK(unknown.exit_code == 2);

@@ -125,7 +125,8 @@ void check_against_json(const std::string& human, const std::string& json) {
 
 }  // namespace
 
-TEST_CASE("certify: printed bounds are outward roundings of the --json values", "[print][cli]") {
+TEST_CASE("certify: printed bounds are outward roundings of the --json values",
+          "[print][cli][slow]") {
   const std::string params = "data/params/paper-section5.toml";
   const Run human = run({"certify", params});
   const Run json = run({"certify", params, "--json"});
@@ -134,7 +135,8 @@ TEST_CASE("certify: printed bounds are outward roundings of the --json values", 
   check_against_json(human.out, json.out);
 }
 
-TEST_CASE("bounds: printed bounds are outward roundings of the --json values", "[print][cli]") {
+TEST_CASE("bounds: printed bounds are outward roundings of the --json values",
+          "[print][cli][slow]") {
   const std::vector<std::string> a{"bounds", "data/params/proven-regime.toml", "--reference",
                                    "data/bounds/proven-regime.toml"};
   const Run human = run(a);
