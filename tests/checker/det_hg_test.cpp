@@ -16,8 +16,6 @@ using skateproof::checker::CaseParams;
 using skateproof::checker::DetHg;
 using skateproof::checker::UnitBox;
 
-constexpr double kPi = 3.14159265358979323846;
-
 // (35)–(37) in doubles, written from the paper independently of det_hg.cpp: f1..f4.
 std::array<double, 4> f_paper(const CaseParams& p, double a1, double a2, double eta) {
   const double e1 = p.eps_sign * p.eps1, e3 = p.eps_sign * p.eps3, e2 = p.eps2, e4 = p.eps4;
