@@ -9,10 +9,14 @@ function(skateproof_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE skateproof_catch_main ${T_LIBS})
   # Test cases tagged [slow] (over ~10 s) get the label slow, which the sanitizer pass skips.
+  # One label per test, the names joined by "_" (e.g. certify_interval_slow): catch_discover_tests
+  # flattens a list into its PROPERTIES, which lost every label after the first. `ctest -L`
+  # and `-LE` match labels as regular expressions, so -L interval and -LE slow still select.
+  list(JOIN T_LABELS "_" _label)
   catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:"
-                       PROPERTIES LABELS "${T_LABELS}")
+                       PROPERTIES LABELS "${_label}")
   catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}:"
-                       PROPERTIES LABELS "${T_LABELS};slow")
+                       PROPERTIES LABELS "${_label}_slow")
 endfunction()
 
 foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim cli)
