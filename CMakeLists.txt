@@ -18,6 +18,13 @@ set(SKATEPROOF_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
 # must not fold or reorder floating-point operations across it (-frounding-math), and
 # must not contract a*b+c into one FMA (-ffp-contract=off). Never -ffast-math/-Ofast.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -frounding-math -ffp-contract=off)
+# Debug information of the default build: line tables only (-g1), enough for stack traces and
+# sanitizer reports. Full -g describes every Eigen/interval template instance: one object file
+# (appendix/suprema.cpp) was 555 MB instead of 37 MB, and a build 14+ GB, which filled CI's disk.
+option(SKATEPROOF_LINE_TABLES_ONLY "RelWithDebInfo: line tables only (-g1) instead of -g" ON)
+if(SKATEPROOF_LINE_TABLES_ONLY)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
 if(SKATEPROOF_SANITIZE)
   list(JOIN SKATEPROOF_SANITIZE "," _san)
   # GCC 12 reports false -Wmaybe-uninitialized positives inside libstdc++ (<regex>,
