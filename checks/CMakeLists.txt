@@ -94,6 +94,12 @@ add_test(NAME map:bad-slice
                  "-DCMD=$<TARGET_FILE:skateproof>|map|${CMAKE_CURRENT_SOURCE_DIR}/bad-slice.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad-slice|--no-plot"
                  "-DMATCH=bad-slice.toml: refine.max_depth: expected an integer in \\[1, 20\\]" -P ${_expect})
 set_tests_properties(map:bad-slice PROPERTIES LABELS "gate;map" TIMEOUT 60)
+# Ctrl-C keeps what is done: table and map, sent SIGINT mid-run, exit 3 and keep every finished
+# row and decided cell exactly as the committed outputs have them.
+add_test(NAME cli:interrupt-keeps-results
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_cases.sh $<TARGET_FILE:skateproof>
+                 ${_data} ${CMAKE_CURRENT_BINARY_DIR}/interrupt-work)
+set_tests_properties(cli:interrupt-keeps-results PROPERTIES LABELS "gate;table;map" TIMEOUT 120)
 
 # Monte-Carlo (proofs/appendix-bounds.md §8): the short sharp-regime campaign passes with all
 # four finite-window bounds claimed, and must fail, naming the violating runs and their seeds,

@@ -72,7 +72,7 @@ function(drop_progress out text)
   string(REPLACE "\n" ";" lines "${text}")
   list(FILTER lines EXCLUDE REGEX "^certify: [0-9]+/[0-9]+ cases done, [0-9.]+ s$")
   list(FILTER lines EXCLUDE REGEX
-       "^${_LB}#* *${_RB} [0-9]+/[0-9]+ runs, [0-9]+ s elapsed, ETA [0-9]+ s$")
+       "^${_LB}#* *${_RB} [0-9]+/[0-9]+ (runs|sets|cells of depth [0-9]+), [0-9]+ s elapsed, ETA [0-9]+ s$")
   list(JOIN lines "\n" text)
   decode(text "${text}")
   set(${out} "${text}" PARENT_SCOPE)

@@ -4,10 +4,12 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -423,7 +425,7 @@ MapCell classify_cell(const Slice& s, int depth, std::uint32_t ix, std::uint32_t
   return c;
 }
 
-MapResult build_map(const Slice& s, const ClassifyLevel& classify) {
+MapResult build_map(const Slice& s, const ClassifyLevel& classify, const MapHooks& hooks) {
   if (!rounding_self_test())
     throw std::runtime_error(
         "directed rounding does not work on this machine or build: refusing to certify");
@@ -435,19 +437,46 @@ MapResult build_map(const Slice& s, const ClassifyLevel& classify) {
     for (std::uint32_t j = 0; j < n0; ++j) level.push_back({i, j});
   for (int depth = s.initial_depth; !level.empty(); ++depth) {
     std::vector<MapCell> out(level.size());
+    std::uint64_t round_skipped = 0;
     if (classify) {
       out = classify(depth, level);
       if (out.size() != level.size()) throw std::logic_error("build_map: cells per round");
     } else {
+      std::atomic<std::size_t> done{0};
+      std::atomic<std::uint64_t> skipped{0};
+      std::mutex report;
       tbb::parallel_for(std::size_t(0), level.size(), [&](std::size_t k) {
+        if (hooks.cancel && hooks.cancel->load()) {
+          // Not classified: undecided, which is true of a cell nothing was proven about.
+          MapCell& c = out[k];
+          c.depth = depth;
+          c.ix = level[k][0];
+          c.iy = level[k][1];
+          const auto b = cell_bounds(s, depth, c.ix, c.iy);
+          c.x_lo = b[0];
+          c.x_hi = b[1];
+          c.y_lo = b[2];
+          c.y_hi = b[3];
+          ++skipped;
+          return;
+        }
         out[k] = classify_cell(s, depth, level[k][0], level[k][1]);
+        const std::size_t d = ++done;
+        if (hooks.progress) {
+          const std::lock_guard<std::mutex> lock(report);
+          hooks.progress(depth, d, level.size());
+        }
       });
+      round_skipped = skipped;
     }
-    m.cells_classified += level.size();
+    const bool stop = hooks.cancel && hooks.cancel->load();
+    m.interrupted = m.interrupted || stop;
+    m.cells_skipped += round_skipped;
+    m.cells_classified += level.size() - round_skipped;
     std::vector<Id> next;
     for (const MapCell& c : out) {
       m.boxes += c.boxes;
-      if (c.status == CellStatus::kUndecided && depth < s.max_depth) {
+      if (c.status == CellStatus::kUndecided && depth < s.max_depth && !stop) {
         for (std::uint32_t a = 0; a < 2; ++a)
           for (std::uint32_t b = 0; b < 2; ++b) next.push_back({2 * c.ix + a, 2 * c.iy + b});
       } else {

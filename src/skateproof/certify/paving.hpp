@@ -14,6 +14,7 @@
 /// Theorem transverse_iff_region (proofs/theorems/Region.v; certify/region.hpp); the branch and
 /// bound supplies the margin and the witnesses, and a cell where the two disagree is an error.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -87,6 +88,17 @@ struct MapResult {
   std::vector<MapCell> leaves;         // the paving, sorted by (x_lo, y_lo)
   std::uint64_t cells_classified = 0;  // leaves and the cells that were split
   std::uint64_t boxes = 0;
+  bool interrupted = false;         // cancelled (MapHooks): the refinement stopped early
+  std::uint64_t cells_skipped = 0;  // interrupted: cells left undecided without being classified
+};
+
+/// What a caller of build_map can watch and stop.
+struct MapHooks {
+  // After each cell of a round (any thread): the depth, the cells done and in the round.
+  std::function<void(int depth, std::size_t done, std::size_t total)> progress;
+  // Once set, the default rounds skip their remaining cells, which become undecided leaves of
+  // their depth (boxes 0), and no cell is split further: the paving stays a paving.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The cells (ix, iy) of one depth, classified (classify_cell) and returned in the same order.
@@ -98,7 +110,7 @@ using ClassifyLevel = std::function<std::vector<MapCell>(
 /// classified in parallel (oneTBB); the MPI ranks of cli/distributed.hpp are another. Either
 /// way the result does not depend on the thread or rank count. Throws std::runtime_error if
 /// directed rounding fails.
-MapResult build_map(const Slice& s, const ClassifyLevel& classify = {});
+MapResult build_map(const Slice& s, const ClassifyLevel& classify = {}, const MapHooks& hooks = {});
 
 /// CSV: `# ` header lines, then x_lo,x_hi,y_lo,y_hi,status,depth,sign,margin_N,det_lower,
 /// boxes,a1_pos,a2_pos,a1_neg,a2_neg (empty fields where they do not apply). Numbers %.17g

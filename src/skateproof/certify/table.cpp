@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "skateproof/io/decimal.hpp"
 
@@ -105,10 +106,26 @@ TableRow table_row(const Params& p, const CertifyOptions& co) {
   return row;
 }
 
-std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co) {
+std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co,
+                                  const TableHooks& hooks) {
   std::vector<TableRow> rows(sets.size());
-  tbb::parallel_for(std::size_t(0), sets.size(),
-                    [&](std::size_t i) { rows[i] = table_row(sets[i], co); });
+  std::atomic<std::size_t> done{0};
+  std::mutex report;
+  tbb::parallel_for(std::size_t(0), sets.size(), [&](std::size_t i) {
+    if (hooks.cancel && hooks.cancel->load()) {
+      const auto& t = sets[i].transverse;
+      rows[i].params = sets[i];
+      rows[i].condition_38 = condition_38(t.eps1, t.eps2, t.eps3, t.eps4);
+      rows[i].verdict = "interrupted";
+      return;
+    }
+    rows[i] = table_row(sets[i], co);
+    const std::size_t d = ++done;
+    if (hooks.progress) {
+      const std::lock_guard<std::mutex> lock(report);
+      hooks.progress(d, sets.size());
+    }
+  });
   return rows;
 }
 

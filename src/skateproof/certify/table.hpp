@@ -1,5 +1,7 @@
 #pragma once
 /// Rows of `skateproof table` and their CSV / Markdown forms.
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -13,9 +15,9 @@ namespace skateproof::certify {
 struct TableRow {
   Params params;  // one μ value (grid axis)
   bool condition_38 = false;
-  std::string verdict;                  // "certified", "violated", "undecided"
-  std::optional<double> L;              // proven min |det H̄_g| ≥ L (certified only)
-  std::optional<double> U;              // smallest |det H̄_g| proven at a point
+  std::string verdict;      // "certified", "violated", "undecided"; "interrupted": not certified
+  std::optional<double> L;  // proven min |det H̄_g| ≥ L (certified only)
+  std::optional<double> U;  // smallest |det H̄_g| proven at a point
   std::optional<double> max_abs_upper;  // proven max |det H̄_g| ≤ this (with constants)
   unsigned long long boxes = 0;
   double seconds = 0;
@@ -24,9 +26,17 @@ struct TableRow {
 /// One row: certify p with co; L, U and max |det| over its cases.
 TableRow table_row(const Params& p, const CertifyOptions& co);
 
+/// What a caller of build_table can watch and stop.
+struct TableHooks {
+  std::function<void(std::size_t done, std::size_t total)> progress;  // after each row (any thread)
+  const std::atomic<bool>* cancel = nullptr;  // once set, the rows not yet started are skipped
+};
+
 /// The rows of every set, certified in parallel (oneTBB) into a vector indexed by set: with a
-/// box budget (no seconds budget) the table does not depend on the thread count.
-std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co);
+/// box budget (no seconds budget) the table does not depend on the thread count. Rows skipped
+/// after a cancel keep their parameters with verdict "interrupted" and nothing else.
+std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co,
+                                  const TableHooks& hooks = {});
 
 /// CSV: one `# ` line per header line, the column names, then one line per row.
 /// Columns: eps1..eps6, mu, sign_switch, eta_lo, eta_hi, condition_38, verdict, L, U,

@@ -2,20 +2,15 @@
 // Exit: 0 all pass, 1 some set violated (or below its margin, or its certificate is invalid),
 // 3 some set undecided (or interrupted), 2 bad input (takes precedence: the gate cannot judge that
 // file).
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/progress.hpp"
 #include "skateproof/gate/gate.hpp"
 #include "skateproof/io/junit.hpp"
-
-namespace {
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
-}  // namespace
 
 void register_check(CLI::App& app) {
   struct Opts {
@@ -37,10 +32,9 @@ void register_check(CLI::App& app) {
     std::vector<skateproof::gate::Outcome> outs;
     // Each verdict line is printed as it is reached (the progress). Ctrl-C stops after the
     // file in hand: the verdicts so far are kept, in the JUnit report too, and the exit is 3.
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
+    const skateproof::cli::InterruptGuard ctrl_c;
     for (const auto& f : o->files) {
-      if (g_interrupted) break;
+      if (ctrl_c.interrupted()) break;
       outs.push_back(skateproof::gate::check_one(f, o->cert_dir, o->certify_only));
       // A verdict (ok, FAIL, UNDECIDED) is the result: stdout. Bad input is a diagnostic:
       // stderr, one line.

@@ -12,62 +12,19 @@
 /// the stated K_g. Both must make a campaign exit 1.
 #include <charconv>
 #include <cmath>
-#include <unistd.h>
-
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/cli/distributed.hpp"
+#include "skateproof/cli/progress.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/sim/campaign/campaign.hpp"
 
 namespace {
-
-std::atomic<bool> g_cancel{false};
-
-extern "C" void on_signal(int sig) {
-  g_cancel.store(true);
-  std::signal(sig, SIG_DFL);  // a second Ctrl-C kills at once
-}
-
-// Progress on stderr: when stderr is a terminal, or once a run has taken more than 1 s.
-class Progress {
- public:
-  explicit Progress(long total) : total_(total), tty_(isatty(2) != 0) {}
-  void update(long done, double run_seconds) {
-    if (run_seconds > 1) slow_ = true;
-    if (!tty_ && !slow_) return;
-    const double el = seconds();
-    if (done < total_ && el - last_ < (tty_ ? 0.2 : 10.0)) return;
-    last_ = el;
-    const long fresh = done - first_done_;
-    const double eta = fresh > 0 ? el / double(fresh) * double(total_ - done) : 0;
-    const int w = 30, fill = total_ > 0 ? int(w * done / total_) : w;
-    std::fprintf(stderr, "%s[%.*s%*s] %ld/%ld runs, %.0f s elapsed, ETA %.0f s%s", tty_ ? "\r" : "",
-                 fill, "##############################", w - fill, "", done, total_, el, eta,
-                 tty_ ? "" : "\n");
-    drawn_ = true;
-  }
-  void start(long already) { first_done_ = already; }
-  void finish() {
-    if (drawn_ && tty_) std::fputc('\n', stderr);
-  }
-
- private:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
-  long total_, first_done_ = 0;
-  bool tty_, slow_ = false, drawn_ = false;
-  double last_ = -1e9;
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
-};
 
 // The runs of [lo, hi) without a record, as ranges: "3-5,9".
 std::string missing_runs(long lo, long hi, const std::vector<skateproof::campaign::RunRecord>& rs) {
@@ -141,22 +98,18 @@ void register_montecarlo(CLI::App& app) {
     eo.shard_i = si;
     eo.shard_n = sn;
     eo.resume = o->resume;
-    eo.cancel = &g_cancel;
+    std::optional<cli::InterruptGuard> ctrl_c;
+    ctrl_c.emplace();
+    eo.cancel = &cli::InterruptGuard::flag();
     const auto [lo, hi] = shard_range(c.runs, si, sn);
-    Progress bar(hi - lo);
-    bool started = false;
-    eo.progress = [&](long done, long, double secs) {
-      if (!started) {
-        bar.start(done - 1);
-        started = true;
-      }
-      bar.update(done, secs);
+    cli::Progress bar(hi - lo, "runs");
+    long already = -1;
+    eo.progress = [&](long done, long, double) {
+      if (already < 0) already = done - 1;  // the runs resumed from runs.rec
+      bar.update(done, already);
     };
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     const std::optional<ExecResult> run = cli::run_campaign(mpi, c, p, eo);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    ctrl_c.reset();
     if (!run) return 0;  // an MPI worker: rank 0 writes the outputs
     const ExecResult& r = *run;
     bar.finish();

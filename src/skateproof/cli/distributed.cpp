@@ -160,8 +160,9 @@ std::optional<campaign::ExecResult> run_campaign(const dist::Session& s,
 std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
                                                         const std::vector<Params>& sets,
                                                         const certify::CertifyOptions& co,
-                                                        int threads) {
-  if (!s.distributed()) return certify::build_table(sets, co);
+                                                        int threads,
+                                                        const certify::TableHooks& hooks) {
+  if (!s.distributed()) return certify::build_table(sets, co, hooks);
   if (s.rank() != 0) {
     dist::serve(s, worker_threads(threads), [&](const std::vector<std::string>& units) {
       return each(units, [&](const std::string& u) {
@@ -172,15 +173,18 @@ std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
   }
   std::vector<certify::TableRow> rows(sets.size());
   dist::Dispatcher d(s);
-  if (!d.round(index_units(sets.size()),
-               [&](std::size_t k, std::string&& r) { rows[k] = decode_row(r, sets[k]); }))
+  std::size_t done = 0;
+  if (!d.round(index_units(sets.size()), [&](std::size_t k, std::string&& r) {
+        rows[k] = decode_row(r, sets[k]);
+        if (hooks.progress) hooks.progress(++done, sets.size());
+      }))
     throw std::logic_error("distribute: a table row came back unfinished");
   return rows;
 }
 
 std::optional<certify::MapResult> run_map(const dist::Session& s, const certify::Slice& slice,
-                                          int threads) {
-  if (!s.distributed()) return certify::build_map(slice);
+                                          int threads, const certify::MapHooks& hooks) {
+  if (!s.distributed()) return certify::build_map(slice, {}, hooks);
   if (s.rank() != 0) {
     const bool rounding = rounding_self_test();  // as build_map does before classifying
     // A unit is "depth ix iy"; the worker needs no other state of the round.
@@ -206,7 +210,11 @@ std::optional<certify::MapResult> run_map(const dist::Session& s, const certify:
           units.push_back(std::to_string(depth) + ' ' + std::to_string(c[0]) + ' ' +
                           std::to_string(c[1]));
         std::vector<certify::MapCell> out(cells.size());
-        if (!d.round(units, [&](std::size_t k, std::string&& r) { out[k] = decode_cell(r); }))
+        std::size_t done = 0;
+        if (!d.round(units, [&](std::size_t k, std::string&& r) {
+              out[k] = decode_cell(r);
+              if (hooks.progress) hooks.progress(depth, ++done, cells.size());
+            }))
           throw std::logic_error("distribute: a map cell came back unfinished");
         return out;
       });

@@ -25,15 +25,17 @@ std::optional<campaign::ExecResult> run_campaign(const dist::Session& s,
                                                  const campaign::Predicted& p,
                                                  const campaign::ExecOptions& o);
 
-/// certify::build_table, or its rows dispatched.
+/// certify::build_table, or its rows dispatched (then hooks.progress is called on rank 0 as rows
+/// arrive, and hooks.cancel is not read: mpirun's own signal handling stops the job).
 std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
                                                         const std::vector<Params>& sets,
                                                         const certify::CertifyOptions& co,
-                                                        int threads);
+                                                        int threads,
+                                                        const certify::TableHooks& hooks = {});
 
 /// certify::build_map, or the cells of each depth dispatched (one round per depth, so the
-/// refinement and the result do not depend on the number of ranks).
+/// refinement and the result do not depend on the number of ranks; hooks as for run_table).
 std::optional<certify::MapResult> run_map(const dist::Session& s, const certify::Slice& slice,
-                                          int threads);
+                                          int threads, const certify::MapHooks& hooks = {});
 
 }  // namespace skateproof::cli
