@@ -2,7 +2,8 @@
 # Builds WORK/data/params + WORK/proofs/certificates from the paper's set and checks that
 # (1) an edited parameter file makes its certificate stale: the gate certifies instead (exit 0);
 # (2) a certificate whose claimed L was changed is rejected by the checker: exit 1;
-# (3), (4) below: a certificate is about values (binding forgeries: tests/checker/binding_test.cpp).
+# (3), (4) below: a certificate is about values (binding forgeries: tests/checker/binding_test.cpp);
+# (5) verdicts on stdout, diagnostics on stderr; (6) tampered Appendix constants (κ records).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/data/params" "${WORK}/proofs/certificates")
 set(_p "${WORK}/data/params/paper-section5.toml")
@@ -75,3 +76,31 @@ execute_process(COMMAND "${EXE}" check "${WORK}/absent.toml" RESULT_VARIABLE rc
 if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR NOT err MATCHES "^[^\n]*absent.toml: \\(file\\): [^\n]*\n$")
   message(FATAL_ERROR "check on a missing file: exit ${rc}, stdout '${out}', stderr '${err}'")
 endif()
+
+# (6) The Appendix constants are re-verified too (kappa24 records, docs/certificate.md): a
+# record whose `upper` is below its largest box bound, and a box whose claimed κ bound is false,
+# are rejected with their line and reason (exit 1), the false one with a point that refutes it.
+string(REGEX MATCH "\nconstant 2 kappa24 [^\n]* upper (0x[^ ]+) boxes [0-9]+\n([0-9 ]+) (0x[^\n]+)\n"
+       _k "${_cert}")
+if(NOT _k)
+  message(FATAL_ERROR "the shipped certificate has no kappa24 record 2")
+endif()
+set(_upper "${CMAKE_MATCH_1}")
+set(_box "${CMAKE_MATCH_2}")
+set(_bound "${CMAKE_MATCH_3}")
+string(REPLACE "+" "\\+" _upper_re "${_upper}")
+function(_tampered text match)
+  file(WRITE "${WORK}/kappa.cert" "${text}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -DEXPECT=1
+                          "-DCMD=${EXE}|verify-certificate|${WORK}/kappa.cert|--params|${_p}"
+                          "-DMATCH=${match}" -P "${EXPECT_SCRIPT}"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "tampered kappa case '${match}' failed")
+  endif()
+endfunction()
+file(WRITE "${_p}" "${_params}")
+string(REPLACE " upper ${_upper} " " upper 0x1p+3 " _t "${_cert}")
+_tampered("${_t}" "constant 2 \\(line [0-9]+, kappa24\\): upper: claimed 0x1p\\+3 but the largest box bound is ${_upper_re}")
+string(REPLACE "\n${_box} ${_bound}\n" "\n${_box} 0x1p+0\n" _t "${_cert}")
+_tampered("${_t}" "constant 2 \\(line [0-9]+, kappa24\\): box 0 \\(line [0-9]+: ${_box}\\): bound: claimed 0x1p\\+0 is false: kappa >= ")

@@ -49,6 +49,23 @@ std::vector<CaseCertificate> shipped_cases() {
   return out;
 }
 
+// The shipped certificate's Appendix constants (κ of (24)), as the writer takes them.
+std::vector<ConstantCertificate> shipped_constants() {
+  const checker::Certificate c = checker::parse_certificate(test::slurp(kCert));
+  std::vector<ConstantCertificate> out;
+  for (const auto& r : c.constants) {
+    ConstantCertificate k{r.case_index, r.eta_lo, r.eta_hi, r.W, {}};
+    for (const auto& cell : r.cells)
+      k.boxes.push_back(CertBox{
+          {std::uint8_t(cell.level[0]), std::uint8_t(cell.level[1]), std::uint8_t(cell.level[2])},
+          {std::uint32_t(cell.index[0]), std::uint32_t(cell.index[1]),
+           std::uint32_t(cell.index[2])},
+          cell.bound});
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
 // `text` with its params_file_fnv1a64 rewritten to the hash of `file_text`: the forger's step.
 std::string forge_file_hash(std::string text, const std::string& file_text) {
   const std::string key = "\nparams_file_fnv1a64 ";
@@ -135,7 +152,9 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
   const std::string cert = test::slurp(kCert), params = test::slurp(kParams);
   const Params paper = load_params(kParams);
   const auto cases = shipped_cases();
-  REQUIRE(certificate_text(paper, params, cases) == cert);  // the writer reproduces it
+  // The writer reproduces it, κ records included.
+  REQUIRE(!shipped_constants().empty());
+  REQUIRE(certificate_text(paper, params, cases, shipped_constants()) == cert);
   Work w;
 
   SECTION("forged hash: the paper certificate for a set whose det H_g_bar changes sign") {
