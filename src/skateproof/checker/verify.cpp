@@ -366,14 +366,15 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     }
     for (std::size_t b = 0; b < k.cells.size(); ++b) kwork.emplace_back(i, b);
   }
+  std::atomic<std::size_t> kevaluations{0}, kbisected{0};
   auto kcheck = [&](std::size_t w) -> std::optional<std::string> {
     const auto [i, b] = kwork[w];
     const ConstantRecord& k = c.constants[i];
     const Cell& cell = k.cells[b];
     const Confirmation r =
         kappas[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
-    evaluations += r.evaluations;
-    if (r.splits > 0) ++bisected;
+    kevaluations += r.evaluations;
+    if (r.splits > 0) ++kbisected;
     if (r.confirmed) return std::nullopt;
     std::string why = constant_name(k, i) + ": " + describe(cell, b) + ": bound: claimed " +
                       hex_double(cell.bound);
@@ -387,8 +388,9 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     return why;
   };
   const std::optional<std::string> kappa_failure = first_failure(kwork.size(), o.threads, kcheck);
-  rep.evaluations = evaluations;
-  rep.bisected_boxes = bisected;
+  rep.constant_boxes = kwork.size();
+  rep.constant_evaluations = kevaluations;
+  rep.constant_bisected = kbisected;
   if (kappa_failure) {
     rep.reason = *kappa_failure;
     return rep;

@@ -45,12 +45,17 @@ void register_verify_certificate(CLI::App& app) {
     std::cout << o->file << ": valid: " << rep.cases << " cases, " << rep.boxes
               << " boxes, |det H_g_bar| >= " << l << " on the whole domain; " << rep.evaluations
               << " evaluations of an alpha box at an eta_bar end (" << rep.bisected_boxes
-              << " boxes bisected), " << secs << " s\n";
+              << " boxes bisected)";
     // The Appendix constant records (docs/certificate.md), rounded up: upper bounds stay so.
+    // The time, of the whole verification, ends the last line.
     if (rep.constants > 0)
-      std::cout << o->file << ": valid: " << rep.constants << " kappa24 records, kappa of (24) <= "
-                << skateproof::io::upper(rep.kappa_upper, 9)
-                << " over their cases and eta_bar ranges\n";
+      std::cout << "\n"
+                << o->file << ": valid: " << rep.constants << " kappa24 records, "
+                << rep.constant_boxes
+                << " boxes, kappa of (24) <= " << skateproof::io::upper(rep.kappa_upper, 9)
+                << " over their cases and eta_bar ranges; " << rep.constant_evaluations
+                << " evaluations (" << rep.constant_bisected << " boxes bisected)";
+    std::cout << ", " << secs << " s\n";
     return 0;
   });
 }
