@@ -1,7 +1,10 @@
 // The Coq generator (src/skateproof/coq/export.hpp): exact numbers, the cases, the coverage tree.
 // Whether the proofs check is decided by coqc (proofs/CMakeLists.txt, label coq).
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -76,6 +79,70 @@ TEST_CASE("the development states the file's doubles exactly and covers the squa
     CHECK(count(v, "Axiom") == 0);
   }
   CHECK(count(f.at("Case_mu1_neg.v"), "Definition E1 := (- eps1).") == 1);
+}
+
+TEST_CASE("every theorem is stated for the file's decimals too, exactly as written", "[coq]") {
+  const auto p = skateproof::load_params(kParams);
+  const std::string text = read(kParams);
+  const auto f = skateproof::coq_development(p, text, "paper-section5",
+                                             skateproof::coq_cases_sampled(p, 2, 0.995));
+  // The paper's values: 0.15 = 15/100 (not 5404319552844595 / 2^55), 2.0 = 20/10, -1.0.
+  const std::string& dec = f.at("ParamsDecimal.v");
+  CHECK(count(dec, "Definition eps1 := (15 / 100).") == 1);
+  CHECK(count(dec, "Definition eps2 := (20 / 10).") == 1);
+  CHECK(count(dec, "Definition eps3 := (8 / 10).") == 1);
+  CHECK(count(dec, "Definition eps4 := (64 / 100).") == 1);
+  CHECK(count(dec, "Definition eta_lo := (- (10 / 10)).") == 1);
+  CHECK(count(dec, "Definition eta_hi := (10 / 10).") == 1);
+  for (const char* c : {"mu0_pos", "mu0_neg", "mu1_pos", "mu1_neg"}) {
+    const std::string bin = f.at(std::string("Case_") + c + ".v");
+    const std::string d = f.at(std::string("Case_") + c + "_decimal.v");
+    CHECK(count(d, "Require Import Skateproof.Skateproof Skateproof.ParamsDecimal.") == 1);
+    CHECK(count(d, std::string("Theorem det_Hg_bar_") + c + "_decimal :") == 1);
+    CHECK(count(bin, "Require Import Skateproof.Skateproof Skateproof.Params.") == 1);
+    // The same L and the same pieces for both readings.
+    CHECK(count(d, "Proof. piece. Qed.") == count(bin, "Proof. piece. Qed."));
+    CHECK(bin.substr(bin.find("Definition L := "), 40) == d.substr(d.find("Definition L := "), 40));
+    CHECK(count(f.at("All.v"), std::string("Print Assumptions det_Hg_bar_") + c + "_decimal.") ==
+          1);
+    CHECK(count(f.at("_CoqProject"), std::string("Case_") + c + "_decimal.v\n") == 1);
+  }
+  CHECK(count(f.at("HxiDecimal.v"), "Theorem det_H_xi_value_decimal") == 1);
+  CHECK(count(f.at("_CoqProject"), "ParamsDecimal.v\nHxi.v\nHxiDecimal.v\n") == 1);
+}
+
+TEST_CASE("decimal literals: TOML's spellings, each the exact rational it denotes", "[coq]") {
+  const std::string text = read(kParams);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    t.replace(at, from.size(), to);
+    return t;
+  };
+  const auto decimals = [&](const std::string& t) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("skateproof-coq-literal-" + std::to_string(::getpid()) + ".toml"))
+                                 .string();
+    std::ofstream(path, std::ios::binary) << t;
+    const auto p = skateproof::load_params(path);
+    std::filesystem::remove(path);
+    return skateproof::coq_development(p, t, "lit", skateproof::coq_cases_sampled(p, 1, 0.99))
+        .at("ParamsDecimal.v");
+  };
+  // Underscores, exponents, an explicit sign, an integer, and an array element.
+  CHECK(count(decimals(with("eps1 = 0.15", "eps1 = 1_5.0e-2")), "eps1 := (150 / 1000).") == 1);
+  CHECK(count(decimals(with("eps3 = 0.8", "eps3 = +8E-1")), "eps3 := (8 / 10).") == 1);
+  CHECK(count(decimals(with("eps2 = 2.0", "eps2 = 2")), "eps2 := (2).") == 1);
+  // 0.000064e4 = 64 / 10^6 · 10^4; leading zeros go, the digits written stay.
+  CHECK(count(decimals(with("eps4 = 0.64", "eps4 = 0.000_064e4")), "eps4 := (64 / 100).") == 1);
+  CHECK(count(decimals(with("eta_bar = [-1.0, 1.0]", "eta_bar = [-0.89, 0.5]")),
+              "eta_lo := (- (89 / 100)).") == 1);
+  // A text that is not the one the values were loaded from is refused, not stated.
+  const auto p = skateproof::load_params(kParams);
+  CHECK_THROWS_WITH(skateproof::coq_development(p, with("eps1 = 0.15", "eps1 = 0.16"), "x",
+                                                skateproof::coq_cases_sampled(p, 1, 0.99)),
+                    Catch::Contains("transverse.eps1: literal 0.16 does not read as the loaded"));
 }
 
 TEST_CASE("the committed development of the paper's set is the generator's output", "[coq]") {

@@ -8,5 +8,6 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/skateproof_v.inc.tmp
                ${_gen}/skateproof/coq/skateproof_v.inc COPYONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS Skateproof.v)
 skateproof_layer(coq SOURCES export.cpp
-                 DEPS skateproof::transverse skateproof::model skateproof::checker skateproof::io)
+                 DEPS skateproof::transverse skateproof::model skateproof::checker skateproof::io
+                      tomlplusplus::tomlplusplus)
 target_include_directories(skateproof_coq PRIVATE ${_gen})
