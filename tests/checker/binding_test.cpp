@@ -32,18 +32,21 @@ std::string hex16(std::uint64_t h) {
   return b;
 }
 
+// A box of a certificate as read, as the writer takes it.
+CertBox cert_box(const checker::Cell& cell) {
+  return CertBox{
+      {std::uint8_t(cell.level[0]), std::uint8_t(cell.level[1]), std::uint8_t(cell.level[2])},
+      {std::uint32_t(cell.index[0]), std::uint32_t(cell.index[1]), std::uint32_t(cell.index[2])},
+      cell.bound};
+}
+
 // The shipped certificate's cases, as the writer takes them.
 std::vector<CaseCertificate> shipped_cases() {
   const checker::Certificate c = checker::parse_certificate(test::slurp(kCert));
   std::vector<CaseCertificate> out;
   for (const auto& r : c.cases) {
     CaseCertificate k{r.mu, r.eps_sign, r.det_sign, r.L, r.U, {}};
-    for (const auto& cell : r.cells)
-      k.boxes.push_back(CertBox{
-          {std::uint8_t(cell.level[0]), std::uint8_t(cell.level[1]), std::uint8_t(cell.level[2])},
-          {std::uint32_t(cell.index[0]), std::uint32_t(cell.index[1]),
-           std::uint32_t(cell.index[2])},
-          cell.bound});
+    for (const auto& cell : r.cells) k.boxes.push_back(cert_box(cell));
     out.push_back(std::move(k));
   }
   return out;
@@ -55,12 +58,7 @@ std::vector<ConstantCertificate> shipped_constants() {
   std::vector<ConstantCertificate> out;
   for (const auto& r : c.constants) {
     ConstantCertificate k{r.case_index, r.eta_lo, r.eta_hi, r.W, {}};
-    for (const auto& cell : r.cells)
-      k.boxes.push_back(CertBox{
-          {std::uint8_t(cell.level[0]), std::uint8_t(cell.level[1]), std::uint8_t(cell.level[2])},
-          {std::uint32_t(cell.index[0]), std::uint32_t(cell.index[1]),
-           std::uint32_t(cell.index[2])},
-          cell.bound});
+    for (const auto& cell : r.cells) k.boxes.push_back(cert_box(cell));
     out.push_back(std::move(k));
   }
   return out;
