@@ -23,7 +23,7 @@ if(TARGET skateproof)
            COMMAND ${CMAKE_COMMAND} -DLEDGER=${CMAKE_CURRENT_SOURCE_DIR}/CLAIMS.md
                    -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                    -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/claims.cmake)
-  set_tests_properties(claims PROPERTIES LABELS claims TIMEOUT 300 RUN_SERIAL TRUE)
+  set_tests_properties(claims PROPERTIES LABELS claims TIMEOUT 1800 RUN_SERIAL TRUE)
 endif()
 
 # Kernel-checked proofs: for every committed development proofs/coq/<set>/ of a

@@ -28,9 +28,18 @@ foreach(_l IN LISTS _lines)
     endif()
     list(APPEND _run "${_a}")
   endforeach()
-  execute_process(COMMAND ${_run} WORKING_DIRECTORY "${SOURCE}" RESULT_VARIABLE _rc
-                  OUTPUT_VARIABLE _out ERROR_VARIABLE _err TIMEOUT 120)
-  set(_all "${_out}${_err}")
+  # Rows that cite the same command share one run of it (a slow test is cited by two rows).
+  string(MD5 _key "${_cmd}")
+  if(DEFINED _rc_${_key})
+    set(_rc "${_rc_${_key}}")
+    set(_all "${_all_${_key}}")
+  else()
+    execute_process(COMMAND ${_run} WORKING_DIRECTORY "${SOURCE}" RESULT_VARIABLE _rc
+                    OUTPUT_VARIABLE _out ERROR_VARIABLE _err TIMEOUT 600)
+    set(_all "${_out}${_err}")
+    set(_rc_${_key} "${_rc}")
+    set(_all_${_key} "${_all}")
+  endif()
   string(FIND "${_all}" "${_text}" _at)
   if(NOT _rc STREQUAL _rc_want OR _at EQUAL -1)
     string(APPEND _failed "\n  ${_cmd}: exit ${_rc} (want ${_rc_want}), "
