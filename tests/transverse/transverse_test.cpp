@@ -167,6 +167,27 @@ TEST_CASE("closed form det H̄_g = N(α)/(1 + w²)^{3/2} agrees with the determi
   }
 }
 
+TEST_CASE("closed form N(α) H̄_g⁻¹: H̄_g · (N H̄_g⁻¹) = N(α) I", "[transverse]") {
+  // A polynomial identity in the transverse values, so it holds at every point, singular
+  // ones included. Each product entry sums three terms: the tolerance is relative to the sum
+  // of their moduli (1e-12 of it covers a few dozen roundings of O(1) terms), and a wrong
+  // cofactor leaves an error of the order of the sum itself.
+  for (const auto& pt : points()) {
+    const Mat3<double> h = H_g_bar(transverse(pt.p, pt.a1, pt.a2, pt.eta));
+    const Mat3<double> m = H_g_bar_inverse_times_N(pt.p, pt.a1, pt.a2, pt.eta);
+    const double n = det_H_g_bar_numerator(pt.p, pt.a1, pt.a2);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double v = 0, scale = std::fabs(n);
+        for (int k = 0; k < 3; ++k) {
+          v += h(i, k) * m(k, j);
+          scale += std::fabs(h(i, k) * m(k, j));
+        }
+        CHECK(std::fabs(v - (i == j ? n : 0.0)) <= 1e-12 * scale);
+      }
+  }
+}
+
 TEST_CASE("det H̄_g over an η̄ range is smallest in modulus at an end of the range", "[transverse]") {
   // det_H_g_bar_closed_ends underlies the certifier's search over α alone: for fixed α,
   // |det H̄_g| = |N(α)|/(1 + w²)^{3/2} with w affine in η̄, so its minimum over [η_lo, η_hi]

@@ -7,22 +7,10 @@
 
 #include "skateproof/scalar/autodiff.hpp"
 #include "skateproof/scalar/interval.hpp"
+#include "skateproof/scalar/scalars.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 namespace skateproof::appendix {
-
-/// max(x, lo) for a quantity known to be ≥ lo everywhere (|N(α)| ≥ L, L the certified lower
-/// bound of |det H̄_g|): for an interval, its intersection with [lo, ∞), which is sound
-/// because the true value lies there; for autodiff, the value is raised and the derivative
-/// kept (the function itself is unchanged, so its derivative enclosure stays valid).
-inline double floor_at(double x, double lo) { return x < lo ? lo : x; }
-inline Interval floor_at(const Interval& x, double lo) {
-  return Interval(x.lower() < lo ? lo : x.lower(), x.upper() < lo ? lo : x.upper());
-}
-template <typename Der>
-Eigen::AutoDiffScalar<Der> floor_at(const Eigen::AutoDiffScalar<Der>& x, double lo) {
-  return Eigen::AutoDiffScalar<Der>(floor_at(x.value(), lo), x.derivatives());
-}
 
 /// sqrt(x + δ) ≥ sqrt(x) for x ≥ 0: the branch and bound's upper searches use δ > 0, which
 /// keeps the derivative finite (≤ |x'|/(2√δ)) on boxes whose enclosure of x reaches 0 and
@@ -56,10 +44,23 @@ T lift(const Interval& x) {
   return Lift<T>::make(x);
 }
 
-/// H̄_g⁻¹ and the transverse values at (α, η̄), with H̄_g⁻¹ = adj H̄_g · sign / |det H̄_g| and
-/// |det H̄_g| = |N(α)|/(1 + w²)^{3/2} (the Coq-proven closed form, first_subsystem.hpp), so
-/// the interval enclosure has no cancellation of a 3×3 determinant. `sign` is the certified
-/// sign of N on the case, `floor` ≤ |N| (the certified L of the case works: |N| ≥ L(1+w²)^{3/2}).
+/// H̄_g⁻¹ at (α, η̄) = N(α)H̄_g⁻¹ / N(α), the closed form of transverse/first_subsystem.hpp
+/// (cofactors whose η̄² terms cancel, over the Coq-proven closed-form det), so the interval
+/// enclosure has neither the cancellation of a 3×3 adjugate nor a division by an enclosure of
+/// det H̄_g. `sign` is the certified sign of N on the case, `floor` ≤ |N| (the certified L of
+/// the case works: |N| ≥ L(1+w²)^{3/2} ≥ L).
+template <typename T>
+Mat3<T> hg_inverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta, double sign,
+                   double floor) {
+  const T abs_n = floor_at(T(lit<T>(sign) * det_H_g_bar_numerator(p, at.t)), floor);
+  const T inv_n = lit<T>(sign) / abs_n;
+  Mat3<T> m = H_g_bar_inverse_times_N(p, at, eta);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = m(i, j) * inv_n;
+  return m;
+}
+
+/// H̄_g⁻¹ and the transverse values at (α, η̄).
 template <typename T>
 struct HgPoint {
   using Scalar = T;
@@ -70,22 +71,13 @@ struct HgPoint {
 template <typename T>
 HgPoint<T> hg_point(const FcParams<T>& p, const T& a1, const T& a2, const T& eta, double sign,
                     double floor) {
-  using std::sqrt;
-  HgPoint<T> r;
-  r.tv = transverse(p, a1, a2, eta);
-  const Mat3<T> h = H_g_bar(r.tv);
-  const FcTrig<T> t = fc_trig(a1, a2);
-  const Vec4<T> fc = f_c(p, t);
-  const T d = lit<T>(1) + sqr(T(fc(2) + eta * fc(0)));
-  const T abs_n = floor_at(T(lit<T>(sign) * det_H_g_bar_numerator(p, t)), floor);
-  const T scale = lit<T>(sign) * d * sqrt(d) / abs_n;  // 1/det H̄_g
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      // (H̄⁻¹)_ij = C_ji / det, C the cofactor matrix.
-      const int r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
-      r.inv(i, j) = (h(r0, c0) * h(r1, c1) - h(r0, c1) * h(r1, c0)) * scale;
-    }
-  return r;
+  const AlphaTrig<T> at = alpha_trig(a1, a2);
+  return HgPoint<T>{transverse(p, at, eta), hg_inverse(p, at, eta, sign, floor)};
+}
+template <typename T>
+Mat3<T> hg_inverse(const FcParams<T>& p, const T& a1, const T& a2, const T& eta, double sign,
+                   double floor) {
+  return hg_inverse(p, alpha_trig(a1, a2), eta, sign, floor);
 }
 
 /// yᵀ W y for symmetric W (entries as T), by the upper triangle (one product per pair).

@@ -34,30 +34,46 @@ struct NegPointwise {
 
   template <typename T>
   std::array<T, 4> operator()(const std::array<T, 3>& x) const {
-    using std::sqrt;
+    return at(alpha_trig(x[0], x[1]), x[2]);
+  }
+
+  // At the trigonometric values of α (shared by the two ends of NegPointwiseEnds) and η̄.
+  template <typename T>
+  std::array<T, 4> at(const AlphaTrig<T>& tr, const T& eta) const {
     const FcParams<T> pt{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
                          lit<T>(p.mu)};
     Mat3<T> w;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) w(i, j) = lift<T>(W(i, j));
-    const HgPoint<T> h = hg_point(pt, x[0], x[1], x[2], sign, floor);
-    const TransverseValue<T>& tv = h.tv;
     auto all = [](const T& v) { return std::array<T, 4>{-v, -v, -v, -v}; };
+    // Each quantity evaluates only what it uses: H̄_g⁻¹ alone, the transverse values alone,
+    // or both.
     switch (q) {
       case Quantity::kKappa24: {
-        const auto b = kappa24_branches(h.inv, w, lift<T>(w11_inv), delta);
+        const Mat3<T> inv = hg_inverse(pt, tr, eta, sign, floor);
+        const auto b = kappa24_branches(inv, w, lift<T>(w11_inv), delta);
         return {-b[0], -b[1], -b[0], -b[1]};
       }
+      case Quantity::kInvHg: {
+        const Mat3<T> inv = hg_inverse(pt, tr, eta, sign, floor);
+        T s = lit<T>(0);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) s += sqr(inv(i, j));
+        return all(root(s, delta));
+      }
+      default:
+        break;
+    }
+    const HgPoint<T> h{transverse(pt, tr, eta), hg_inverse(pt, tr, eta, sign, floor)};
+    const TransverseValue<T>& tv = h.tv;
+    switch (q) {
+      case Quantity::kKappa24:
+      case Quantity::kInvHg:
+        break;  // above
       case Quantity::kKappa22: {
         const Vec3<T> kd(lift<T>(k_diag(0)), lift<T>(k_diag(1)), lift<T>(k_diag(2)));
         const auto b = kappa22_branches(h, kd, lift<T>(k.M3), delta);
         return {-b[0], -b[1], -b[2], -b[3]};
-      }
-      case Quantity::kInvHg: {
-        T s = lit<T>(0);
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) s += sqr(h.inv(i, j));
-        return all(root(s, delta));
       }
       case Quantity::kSigma1:
         return all(root(sigma1_sq(tv), delta));
@@ -95,8 +111,9 @@ struct NegPointwiseEnds {
   double eta_lo, eta_hi;
   template <typename T>
   std::array<T, 4> operator()(const std::array<T, 2>& a) const {
-    const auto lo = f(std::array<T, 3>{a[0], a[1], lit<T>(eta_lo)});
-    const auto hi = f(std::array<T, 3>{a[0], a[1], lit<T>(eta_hi)});
+    const AlphaTrig<T> tr = alpha_trig(a[0], a[1]);
+    const auto lo = f.at(tr, lit<T>(eta_lo));
+    const auto hi = f.at(tr, lit<T>(eta_hi));
     // κ's two branches are slots 0 and 1 (2 and 3 repeat them); |f_12| fills all four.
     return {lo[0], lo[1], hi[0], hi[1]};
   }

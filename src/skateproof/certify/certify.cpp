@@ -12,6 +12,7 @@
 
 #include "skateproof/certify/region.hpp"
 #include "skateproof/io/decimal.hpp"
+#include "skateproof/scalar/scalars.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 #include "skateproof/transverse/second_subsystem.hpp"
 
@@ -130,21 +131,23 @@ struct NegX4Sq {
   }
 };
 
-// −‖adj H̄_g‖_F². With L ≤ |det H̄_g|: ‖H̄_g⁻¹‖₂ ≤ ‖H̄_g⁻¹‖_F = ‖adj H̄_g‖_F / |det H̄_g|
-// ≤ sup ‖adj H̄_g‖_F / L.
-struct NegAdjSq {
+// −‖H̄_g⁻¹‖_F² ≤ −‖H̄_g⁻¹‖₂², box by box: H̄_g⁻¹ = (N H̄_g⁻¹)/N(α) in the closed form of
+// first_subsystem.hpp, with s·N(α) ≥ L on the case (|N| = |det H̄_g|(1+w²)^{3/2} ≥ L). The
+// sup and the inf of |det| are taken at the same α, unlike sup ‖adj H̄_g‖ / L.
+struct NegInvSq {
   FcParams<double> p;
+  double s, L;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const Mat3<T> h = H_g_bar(transverse(lift<T>(p), x[0], x[1], x[2]));
-    T adj2 = lit<T>(0);
+    const FcParams<T> pt = lift<T>(p);
+    const T n = lit<T>(s) * det_H_g_bar_numerator(pt, x[0], x[1]);
+    // The enclosure of s·N(α) raised to L (the true value lies there): never a divisor near 0.
+    const T n_floor = floor_at(n, L);
+    const Mat3<T> m = H_g_bar_inverse_times_N(pt, x[0], x[1], x[2]);
+    T sum = lit<T>(0);
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
-        const T c = h(r0, c0) * h(r1, c1) - h(r0, c1) * h(r1, c0);
-        adj2 += c * c;
-      }
-    return -adj2;
+      for (int j = 0; j < 3; ++j) sum += sqr(m(i, j));
+    return -(sum / sqr(n_floor));
   }
 };
 
@@ -209,8 +212,10 @@ template <typename Fn>
 double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o,
                   const Params& prm) {
   EngineOptions e = engine_options(o, prm, 0.01);
+  // A box budget only: the constants go into compared outputs (tables), which must not
+  // depend on the machine's speed.
   e.max_boxes = std::min<std::uint64_t>(o.max_boxes, 200'000);
-  e.max_seconds = std::min(o.max_seconds, 20.0);
+  e.max_seconds = std::numeric_limits<double>::infinity();
   const auto r = minimize<3>(fn, dom, e);
   return -r.L;
 }
@@ -341,8 +346,7 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
     c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
     c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
     c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
-    const double adj = sqrt_up(sup_of_neg(NegAdjSq{p}, dom, o, prm));
-    c.inv_Hg_norm_upper = std::isfinite(adj) ? (Interval(adj) / Interval(c.L)).upper() : adj;
+    c.inv_Hg_norm_upper = sqrt_up(sup_of_neg(NegInvSq{p, s, c.L}, dom, o, prm));
     c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
   }
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -120,6 +120,46 @@ std::array<T, 2> det_H_g_bar_closed_ends(const FcParams<T>& p, const T& a1, cons
   return {n / (d_lo * sqrt(d_lo)), n / (d_hi * sqrt(d_hi))};
 }
 
+/// N(α) · H̄_g⁻¹(α, η̄_r) in closed form, from the cofactors of (19) with (35)–(37) and
+/// det H̄_g = N(α)/d^{3/2} above, d = 1 + w², w = f_c3 + η̄_r f_c1. With a = ∂f_c1/∂α,
+/// g = ∂f_c3/∂α, b = ∂f_c4/∂α (rows of ∂f_c/∂α) and x4* = (f_c2 + η̄_r)/d^{3/2}, the η̄_r²
+/// terms of every cofactor cancel, so each entry is affine in η̄_r times a power of √d:
+///   row 1: ((P + η̄_r(f_c1 G − A))√d, −G√d, A d^{3/2}),
+///   row 2: (f_c3 g2 − f_c2 b2 + η̄_r(f_c3 a2 + f_c1 g2 − f_c1 f_c2 a2 − b2), a2 f_c2 − g2, B d),
+///   row 3: (f_c2 b1 − f_c3 g1 + η̄_r(f_c1 f_c2 a1 + b1 − f_c3 a1 − f_c1 g1), g1 − a1 f_c2, C d),
+/// A = a1 b2 − a2 b1, B = b2 − a2 f_c3, C = a1 f_c3 − b1, G = a1 g2 − a2 g1, P = b1 g2 − b2 g1.
+/// Checked against the inverse of H_g_bar at random points (tests/transverse). Interval
+/// enclosures of it avoid both the 3×3 cancellation and the division by det H̄_g's enclosure.
+template <typename T>
+Mat3<T> H_g_bar_inverse_times_N(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta) {
+  using std::sqrt;
+  const Vec4<T> fc = f_c(p, at.t);
+  const Mat42<T> j = df_c_dalpha(p, at.t, at.c2a1, at.c2a2);
+  const T &F1 = fc(0), &f2 = fc(1), &f3 = fc(2);
+  const T &ea1 = j(0, 0), &ea2 = j(0, 1), &g1 = j(2, 0), &g2 = j(2, 1), &b1 = j(3, 0),
+          &b2 = j(3, 1);
+  const T w = f3 + eta * F1;
+  const T d = lit<T>(1) + sqr(w);
+  const T sd = sqrt(d);
+  const T A = ea1 * b2 - ea2 * b1, B = b2 - ea2 * f3, C = ea1 * f3 - b1;
+  const T G = ea1 * g2 - ea2 * g1, P = b1 * g2 - b2 * g1;
+  Mat3<T> m;
+  m(0, 0) = (P + eta * (F1 * G - A)) * sd;
+  m(0, 1) = -G * sd;
+  m(0, 2) = A * d * sd;
+  m(1, 0) = f3 * g2 - f2 * b2 + eta * (f3 * ea2 + F1 * g2 - F1 * f2 * ea2 - b2);
+  m(1, 1) = ea2 * f2 - g2;
+  m(1, 2) = B * d;
+  m(2, 0) = f2 * b1 - f3 * g1 + eta * (F1 * f2 * ea1 + b1 - f3 * ea1 - F1 * g1);
+  m(2, 1) = g1 - ea1 * f2;
+  m(2, 2) = C * d;
+  return m;
+}
+template <typename T>
+Mat3<T> H_g_bar_inverse_times_N(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  return H_g_bar_inverse_times_N(p, alpha_trig(a1, a2), eta);
+}
+
 /// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.
 template <typename T>
 Mat3<T> B_g(const Vec3<T>& zg, const TransverseValue<T>& tv) {

@@ -61,22 +61,38 @@ Vec4<T> f_c(const FcParams<T>& p, const T& a1, const T& a2) {
 }
 
 /// ∂f_c/∂α of (37), by hand; checked against autodiff in tests/transverse.
+/// From the trigonometric values of α and c2a_i = cos 2α_i.
 template <typename T>
-Mat42<T> df_c_dalpha(const FcParams<T>& p, const T& a1, const T& a2) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
+Mat42<T> df_c_dalpha(const FcParams<T>& p, const FcTrig<T>& t, const T& c2a1, const T& c2a2) {
+  const T &s1 = t.s1, &c1 = t.c1, &s2 = t.s2, &c2 = t.c2;
   Mat42<T> d;
   d(0, 0) = p.eps1 * c1;
   d(0, 1) = p.eps3 * c2;
   d(1, 0) = -p.eps2 * s1;
   d(1, 1) = lit<T>(0);
-  d(2, 0) = p.eps1 * p.eps2 / lit<T>(2) * cos(lit<T>(2) * a1);
+  d(2, 0) = p.eps1 * p.eps2 / lit<T>(2) * c2a1;
   d(2, 1) = p.eps4 * s2;
   d(3, 0) = p.eps1 * p.eps1 * p.eps2 / lit<T>(6) * (lit<T>(2) * s1 * c1 * c1 - s1 * s1 * s1) -
             p.eps1 * p.eps4 * c1 * c2;
-  d(3, 1) = -p.eps3 * p.eps4 / lit<T>(2) * cos(lit<T>(2) * a2) + p.eps1 * p.eps4 * s1 * s2;
+  d(3, 1) = -p.eps3 * p.eps4 / lit<T>(2) * c2a2 + p.eps1 * p.eps4 * s1 * s2;
   return d;
+}
+/// FcTrig and cos 2α_i: every trigonometric value of α that (35)–(37) and their derivatives
+/// use, computed once for formulas evaluated together.
+template <typename T>
+struct AlphaTrig {
+  FcTrig<T> t;
+  T c2a1, c2a2;
+};
+template <typename T>
+AlphaTrig<T> alpha_trig(const T& a1, const T& a2) {
+  using std::cos;
+  return AlphaTrig<T>{fc_trig(a1, a2), T(cos(lit<T>(2) * a1)), T(cos(lit<T>(2) * a2))};
+}
+template <typename T>
+Mat42<T> df_c_dalpha(const FcParams<T>& p, const T& a1, const T& a2) {
+  const AlphaTrig<T> at = alpha_trig(a1, a2);
+  return df_c_dalpha(p, at.t, at.c2a1, at.c2a2);
 }
 
 /// Eq. (36). OCR reading (rows run together): with w = f_c3 + η̄ f_c1,
@@ -147,11 +163,11 @@ struct TransverseValue {
 
 /// Eq. (35): f(α, t) = Ψ(f_c(α), η̄_r(t)), x4* = f4 + η̄_r, with the chain rule for derivatives.
 template <typename T>
-TransverseValue<T> transverse(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
-  const Vec4<T> fc = f_c(p, a1, a2);
+TransverseValue<T> transverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta) {
+  const Vec4<T> fc = f_c(p, at.t);
   const Vec4<T> f = Psi(fc, eta);
   const Mat4<T> jp = dPsi_dfc(fc, eta);
-  const Mat42<T> dfc_da = df_c_dalpha(p, a1, a2);
+  const Mat42<T> dfc_da = df_c_dalpha(p, at.t, at.c2a1, at.c2a2);
   // ∂f/∂α = ∂Ψ/∂f_c · ∂f_c/∂α, summed by hand: Eigen's product starts its sums from
   // Scalar(0), which nested autodiff (second derivatives in the certifier) cannot build.
   Mat42<T> df_da;
@@ -170,6 +186,10 @@ TransverseValue<T> transverse(const FcParams<T>& p, const T& a1, const T& a2, co
   v.dx4_dalpha = df_da.row(3);
   v.dx4_deta = df_de(3) + lit<T>(1);
   return v;
+}
+template <typename T>
+TransverseValue<T> transverse(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  return transverse(p, alpha_trig(a1, a2), eta);
 }
 
 /// Parameters of h (39).
