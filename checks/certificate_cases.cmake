@@ -3,7 +3,8 @@
 # (1) an edited parameter file makes its certificate stale: the gate certifies instead (exit 0);
 # (2) a certificate whose claimed L was changed is rejected by the checker: exit 1;
 # (3), (4) below: a certificate is about values (binding forgeries: tests/checker/binding_test.cpp);
-# (5) verdicts on stdout, diagnostics on stderr; (6) tampered Appendix constants (κ records).
+# (5) verdicts on stdout, diagnostics on stderr; (6), (7) tampered Appendix constants (κ and
+# ‖H̄_g⁻¹‖ records).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/data/params" "${WORK}/proofs/certificates")
 set(_p "${WORK}/data/params/paper-section5.toml")
@@ -104,3 +105,20 @@ string(REPLACE " upper ${_upper} " " upper 0x1p+3 " _t "${_cert}")
 _tampered("${_t}" "constant 2 \\(line [0-9]+, kappa24\\): upper: claimed 0x1p\\+3 but the largest box bound is ${_upper_re}")
 string(REPLACE "\n${_box} ${_bound}\n" "\n${_box} 0x1p+0\n" _t "${_cert}")
 _tampered("${_t}" "constant 2 \\(line [0-9]+, kappa24\\): box 0 \\(line [0-9]+: ${_box}\\): bound: claimed 0x1p\\+0 is false: kappa >= ")
+
+# (7) Likewise the inv_hg records (‖H̄_g⁻¹‖_F over cells of α × η̄): a tampered `upper`, and a
+# box claiming 1/16 (‖H̄_g⁻¹‖₂ ≥ 1/‖H̄_g‖_F > 1/16 everywhere here), refuted at a point.
+string(REGEX MATCH "\nconstant 6 inv_hg [^\n]* upper (0x[^ ]+) boxes [0-9]+\n([0-9 ]+) (0x[^\n]+)\n"
+       _h "${_cert}")
+if(NOT _h)
+  message(FATAL_ERROR "the shipped certificate has no inv_hg record 6")
+endif()
+set(_hupper "${CMAKE_MATCH_1}")
+set(_hbox "${CMAKE_MATCH_2}")
+set(_hbound "${CMAKE_MATCH_3}")
+string(REPLACE "+" "\\+" _hupper_re "${_hupper}")
+string(REPLACE "+" "\\+" _hbound_re "${_hbound}")
+string(REPLACE " upper ${_hupper} boxes" " upper 0x1p+9 boxes" _t "${_cert}")
+_tampered("${_t}" "constant 6 \\(line [0-9]+, inv_hg\\): upper: claimed 0x1p\\+9 but the largest box bound is ${_hupper_re}")
+string(REGEX REPLACE "(\nconstant 6 inv_hg [^\n]*\n${_hbox}) ${_hbound_re}\n" "\\1 0x1p-4\n" _t "${_cert}")
+_tampered("${_t}" "constant 6 \\(line [0-9]+, inv_hg\\): box 0 \\(line [0-9]+: ${_hbox}\\): bound: claimed 0x1p-4 is false: \\|\\|H_g_bar\\^-1\\|\\|_F >= ")

@@ -57,7 +57,13 @@ std::vector<ConstantCertificate> shipped_constants() {
   const checker::Certificate c = checker::parse_certificate(test::slurp(kCert));
   std::vector<ConstantCertificate> out;
   for (const auto& r : c.constants) {
-    ConstantCertificate k{r.case_index, r.eta_lo, r.eta_hi, r.W, {}};
+    ConstantCertificate k;
+    k.kind = r.kind == checker::ConstantKind::kInvHg ? ConstantCertificate::Kind::kInvHg
+                                                     : ConstantCertificate::Kind::kKappa24;
+    k.case_index = r.case_index;
+    k.eta_lo = r.eta_lo;
+    k.eta_hi = r.eta_hi;
+    k.W = r.W;
     for (const auto& cell : r.cells) k.boxes.push_back(cert_box(cell));
     out.push_back(std::move(k));
   }
@@ -150,7 +156,7 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
   const std::string cert = test::slurp(kCert), params = test::slurp(kParams);
   const Params paper = load_params(kParams);
   const auto cases = shipped_cases();
-  // The writer reproduces it, κ records included.
+  // The writer reproduces it, constant records included.
   REQUIRE(!shipped_constants().empty());
   REQUIRE(certificate_text(paper, params, cases, shipped_constants()) == cert);
   Work w;

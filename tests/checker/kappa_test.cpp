@@ -1,7 +1,7 @@
-// The kappa24 constant records of the certificate (docs/certificate.md): genuine records
-// from the branch and bound of `bounds` are accepted; the checker's own transcription of κ
-// agrees with the certifier's at random points; mutated records are all rejected, each with
-// the reason its kind calls for.
+// The kappa24 and inv_hg constant records of the certificate (docs/certificate.md): genuine
+// records from the branch and bound of `bounds` are accepted; the checker's own
+// transcriptions of κ and ‖H̄_g⁻¹‖_F agree with the certifier's at random points; mutated
+// records are all rejected, each with the reason its kind calls for.
 #include <catch2/catch.hpp>
 
 #include <Eigen/LU>
@@ -52,10 +52,11 @@ const Genuine& genuine() {
     const certify::CertifyResult cr = certify::certify(out.p, co);
     REQUIRE(cr.verdict == certify::Verdict::kCertified);
     bounds::Options bo;
-    bo.keep_kappa_leaves = true;
+    bo.keep_record_leaves = true;
     out.r = bounds::compute(out.p, cr, in, bo);
     out.cases = certify::certificate_cases(cr, 1e-9);
     out.ks = bounds::kappa_records(out.r, in, 1e-3);
+    for (auto& k : bounds::inv_hg_records(out.r, 1e-3)) out.ks.push_back(std::move(k));
     out.text = certificate_text(out.p, out.params_text, out.cases, out.ks);
     return out;
   }();
@@ -88,9 +89,10 @@ void require_rejected(const std::string& text, const std::string& reason) {
 
 }  // namespace
 
-TEST_CASE("kappa24 records: the genuine records are accepted, quickly", "[checker][slow]") {
+TEST_CASE("kappa24 and inv_hg records: the genuine records are accepted, quickly",
+          "[checker][slow]") {
   const Genuine& g = genuine();
-  REQUIRE(g.ks.size() == 4);
+  REQUIRE(g.ks.size() == 8);
   const auto t0 = std::chrono::steady_clock::now();
   checker::VerifyOptions one;
   one.threads = 1;
@@ -98,13 +100,19 @@ TEST_CASE("kappa24 records: the genuine records are accepted, quickly", "[checke
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   INFO(rep.reason);
   REQUIRE(rep.exit_code == 0);
-  CHECK(rep.constants == 4);
-  // The records prove κ ≤ upper, the branch and bound's bound raised by the slack 1e-3.
+  CHECK(rep.constants == 8);
+  CHECK(rep.kappa_records == 4);
+  CHECK(rep.inv_hg_records == 4);
+  // The records prove κ ≤ upper and ‖H̄_g⁻¹‖_F ≤ upper, the branch and bound's bounds raised
+  // by the slack 1e-3; the values attained at verified points lie below.
   CHECK(rep.kappa_upper >= g.r.kappa.upper);
   CHECK(rep.kappa_upper <= g.r.kappa.upper * (1 + 1.1e-3));
   CHECK(rep.kappa_upper >= g.r.kappa.attained);
-  WARN("verify (det and kappa records), one thread: " << secs << " s, " << rep.evaluations
-                                                      << " evaluations");
+  CHECK(rep.inv_hg_upper >= g.r.inv_Hg.upper);
+  CHECK(rep.inv_hg_upper <= g.r.inv_Hg.upper * (1 + 1.1e-3));
+  CHECK(rep.inv_hg_upper >= g.r.inv_Hg.attained);
+  WARN("verify (det and constant records), one thread: " << secs << " s, " << rep.evaluations
+                                                         << " evaluations");
 }
 
 TEST_CASE("kappa24: the checker's transcription agrees with the certifier's", "[checker]") {
@@ -140,9 +148,38 @@ TEST_CASE("kappa24: the checker's transcription agrees with the certifier's", "[
   CHECK(worst < 1e-9);
 }
 
+TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[checker]") {
+  // ‖H̄_g⁻¹‖_F: the checker's closed form in Arb against the inverse of the raw matrix (19)
+  // in double (Eigen's LU), at random points of both η̄ signs; the matrices' conditioning
+  // (≲ 1e4) bounds the double error, so 1e-9 relative is ample and a wrong entry (an O(1)
+  // change of the norm) fails.
+  const Params p = load_params(kSrc + "/data/params/proven-regime.toml");
+  const auto& t = p.transverse;
+  std::mt19937_64 gen(20261222);
+  double worst = 0;
+  for (int mu = 0; mu < 2; ++mu)
+    for (int es : {1, -1}) {
+      const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
+      const double sign = det_H_g_bar_numerator(fp, 0.3, 0.4) > 0 ? 1 : -1;
+      const checker::InvHgNorm k({t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, int(sign),
+                                 0.0);
+      for (int i = 0; i < 500; ++i) {
+        std::array<double, 3> u;
+        for (double& x : u) x = double(gen() >> 11) * 0x1.0p-53;
+        const double a1 = 2 * M_PI * u[0], a2 = 2 * M_PI * u[1], eta = -0.89 + 1.78 * u[2];
+        const Mat3<double> h = H_g_bar(transverse(fp, a1, a2, eta));
+        const double mine = h.inverse().norm();  // Frobenius
+        const auto theirs = k.at_unit_point(u);
+        REQUIRE(theirs[0] <= theirs[1]);
+        worst = std::max(worst, std::fabs(mine - 0.5 * (theirs[0] + theirs[1])) / mine);
+      }
+    }
+  CHECK(worst < 1e-9);
+}
+
 TEST_CASE("kappa24 records: mutations are rejected with their reason", "[checker][slow]") {
   const Genuine& g = genuine();
-  const std::size_t sec = g.text.find("constants 4\n");
+  const std::size_t sec = g.text.find("constants 8\n");
   REQUIRE(sec != std::string::npos);
   const auto& t = g.p.transverse;
 
@@ -220,6 +257,50 @@ TEST_CASE("kappa24 records: mutations are rejected with their reason", "[checker
     require_rejected(none, "constants: 0 records");
     require_rejected(replace_after(g.text, sec, "constant 1 ", "constant 2 "),
                      "constant number out of sequence");
-    require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa22 "), "expected 'kappa24'");
+    require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa22 "), "unknown kind");
+  }
+}
+
+TEST_CASE("inv_hg records: mutations are rejected with their reason", "[checker][slow]") {
+  const Genuine& g = genuine();
+  const auto& t = g.p.transverse;
+  const bool inv = g.ks[5].kind == ConstantCertificate::Kind::kInvHg;
+  REQUIRE(inv);
+
+  SECTION("a box bound below the norm at its centre") {
+    auto ks = g.ks;
+    CertBox& b = ks[5].boxes[ks[5].boxes.size() / 3];
+    const checker::InvHgNorm k(
+        {t.eps1, t.eps2, t.eps3, t.eps4, g.cases[1].mu, g.cases[1].eps_sign, -0.89, 0.89},
+        g.cases[1].det_sign, g.cases[1].L);
+    std::array<double, 3> c;
+    for (int d = 0; d < 3; ++d) c[d] = (b.index[d] + 0.5) * std::ldexp(1.0, -b.level[d]);
+    b.bound = 0.5 * k.at_unit_point(c)[0];
+    require_rejected(text_with(ks), "constant 5 (line");
+    require_rejected(text_with(ks), "is false: ||H_g_bar^-1||_F >= ");
+  }
+  SECTION("every bound just below the value attained at a verified point") {
+    // ‖H̄_g⁻¹‖_F ≥ ‖H̄_g⁻¹‖₂ ≥ attained there (its upper bound is 5 % looser: a bound scaled
+    // down by 2 % may still hold).
+    auto ks = g.ks;
+    for (std::size_t i = 4; i < 8; ++i)
+      for (auto& b : ks[i].boxes) b.bound = 0.999 * g.r.inv_Hg.attained;
+    require_rejected(text_with(ks), "inv_hg): box");
+  }
+  SECTION("a box left out, or its eta_bar half doubled") {
+    auto ks = g.ks;
+    ks[6].boxes.erase(ks[6].boxes.begin() + 5);
+    require_rejected(text_with(ks), "coverage");
+    auto ks2 = g.ks;
+    CertBox b = ks2[7].boxes[2];
+    b.index[2] ^= 1u;  // the other η̄ half of the same α cell
+    if (b.level[2] == 0) b.level[2] = 1;
+    ks2[7].boxes.push_back(b);
+    require_rejected(text_with(ks2), "coverage");
+  }
+  SECTION("the eta_bar range widened inside the domain: the norm grows, the claims fail") {
+    auto ks = g.ks;
+    for (std::size_t i = 4; i < 8; ++i) ks[i].eta_lo = -1.0, ks[i].eta_hi = 1.0;
+    require_rejected(text_with(ks), "inv_hg): box");
   }
 }

@@ -27,6 +27,7 @@ struct CertCase {
 
 /// A kappa24 constant record (docs/certificate.md): κ ≤ bound on each α cell (l3 = 0).
 struct CertConstant {
+  bool inv_hg = false;  // kappa24 (with W_g) or inv_hg (without)
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;
   std::array<double, 6> W{};  // w11 w12 w13 w22 w23 w33

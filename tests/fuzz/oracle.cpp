@@ -58,13 +58,17 @@ R det_at(const CaseData& k, const UnitPoint& p) {
   return nc / (q * sqrt(q));
 }
 
-/// κ of controller (24) at (α, η̄) (docs/certificate.md), from the raw H̄_g of (18)–(19) with
-/// f = Ψ(f_c(α), η̄) (35)–(37): columns (cos f3, sin f3, x4*) and −∂f_g/∂α, where
-/// f_g = (f_c1, f_c4 + η̄ f_c1²/2, atan w), x4* = (f_c2 + η̄)/(1 + w²)^{3/2}; c = H̄_g⁻¹e3 by
-/// cofactors and the determinant, κ = (sqrt((W⁻¹)₁₁ cᵀWc) + |c1|)/2. Not the closed form the
-/// checker uses: this transcription is the definition.
+/// The raw H̄_g of (18)–(19) at (α, η̄) with f = Ψ(f_c(α), η̄) (35)–(37): columns
+/// (cos f3, sin f3, x4*) and −∂f_g/∂α, where f_g = (f_c1, f_c4 + η̄ f_c1²/2, atan w),
+/// x4* = (f_c2 + η̄)/(1 + w²)^{3/2}. Not the closed forms the checker uses: this transcription
+/// is the definition.
 template <class R>
-R kappa_at(const CaseData& k, const std::array<double, 6>& Wd, const UnitPoint& p) {
+struct RawHg {
+  R h[3][3];
+  R det;
+};
+template <class R>
+RawHg<R> raw_hg(const CaseData& k, const UnitPoint& p) {
   using std::atan;
   using std::cos;
   using std::sin;
@@ -84,20 +88,31 @@ R kappa_at(const CaseData& k, const std::array<double, 6>& Wd, const UnitPoint& 
                    -e3 * e4 / 2 * cos(2 * a2) + e1 * e4 * s1 * s2};
   const R w = fc3 + eta * fc1, q = 1 + w * w;
   const R f3 = atan(w), x4 = (fc2 + eta) / (q * sqrt(q));
-  R h[3][3];
+  RawHg<R> r;
+  auto& h = r.h;
   h[0][0] = cos(f3), h[1][0] = sin(f3), h[2][0] = x4;
   for (int j = 0; j < 2; ++j) {
     h[0][1 + j] = -da[j];
     h[1][1 + j] = -(db[j] + eta * fc1 * da[j]);
     h[2][1 + j] = -(dc[j] + eta * da[j]) / q;
   }
-  const R det = h[0][0] * (h[1][1] * h[2][2] - h[1][2] * h[2][1]) -
-                h[0][1] * (h[1][0] * h[2][2] - h[1][2] * h[2][0]) +
-                h[0][2] * (h[1][0] * h[2][1] - h[1][1] * h[2][0]);
+  r.det = h[0][0] * (h[1][1] * h[2][2] - h[1][2] * h[2][1]) -
+          h[0][1] * (h[1][0] * h[2][2] - h[1][2] * h[2][0]) +
+          h[0][2] * (h[1][0] * h[2][1] - h[1][1] * h[2][0]);
+  return r;
+}
+
+/// κ of controller (24) at (α, η̄) (docs/certificate.md): c = H̄_g⁻¹e3 by cofactors and the
+/// determinant of the raw H̄_g, κ = (sqrt((W⁻¹)₁₁ cᵀWc) + |c1|)/2.
+template <class R>
+R kappa_at(const CaseData& k, const std::array<double, 6>& Wd, const UnitPoint& p) {
+  using std::sqrt;
+  const RawHg<R> r = raw_hg<R>(k, p);
+  const auto& h = r.h;
   // H̄⁻¹e3 = (row 1 × row 2)/det.
-  const R c[3] = {(h[0][1] * h[1][2] - h[0][2] * h[1][1]) / det,
-                  (h[0][2] * h[1][0] - h[0][0] * h[1][2]) / det,
-                  (h[0][0] * h[1][1] - h[0][1] * h[1][0]) / det};
+  const R c[3] = {(h[0][1] * h[1][2] - h[0][2] * h[1][1]) / r.det,
+                  (h[0][2] * h[1][0] - h[0][0] * h[1][2]) / r.det,
+                  (h[0][0] * h[1][1] - h[0][1] * h[1][0]) / r.det};
   const R W11(Wd[0]), W12(Wd[1]), W13(Wd[2]), W22(Wd[3]), W23(Wd[4]), W33(Wd[5]);
   const R cwc = W11 * c[0] * c[0] + W22 * c[1] * c[1] + W33 * c[2] * c[2] +
                 2 * (W12 * c[0] * c[1] + W13 * c[0] * c[2] + W23 * c[1] * c[2]);
@@ -105,6 +120,22 @@ R kappa_at(const CaseData& k, const std::array<double, 6>& Wd, const UnitPoint& 
       W11 * (W22 * W33 - W23 * W23) - W12 * (W12 * W33 - W23 * W13) + W13 * (W12 * W23 - W22 * W13);
   const R w11_inv = (W22 * W33 - W23 * W23) / detW;
   return (sqrt(w11_inv * cwc) + abs(c[0])) / 2;
+}
+
+/// ‖H̄_g⁻¹‖_F at (α, η̄): the cofactors of the raw H̄_g over its determinant.
+template <class R>
+R inv_frob_at(const CaseData& k, const UnitPoint& p) {
+  using std::sqrt;
+  const RawHg<R> r = raw_hg<R>(k, p);
+  const auto& h = r.h;
+  R sum = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;
+      const R cof = h[r0][c0] * h[r1][c1] - h[r0][c1] * h[r1][c0];
+      sum += cof * cof;
+    }
+  return sqrt(sum) / abs(r.det);
 }
 
 std::string point_text(const UnitPoint& p) {
@@ -203,14 +234,15 @@ std::vector<UnitPoint> samples(const CertBox& b, std::size_t seed) {
 // A kappa24 record's claim: its case exists, its η̄ range lies in the domain, W_g is
 // positive definite, its cells span the η̄ range and tile T², `upper` is the largest bound,
 // and κ ≤ bound at sample points of each cell, η̄ sampled inside the range too (so the
-// η̄-end reduction the checker relies on is tested, not assumed).
+// η̄-end reduction the checker relies on is tested, not assumed). An inv_hg record's: the
+// same without W_g, cells tiling T² × the η̄ range, ‖H̄_g⁻¹‖_F ≤ bound at sample points.
 std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) {
   const CertConstant& k = c.constants[ki];
   const std::string name = "constant " + std::to_string(ki);
   if (k.case_index >= c.cases.size()) return name + ": accepted for a case that does not exist";
   if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < c.eta_lo || k.eta_hi > c.eta_hi)
     return name + ": accepted with an eta_bar range outside the domain";
-  {
+  if (!k.inv_hg) {
     using R = Fast;
     const R W11(k.W[0]), W12(k.W[1]), W13(k.W[2]), W22(k.W[3]), W23(k.W[4]), W33(k.W[5]);
     const R m2 = W11 * W22 - W12 * W12;
@@ -221,7 +253,8 @@ std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) 
   CertCase as_case;
   double hi = 0;
   for (const CertBox& b : k.boxes) {
-    if (b.level[2] != 0 || b.index[2] != 0) return name + ": accepted with a cell inside eta_bar";
+    if (!k.inv_hg && (b.level[2] != 0 || b.index[2] != 0))
+      return name + ": accepted with a cell inside eta_bar";
     hi = std::max(hi, b.bound);
     as_case.boxes.push_back(b);
   }
@@ -233,10 +266,11 @@ std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) 
   for (std::size_t bi = 0; bi < k.boxes.size(); ++bi) {
     const CertBox& b = k.boxes[bi];
     for (const UnitPoint& p : samples(b, 7777777 + ki * 1000003 + bi)) {
-      if (kappa_at<Fast>(d, k.W, p) <= b.bound) continue;
-      const Exact v = kappa_at<Exact>(d, k.W, p);
+      if ((k.inv_hg ? inv_frob_at<Fast>(d, p) : kappa_at<Fast>(d, k.W, p)) <= b.bound) continue;
+      const Exact v = k.inv_hg ? inv_frob_at<Exact>(d, p) : kappa_at<Exact>(d, k.W, p);
       if (v <= b.bound) continue;
-      return name + " box " + std::to_string(bi) + ": kappa = " + v.str(20) +
+      return name + " box " + std::to_string(bi) +
+             (k.inv_hg ? ": ||H_g_bar^-1||_F = " : ": kappa = ") + v.str(20) +
              " above the bound at unit point " + point_text(p);
     }
   }

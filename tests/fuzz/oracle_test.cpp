@@ -1,5 +1,5 @@
 // The oracle and the mutator's model: the shipped certificate round-trips and passes; false
-// claims of each kind are caught.
+// claims of each kind (det bounds, tiling, cases, constant records) are caught.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -68,6 +68,19 @@ TEST_CASE("the oracle refutes a false bound, a gap, an overlap and a missing cas
     CertModel c = good;
     c.cases[0].det_sign = -1;
     CHECK(failure(c));
+  }
+  {
+    // Case 0's inv_hg record: genuine, it passes; halved, ‖H̄_g⁻¹‖_F exceeds it somewhere.
+    const CertModel full = *skateproof::fuzz::parse_model(shipped());
+    REQUIRE(full.constants.size() == 8);
+    REQUIRE(full.constants[4].inv_hg);
+    CertModel c = good;
+    c.constants.push_back(full.constants[4]);
+    CHECK_FALSE(failure(c));
+    for (auto& b : c.constants[1].boxes) b.bound *= 0.5;
+    const auto e = failure(c);
+    REQUIRE(e);
+    CHECK(e->find("||H_g_bar^-1||_F = ") != std::string::npos);
   }
   {
     CertModel c = good;

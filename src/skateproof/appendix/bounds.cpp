@@ -219,10 +219,12 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
     return s;
   };
   const bool s24 = in.gains.step1 == 24;
-  so.keep_leaves = o.keep_kappa_leaves;
+  so.keep_leaves = o.keep_record_leaves;
   r.kappa = sup(s24 ? Quantity::kKappa24 : Quantity::kKappa22);
   so.keep_leaves = false;
+  so.keep_leaves = o.keep_record_leaves && s24;
   r.inv_Hg = sup(Quantity::kInvHg);
+  so.keep_leaves = false;
   r.sigma1 = sup(Quantity::kSigma1);
   r.f12 = sup(Quantity::kF12);
   r.dfg_deta = sup(Quantity::kDfDeta);
@@ -348,13 +350,32 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
   return j;
 }
 
+namespace {
+
+// One record's boxes: the case's partition, every box claiming the case's largest proven box
+// bound raised by the relative slack and rounded up. That is still proven on every box, it is
+// what the record claims (its `upper`), and the checker then has room on every box but those
+// near the supremum, where its own enclosures need to bisect.
+std::vector<CertBox> record_boxes(const std::vector<appendix::SupLeaf>& leaves, double slack,
+                                  const char* what) {
+  double top = 0;
+  for (const appendix::SupLeaf& l : leaves) top = std::max(top, l.upper);
+  const double b = (Interval(top) * (Interval(1.0) + Interval(slack))).upper();
+  if (!std::isfinite(b)) throw std::invalid_argument(std::string(what) + " has an unbounded box");
+  std::vector<CertBox> boxes;
+  boxes.reserve(leaves.size());
+  for (const appendix::SupLeaf& l : leaves) boxes.push_back(CertBox{l.level, l.index, b});
+  return boxes;
+}
+
+}  // namespace
+
 std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
                                                double slack) {
   if (r.step1 != 24) throw std::invalid_argument("kappa records exist for controller (24) only");
   if (r.kappa.leaves.empty())
     throw std::invalid_argument("kappa was not bounded with the eta_bar-end reduction");
   if (!r.kappa.converged) throw std::invalid_argument("kappa's search stopped at its box budget");
-  const Interval raise = Interval(1.0) + Interval(slack);
   std::vector<ConstantCertificate> ks;
   for (std::size_t i = 0; i < r.kappa.leaves.size(); ++i) {
     ConstantCertificate k;
@@ -363,11 +384,25 @@ std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const Boun
     k.eta_hi = r.eta_max;
     const Mat3& W = in.gains.W_g;
     k.W = {W[0][0], W[0][1], W[0][2], W[1][1], W[1][2], W[2][2]};
-    for (const appendix::SupLeaf& l : r.kappa.leaves[i]) {
-      const double b = (Interval(std::max(0.0, l.upper)) * raise).upper();
-      if (!std::isfinite(b)) throw std::invalid_argument("kappa has an unbounded box");
-      k.boxes.push_back(CertBox{{l.level[0], l.level[1], 0}, {l.index[0], l.index[1], 0}, b});
-    }
+    k.boxes = record_boxes(r.kappa.leaves[i], slack, "kappa");
+    ks.push_back(std::move(k));
+  }
+  return ks;
+}
+
+std::vector<ConstantCertificate> inv_hg_records(const BoundsResult& r, double slack) {
+  if (r.inv_Hg.leaves.empty())
+    throw std::invalid_argument("the partitions of ||H_g_bar^-1|| were not kept");
+  if (!r.inv_Hg.converged)
+    throw std::invalid_argument("the search for ||H_g_bar^-1|| stopped at its box budget");
+  std::vector<ConstantCertificate> ks;
+  for (std::size_t i = 0; i < r.inv_Hg.leaves.size(); ++i) {
+    ConstantCertificate k;
+    k.kind = ConstantCertificate::Kind::kInvHg;
+    k.case_index = i;
+    k.eta_lo = -r.eta_max;
+    k.eta_hi = r.eta_max;
+    k.boxes = record_boxes(r.inv_Hg.leaves[i], slack, "||H_g_bar^-1||");
     ks.push_back(std::move(k));
   }
   return ks;

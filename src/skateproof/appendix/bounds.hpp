@@ -54,8 +54,9 @@ struct Options {
   /// Test hook: the κ used by the bounds is κ_upper · kappa_scale (a deliberately wrong bound
   /// when ≠ 1, which the campaigns must catch). 1 in every real use.
   double kappa_scale = 1.0;
-  /// Keep κ's α partition per case (Supremum::leaves) for the certificate's constant records.
-  bool keep_kappa_leaves = false;
+  /// Keep κ's and ‖H̄_g⁻¹‖'s partitions per case (Supremum::leaves) for the certificate's
+  /// constant records.
+  bool keep_record_leaves = false;
 };
 
 /// The small-gain inequality |z| d|z|/dt ≤ −a|z|² + b1|z| + b0 for |x̃4| ≤ X4, |x̃5| ≤ X5
@@ -99,11 +100,18 @@ BoundsResult compute(const Params& p, const certify::CertifyResult& cr, const Bo
 nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in);
 
 /// The certificate's kappa24 records (docs/certificate.md), one per case of `cr`: κ's α
-/// partition (from compute with Options::keep_kappa_leaves) with each proven box bound raised
-/// by the relative `slack`, rounded up (still proven; room for the independent checker).
+/// partition (from compute with Options::keep_record_leaves), every box claiming the case's
+/// largest proven box bound raised by the relative `slack`, rounded up (still proven on every
+/// box; room for the independent checker).
 /// Throws std::invalid_argument (why none can be written) for controller (22), a κ found
 /// without the η̄-end reduction, or a search stopped by its box budget.
 std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
                                                double slack);
+
+/// The certificate's inv_hg records: ‖H̄_g⁻¹‖_F's partition of α × [−E, E] per case (from
+/// compute with Options::keep_record_leaves, controller (24)), bounds raised as above.
+/// Throws std::invalid_argument when the partitions were not kept or a search stopped by its
+/// box budget.
+std::vector<ConstantCertificate> inv_hg_records(const BoundsResult& r, double slack);
 
 }  // namespace skateproof::bounds

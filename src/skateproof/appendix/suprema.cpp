@@ -211,7 +211,9 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
         std::vector<SupLeaf> cells;
         cells.reserve(r.leaves.size());
         for (const auto& l : r.leaves)
-          cells.push_back(SupLeaf{l.cell.level, l.cell.index, -l.lower});
+          cells.push_back(SupLeaf{{l.cell.level[0], l.cell.level[1], 0},
+                                  {l.cell.index[0], l.cell.index[1], 0},
+                                  -l.lower});
         s.leaves.push_back(std::move(cells));
       }
     } else {
@@ -220,6 +222,13 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
       best = r.u_point;
       s.boxes += r.boxes;
       s.converged = s.converged && r.stop == certify::Stop::kConverged;
+      if (o.keep_leaves) {
+        std::vector<SupLeaf> cells;
+        cells.reserve(r.leaves.size());
+        for (const auto& l : r.leaves)
+          cells.push_back(SupLeaf{l.cell.level, l.cell.index, -l.lower});
+        s.leaves.push_back(std::move(cells));
+      }
     }
     // The value proven at the best point, of the exact expression (δ = 0): a lower bound
     // (with the end reduction, at the better of the two ends).

@@ -47,16 +47,16 @@ struct SupOptions {
   ClassConstants k{};
   /// Search over (α, η̄) even where the η̄-end reduction is valid (tests compare the two).
   bool full_search = false;
-  /// Keep the final α partition of each case with its proven upper bounds (end-reduced
-  /// quantities only: the certificate's constant records, docs/certificate.md).
+  /// Keep the final partition of each case with its proven upper bounds (the certificate's
+  /// constant records, docs/certificate.md).
   bool keep_leaves = false;
 };
 
-/// A dyadic α cell (level, index per α_i, as certify/engine.hpp) with a proven upper bound
-/// of the quantity on cell × [−E, E].
+/// A dyadic cell of α × [−E, E] (level, index per axis, as certify/engine.hpp) with a proven
+/// upper bound of the quantity on it.
 struct SupLeaf {
-  std::array<std::uint8_t, 2> level{};
-  std::array<std::uint32_t, 2> index{};
+  std::array<std::uint8_t, 3> level{};  // η̄: 0 for the end-reduced (the whole range)
+  std::array<std::uint32_t, 3> index{};
   double upper = 0;
 };
 

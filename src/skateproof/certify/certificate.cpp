@@ -122,14 +122,18 @@ std::string certificate_text(const Params& params, const std::string& params_fil
       double upper = 0;
       for (const auto& b : k.boxes) {
         if (!(b.bound >= 0)) throw std::invalid_argument("certificate: negative constant bound");
-        if (b.level[2] != 0 || b.index[2] != 0)
+        if (k.kind == ConstantCertificate::Kind::kKappa24 && (b.level[2] != 0 || b.index[2] != 0))
           throw std::invalid_argument(
               "certificate: constant cell not over the whole eta_bar range");
         upper = std::max(upper, b.bound);
       }
-      s += "constant " + std::to_string(i) + " kappa24 case " + std::to_string(k.case_index) +
-           " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi) + " W_g";
-      for (double w : k.W) s += " " + hex(w);
+      const bool kappa = k.kind == ConstantCertificate::Kind::kKappa24;
+      s += "constant " + std::to_string(i) + (kappa ? " kappa24" : " inv_hg") + " case " +
+           std::to_string(k.case_index) + " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi);
+      if (kappa) {
+        s += " W_g";
+        for (double w : k.W) s += " " + hex(w);
+      }
       s += " upper " + hex(upper) + " boxes " + std::to_string(k.boxes.size()) + "\n";
       put_boxes(s, k.boxes);
     }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "skateproof/checker/ball.hpp"
+#include "skateproof/checker/case_consts.hpp"
 
 namespace skateproof::checker {
 namespace {
@@ -13,14 +14,7 @@ using D2 = DualN<2>;
 using J2 = JetN<2>;
 
 /// Constants of the closed form, ε1, ε3 carrying the case's sign; products rounded outward.
-struct Consts {
-  Ball e1, e3, e4;
-  Ball mu_term;  // (ε1 + ε3) μ: f_c1 = ε1 (s1 + μ) + ε3 (s2 + μ) (37)
-  Ball k3;  // ε1ε2/2: f_c3 = (ε1ε2/4) sin 2α1 − ε4 c2 = (ε1ε2/2) s1 c1 − ε4 c2 (37)
-  Ball n0;  // ε1ε2ε3ε4/4      (Coq Nc)
-  Ball n1;  // ε1²ε2ε4/3       (Coq Nc)
-  Ball n2;  // ε1²ε2²ε3/12     (Coq Nc)
-};
+using Consts = CaseConsts;
 
 /// The parts of det H̄_g that do not depend on η̄: N(α) (Coq Nc) and f_c1, f_c3 (37), from
 /// s_i = sin α_i, c_i = cos α_i. S is Ball, D2 or J2.
@@ -291,17 +285,7 @@ struct DetClosed::Impl {
 };
 
 DetClosed::DetClosed(const CaseParams& p) : impl_(new Impl) {
-  Consts& k = impl_->k;
-  const double s = p.eps_sign > 0 ? 1.0 : -1.0;
-  const Ball e1(s * p.eps1), e2(p.eps2), e3(s * p.eps3), e4(p.eps4);  // sign flip is exact
-  k.e1 = e1;
-  k.e3 = e3;
-  k.e4 = e4;
-  k.mu_term = (e1 + e3) * Ball(static_cast<double>(p.mu));
-  k.k3 = e1 * e2 / Ball(2.0);
-  k.n0 = e1 * e2 * e3 * e4 / Ball(4.0);
-  k.n1 = e1 * e1 * e2 * e4 / Ball(3.0);
-  k.n2 = e1 * e1 * e2 * e2 * e3 / Ball(12.0);
+  impl_->k = case_consts(p);
   arb_const_pi(impl_->two_pi.get(), kPrec);
   arb_mul_2exp_si(impl_->two_pi.get(), impl_->two_pi.get(), 1);
   impl_->eta_lo = p.eta_lo;

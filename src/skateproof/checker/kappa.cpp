@@ -5,25 +5,14 @@
 #include <limits>
 
 #include "skateproof/checker/ball.hpp"
+#include "skateproof/checker/case_consts.hpp"
 
 namespace skateproof::checker {
 namespace {
 
 using D2 = DualN<2>;
 
-/// Constants of (37) and of N (Coq Nc), ε1, ε3 carrying the case's sign.
-struct KConsts {
-  Ball e1, e3, e4;
-  Ball mu_term;  // (ε1 + ε3) μ: f_c1 = ε1 (s1 + μ) + ε3 (s2 + μ)
-  Ball k3;       // ε1ε2/2: f_c3 = (ε1ε2/2) s1 c1 − ε4 c2
-  Ball n0, n1, n2;
-  // f_c4 = (ε1²ε2/6) s1² c1 − (ε3ε4/4) sin 2α2 − ε1ε4 s1 c2, so
-  // ∂f_c4/∂α1 = (ε1²ε2/6)(2 s1 c1² − s1³) − ε1ε4 c1 c2, ∂f_c4/∂α2 = −(ε3ε4/2)(c2² − s2²) + ε1ε4 s1
-  // s2.
-  Ball p1;  // ε1²ε2/6
-  Ball p2;  // ε3ε4/2
-  Ball p3;  // ε1ε4
-};
+using KConsts = CaseConsts;
 
 struct WConsts {
   Ball w11, w12, w13, w22, w23, w33, w11_inv;  // w11_inv = (W⁻¹)₁₁
@@ -38,7 +27,10 @@ Ball floor_at(const Ball& x, double L) {
   if (!std::isfinite(hi) || hi < L) return x;  // an empty intersection is impossible: keep x
   return interval(L, hi);
 }
-D2 floor_at(const D2& x, double L) { return {floor_at(x.v, L), x.d}; }
+template <std::size_t n>
+DualN<n> floor_at(const DualN<n>& x, double L) {
+  return {floor_at(x.v, L), x.d};
+}
 
 /// c·|N| = (A d^{3/2}, B d, C d) divided by sign·N, and the two smooth parts of κ:
 /// x0 = c1 and q = cᵀ W c.
@@ -67,6 +59,32 @@ KParts<S> kparts(const S& s1, const S& c1, const S& s2, const S& c2, const Ball&
 }
 
 void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.get(), kPrec); }
+
+/// ‖H̄_g⁻¹‖_F² = Σ (N H̄_g⁻¹)ᵢⱼ² / N² (kappa.hpp), the squares of the √d and d^{3/2} entries
+/// taken as d (·)² and d³ (·)² (no square root). Indices: a0, a1 = ∂f_c1/∂α1, ∂f_c1/∂α2, etc.
+template <class S>
+S inv_frob_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta, const KConsts& k,
+              int sign, double L) {
+  const Ball sg(static_cast<double>(sign));
+  const S n = floor_at(sg * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))), L);
+  const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
+  const S F2 = k.e2 * c1;
+  const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
+  const S a0 = k.e1 * c1, a1 = k.e3 * c2;
+  const S g0 = k.k3 * (sqr(c1) - sqr(s1)), g1 = k.e4 * s2;  // ∂f_c3/∂α: (ε1ε2/2) cos 2α1, ε4 s2
+  const S b0 = k.p1 * (s1 * (Ball(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2);
+  const S b1 = k.p3 * (s1 * s2) - k.p2 * (sqr(c2) - sqr(s2));
+  const S A = a0 * b1 - a1 * b0, B = b1 - a1 * F3, C = a0 * F3 - b0;
+  const S G = a0 * g1 - a1 * g0, P = b0 * g1 - b1 * g0;
+  const S d = at_least_one(Ball(1.0) + sqr(F3 + eta * F1));
+  const S d2 = d * d;
+  const S m10 = (F3 * g1 - F2 * b1) + eta * (F3 * a1 + F1 * g1 - F1 * (F2 * a1) - b1);
+  const S m20 = (F2 * b0 - F3 * g0) + eta * (F1 * (F2 * a0) + b0 - F3 * a0 - F1 * g0);
+  const S row1 = d * (sqr(P + eta * (F1 * G - A)) + sqr(G)) + d2 * d * sqr(A);
+  const S row2 = sqr(m10) + sqr(a1 * F2 - g1) + d2 * sqr(B);
+  const S row3 = sqr(m20) + sqr(g0 - a0 * F2) + d2 * sqr(C);
+  return (row1 + row2 + row3) / sqr(n);
+}
 
 // κ from upper bounds of cᵀWc and |c1|: (sqrt((W⁻¹)₁₁ q) + |c1|)/2, rounded up.
 double kappa_upper(double q_up, double x0_abs_up, const WConsts& w) {
@@ -186,20 +204,7 @@ struct Kappa::Impl {
 };
 
 Kappa::Kappa(const CaseParams& p, const SymMat3& W, int det_sign, double L) : impl_(new Impl) {
-  KConsts& k = impl_->k;
-  const double s = p.eps_sign > 0 ? 1.0 : -1.0;
-  const Ball e1(s * p.eps1), e2(p.eps2), e3(s * p.eps3), e4(p.eps4);  // sign flip is exact
-  k.e1 = e1;
-  k.e3 = e3;
-  k.e4 = e4;
-  k.mu_term = (e1 + e3) * Ball(static_cast<double>(p.mu));
-  k.k3 = e1 * e2 / Ball(2.0);
-  k.n0 = e1 * e2 * e3 * e4 / Ball(4.0);
-  k.n1 = e1 * e1 * e2 * e4 / Ball(3.0);
-  k.n2 = e1 * e1 * e2 * e2 * e3 / Ball(12.0);
-  k.p1 = e1 * e1 * e2 / Ball(6.0);
-  k.p2 = e3 * e4 / Ball(2.0);
-  k.p3 = e1 * e4;
+  impl_->k = case_consts(p);
   WConsts& w = impl_->w;
   w.w11 = Ball(W[0]), w.w12 = Ball(W[1]), w.w13 = Ball(W[2]);
   w.w22 = Ball(W[3]), w.w23 = Ball(W[4]), w.w33 = Ball(W[5]);
@@ -242,6 +247,130 @@ Confirmation Kappa::confirm(const UnitBox& box, double bound, int max_depth,
   impl_->confirm({box.lo[0], box.lo[1]}, {box.hi[0], box.hi[1]}, {true, true}, bound, max_depth,
                  max_evaluations, c);
   if (c.refuted) c.confirmed = false;
+  return c;
+}
+
+struct InvHgNorm::Impl {
+  using D3 = DualN<3>;
+  KConsts k;
+  int sign = 1;
+  double L = 0;
+  Ball two_pi, eta_lo, eta_span;  // η̄ = eta_lo + eta_span · u3
+
+  Ball eta_at(const Ball& u3) const { return eta_lo + eta_span * u3; }
+
+  Ball at_point(const std::array<double, 3>& u) const {
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * Ball(u[0]), s1, c1);
+    sin_cos(two_pi * Ball(u[1]), s2, c2);
+    return inv_frob_sq<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])), k, sign, L);
+  }
+
+  struct Eval {
+    double upper = std::numeric_limits<double>::infinity();  // of ‖H̄_g⁻¹‖_F² on the box
+    int widest = 0;
+    bool refuted = false;
+    double value = 0;  // lower bound of ‖H̄_g⁻¹‖_F at the centre when refuted
+  };
+
+  // The better of the natural extension and the mean-value form at the centre, of the
+  // square: ‖H̄_g⁻¹‖_F ≤ bound on the box where its upper end is ≤ bound² rounded down.
+  Eval eval(const UnitBox& b, double bound) const {
+    Eval out;
+    std::array<double, 3> mid, rad;
+    for (int d = 0; d < 3; ++d) {
+      mid[d] = 0.5 * (b.lo[d] + b.hi[d]);  // exact: dyadic
+      rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
+    }
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), s1, c1);
+    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), s2, c2);
+    const Ball z, one(1.0);
+    const D3 ds1{s1, {c1, z, z}}, dc1{c1, {-s1, z, z}}, ds2{s2, {z, c2, z}}, dc2{c2, {z, -s2, z}},
+        deta{eta_at(interval(b.lo[2], b.hi[2])), {z, z, one}};
+    const D3 nat = inv_frob_sq<D3>(ds1, dc1, ds2, dc2, deta, k, sign, L);
+    const Ball bound_sq = sqr(Ball(bound));
+    out.upper = upper_of(nat.v, 1);
+    if (out.upper <= lower_of(bound_sq, 1)) return out;
+    const Ball cm = at_point(mid);
+    if (arb_gt(cm.get(), bound_sq.get())) {  // ‖H̄_g⁻¹‖_F² > bound² at the centre
+      out.refuted = true;
+      out.value = lower_of(sqrt(cm), 1);
+      return out;
+    }
+    // f(X) ⊂ f(m) + Σ ∂f/∂x_d(X) · Δ_d, Δ = 2π[−r, r] in α and eta_span·[−r, r] in η̄.
+    Ball mv = cm;
+    double widest = -1;
+    for (int d = 0; d < 3; ++d) {
+      const Ball delta = zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
+      const Ball term = nat.d[static_cast<std::size_t>(d)] * delta;
+      mv = mv + term;
+      const double t = upper_abs_d(term);
+      if (t > widest) widest = t, out.widest = d;
+    }
+    out.upper = std::min(out.upper, upper_of(mv, 1));
+    return out;
+  }
+
+  void confirm(const UnitBox& b, double bound, int depth, std::size_t max_eval,
+               Confirmation& c) const {
+    const Eval e = eval(b, bound);
+    ++c.evaluations;
+    if (e.refuted) {
+      c.refuted = true;
+      c.confirmed = false;
+      for (int d = 0; d < 3; ++d)
+        c.point[static_cast<std::size_t>(d)] =
+            0.5 * (b.lo[static_cast<std::size_t>(d)] + b.hi[static_cast<std::size_t>(d)]);
+      c.value = e.value;
+      return;
+    }
+    const Ball bound_sq = sqr(Ball(bound));
+    if (e.upper <= lower_of(bound_sq, 1)) return;
+    if (depth == 0 || c.evaluations >= max_eval) {
+      c.best = std::max(c.best, e.upper);
+      c.confirmed = false;
+      return;
+    }
+    ++c.splits;
+    const auto w = static_cast<std::size_t>(e.widest);
+    UnitBox lo = b, hi = b;
+    const double m = 0.5 * (b.lo[w] + b.hi[w]);  // exact (dyadic)
+    lo.hi[w] = m;
+    hi.lo[w] = m;
+    confirm(lo, bound, depth - 1, max_eval, c);
+    if (!c.confirmed || c.refuted) return;
+    confirm(hi, bound, depth - 1, max_eval, c);
+  }
+};
+
+InvHgNorm::InvHgNorm(const CaseParams& p, int det_sign, double L) : impl_(new Impl) {
+  impl_->k = case_consts(p);
+  impl_->sign = det_sign > 0 ? 1 : -1;
+  impl_->L = L;
+  arb_const_pi(impl_->two_pi.get(), kPrec);
+  arb_mul_2exp_si(impl_->two_pi.get(), impl_->two_pi.get(), 1);
+  impl_->eta_lo = Ball(p.eta_lo);
+  impl_->eta_span = Ball(p.eta_hi) - Ball(p.eta_lo);
+}
+
+InvHgNorm::~InvHgNorm() { delete impl_; }
+
+std::array<double, 2> InvHgNorm::at_unit_point(const std::array<double, 3>& u) const {
+  const Ball v = sqrt(impl_->at_point(u));
+  return {lower_of(v, 1), upper_of(v, 1)};
+}
+
+Confirmation InvHgNorm::confirm(const UnitBox& box, double bound, int max_depth,
+                                std::size_t max_evaluations) const {
+  Confirmation c;
+  if (!(bound >= 0) || !std::isfinite(bound)) return c;
+  c.confirmed = true;
+  c.best = -std::numeric_limits<double>::infinity();
+  impl_->confirm(box, bound, max_depth, max_evaluations, c);
+  if (c.refuted) c.confirmed = false;
+  if (!c.confirmed && !c.refuted && std::isfinite(c.best))
+    c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // report the norm, not its square
   return c;
 }
 

@@ -20,12 +20,22 @@ namespace skateproof::checker {
 /// W_g as its upper triangle: w11 w12 w13 w22 w23 w33.
 using SymMat3 = std::array<double, 6>;
 
-class Kappa {
+/// A claim `quantity ≤ bound` on a box, re-verified by the checker's own transcription.
+class ConstantClaim {
+ public:
+  virtual ~ConstantClaim() = default;
+  /// Confirms the claim on `box`, bisecting up to max_depth times and max_evaluations
+  /// evaluations; refuted when a point value exceeds the bound.
+  virtual Confirmation confirm(const UnitBox& box, double bound, int max_depth,
+                               std::size_t max_evaluations) const = 0;
+};
+
+class Kappa final : public ConstantClaim {
  public:
   /// `p`: the case (its η̄ range is the record's); `det_sign`, `L`: the case's verified
   /// sign and lower bound of |det H̄_g| (so sign·N ≥ L on every box).
   Kappa(const CaseParams& p, const SymMat3& W, int det_sign, double L);
-  ~Kappa();
+  ~Kappa() override;
   Kappa(const Kappa&) = delete;
   Kappa& operator=(const Kappa&) = delete;
 
@@ -37,10 +47,37 @@ class Kappa {
   std::array<double, 2> at_unit_point(double u1, double u2, int e) const;
 
   /// Confirms κ ≤ bound on the α box of `box` (its η̄ part is ignored: the whole range),
-  /// bisecting in α up to max_depth times and max_evaluations end evaluations; refuted when
-  /// a point value exceeds the bound.
+  /// bisecting in α only; an evaluation is one α box at one η̄ end.
   Confirmation confirm(const UnitBox& box, double bound, int max_depth,
-                       std::size_t max_evaluations) const;
+                       std::size_t max_evaluations) const override;
+
+  struct Impl;
+
+ private:
+  Impl* impl_;
+};
+
+/// ‖H̄_g⁻¹‖_F ≥ ‖H̄_g⁻¹‖₂ (proofs/appendix-bounds.md §5) on α box × η̄ range, from
+///   N H̄_g⁻¹ = [ (P + η̄(f_c1 G − A))√d   −G√d   A d^{3/2} ]
+///             [ f_c3 g2 − f_c2 b2 + η̄(f_c3 a2 + f_c1 g2 − f_c1 f_c2 a2 − b2)   a2 f_c2 − g2   B d
+///             ] [ f_c2 b1 − f_c3 g1 + η̄(f_c1 f_c2 a1 + b1 − f_c3 a1 − f_c1 g1)   g1 − a1 f_c2   C
+///             d ]
+/// with a, g, b = ∂f_c1, ∂f_c3, ∂f_c4 /∂α, G = a1 g2 − a2 g1, P = b1 g2 − b2 g1 and A, B, C, d,
+/// N as for κ: ‖H̄_g⁻¹‖_F² = Σ (N H̄_g⁻¹)ᵢⱼ² / N², with sign·N ≥ L. The box's η̄ part is unit
+/// coordinates over [eta_lo, eta_hi] of `p`; no end reduction (the quantity is not monotone
+/// in η̄), so the checker bisects in α and η̄. Arb, transcribed from (37) and that derivation.
+class InvHgNorm final : public ConstantClaim {
+ public:
+  InvHgNorm(const CaseParams& p, int det_sign, double L);
+  ~InvHgNorm() override;
+  InvHgNorm(const InvHgNorm&) = delete;
+  InvHgNorm& operator=(const InvHgNorm&) = delete;
+
+  /// Enclosure of ‖H̄_g⁻¹‖_F at the unit point u.
+  std::array<double, 2> at_unit_point(const std::array<double, 3>& u) const;
+
+  Confirmation confirm(const UnitBox& box, double bound, int max_depth,
+                       std::size_t max_evaluations) const override;
 
   struct Impl;
 

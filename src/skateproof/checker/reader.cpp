@@ -287,22 +287,35 @@ Certificate parse_certificate(std::string_view text) {
       ConstantRecord k;
       const auto u = split(in, in.next("constant"));
       k.line = in.line();
-      expect_count(in, u, 19, "constant");
+      if (u.size() < 3) in.fail("constant: expected 'constant <j> <kind> ...'");
       expect_word(in, u[0], "constant");
       if (parse_uint(in, u[1], 64, "constant number") != i)
         in.fail("constant number out of sequence");
-      expect_word(in, u[2], "kappa24");
+      std::size_t at = 0;  // the index of `upper`
+      if (u[2] == "kappa24") {
+        k.kind = ConstantKind::kKappa24;
+        expect_count(in, u, 19, "constant");
+        at = 15;
+      } else if (u[2] == "inv_hg") {
+        k.kind = ConstantKind::kInvHg;
+        expect_count(in, u, 12, "constant");
+        at = 8;
+      } else {
+        in.fail("constant: unknown kind (expected kappa24 or inv_hg)");
+      }
       expect_word(in, u[3], "case");
       k.case_index = static_cast<std::size_t>(parse_uint(in, u[4], 64, "constant case"));
       expect_word(in, u[5], "eta_bar");
       k.eta_lo = parse_hex(in, u[6], "constant eta_bar");
       k.eta_hi = parse_hex(in, u[7], "constant eta_bar");
-      expect_word(in, u[8], "W_g");
-      for (std::size_t j = 0; j < 6; ++j) k.W[j] = parse_hex(in, u[9 + j], "constant W_g");
-      expect_word(in, u[15], "upper");
-      k.upper = parse_hex(in, u[16], "constant upper");
-      expect_word(in, u[17], "boxes");
-      read_boxes(in, text.size(), u[18], "constant", i, total_boxes, k.cells);
+      if (k.kind == ConstantKind::kKappa24) {
+        expect_word(in, u[8], "W_g");
+        for (std::size_t j = 0; j < 6; ++j) k.W[j] = parse_hex(in, u[9 + j], "constant W_g");
+      }
+      expect_word(in, u[at], "upper");
+      k.upper = parse_hex(in, u[at + 1], "constant upper");
+      expect_word(in, u[at + 2], "boxes");
+      read_boxes(in, text.size(), u[at + 3], "constant", i, total_boxes, k.cells);
       c.constants.push_back(std::move(k));
     }
     l = in.next("end");

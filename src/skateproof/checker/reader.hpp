@@ -28,10 +28,14 @@ struct CaseRecord {
   std::size_t line = 0;
 };
 
-/// An Appendix constant (docs/certificate.md): κ of controller (24) for the case
-/// `case_index`, W_g (upper triangle) and η̄ ∈ [eta_lo, eta_hi]; each cell (l3 = 0: the whole
-/// η̄ range) claims κ ≤ bound on it, and `upper` is the largest bound.
+/// An Appendix constant (docs/certificate.md) for the case `case_index` and η̄ ∈ [eta_lo,
+/// eta_hi]; each cell claims the quantity ≤ bound on it, and `upper` is the largest bound.
+/// kKappa24: κ of controller (24) for W_g (upper triangle), every cell with l3 = 0 (the
+/// whole η̄ range). kInvHg: ‖H̄_g⁻¹‖_F (≥ ‖H̄_g⁻¹‖₂), cells of α × η̄ (η̄ unit coordinates
+/// over [eta_lo, eta_hi]); W is unused.
+enum class ConstantKind { kKappa24, kInvHg };
 struct ConstantRecord {
+  ConstantKind kind = ConstantKind::kKappa24;
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;
   std::array<double, 6> W{};

@@ -198,8 +198,11 @@ UnitBox unit_box(const Cell& cell) {
   return b;
 }
 
+const char* kind_name(ConstantKind k) { return k == ConstantKind::kInvHg ? "inv_hg" : "kappa24"; }
+
 std::string constant_name(const ConstantRecord& k, std::size_t i) {
-  return "constant " + std::to_string(i) + " (line " + std::to_string(k.line) + ", kappa24)";
+  return "constant " + std::to_string(i) + " (line " + std::to_string(k.line) + ", " +
+         kind_name(k.kind) + ")";
 }
 
 // The structure of the Appendix constant records: a known case, an η̄ range inside the
@@ -214,7 +217,7 @@ std::optional<std::string> constants_structure_failure(const Certificate& c, con
     if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < v.eta_lo || k.eta_hi > v.eta_hi)
       return name + "eta_bar: [" + hex_double(k.eta_lo) + ", " + hex_double(k.eta_hi) +
              "] is not a range inside domain.eta_bar";
-    for (std::size_t b = 0; b < k.cells.size(); ++b)
+    for (std::size_t b = 0; k.kind == ConstantKind::kKappa24 && b < k.cells.size(); ++b)
       if (k.cells[b].level[2] != 0 || k.cells[b].index[2] != 0)
         return name + describe(k.cells[b], b) +
                ": cell: must span the whole eta_bar range (level 0, index 0)";
@@ -349,20 +352,24 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     rep.reason = *e;
     return rep;
   }
-  std::vector<std::unique_ptr<Kappa>> kappas;
+  std::vector<std::unique_ptr<ConstantClaim>> claims;
   std::vector<std::pair<std::size_t, std::size_t>> kwork;  // (record, box) in file order
   for (std::size_t i = 0; i < c.constants.size(); ++i) {
     const ConstantRecord& k = c.constants[i];
     const CaseRecord& r = c.cases[k.case_index];
-    kappas.push_back(
-        std::make_unique<Kappa>(CaseParams{values.eps[0], values.eps[1], values.eps[2],
-                                           values.eps[3], r.mu, r.eps_sign, k.eta_lo, k.eta_hi},
-                                k.W, r.det_sign, r.L));
-    if (!kappas.back()->end_reduction_valid()) {
-      rep.reason = constant_name(k, i) +
-                   ": W_g: not proven positive definite with W11 (W^-1)11 <= 25 (the eta_bar-end "
-                   "reduction of kappa needs both)";
-      return rep;
+    const CaseParams cp{values.eps[0], values.eps[1], values.eps[2], values.eps[3],
+                        r.mu,          r.eps_sign,    k.eta_lo,      k.eta_hi};
+    if (k.kind == ConstantKind::kInvHg) {
+      claims.push_back(std::make_unique<InvHgNorm>(cp, r.det_sign, r.L));
+    } else {
+      auto kappa = std::make_unique<Kappa>(cp, k.W, r.det_sign, r.L);
+      if (!kappa->end_reduction_valid()) {
+        rep.reason = constant_name(k, i) +
+                     ": W_g: not proven positive definite with W11 (W^-1)11 <= 25 (the "
+                     "eta_bar-end reduction of kappa needs both)";
+        return rep;
+      }
+      claims.push_back(std::move(kappa));
     }
     for (std::size_t b = 0; b < k.cells.size(); ++b) kwork.emplace_back(i, b);
   }
@@ -372,16 +379,20 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const ConstantRecord& k = c.constants[i];
     const Cell& cell = k.cells[b];
     const Confirmation r =
-        kappas[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
+        claims[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
     kevaluations += r.evaluations;
     if (r.splits > 0) ++kbisected;
     if (r.confirmed) return std::nullopt;
     std::string why = constant_name(k, i) + ": " + describe(cell, b) + ": bound: claimed " +
                       hex_double(cell.bound);
-    if (r.refuted)
+    if (r.refuted && k.kind == ConstantKind::kKappa24)
       why += " is false: kappa >= " + hex_double(r.value) + " at unit point (" +
              hex_double(r.point[0]) + ", " + hex_double(r.point[1]) + ") at the eta_bar " +
              (r.point[2] == 0 ? "lower" : "upper") + " end";
+    else if (r.refuted)
+      why += " is false: ||H_g_bar^-1||_F >= " + hex_double(r.value) + " at unit point (" +
+             hex_double(r.point[0]) + ", " + hex_double(r.point[1]) + ", " +
+             hex_double(r.point[2]) + ")";
     else
       why += " not confirmed (weakest upper bound " + hex_double(r.best) + " after " +
              std::to_string(r.evaluations) + " evaluations)";
@@ -396,7 +407,11 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     return rep;
   }
   rep.constants = c.constants.size();
-  for (const ConstantRecord& k : c.constants) rep.kappa_upper = std::max(rep.kappa_upper, k.upper);
+  for (const ConstantRecord& k : c.constants) {
+    double& u = k.kind == ConstantKind::kInvHg ? rep.inv_hg_upper : rep.kappa_upper;
+    u = std::max(u, k.upper);
+    ++(k.kind == ConstantKind::kInvHg ? rep.inv_hg_records : rep.kappa_records);
+  }
   rep.exit_code = 0;
   rep.L = c.result_L;
   return rep;

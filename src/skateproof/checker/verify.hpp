@@ -25,6 +25,8 @@ struct VerifyReport {
   std::string note;       // the file hash differs while the values agree (stale hint), else empty
   std::size_t constants = 0;  // Appendix constant records re-verified (docs/certificate.md)
   double kappa_upper = 0;     // the largest `upper` of the kappa24 records (when valid)
+  double inv_hg_upper = 0;    // the largest `upper` of the inv_hg records (when valid)
+  std::size_t kappa_records = 0, inv_hg_records = 0;
   // The same counts as boxes, evaluations and bisected_boxes, for the constant records' boxes.
   std::size_t constant_boxes = 0, constant_evaluations = 0, constant_bisected = 0;
 };

@@ -133,13 +133,15 @@ void register_bounds(CLI::App& app) {
     }
     bounds::Options bo;
     bo.max_boxes = o->max_boxes;
-    bo.keep_kappa_leaves = !o->certificate.empty();
+    bo.keep_record_leaves = !o->certificate.empty();
     const bounds::BoundsResult r = bounds::compute(p, cr, in, bo);
     if (!o->certificate.empty()) {
-      // Hypothesis 1's cases as certify writes them (slack 1e-9), then κ's records.
+      // Hypothesis 1's cases as certify writes them (slack 1e-9), then κ's and ‖H̄_g⁻¹‖'s
+      // records.
       std::vector<ConstantCertificate> ks;
       try {
         ks = bounds::kappa_records(r, in, o->certificate_slack);
+        for (auto& k : bounds::inv_hg_records(r, o->certificate_slack)) ks.push_back(std::move(k));
       } catch (const std::invalid_argument& e) {
         std::cerr << "bounds: " << e.what() << ", so no certificate was written to "
                   << o->certificate << "\n";

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/cli/command.hpp"
@@ -48,13 +49,25 @@ void register_verify_certificate(CLI::App& app) {
               << " boxes bisected)";
     // The Appendix constant records (docs/certificate.md), rounded up: upper bounds stay so.
     // The time, of the whole verification, ends the last line.
-    if (rep.constants > 0)
+    if (rep.constants > 0) {
+      std::string records, claims;
+      auto add = [](std::string& s, const std::string& part) {
+        s += (s.empty() ? "" : " and ") + part;
+      };
+      if (rep.kappa_records > 0) {
+        add(records, std::to_string(rep.kappa_records) + " kappa24");
+        add(claims, "kappa of (24) <= " + skateproof::io::upper(rep.kappa_upper, 9));
+      }
+      if (rep.inv_hg_records > 0) {
+        add(records, std::to_string(rep.inv_hg_records) + " inv_hg");
+        add(claims, "||H_g_bar^-1||_2 <= " + skateproof::io::upper(rep.inv_hg_upper, 9));
+      }
       std::cout << "\n"
-                << o->file << ": valid: " << rep.constants << " kappa24 records, "
-                << rep.constant_boxes
-                << " boxes, kappa of (24) <= " << skateproof::io::upper(rep.kappa_upper, 9)
-                << " over their cases and eta_bar ranges; " << rep.constant_evaluations
-                << " evaluations (" << rep.constant_bisected << " boxes bisected)";
+                << o->file << ": valid: " << records << " records, " << rep.constant_boxes
+                << " boxes, " << claims << " over their cases and eta_bar ranges; "
+                << rep.constant_evaluations << " evaluations (" << rep.constant_bisected
+                << " boxes bisected)";
+    }
     std::cout << ", " << secs << " s\n";
     return 0;
   });
