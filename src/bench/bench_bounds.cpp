@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "guard.hpp"
 #include "skateproof/appendix/bounds.hpp"
 #include "skateproof/appendix/suprema.hpp"
 #include "skateproof/model/params.hpp"
@@ -32,7 +33,7 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   const std::string src = SKATEPROOF_SOURCE_DIR;
   const std::string params_file = argc > 1 ? argv[1] : src + "/data/params/paper-section5.toml";
   const std::string bounds_file = argc > 2 ? argv[2] : src + "/data/bounds/paper-section5.toml";
@@ -111,4 +112,8 @@ int main(int argc, char** argv) {
       "%.4f s CPU (%.4f s wall); one thread, %d runs\n",
       params_file.c_str(), median(c_cpu), median(c_wall), median(b_cpu), median(b_wall), repeats);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return skateproof::bench::guarded("bench_bounds", [&] { return run(argc, argv); });
 }

@@ -5,12 +5,13 @@
 #include <cstdio>
 #include <string>
 
+#include "guard.hpp"
 #include "skateproof/certify/certify.hpp"
 
 using namespace skateproof;
 using namespace skateproof::certify;
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   const std::string file = argc > 1 && argv[1][0] ? std::string(argv[1])
                                                   : SKATEPROOF_SOURCE_DIR
                                "/data/params/paper-section5.toml";
@@ -43,4 +44,9 @@ int main(int argc, char** argv) {
                   c.L > 0 ? 100 * (c.U - c.L) / c.U : 100.0,
                   static_cast<unsigned long long>(c.boxes), c.seconds);
   }
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  return skateproof::bench::guarded("bench_certify", [&] { return run(argc, argv); });
 }

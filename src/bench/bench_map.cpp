@@ -12,12 +12,13 @@
 #include <cstdlib>
 #include <string>
 
+#include "guard.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/certify/paving.hpp"
 
 using namespace skateproof;
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   std::string path = std::string(SKATEPROOF_SOURCE_DIR) + "/data/slices/paper-neighbourhood.toml";
   int threads = 2;
   std::size_t sets = 64;
@@ -75,4 +76,8 @@ int main(int argc, char** argv) {
       "%.1f sets/s = %.1f table rows/s\n",
       g, g, s.mu.size(), double(k) / s2, double(k * s.mu.size()) / s2);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return skateproof::bench::guarded("bench_map", [&] { return run(argc, argv); });
 }
