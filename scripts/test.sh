@@ -12,9 +12,11 @@ werror=OFF
 bash scripts/setup.sh build -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror
 # The code follows .clang-format (whitespace only: include order is left as written).
 git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
-# The claims ledger (proofs/CLAIMS.md, label claims) runs on its own (`ctest -L claims`) until it
-# has passed once in full.
 (cd build && ctest -j"$jobs" --output-on-failure -LE claims)
+# The claims ledger (proofs/CLAIMS.md, label claims) after the pass, alone: its rows run
+# `ctest --test-dir build -R ...` themselves, which must not share the build's test log with
+# a running pass (about 10 s).
+(cd build && ctest --output-on-failure -L claims)
 
 # Sanitizer pass, in the clang build of the fuzz targets (-ffp-model=strict: the interval code's
 # rounding tests run under clang's folding rules too). Skipped: the Coq kernel checks (no C++
