@@ -107,8 +107,8 @@ void register_bounds(CLI::App& app) {
   sub->add_flag("--json", o->json, "print a JSON object");
   sub->add_flag("--require-proven", o->require_proven, "exit 1 when the regime is not proven");
   sub->add_option("--certificate", o->certificate,
-                  "write a proof certificate (docs/certificate.md): det H_g_bar's cases and "
-                  "kappa's records, for verify-certificate");
+                  "write a proof certificate (docs/certificate.md): det H_g_bar's cases, "
+                  "kappa's and ||H_g_bar^-1||'s records, for verify-certificate");
   sub->add_option("--certificate-slack", o->certificate_slack,
                   "relative amount by which kappa's box bounds are raised, so that the "
                   "independent checker confirms them (det's bounds: 1e-9, as certify)")
