@@ -4,7 +4,7 @@
 # (2) a certificate whose claimed L was changed is rejected by the checker: exit 1;
 # (3), (4) below: a certificate is about values (binding forgeries: tests/checker/binding_test.cpp);
 # (5) verdicts on stdout, diagnostics on stderr; (6), (7) tampered Appendix constants (κ and
-# ‖H̄_g⁻¹‖ records).
+# ‖H̄_g⁻¹‖ records); (8) tampered ε_f and D records.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/data/params" "${WORK}/proofs/certificates")
 set(_p "${WORK}/data/params/paper-section5.toml")
@@ -122,3 +122,19 @@ string(REPLACE " upper ${_hupper} boxes" " upper 0x1p+9 boxes" _t "${_cert}")
 _tampered("${_t}" "constant 6 \\(line [0-9]+, inv_hg\\): upper: claimed 0x1p\\+9 but the largest box bound is ${_hupper_re}")
 string(REGEX REPLACE "(\nconstant 6 inv_hg [^\n]*\n${_hbox}) ${_hbound_re}\n" "\\1 0x1p-4\n" _t "${_cert}")
 _tampered("${_t}" "constant 6 \\(line [0-9]+, inv_hg\\): box 0 \\(line [0-9]+: ${_hbox}\\): bound: claimed 0x1p-4 is false: \\|\\|H_g_bar\\^-1\\|\\|_F >= ")
+
+# (8) Likewise the records of ε_f and D: an x4_star record's tampered `upper`, and an f_g box
+# claiming |f_g| <= 0, refuted at its centre (|f_g| >= |atan w| vanishes on a curve only).
+string(REGEX MATCH "\nconstant 13 x4_star [^\n]* upper (0x[^ ]+) boxes [0-9]+\n" _x "${_cert}")
+set(_xupper "${CMAKE_MATCH_1}")
+string(REGEX MATCH "\nconstant 9 f_g [^\n]*\n([0-9 ]+) (0x[^\n]+)\n" _f "${_cert}")
+set(_fbox "${CMAKE_MATCH_1}")
+if(NOT _x OR NOT _f)
+  message(FATAL_ERROR "the shipped certificate has no x4_star record 13 or no f_g record 9")
+endif()
+string(REPLACE "+" "\\+" _xupper_re "${_xupper}")
+string(REGEX REPLACE "(\nconstant 13 x4_star [^\n]*) upper ${_xupper_re} boxes" "\\1 upper 0x1p+9 boxes"
+       _t "${_cert}")
+_tampered("${_t}" "constant 13 \\(line [0-9]+, x4_star\\): upper: claimed 0x1p\\+9 but the largest box bound is ${_xupper_re}")
+string(REGEX REPLACE "(\nconstant 9 f_g [^\n]*\n${_fbox}) 0x[^\n]+\n" "\\1 0x0p+0\n" _t "${_cert}")
+_tampered("${_t}" "constant 9 \\(line [0-9]+, f_g\\): box 0 \\(line [0-9]+: ${_fbox}\\): bound: claimed 0x0p\\+0 is false: \\|f_g\\| >= ")

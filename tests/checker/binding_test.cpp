@@ -52,14 +52,15 @@ std::vector<CaseCertificate> shipped_cases() {
   return out;
 }
 
-// The shipped certificate's Appendix constants (κ of (24)), as the writer takes them.
+// The shipped certificate's Appendix constants, as the writer takes them.
 std::vector<ConstantCertificate> shipped_constants() {
   const checker::Certificate c = checker::parse_certificate(test::slurp(kCert));
   std::vector<ConstantCertificate> out;
   for (const auto& r : c.constants) {
     ConstantCertificate k;
-    k.kind = r.kind == checker::ConstantKind::kInvHg ? ConstantCertificate::Kind::kInvHg
-                                                     : ConstantCertificate::Kind::kKappa24;
+    // The two enums list the kinds in the file's order; the writer spells each kind by its
+    // own table, so a mismatch here would fail the byte-for-byte comparison below.
+    k.kind = static_cast<ConstantCertificate::Kind>(static_cast<int>(r.kind));
     k.case_index = r.case_index;
     k.eta_lo = r.eta_lo;
     k.eta_hi = r.eta_hi;

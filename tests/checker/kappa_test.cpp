@@ -1,7 +1,8 @@
-// The kappa24 and inv_hg constant records of the certificate (docs/certificate.md): genuine
-// records from the branch and bound of `bounds` are accepted; the checker's own
-// transcriptions of κ and ‖H̄_g⁻¹‖_F agree with the certifier's at random points; mutated
-// records are all rejected, each with the reason its kind calls for.
+// The constant records of the certificate (docs/certificate.md): kappa24, inv_hg, f_g,
+// x4_star, dfg_deta. Genuine records from the branch and bound of `bounds` are accepted; the
+// checker's own transcriptions of κ, ‖H̄_g⁻¹‖_F, |f_g|, |x4*| and |∂f_g/∂η̄| agree with the
+// certifier's at random points; mutated records are all rejected, each with the reason its
+// kind calls for.
 #include <catch2/catch.hpp>
 
 #include <Eigen/LU>
@@ -56,7 +57,7 @@ const Genuine& genuine() {
     out.r = bounds::compute(out.p, cr, in, bo);
     out.cases = certify::certificate_cases(cr, 1e-9);
     out.ks = bounds::kappa_records(out.r, in, 1e-3);
-    for (auto& k : bounds::inv_hg_records(out.r, 1e-3)) out.ks.push_back(std::move(k));
+    for (auto& k : bounds::norm_records(out.r, 1e-3)) out.ks.push_back(std::move(k));
     out.text = certificate_text(out.p, out.params_text, out.cases, out.ks);
     return out;
   }();
@@ -89,10 +90,9 @@ void require_rejected(const std::string& text, const std::string& reason) {
 
 }  // namespace
 
-TEST_CASE("kappa24 and inv_hg records: the genuine records are accepted, quickly",
-          "[checker][slow]") {
+TEST_CASE("constant records: the genuine records are accepted, quickly", "[checker][slow]") {
   const Genuine& g = genuine();
-  REQUIRE(g.ks.size() == 8);
+  REQUIRE(g.ks.size() == 20);
   const auto t0 = std::chrono::steady_clock::now();
   checker::VerifyOptions one;
   one.threads = 1;
@@ -100,17 +100,22 @@ TEST_CASE("kappa24 and inv_hg records: the genuine records are accepted, quickly
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   INFO(rep.reason);
   REQUIRE(rep.exit_code == 0);
-  CHECK(rep.constants == 8);
-  CHECK(rep.kappa_records == 4);
-  CHECK(rep.inv_hg_records == 4);
-  // The records prove κ ≤ upper and ‖H̄_g⁻¹‖_F ≤ upper, the branch and bound's bounds raised
-  // by the slack 1e-3; the values attained at verified points lie below.
-  CHECK(rep.kappa_upper >= g.r.kappa.upper);
-  CHECK(rep.kappa_upper <= g.r.kappa.upper * (1 + 1.1e-3));
-  CHECK(rep.kappa_upper >= g.r.kappa.attained);
-  CHECK(rep.inv_hg_upper >= g.r.inv_Hg.upper);
-  CHECK(rep.inv_hg_upper <= g.r.inv_Hg.upper * (1 + 1.1e-3));
-  CHECK(rep.inv_hg_upper >= g.r.inv_Hg.attained);
+  CHECK(rep.constants == 20);
+  // Each record proves its quantity ≤ upper: the branch and bound's bound raised by the slack
+  // 1e-3; the value attained at a verified point lies below.
+  using K = checker::ConstantKind;
+  const std::pair<K, const appendix::Supremum*> kinds[] = {{K::kKappa24, &g.r.kappa},
+                                                           {K::kInvHg, &g.r.inv_Hg},
+                                                           {K::kFg, &g.r.f_g},
+                                                           {K::kX4, &g.r.x4_star},
+                                                           {K::kDfDeta, &g.r.dfg_deta}};
+  for (const auto& [kind, sup] : kinds) {
+    INFO(checker::constant_kind_name(kind));
+    CHECK(rep.of(kind).records == 4);
+    CHECK(rep.of(kind).upper >= sup->upper);
+    CHECK(rep.of(kind).upper <= sup->upper * (1 + 1.1e-3));
+    CHECK(rep.of(kind).upper >= sup->attained);
+  }
   WARN("verify (det and constant records), one thread: " << secs << " s, " << rep.evaluations
                                                          << " evaluations");
 }
@@ -161,7 +166,8 @@ TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[c
     for (int es : {1, -1}) {
       const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
       const double sign = det_H_g_bar_numerator(fp, 0.3, 0.4) > 0 ? 1 : -1;
-      const checker::InvHgNorm k({t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, int(sign),
+      const checker::NormClaim k(checker::NormKind::kInvHg,
+                                 {t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, int(sign),
                                  0.0);
       for (int i = 0; i < 500; ++i) {
         std::array<double, 3> u;
@@ -177,9 +183,45 @@ TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[c
   CHECK(worst < 1e-9);
 }
 
+TEST_CASE("f_g, x4_star, dfg_deta: the checker's transcriptions agree with the certifier's",
+          "[checker]") {
+  // |f_g|, |x4*|, |∂f_g/∂η̄|: the checker's Arb transcription against transverse() (35)–(37)
+  // in double, at random points of both η̄ signs. The double values are O(1) sums of a few
+  // dozen rounded terms, so their error is below 1e-14 (1 + |value|); 1e-12 is ample, and a
+  // wrong term (an O(ε) change) fails.
+  const Params p = load_params(kSrc + "/data/params/proven-regime.toml");
+  const auto& t = p.transverse;
+  std::mt19937_64 gen(20261223);
+  using NK = checker::NormKind;
+  for (NK kind : {NK::kFg, NK::kX4, NK::kDfDeta}) {
+    double worst = 0;
+    for (int mu = 0; mu < 2; ++mu)
+      for (int es : {1, -1}) {
+        const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
+        const checker::NormClaim k(kind, {t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, 1,
+                                   0.0);
+        for (int i = 0; i < 500; ++i) {
+          std::array<double, 3> u;
+          for (double& x : u) x = double(gen() >> 11) * 0x1.0p-53;
+          const double a1 = 2 * M_PI * u[0], a2 = 2 * M_PI * u[1], eta = -0.89 + 1.78 * u[2];
+          const TransverseValue<double> tv = transverse(fp, a1, a2, eta);
+          const double mine = kind == NK::kFg   ? tv.f_g.norm()
+                              : kind == NK::kX4 ? std::fabs(tv.x4_star)
+                                                : tv.df_g_deta.norm();
+          const auto theirs = k.at_unit_point(u);
+          REQUIRE(theirs[0] <= theirs[1]);
+          worst = std::max(worst,
+                           std::fabs(mine - 0.5 * (theirs[0] + theirs[1])) / (1 + std::fabs(mine)));
+        }
+      }
+    INFO(int(kind));
+    CHECK(worst < 1e-12);
+  }
+}
+
 TEST_CASE("kappa24 records: mutations are rejected with their reason", "[checker][slow]") {
   const Genuine& g = genuine();
-  const std::size_t sec = g.text.find("constants 8\n");
+  const std::size_t sec = g.text.find("constants 20\n");
   REQUIRE(sec != std::string::npos);
   const auto& t = g.p.transverse;
 
@@ -270,7 +312,8 @@ TEST_CASE("inv_hg records: mutations are rejected with their reason", "[checker]
   SECTION("a box bound below the norm at its centre") {
     auto ks = g.ks;
     CertBox& b = ks[5].boxes[ks[5].boxes.size() / 3];
-    const checker::InvHgNorm k(
+    const checker::NormClaim k(
+        checker::NormKind::kInvHg,
         {t.eps1, t.eps2, t.eps3, t.eps4, g.cases[1].mu, g.cases[1].eps_sign, -0.89, 0.89},
         g.cases[1].det_sign, g.cases[1].L);
     std::array<double, 3> c;
@@ -302,5 +345,59 @@ TEST_CASE("inv_hg records: mutations are rejected with their reason", "[checker]
     auto ks = g.ks;
     for (std::size_t i = 4; i < 8; ++i) ks[i].eta_lo = -1.0, ks[i].eta_hi = 1.0;
     require_rejected(text_with(ks), "inv_hg): box");
+  }
+}
+
+TEST_CASE("f_g, x4_star, dfg_deta records: mutations are rejected with their reason",
+          "[checker][slow]") {
+  const Genuine& g = genuine();
+  const auto& t = g.p.transverse;
+  using NK = checker::NormKind;
+  struct Kind {
+    std::size_t first;  // the index of its case 0 record
+    NK norm;
+    const char *name, *label;
+    double attained;
+  };
+  const Kind kinds[] = {{8, NK::kFg, "f_g", "|f_g|", g.r.f_g.attained},
+                        {12, NK::kX4, "x4_star", "|x4*|", g.r.x4_star.attained},
+                        {16, NK::kDfDeta, "dfg_deta", "|d f_g/d eta_bar|", g.r.dfg_deta.attained}};
+  for (const Kind& kind : kinds) {
+    INFO(kind.name);
+    for (std::size_t i = kind.first; i < kind.first + 4; ++i) {
+      REQUIRE(g.ks[i].case_index == i - kind.first);
+      REQUIRE(certificate_text(g.p, g.params_text, g.cases, {g.ks[i]})
+                  .find(std::string(" ") + kind.name + " case ") != std::string::npos);
+    }
+    const std::string tag = std::string(kind.name) + "): box";
+    {
+      // One box's bound halved below the norm at its centre: refuted there.
+      auto ks = g.ks;
+      const std::size_t r = kind.first + 1;
+      CertBox& b = ks[r].boxes[ks[r].boxes.size() / 3];
+      const checker::NormClaim k(
+          kind.norm,
+          {t.eps1, t.eps2, t.eps3, t.eps4, g.cases[1].mu, g.cases[1].eps_sign, -0.89, 0.89},
+          g.cases[1].det_sign, g.cases[1].L);
+      std::array<double, 3> c;
+      for (int d = 0; d < 3; ++d) c[d] = (b.index[d] + 0.5) * std::ldexp(1.0, -b.level[d]);
+      const double at_centre = k.at_unit_point(c)[0];
+      REQUIRE(at_centre > 0);
+      b.bound = 0.5 * at_centre;
+      require_rejected(text_with(ks), "constant " + std::to_string(r) + " (line");
+      require_rejected(text_with(ks), std::string("is false: ") + kind.label + " >= ");
+    }
+    {
+      // Every bound of the kind just below the value proven at a point.
+      auto ks = g.ks;
+      for (std::size_t i = kind.first; i < kind.first + 4; ++i)
+        for (auto& b : ks[i].boxes) b.bound = 0.999 * kind.attained;
+      require_rejected(text_with(ks), tag);
+    }
+    {
+      auto ks = g.ks;
+      ks[kind.first + 2].boxes.erase(ks[kind.first + 2].boxes.begin() + 3);
+      require_rejected(text_with(ks), "coverage");
+    }
   }
 }

@@ -395,14 +395,16 @@ std::optional<CertModel> parse_model(std::string_view text) {
     CertConstant kc;
     long long ci = 0, nb = 0;
     if (!t || t->size() < 3) return std::nullopt;
-    kc.inv_hg = (*t)[2] == "inv_hg";
-    const std::size_t at = kc.inv_hg ? 8 : 15;  // the index of `upper`
+    for (const char* kind : {"inv_hg", "f_g", "x4_star", "dfg_deta"})
+      if ((*t)[2] == kind) kc.kind = kind;
+    const bool kappa = kc.kind == "kappa24";
+    const std::size_t at = kappa ? 15 : 8;  // the index of `upper`
     if (t->size() != at + 4 || !integer((*t)[4], ci) || ci < 0 || !real((*t)[6], kc.eta_lo) ||
         !real((*t)[7], kc.eta_hi) || !real((*t)[at + 1], kc.upper) || !integer((*t)[at + 3], nb) ||
         nb < 0 || static_cast<std::size_t>(nb) > lines.size())
       return std::nullopt;
     kc.case_index = static_cast<std::size_t>(ci);
-    for (std::size_t j = 0; !kc.inv_hg && j < 6; ++j)
+    for (std::size_t j = 0; kappa && j < 6; ++j)
       if (!real((*t)[9 + j], kc.W[j])) return std::nullopt;
     for (long long b = 0; b < nb; ++b) {
       CertBox box;
@@ -461,9 +463,9 @@ std::string serialise(CertModel c, bool repair) {
   if (!c.constants.empty()) s += "constants " + std::to_string(c.constants.size()) + "\n";
   for (std::size_t i = 0; i < c.constants.size(); ++i) {
     const CertConstant& k = c.constants[i];
-    s += "constant " + std::to_string(i) + (k.inv_hg ? " inv_hg" : " kappa24") + " case " +
-         std::to_string(k.case_index) + " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi);
-    if (!k.inv_hg) {
+    s += "constant " + std::to_string(i) + " " + k.kind + " case " + std::to_string(k.case_index) +
+         " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi);
+    if (k.kind == "kappa24") {
       s += " W_g";
       for (double w : k.W) s += " " + hex(w);
     }

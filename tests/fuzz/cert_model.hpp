@@ -25,9 +25,10 @@ struct CertCase {
   std::vector<CertBox> boxes;
 };
 
-/// A kappa24 constant record (docs/certificate.md): κ ≤ bound on each α cell (l3 = 0).
+/// A constant record (docs/certificate.md): kappa24 (with W_g), κ ≤ bound on each α cell
+/// (l3 = 0), or a 3-D record (inv_hg, f_g, x4_star, dfg_deta) on cells of α × η̄.
 struct CertConstant {
-  bool inv_hg = false;  // kappa24 (with W_g) or inv_hg (without)
+  std::string kind = "kappa24";  // one of those five (the model re-spells others as kappa24)
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;
   std::array<double, 6> W{};  // w11 w12 w13 w22 w23 w33

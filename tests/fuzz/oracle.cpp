@@ -35,20 +35,36 @@ R to_r(const mpq_class& q) {
   return r;
 }
 
+/// The point's α, η̄ and the case's ε, μ as R, with sin and cos of α.
+template <class R>
+struct At {
+  R a1, a2, eta, e1, e2, e3, e4, mu, s1, c1, s2, c2;
+};
+template <class R>
+At<R> at(const CaseData& k, const UnitPoint& p) {
+  using std::cos;
+  using std::sin;
+  const R two_pi = 2 * boost::math::constants::pi<R>();
+  At<R> v;
+  v.a1 = two_pi * to_r<R>(p.u[0]);
+  v.a2 = two_pi * to_r<R>(p.u[1]);
+  const R lo(k.eta_lo), hi(k.eta_hi);
+  v.eta = lo + (hi - lo) * to_r<R>(p.u[2]);
+  v.e1 = R(k.e1), v.e2 = R(k.e2), v.e3 = R(k.e3), v.e4 = R(k.e4), v.mu = R(k.mu);
+  v.s1 = sin(v.a1), v.c1 = cos(v.a1), v.s2 = sin(v.a2), v.c2 = cos(v.a2);
+  return v;
+}
+
 /// det H̄_g(α, η̄) = Nc(α) / (1 + w²)^{3/2} (Coq det_Hg_bar_Nc), with
 /// Nc = ε1ε2ε3ε4/4 + (ε1²ε2ε4/3) s1 s2 − (ε1²ε2²ε3/12) c1 s1 c2,
 /// w = fc3 + η̄ fc1, fc1 = ε1 (s1 + μ) + ε3 (s2 + μ), fc3 = (ε1ε2/4) sin 2α1 − ε4 c2 (37).
 template <class R>
 R det_at(const CaseData& k, const UnitPoint& p) {
-  using std::cos;
   using std::sin;
   using std::sqrt;
-  const R two_pi = 2 * boost::math::constants::pi<R>();
-  const R a1 = two_pi * to_r<R>(p.u[0]), a2 = two_pi * to_r<R>(p.u[1]);
-  const R lo(k.eta_lo), hi(k.eta_hi);
-  const R eta = lo + (hi - lo) * to_r<R>(p.u[2]);
-  const R e1(k.e1), e2(k.e2), e3(k.e3), e4(k.e4), mu(k.mu);
-  const R s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
+  const At<R> v = at<R>(k, p);
+  const R &a1 = v.a1, &eta = v.eta, &e1 = v.e1, &e2 = v.e2, &e3 = v.e3, &e4 = v.e4, &mu = v.mu;
+  const R &s1 = v.s1, &c1 = v.c1, &s2 = v.s2, &c2 = v.c2;
   const R nc = e1 * e2 * e3 * e4 / 4 + e1 * e1 * e2 * e4 / 3 * s1 * s2 -
                e1 * e1 * e2 * e2 * e3 / 12 * c1 * s1 * c2;
   const R fc1 = e1 * (s1 + mu) + e3 * (s2 + mu);
@@ -73,13 +89,10 @@ RawHg<R> raw_hg(const CaseData& k, const UnitPoint& p) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const R two_pi = 2 * boost::math::constants::pi<R>();
-  const R a1 = two_pi * to_r<R>(p.u[0]), a2 = two_pi * to_r<R>(p.u[1]);
-  const R lo(k.eta_lo), hi(k.eta_hi);
-  const R eta = lo + (hi - lo) * to_r<R>(p.u[2]);
-  const R e1(k.e1), e2(k.e2), e3(k.e3), e4(k.e4), mu(k.mu);
-  const R s1 = sin(a1), c1 = cos(a1), s2 = sin(a2), c2 = cos(a2);
-  const R fc1 = e1 * (s1 + mu) + e3 * (s2 + mu), fc2 = e2 * c1;
+  const At<R> v = at<R>(k, p);
+  const R &a1 = v.a1, &a2 = v.a2, &eta = v.eta, &e1 = v.e1, &e2 = v.e2, &e3 = v.e3, &e4 = v.e4;
+  const R &s1 = v.s1, &c1 = v.c1, &s2 = v.s2, &c2 = v.c2;
+  const R fc1 = e1 * (s1 + v.mu) + e3 * (s2 + v.mu), fc2 = e2 * c1;
   const R fc3 = e1 * e2 / 4 * sin(2 * a1) - e4 * c2;
   // ∂f_c1/∂α, ∂f_c3/∂α, ∂f_c4/∂α of (37).
   const R da[2] = {e1 * c1, e3 * c2};
@@ -136,6 +149,36 @@ R inv_frob_at(const CaseData& k, const UnitPoint& p) {
       sum += cof * cof;
     }
   return sqrt(sum) / abs(r.det);
+}
+
+/// |f_g|, |x4*| or |∂f_g/∂η̄| at (α, η̄), from (35)–(37) as written: f_g = (f_c1, f_c4 +
+/// η̄ f_c1²/2, atan w), x4* = f4 + η̄ = (f_c2 + η̄)/(1 + w²)^{3/2}, and ∂f_g/∂η̄ =
+/// (0, f_c1²/2, f_c1/(1 + w²)) by differentiating f_g in η̄.
+template <class R>
+R transverse_norm_at(const std::string& kind, const CaseData& k, const UnitPoint& p) {
+  using std::atan;
+  using std::sin;
+  using std::sqrt;
+  const At<R> v = at<R>(k, p);
+  const R &a1 = v.a1, &a2 = v.a2, &eta = v.eta, &e1 = v.e1, &e2 = v.e2, &e3 = v.e3, &e4 = v.e4;
+  const R &s1 = v.s1, &c1 = v.c1, &c2 = v.c2;
+  const R fc1 = e1 * (s1 + v.mu) + e3 * (v.s2 + v.mu), fc2 = e2 * c1;
+  const R fc3 = e1 * e2 / 4 * sin(2 * a1) - e4 * c2;
+  const R fc4 = e1 * e1 * e2 / 6 * s1 * s1 * c1 - e3 * e4 / 4 * sin(2 * a2) - e1 * e4 * s1 * c2;
+  const R w = fc3 + eta * fc1, q = 1 + w * w;
+  if (kind == "f_g") {
+    const R f2 = fc4 + eta * fc1 * fc1 / 2, f3 = atan(w);
+    return sqrt(fc1 * fc1 + f2 * f2 + f3 * f3);
+  }
+  if (kind == "x4_star") return abs(fc2 + eta) / (q * sqrt(q));
+  const R d2 = fc1 * fc1 / 2, d3 = fc1 / q;  // dfg_deta
+  return sqrt(d2 * d2 + d3 * d3);
+}
+
+/// The quantity of a 3-D record (inv_hg, f_g, x4_star, dfg_deta) at a point.
+template <class R>
+R norm_at(const std::string& kind, const CaseData& k, const UnitPoint& p) {
+  return kind == "inv_hg" ? inv_frob_at<R>(k, p) : transverse_norm_at<R>(kind, k, p);
 }
 
 std::string point_text(const UnitPoint& p) {
@@ -234,15 +277,17 @@ std::vector<UnitPoint> samples(const CertBox& b, std::size_t seed) {
 // A kappa24 record's claim: its case exists, its η̄ range lies in the domain, W_g is
 // positive definite, its cells span the η̄ range and tile T², `upper` is the largest bound,
 // and κ ≤ bound at sample points of each cell, η̄ sampled inside the range too (so the
-// η̄-end reduction the checker relies on is tested, not assumed). An inv_hg record's: the
-// same without W_g, cells tiling T² × the η̄ range, ‖H̄_g⁻¹‖_F ≤ bound at sample points.
+// η̄-end reduction the checker relies on is tested, not assumed). A 3-D record's (inv_hg,
+// f_g, x4_star, dfg_deta): the same without W_g, cells tiling T² × the η̄ range, its norm
+// ≤ bound at sample points.
 std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) {
   const CertConstant& k = c.constants[ki];
   const std::string name = "constant " + std::to_string(ki);
   if (k.case_index >= c.cases.size()) return name + ": accepted for a case that does not exist";
   if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < c.eta_lo || k.eta_hi > c.eta_hi)
     return name + ": accepted with an eta_bar range outside the domain";
-  if (!k.inv_hg) {
+  const bool kappa = k.kind == "kappa24";
+  if (kappa) {
     using R = Fast;
     const R W11(k.W[0]), W12(k.W[1]), W13(k.W[2]), W22(k.W[3]), W23(k.W[4]), W33(k.W[5]);
     const R m2 = W11 * W22 - W12 * W12;
@@ -253,7 +298,7 @@ std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) 
   CertCase as_case;
   double hi = 0;
   for (const CertBox& b : k.boxes) {
-    if (!k.inv_hg && (b.level[2] != 0 || b.index[2] != 0))
+    if (kappa && (b.level[2] != 0 || b.index[2] != 0))
       return name + ": accepted with a cell inside eta_bar";
     hi = std::max(hi, b.bound);
     as_case.boxes.push_back(b);
@@ -266,11 +311,10 @@ std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) 
   for (std::size_t bi = 0; bi < k.boxes.size(); ++bi) {
     const CertBox& b = k.boxes[bi];
     for (const UnitPoint& p : samples(b, 7777777 + ki * 1000003 + bi)) {
-      if ((k.inv_hg ? inv_frob_at<Fast>(d, p) : kappa_at<Fast>(d, k.W, p)) <= b.bound) continue;
-      const Exact v = k.inv_hg ? inv_frob_at<Exact>(d, p) : kappa_at<Exact>(d, k.W, p);
+      if ((kappa ? kappa_at<Fast>(d, k.W, p) : norm_at<Fast>(k.kind, d, p)) <= b.bound) continue;
+      const Exact v = kappa ? kappa_at<Exact>(d, k.W, p) : norm_at<Exact>(k.kind, d, p);
       if (v <= b.bound) continue;
-      return name + " box " + std::to_string(bi) +
-             (k.inv_hg ? ": ||H_g_bar^-1||_F = " : ": kappa = ") + v.str(20) +
+      return name + " box " + std::to_string(bi) + ": " + k.kind + " = " + v.str(20) +
              " above the bound at unit point " + point_text(p);
     }
   }

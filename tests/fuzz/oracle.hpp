@@ -15,9 +15,10 @@ namespace skateproof::fuzz {
 /// sample points of every box (its 8 corners, centre and random points), evaluated in MPFR at
 /// 256 bits from the closed form det H̄_g = Nc(α)/(1 + w²)^{3/2} of the Coq development
 /// (Skateproof.v: Nc, w, det_Hg_bar_Nc). A point that fails at 256 bits is re-evaluated at
-/// 4000 bits before it is reported. Constant records (kappa24, inv_hg): their structure, and
-/// κ ≤ bound or ‖H̄_g⁻¹‖_F ≤ bound at the same kind of sample points (η̄ inside the record's
-/// range too), both from the raw H̄_g⁻¹ of (18)–(19) in MPFR.
+/// 4000 bits before it is reported. Constant records (kappa24, inv_hg, f_g, x4_star,
+/// dfg_deta): their structure, and the quantity ≤ bound at the same kind of sample points (η̄
+/// inside the record's range too), in MPFR: κ and ‖H̄_g⁻¹‖_F from the raw H̄_g⁻¹ of (18)–(19),
+/// |f_g|, |x4*| and |∂f_g/∂η̄| from (35)–(37) as written.
 std::optional<std::string> oracle_failure(const CertModel& c);
 
 }  // namespace skateproof::fuzz

@@ -70,17 +70,23 @@ TEST_CASE("the oracle refutes a false bound, a gap, an overlap and a missing cas
     CHECK(failure(c));
   }
   {
-    // Case 0's inv_hg record: genuine, it passes; halved, ‖H̄_g⁻¹‖_F exceeds it somewhere.
+    // Case 0's record of each 3-D kind: genuine, it passes; halved, the quantity exceeds it
+    // somewhere.
     const CertModel full = *skateproof::fuzz::parse_model(shipped());
-    REQUIRE(full.constants.size() == 8);
-    REQUIRE(full.constants[4].inv_hg);
-    CertModel c = good;
-    c.constants.push_back(full.constants[4]);
-    CHECK_FALSE(failure(c));
-    for (auto& b : c.constants[1].boxes) b.bound *= 0.5;
-    const auto e = failure(c);
-    REQUIRE(e);
-    CHECK(e->find("||H_g_bar^-1||_F = ") != std::string::npos);
+    REQUIRE(full.constants.size() == 20);
+    const char* kinds[] = {"inv_hg", "f_g", "x4_star", "dfg_deta"};
+    for (std::size_t n = 0; n < 4; ++n) {
+      const auto& record = full.constants[4 + 4 * n];
+      REQUIRE(record.kind == kinds[n]);
+      REQUIRE(record.case_index == 0);
+      CertModel c = good;
+      c.constants.push_back(record);
+      CHECK_FALSE(failure(c));
+      for (auto& b : c.constants[1].boxes) b.bound *= 0.5;
+      const auto e = failure(c);
+      REQUIRE(e);
+      CHECK(e->find(std::string(kinds[n]) + " = ") != std::string::npos);
+    }
   }
   {
     CertModel c = good;

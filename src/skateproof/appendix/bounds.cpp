@@ -221,15 +221,14 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
   const bool s24 = in.gains.step1 == 24;
   so.keep_leaves = o.keep_record_leaves;
   r.kappa = sup(s24 ? Quantity::kKappa24 : Quantity::kKappa22);
-  so.keep_leaves = false;
-  so.keep_leaves = o.keep_record_leaves && s24;
+  // The norms of the certificate's 3-D records (norm_records) keep their partitions too.
   r.inv_Hg = sup(Quantity::kInvHg);
-  so.keep_leaves = false;
-  r.sigma1 = sup(Quantity::kSigma1);
-  r.f12 = sup(Quantity::kF12);
   r.dfg_deta = sup(Quantity::kDfDeta);
   r.x4_star = sup(Quantity::kX4);
   r.f_g = sup(Quantity::kFg);
+  so.keep_leaves = false;
+  r.sigma1 = sup(Quantity::kSigma1);
+  r.f12 = sup(Quantity::kF12);
   if (s24) {
     r.q0 = sup(Quantity::kQ0);
     r.beta1 = sup(Quantity::kBeta1);
@@ -390,20 +389,30 @@ std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const Boun
   return ks;
 }
 
-std::vector<ConstantCertificate> inv_hg_records(const BoundsResult& r, double slack) {
-  if (r.inv_Hg.leaves.empty())
-    throw std::invalid_argument("the partitions of ||H_g_bar^-1|| were not kept");
-  if (!r.inv_Hg.converged)
-    throw std::invalid_argument("the search for ||H_g_bar^-1|| stopped at its box budget");
+std::vector<ConstantCertificate> norm_records(const BoundsResult& r, double slack) {
+  using Kind = ConstantCertificate::Kind;
+  const std::pair<Kind, const appendix::Supremum*> norms[] = {{Kind::kInvHg, &r.inv_Hg},
+                                                              {Kind::kFg, &r.f_g},
+                                                              {Kind::kX4, &r.x4_star},
+                                                              {Kind::kDfDeta, &r.dfg_deta}};
+  const char* names[] = {"||H_g_bar^-1||", "|f_g|", "|x4*|", "|d f_g/d eta_bar|"};
   std::vector<ConstantCertificate> ks;
-  for (std::size_t i = 0; i < r.inv_Hg.leaves.size(); ++i) {
-    ConstantCertificate k;
-    k.kind = ConstantCertificate::Kind::kInvHg;
-    k.case_index = i;
-    k.eta_lo = -r.eta_max;
-    k.eta_hi = r.eta_max;
-    k.boxes = record_boxes(r.inv_Hg.leaves[i], slack, "||H_g_bar^-1||");
-    ks.push_back(std::move(k));
+  for (std::size_t n = 0; n < 4; ++n) {
+    const appendix::Supremum& s = *norms[n].second;
+    const std::string what = names[n];
+    if (s.leaves.empty())
+      throw std::invalid_argument("the partitions of " + what + " were not kept");
+    if (!s.converged)
+      throw std::invalid_argument("the search for " + what + " stopped at its box budget");
+    for (std::size_t i = 0; i < s.leaves.size(); ++i) {
+      ConstantCertificate k;
+      k.kind = norms[n].first;
+      k.case_index = i;
+      k.eta_lo = -r.eta_max;
+      k.eta_hi = r.eta_max;
+      k.boxes = record_boxes(s.leaves[i], slack, what.c_str());
+      ks.push_back(std::move(k));
+    }
   }
   return ks;
 }

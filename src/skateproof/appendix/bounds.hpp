@@ -108,10 +108,11 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in);
 std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
                                                double slack);
 
-/// The certificate's inv_hg records: ‖H̄_g⁻¹‖_F's partition of α × [−E, E] per case (from
-/// compute with Options::keep_record_leaves, controller (24)), bounds raised as above.
+/// The certificate's 3-D records, per case: inv_hg (‖H̄_g⁻¹‖_F), then f_g, x4_star and
+/// dfg_deta (|f_g|, |x4*|, |∂f_g/∂η̄|: ε_f and D), each the quantity's partition of
+/// α × [−E, E] (from compute with Options::keep_record_leaves), bounds raised as above.
 /// Throws std::invalid_argument when the partitions were not kept or a search stopped by its
 /// box budget.
-std::vector<ConstantCertificate> inv_hg_records(const BoundsResult& r, double slack);
+std::vector<ConstantCertificate> norm_records(const BoundsResult& r, double slack);
 
 }  // namespace skateproof::bounds

@@ -84,6 +84,23 @@ void put_boxes(std::string& s, std::vector<CertBox> boxes) {
   }
 }
 
+// The record's kind as the file spells it (docs/certificate.md).
+const char* kind_name(ConstantCertificate::Kind k) {
+  switch (k) {
+    case ConstantCertificate::Kind::kKappa24:
+      return "kappa24";
+    case ConstantCertificate::Kind::kInvHg:
+      return "inv_hg";
+    case ConstantCertificate::Kind::kFg:
+      return "f_g";
+    case ConstantCertificate::Kind::kX4:
+      return "x4_star";
+    case ConstantCertificate::Kind::kDfDeta:
+      return "dfg_deta";
+  }
+  throw std::invalid_argument("certificate: unknown constant kind");
+}
+
 }  // namespace
 
 std::string certificate_text(const Params& params, const std::string& params_file_text,
@@ -128,7 +145,7 @@ std::string certificate_text(const Params& params, const std::string& params_fil
         upper = std::max(upper, b.bound);
       }
       const bool kappa = k.kind == ConstantCertificate::Kind::kKappa24;
-      s += "constant " + std::to_string(i) + (kappa ? " kappa24" : " inv_hg") + " case " +
+      s += "constant " + std::to_string(i) + " " + kind_name(k.kind) + " case " +
            std::to_string(k.case_index) + " eta_bar " + hex(k.eta_lo) + " " + hex(k.eta_hi);
       if (kappa) {
         s += " W_g";

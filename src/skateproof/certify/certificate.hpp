@@ -26,12 +26,12 @@ struct CaseCertificate {
 };
 /// An Appendix constant (docs/certificate.md) on case `case_index` and η̄ ∈ [eta_lo, eta_hi]:
 /// κ of controller (24) for W_g (upper triangle w11 w12 w13 w22 w23 w33), each box an α cell
-/// with level 0 and index 0 in η̄ (the whole range) claiming κ ≤ bound on it; or ‖H̄_g⁻¹‖_F,
-/// each box a cell of α × η̄ claiming ‖H̄_g⁻¹‖_F ≤ bound on it.
+/// with level 0 and index 0 in η̄ (the whole range) claiming κ ≤ bound on it; or a norm, each
+/// box a cell of α × η̄ claiming the norm ≤ bound on it.
 struct ConstantCertificate {
-  /// kappa24: κ of (24) for W_g, cells over the whole η̄ range; inv_hg: ‖H̄_g⁻¹‖_F, cells of
-  /// α × η̄ (W unused).
-  enum class Kind { kKappa24, kInvHg } kind = Kind::kKappa24;
+  /// kappa24: κ of (24) for W_g, cells over the whole η̄ range. Cells of α × η̄ (W unused):
+  /// inv_hg ‖H̄_g⁻¹‖_F, f_g |f_g|, x4_star |x4*|, dfg_deta |∂f_g/∂η̄|.
+  enum class Kind { kKappa24, kInvHg, kFg, kX4, kDfDeta } kind = Kind::kKappa24;
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;
   std::array<double, 6> W{};

@@ -76,6 +76,11 @@ inline Ball sqrt(const Ball& a) {
   arb_sqrt(r.get(), a.get(), kPrec);
   return r;
 }
+inline Ball atan(const Ball& a) {
+  Ball r;
+  arb_atan(r.get(), a.get(), kPrec);
+  return r;
+}
 /// a², kept non-negative (a ball product a·a alone may dip below 0).
 inline Ball sqr(const Ball& a) {
   Ball r;
@@ -266,6 +271,11 @@ DualN<n> sqrt(const DualN<n>& a) {
   Ball r = sqrt(a.v);
   const Ball two_r = Ball(2.0) * r;
   return chain(a, std::move(r), Ball(1.0) / two_r);
+}
+// atan' = 1/(1 + a²)
+template <std::size_t n>
+DualN<n> atan(const DualN<n>& a) {
+  return chain(a, atan(a.v), Ball(1.0) / (Ball(1.0) + sqr(a.v)));
 }
 // φ = x^(−3/2): φ' = −(3/2) φ / x
 template <std::size_t n>

@@ -86,6 +86,35 @@ S inv_frob_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta, 
   return (row1 + row2 + row3) / sqr(n);
 }
 
+/// The three Appendix norms of the transverse values (35)–(37) alone, squared (det_hg.cpp's
+/// reading of (36)): with F = f_c(α), w = F3 + η̄ F1, d = 1 + w²,
+///   |f_g|² = F1² + (F4 + η̄ F1²/2)² + atan(w)²,   x4*² = (F2 + η̄)²/d³,
+///   |∂f_g/∂η̄|² = |(0, F1²/2, F1/d)|² = F1⁴/4 + F1²/d²,
+/// with F4 = (ε1²ε2/6) s1² c1 − (ε3ε4/4) sin 2α2 − ε1ε4 s1 c2 = p1 s1² c1 − p2 s2 c2 − p3 s1 c2.
+template <class S>
+S transverse_norm_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2,
+                     const S& eta, const KConsts& k) {
+  const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
+  const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
+  const S w = F3 + eta * F1;
+  switch (kind) {
+    case NormKind::kFg: {
+      const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
+      return sqr(F1) + sqr(F4 + Ball(0.5) * (eta * sqr(F1))) + sqr(atan(w));
+    }
+    // d ∈ [1, ·] is a ball whose products with itself may reach below 0 (midpoint-radius), so
+    // it is only ever divided by, or raised to −3/2 (rpow32), never multiplied by itself.
+    case NormKind::kX4: {
+      const S d = at_least_one(Ball(1.0) + sqr(w));
+      return sqr((k.e2 * c1 + eta) * rpow32(d));
+    }
+    default: {  // kDfDeta
+      const S d = at_least_one(Ball(1.0) + sqr(w));
+      return Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d);
+    }
+  }
+}
+
 // κ from upper bounds of cᵀWc and |c1|: (sqrt((W⁻¹)₁₁ q) + |c1|)/2, rounded up.
 double kappa_upper(double q_up, double x0_abs_up, const WConsts& w) {
   if (!(std::isfinite(q_up) && std::isfinite(x0_abs_up)))
@@ -250,8 +279,9 @@ Confirmation Kappa::confirm(const UnitBox& box, double bound, int max_depth,
   return c;
 }
 
-struct InvHgNorm::Impl {
+struct NormClaim::Impl {
   using D3 = DualN<3>;
+  NormKind kind = NormKind::kInvHg;
   KConsts k;
   int sign = 1;
   double L = 0;
@@ -259,22 +289,29 @@ struct InvHgNorm::Impl {
 
   Ball eta_at(const Ball& u3) const { return eta_lo + eta_span * u3; }
 
+  // The square of the norm (the engine below bounds it: no square root in the enclosures).
+  template <class S>
+  S norm_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta) const {
+    if (kind == NormKind::kInvHg) return inv_frob_sq<S>(s1, c1, s2, c2, eta, k, sign, L);
+    return transverse_norm_sq<S>(kind, s1, c1, s2, c2, eta, k);
+  }
+
   Ball at_point(const std::array<double, 3>& u) const {
     Ball s1, c1, s2, c2;
     sin_cos(two_pi * Ball(u[0]), s1, c1);
     sin_cos(two_pi * Ball(u[1]), s2, c2);
-    return inv_frob_sq<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])), k, sign, L);
+    return norm_sq<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
   }
 
   struct Eval {
-    double upper = std::numeric_limits<double>::infinity();  // of ‖H̄_g⁻¹‖_F² on the box
+    double upper = std::numeric_limits<double>::infinity();  // of the norm² on the box
     int widest = 0;
     bool refuted = false;
-    double value = 0;  // lower bound of ‖H̄_g⁻¹‖_F at the centre when refuted
+    double value = 0;  // lower bound of the norm at the centre when refuted
   };
 
   // The better of the natural extension and the mean-value form at the centre, of the
-  // square: ‖H̄_g⁻¹‖_F ≤ bound on the box where its upper end is ≤ bound² rounded down.
+  // square: the norm is ≤ bound on the box where its upper end is ≤ bound² rounded down.
   Eval eval(const UnitBox& b, double bound) const {
     Eval out;
     std::array<double, 3> mid, rad;
@@ -288,12 +325,12 @@ struct InvHgNorm::Impl {
     const Ball z, one(1.0);
     const D3 ds1{s1, {c1, z, z}}, dc1{c1, {-s1, z, z}}, ds2{s2, {z, c2, z}}, dc2{c2, {z, -s2, z}},
         deta{eta_at(interval(b.lo[2], b.hi[2])), {z, z, one}};
-    const D3 nat = inv_frob_sq<D3>(ds1, dc1, ds2, dc2, deta, k, sign, L);
+    const D3 nat = norm_sq<D3>(ds1, dc1, ds2, dc2, deta);
     const Ball bound_sq = sqr(Ball(bound));
     out.upper = upper_of(nat.v, 1);
     if (out.upper <= lower_of(bound_sq, 1)) return out;
     const Ball cm = at_point(mid);
-    if (arb_gt(cm.get(), bound_sq.get())) {  // ‖H̄_g⁻¹‖_F² > bound² at the centre
+    if (arb_gt(cm.get(), bound_sq.get())) {  // norm² > bound² at the centre
       out.refuted = true;
       out.value = lower_of(sqrt(cm), 1);
       return out;
@@ -344,7 +381,8 @@ struct InvHgNorm::Impl {
   }
 };
 
-InvHgNorm::InvHgNorm(const CaseParams& p, int det_sign, double L) : impl_(new Impl) {
+NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L) : impl_(new Impl) {
+  impl_->kind = kind;
   impl_->k = case_consts(p);
   impl_->sign = det_sign > 0 ? 1 : -1;
   impl_->L = L;
@@ -354,14 +392,14 @@ InvHgNorm::InvHgNorm(const CaseParams& p, int det_sign, double L) : impl_(new Im
   impl_->eta_span = Ball(p.eta_hi) - Ball(p.eta_lo);
 }
 
-InvHgNorm::~InvHgNorm() { delete impl_; }
+NormClaim::~NormClaim() { delete impl_; }
 
-std::array<double, 2> InvHgNorm::at_unit_point(const std::array<double, 3>& u) const {
+std::array<double, 2> NormClaim::at_unit_point(const std::array<double, 3>& u) const {
   const Ball v = sqrt(impl_->at_point(u));
   return {lower_of(v, 1), upper_of(v, 1)};
 }
 
-Confirmation InvHgNorm::confirm(const UnitBox& box, double bound, int max_depth,
+Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
                                 std::size_t max_evaluations) const {
   Confirmation c;
   if (!(bound >= 0) || !std::isfinite(bound)) return c;

@@ -57,23 +57,31 @@ class Kappa final : public ConstantClaim {
   Impl* impl_;
 };
 
-/// ‖H̄_g⁻¹‖_F ≥ ‖H̄_g⁻¹‖₂ (proofs/appendix-bounds.md §5) on α box × η̄ range, from
+/// The 3-D constant records: a norm on α box × η̄ range, bisected in α and η̄ (none of these
+/// is monotone in η̄, so there is no end reduction). The box's η̄ part is unit coordinates
+/// over [eta_lo, eta_hi] of `p`. Arb, transcribed from (35)–(37) and these derivations:
+/// - kInvHg: ‖H̄_g⁻¹‖_F ≥ ‖H̄_g⁻¹‖₂ (proofs/appendix-bounds.md §5), from
 ///   N H̄_g⁻¹ = [ (P + η̄(f_c1 G − A))√d   −G√d   A d^{3/2} ]
 ///             [ f_c3 g2 − f_c2 b2 + η̄(f_c3 a2 + f_c1 g2 − f_c1 f_c2 a2 − b2)   a2 f_c2 − g2   B d
 ///             ] [ f_c2 b1 − f_c3 g1 + η̄(f_c1 f_c2 a1 + b1 − f_c3 a1 − f_c1 g1)   g1 − a1 f_c2   C
 ///             d ]
-/// with a, g, b = ∂f_c1, ∂f_c3, ∂f_c4 /∂α, G = a1 g2 − a2 g1, P = b1 g2 − b2 g1 and A, B, C, d,
-/// N as for κ: ‖H̄_g⁻¹‖_F² = Σ (N H̄_g⁻¹)ᵢⱼ² / N², with sign·N ≥ L. The box's η̄ part is unit
-/// coordinates over [eta_lo, eta_hi] of `p`; no end reduction (the quantity is not monotone
-/// in η̄), so the checker bisects in α and η̄. Arb, transcribed from (37) and that derivation.
-class InvHgNorm final : public ConstantClaim {
- public:
-  InvHgNorm(const CaseParams& p, int det_sign, double L);
-  ~InvHgNorm() override;
-  InvHgNorm(const InvHgNorm&) = delete;
-  InvHgNorm& operator=(const InvHgNorm&) = delete;
+///   with a, g, b = ∂f_c1, ∂f_c3, ∂f_c4 /∂α, G = a1 g2 − a2 g1, P = b1 g2 − b2 g1 and A, B, C,
+///   d, N as for κ: ‖H̄_g⁻¹‖_F² = Σ (N H̄_g⁻¹)ᵢⱼ² / N², with sign·N ≥ L;
+/// - kFg: |f_g| = |(f_c1, f_c4 + η̄ f_c1²/2, atan w)|, w = f_c3 + η̄ f_c1 (35)–(36);
+/// - kX4: |x4*| = |f_c2 + η̄| / (1 + w²)^{3/2} (x4* = f4 + η̄, (36));
+/// - kDfDeta: |∂f_g/∂η̄| = |(0, f_c1²/2, f_c1/(1 + w²))|.
+/// ε_f of the Appendix is max(sup|f_g|, sup|x4*|), and D is sup|∂f_g/∂η̄|. det_sign and L
+/// are used by kInvHg only.
+enum class NormKind { kInvHg, kFg, kX4, kDfDeta };
 
-  /// Enclosure of ‖H̄_g⁻¹‖_F at the unit point u.
+class NormClaim final : public ConstantClaim {
+ public:
+  NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L);
+  ~NormClaim() override;
+  NormClaim(const NormClaim&) = delete;
+  NormClaim& operator=(const NormClaim&) = delete;
+
+  /// Enclosure of the norm at the unit point u.
   std::array<double, 2> at_unit_point(const std::array<double, 3>& u) const;
 
   Confirmation confirm(const UnitBox& box, double bound, int max_depth,

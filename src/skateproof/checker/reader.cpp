@@ -5,6 +5,22 @@
 #include <cstdlib>
 
 namespace skateproof::checker {
+
+const char* constant_kind_name(ConstantKind k) {
+  switch (k) {
+    case ConstantKind::kKappa24:
+      return "kappa24";
+    case ConstantKind::kInvHg:
+      return "inv_hg";
+    case ConstantKind::kFg:
+      return "f_g";
+    case ConstantKind::kX4:
+      return "x4_star";
+    case ConstantKind::kDfDeta:
+      return "dfg_deta";
+  }
+  return "?";
+}
 namespace {
 
 const char* const kMagic = "skateproof-certificate";
@@ -291,18 +307,15 @@ Certificate parse_certificate(std::string_view text) {
       expect_word(in, u[0], "constant");
       if (parse_uint(in, u[1], 64, "constant number") != i)
         in.fail("constant number out of sequence");
-      std::size_t at = 0;  // the index of `upper`
-      if (u[2] == "kappa24") {
-        k.kind = ConstantKind::kKappa24;
-        expect_count(in, u, 19, "constant");
-        at = 15;
-      } else if (u[2] == "inv_hg") {
-        k.kind = ConstantKind::kInvHg;
-        expect_count(in, u, 12, "constant");
-        at = 8;
-      } else {
-        in.fail("constant: unknown kind (expected kappa24 or inv_hg)");
-      }
+      std::size_t kind = 0;
+      while (kind < kConstantKinds && u[2] != constant_kind_name(static_cast<ConstantKind>(kind)))
+        ++kind;
+      if (kind == kConstantKinds)
+        in.fail("constant: unknown kind (expected kappa24, inv_hg, f_g, x4_star or dfg_deta)");
+      k.kind = static_cast<ConstantKind>(kind);
+      // The index of `upper`: kappa24 carries W_g (7 tokens) before it.
+      const std::size_t at = k.kind == ConstantKind::kKappa24 ? 15 : 8;
+      expect_count(in, u, at + 4, "constant");
       expect_word(in, u[3], "case");
       k.case_index = static_cast<std::size_t>(parse_uint(in, u[4], 64, "constant case"));
       expect_word(in, u[5], "eta_bar");

@@ -31,9 +31,13 @@ struct CaseRecord {
 /// An Appendix constant (docs/certificate.md) for the case `case_index` and η̄ ∈ [eta_lo,
 /// eta_hi]; each cell claims the quantity ≤ bound on it, and `upper` is the largest bound.
 /// kKappa24: κ of controller (24) for W_g (upper triangle), every cell with l3 = 0 (the
-/// whole η̄ range). kInvHg: ‖H̄_g⁻¹‖_F (≥ ‖H̄_g⁻¹‖₂), cells of α × η̄ (η̄ unit coordinates
-/// over [eta_lo, eta_hi]); W is unused.
-enum class ConstantKind { kKappa24, kInvHg };
+/// whole η̄ range). The others are cells of α × η̄ (η̄ unit coordinates over [eta_lo,
+/// eta_hi]), W unused: kInvHg ‖H̄_g⁻¹‖_F (≥ ‖H̄_g⁻¹‖₂), kFg |f_g|, kX4 |x4*|, kDfDeta
+/// |∂f_g/∂η̄| (kappa.hpp). Their names in the file are constant_kind_name's.
+enum class ConstantKind { kKappa24, kInvHg, kFg, kX4, kDfDeta };
+inline constexpr std::size_t kConstantKinds = 5;
+/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta".
+const char* constant_kind_name(ConstantKind k);
 struct ConstantRecord {
   ConstantKind kind = ConstantKind::kKappa24;
   std::size_t case_index = 0;

@@ -198,11 +198,36 @@ UnitBox unit_box(const Cell& cell) {
   return b;
 }
 
-const char* kind_name(ConstantKind k) { return k == ConstantKind::kInvHg ? "inv_hg" : "kappa24"; }
+NormKind norm_kind(ConstantKind k) {
+  switch (k) {
+    case ConstantKind::kFg:
+      return NormKind::kFg;
+    case ConstantKind::kX4:
+      return NormKind::kX4;
+    case ConstantKind::kDfDeta:
+      return NormKind::kDfDeta;
+    default:
+      return NormKind::kInvHg;
+  }
+}
+
+// The refuted quantity of a 3-D record, as a refutation names it.
+const char* norm_label(ConstantKind k) {
+  switch (k) {
+    case ConstantKind::kFg:
+      return "|f_g|";
+    case ConstantKind::kX4:
+      return "|x4*|";
+    case ConstantKind::kDfDeta:
+      return "|d f_g/d eta_bar|";
+    default:
+      return "||H_g_bar^-1||_F";
+  }
+}
 
 std::string constant_name(const ConstantRecord& k, std::size_t i) {
   return "constant " + std::to_string(i) + " (line " + std::to_string(k.line) + ", " +
-         kind_name(k.kind) + ")";
+         constant_kind_name(k.kind) + ")";
 }
 
 // The structure of the Appendix constant records: a known case, an η̄ range inside the
@@ -359,8 +384,8 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const CaseRecord& r = c.cases[k.case_index];
     const CaseParams cp{values.eps[0], values.eps[1], values.eps[2], values.eps[3],
                         r.mu,          r.eps_sign,    k.eta_lo,      k.eta_hi};
-    if (k.kind == ConstantKind::kInvHg) {
-      claims.push_back(std::make_unique<InvHgNorm>(cp, r.det_sign, r.L));
+    if (k.kind != ConstantKind::kKappa24) {
+      claims.push_back(std::make_unique<NormClaim>(norm_kind(k.kind), cp, r.det_sign, r.L));
     } else {
       auto kappa = std::make_unique<Kappa>(cp, k.W, r.det_sign, r.L);
       if (!kappa->end_reduction_valid()) {
@@ -390,8 +415,8 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
              hex_double(r.point[0]) + ", " + hex_double(r.point[1]) + ") at the eta_bar " +
              (r.point[2] == 0 ? "lower" : "upper") + " end";
     else if (r.refuted)
-      why += " is false: ||H_g_bar^-1||_F >= " + hex_double(r.value) + " at unit point (" +
-             hex_double(r.point[0]) + ", " + hex_double(r.point[1]) + ", " +
+      why += std::string(" is false: ") + norm_label(k.kind) + " >= " + hex_double(r.value) +
+             " at unit point (" + hex_double(r.point[0]) + ", " + hex_double(r.point[1]) + ", " +
              hex_double(r.point[2]) + ")";
     else
       why += " not confirmed (weakest upper bound " + hex_double(r.best) + " after " +
@@ -408,9 +433,9 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
   }
   rep.constants = c.constants.size();
   for (const ConstantRecord& k : c.constants) {
-    double& u = k.kind == ConstantKind::kInvHg ? rep.inv_hg_upper : rep.kappa_upper;
-    u = std::max(u, k.upper);
-    ++(k.kind == ConstantKind::kInvHg ? rep.inv_hg_records : rep.kappa_records);
+    VerifyReport::KindSummary& s = rep.kinds[static_cast<std::size_t>(k.kind)];
+    s.upper = std::max(s.upper, k.upper);
+    ++s.records;
   }
   rep.exit_code = 0;
   rep.L = c.result_L;

@@ -1,7 +1,10 @@
 #pragma once
 /// The independent certificate checker: `skateproof verify-certificate FILE`.
+#include <array>
 #include <cstddef>
 #include <string>
+
+#include "skateproof/checker/reader.hpp"
 
 namespace skateproof::checker {
 
@@ -24,9 +27,13 @@ struct VerifyReport {
   double min_margin = 0;  // [gate] min_margin of the parameter file (else the certificate's)
   std::string note;       // the file hash differs while the values agree (stale hint), else empty
   std::size_t constants = 0;  // Appendix constant records re-verified (docs/certificate.md)
-  double kappa_upper = 0;     // the largest `upper` of the kappa24 records (when valid)
-  double inv_hg_upper = 0;    // the largest `upper` of the inv_hg records (when valid)
-  std::size_t kappa_records = 0, inv_hg_records = 0;
+  /// Per ConstantKind (reader.hpp): how many records, and the largest `upper` (when valid).
+  struct KindSummary {
+    std::size_t records = 0;
+    double upper = 0;
+  };
+  std::array<KindSummary, kConstantKinds> kinds{};
+  const KindSummary& of(ConstantKind k) const { return kinds[static_cast<std::size_t>(k)]; }
   // The same counts as boxes, evaluations and bisected_boxes, for the constant records' boxes.
   std::size_t constant_boxes = 0, constant_evaluations = 0, constant_bisected = 0;
 };

@@ -108,7 +108,8 @@ void register_bounds(CLI::App& app) {
   sub->add_flag("--require-proven", o->require_proven, "exit 1 when the regime is not proven");
   sub->add_option("--certificate", o->certificate,
                   "write a proof certificate (docs/certificate.md): det H_g_bar's cases, "
-                  "kappa's and ||H_g_bar^-1||'s records, for verify-certificate");
+                  "the records of kappa, ||H_g_bar^-1||, |f_g|, |x4*| and |d f_g/d eta_bar| (eps_f "
+                  "and D), for verify-certificate");
   sub->add_option("--certificate-slack", o->certificate_slack,
                   "relative amount by which kappa's box bounds are raised, so that the "
                   "independent checker confirms them (det's bounds: 1e-9, as certify)")
@@ -136,12 +137,12 @@ void register_bounds(CLI::App& app) {
     bo.keep_record_leaves = !o->certificate.empty();
     const bounds::BoundsResult r = bounds::compute(p, cr, in, bo);
     if (!o->certificate.empty()) {
-      // Hypothesis 1's cases as certify writes them (slack 1e-9), then κ's and ‖H̄_g⁻¹‖'s
-      // records.
+      // Hypothesis 1's cases as certify writes them (slack 1e-9), then κ's records and the
+      // 3-D ones (‖H̄_g⁻¹‖, |f_g|, |x4*|, |∂f_g/∂η̄|).
       std::vector<ConstantCertificate> ks;
       try {
         ks = bounds::kappa_records(r, in, o->certificate_slack);
-        for (auto& k : bounds::inv_hg_records(r, o->certificate_slack)) ks.push_back(std::move(k));
+        for (auto& k : bounds::norm_records(r, o->certificate_slack)) ks.push_back(std::move(k));
       } catch (const std::invalid_argument& e) {
         std::cerr << "bounds: " << e.what() << ", so no certificate was written to "
                   << o->certificate << "\n";

@@ -6,10 +6,22 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/decimal.hpp"
+
+namespace {
+// "a", "a and b", "a, b and c".
+std::string listing(const std::vector<std::string>& parts) {
+  std::string s;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  return s;
+}
+}  // namespace
 
 void register_verify_certificate(CLI::App& app) {
   struct Opts {
@@ -50,21 +62,25 @@ void register_verify_certificate(CLI::App& app) {
     // The Appendix constant records (docs/certificate.md), rounded up: upper bounds stay so.
     // The time, of the whole verification, ends the last line.
     if (rep.constants > 0) {
-      std::string records, claims;
-      auto add = [](std::string& s, const std::string& part) {
-        s += (s.empty() ? "" : " and ") + part;
-      };
-      if (rep.kappa_records > 0) {
-        add(records, std::to_string(rep.kappa_records) + " kappa24");
-        add(claims, "kappa of (24) <= " + skateproof::io::upper(rep.kappa_upper, 9));
-      }
-      if (rep.inv_hg_records > 0) {
-        add(records, std::to_string(rep.inv_hg_records) + " inv_hg");
-        add(claims, "||H_g_bar^-1||_2 <= " + skateproof::io::upper(rep.inv_hg_upper, 9));
+      // Per kind, in the order of ConstantKind: the record count and the claim.
+      using skateproof::checker::ConstantKind;
+      static constexpr std::pair<ConstantKind, const char*> kClaims[] = {
+          {ConstantKind::kKappa24, "kappa of (24) <= "},
+          {ConstantKind::kInvHg, "||H_g_bar^-1||_2 <= "},
+          {ConstantKind::kFg, "sup |f_g| <= "},
+          {ConstantKind::kX4, "sup |x4*| <= "},
+          {ConstantKind::kDfDeta, "D = sup |d f_g/d eta_bar| <= "}};
+      std::vector<std::string> records, claims;
+      for (const auto& [kind, claim] : kClaims) {
+        const auto& s = rep.of(kind);
+        if (s.records == 0) continue;
+        records.push_back(std::to_string(s.records) + " " +
+                          skateproof::checker::constant_kind_name(kind));
+        claims.push_back(claim + skateproof::io::upper(s.upper, 9));
       }
       std::cout << "\n"
-                << o->file << ": valid: " << records << " records, " << rep.constant_boxes
-                << " boxes, " << claims << " over their cases and eta_bar ranges; "
+                << o->file << ": valid: " << listing(records) << " records, " << rep.constant_boxes
+                << " boxes, " << listing(claims) << " over their cases and eta_bar ranges; "
                 << rep.constant_evaluations << " evaluations (" << rep.constant_bisected
                 << " boxes bisected)";
     }
