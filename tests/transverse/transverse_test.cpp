@@ -101,6 +101,26 @@ TEST_CASE("transverse(): chain rule for f_g and x4* matches autodiff of (35)", "
   }
 }
 
+TEST_CASE("psi_value(): f_g, x4* and ∂f_g/∂η̄ match autodiff of (35)", "[transverse]") {
+  // The α-derivative-free part of (35) that the Appendix suprema use, checked on its own (not
+  // against transverse(), which shares its code); and H_g's first column (16) as H_g_e1.
+  for (const auto& pt : points()) {
+    const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1),
+              eta = ad_variable<3, double>(pt.eta, 2);
+    const Vec4<AD3> f = Psi(f_c(lift(pt.p), a1, a2), eta);
+    const PsiValue<double> v = psi_value(pt.p, fc_trig(pt.a1, pt.a2), pt.eta);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(close(v.f_g(i), f(i).value()));
+      CHECK(close(v.df_g_deta(i), f(i).derivatives()(2)));
+    }
+    CHECK(close(v.x4_star, f(3).value() + pt.eta));
+    const Vec3<double> e1 = H_g_e1(v.x4_star, v.f_g);
+    CHECK(close(e1(0), std::cos(f(2).value())));
+    CHECK(close(e1(1), std::sin(f(2).value())));
+    CHECK(close(e1(2), v.x4_star));
+  }
+}
+
 TEST_CASE("h (39): dh/dβ matches autodiff and det H_ξ = ε5ε6/2", "[transverse]") {
   std::mt19937_64 rng(39);
   std::uniform_real_distribution<double> ub(-10.0, 10.0), ue(-2.0, 2.0);

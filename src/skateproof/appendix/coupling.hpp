@@ -60,19 +60,23 @@ Mat3<T> hg_inverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta, d
   return m;
 }
 
-/// H̄_g⁻¹ and the transverse values at (α, η̄).
+/// H̄_g⁻¹ and the transverse values the bounds use (f_g, x4*, ∂f_g/∂η̄) at (α, η̄).
 template <typename T>
 struct HgPoint {
   using Scalar = T;
-  TransverseValue<T> tv;
+  PsiValue<T> tv;
   Mat3<T> inv;  // H̄_g⁻¹
 };
 
 template <typename T>
+HgPoint<T> hg_point(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta, double sign,
+                    double floor) {
+  return HgPoint<T>{psi_value(p, at.t, eta), hg_inverse(p, at, eta, sign, floor)};
+}
+template <typename T>
 HgPoint<T> hg_point(const FcParams<T>& p, const T& a1, const T& a2, const T& eta, double sign,
                     double floor) {
-  const AlphaTrig<T> at = alpha_trig(a1, a2);
-  return HgPoint<T>{transverse(p, at, eta), hg_inverse(p, at, eta, sign, floor)};
+  return hg_point(p, alpha_trig(a1, a2), eta, sign, floor);
 }
 template <typename T>
 Mat3<T> hg_inverse(const FcParams<T>& p, const T& a1, const T& a2, const T& eta, double sign,
@@ -124,10 +128,13 @@ T b_norm(const Mat3<T>& inv, const Mat3<T>& W, double delta = 0) {
   return root(quad_form(W, Vec3<T>(inv.col(2))), delta);
 }
 
+// The functions below that take `const TV& tv` use its f_g, x4_star and df_g_deta only: a
+// TransverseValue or the cheaper PsiValue (transverse.hpp).
+
 /// |A_g H̄_g e1|² = |(c f3 + f2 x4*, s f3 − f1 x4*, x4*)|² (§6, T5: σ1).
-template <typename T>
-T sigma1_sq(const TransverseValue<T>& tv) {
-  return norm_sq(mat_vec(A_g(tv.f_g), Vec3<T>(H_g_bar(tv).col(0))));
+template <typename T, template <typename> class TV>
+T sigma1_sq(const TV<T>& tv) {
+  return norm_sq(mat_vec(A_g(tv.f_g), H_g_e1(tv.x4_star, tv.f_g)));
 }
 
 /// Class constants of the lower-order terms (proofs/appendix-bounds.md §6), as enclosures.
@@ -136,8 +143,8 @@ struct ClassConstants {
 };
 
 /// ‖A_g‖₂ = ‖A_g⁻¹‖₂ = (|f_12| + sqrt(|f_12|² + 4))/2 ((17): A_g = I + n e3ᵀ, n ⊥ e3).
-template <typename T>
-T A_g_norm(const TransverseValue<T>& tv, double delta = 0) {
+template <typename T, template <typename> class TV>
+T A_g_norm(const TV<T>& tv, double delta = 0) {
   using std::sqrt;
   const T f12sq = sqr(tv.f_g(0)) + sqr(tv.f_g(1));
   return (root(f12sq, delta) + sqrt(f12sq + lit<T>(4))) / lit<T>(2);
@@ -145,8 +152,8 @@ T A_g_norm(const TransverseValue<T>& tv, double delta = 0) {
 
 /// The feed-forward size at the point: |∂f_g/∂η̄| η̇ + M + M3 |f_12| ≥ |∂_t f_g| + |p_g's
 /// z-free part|.
-template <typename T>
-T feed_forward(const TransverseValue<T>& tv, const ClassConstants& k, double delta = 0) {
+template <typename T, template <typename> class TV>
+T feed_forward(const TV<T>& tv, const ClassConstants& k, double delta = 0) {
   return root(norm_sq(tv.df_g_deta), delta) * lift<T>(k.eta_dot) + lift<T>(k.M) +
          lift<T>(k.M3) * root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta);
 }
@@ -168,8 +175,8 @@ T beta0(const HgPoint<T>& q, const Mat3<T>& W, const ClassConstants& k, double d
 }
 
 /// §6: |q_0| ≤ ‖A_g‖ (|∂f_g/∂η̄| η̇ + M + M3 |f_12|).
-template <typename T>
-T q0_bound(const TransverseValue<T>& tv, const ClassConstants& k, double delta = 0) {
+template <typename T, template <typename> class TV>
+T q0_bound(const TV<T>& tv, const ClassConstants& k, double delta = 0) {
   return A_g_norm(tv, delta) * feed_forward(tv, k, delta);
 }
 

@@ -61,38 +61,48 @@ struct NegPointwise {
           for (int j = 0; j < 3; ++j) s += sqr(inv(i, j));
         return all(root(s, delta));
       }
-      default:
-        break;
+      case Quantity::kKappa22:
+      case Quantity::kBeta1:
+      case Quantity::kBeta0:
+      case Quantity::kRho22:
+        break;  // below, with H̄_g⁻¹
+      default: {
+        // f_g, x4* and ∂f_g/∂η̄ only: no derivative in α, no H̄_g⁻¹.
+        const PsiValue<T> tv = psi_value(pt, tr.t, eta);
+        switch (q) {
+          case Quantity::kSigma1:
+            return all(root(sigma1_sq(tv), delta));
+          case Quantity::kF12:
+            return all(root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta));
+          case Quantity::kDfDeta:
+            return all(root(norm_sq(tv.df_g_deta), delta));
+          case Quantity::kX4:
+            return all(root(T(sqr(tv.x4_star)), delta));
+          case Quantity::kFg:
+            return all(root(norm_sq(tv.f_g), delta));
+          case Quantity::kQ0:
+            return all(q0_bound(tv, k, delta));
+          default:
+            break;
+        }
+        return all(lit<T>(0));
+      }
     }
-    const HgPoint<T> h{transverse(pt, tr, eta), hg_inverse(pt, tr, eta, sign, floor)};
-    const TransverseValue<T>& tv = h.tv;
+    const HgPoint<T> h = hg_point(pt, tr, eta, sign, floor);
     switch (q) {
-      case Quantity::kKappa24:
-      case Quantity::kInvHg:
-        break;  // above
       case Quantity::kKappa22: {
         const Vec3<T> kd(lift<T>(k_diag(0)), lift<T>(k_diag(1)), lift<T>(k_diag(2)));
         const auto b = kappa22_branches(h, kd, lift<T>(k.M3), delta);
         return {-b[0], -b[1], -b[2], -b[3]};
       }
-      case Quantity::kSigma1:
-        return all(root(sigma1_sq(tv), delta));
-      case Quantity::kF12:
-        return all(root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta));
-      case Quantity::kDfDeta:
-        return all(root(norm_sq(tv.df_g_deta), delta));
-      case Quantity::kX4:
-        return all(root(T(sqr(tv.x4_star)), delta));
-      case Quantity::kFg:
-        return all(root(norm_sq(tv.f_g), delta));
       case Quantity::kBeta1:
         return all(beta1(h, w, k, delta));
       case Quantity::kBeta0:
         return all(beta0(h, w, k, delta));
-      case Quantity::kQ0:
-        return all(q0_bound(tv, k, delta));
       case Quantity::kRho22:
         return all(rho22(h, k, delta));
+      default:
+        break;  // above
     }
     return all(lit<T>(0));
   }

@@ -118,7 +118,7 @@ struct NegFgSq {
   FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    const PsiValue<T> tv = psi_value(lift<T>(p), fc_trig(x[0], x[1]), x[2]);
     return -(tv.f_g(0) * tv.f_g(0) + tv.f_g(1) * tv.f_g(1) + tv.f_g(2) * tv.f_g(2));
   }
 };
@@ -126,7 +126,7 @@ struct NegX4Sq {
   FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    const PsiValue<T> tv = psi_value(lift<T>(p), fc_trig(x[0], x[1]), x[2]);
     return -(tv.x4_star * tv.x4_star);
   }
 };
@@ -140,10 +140,11 @@ struct NegInvSq {
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
     const FcParams<T> pt = lift<T>(p);
-    const T n = lit<T>(s) * det_H_g_bar_numerator(pt, x[0], x[1]);
+    const AlphaTrig<T> at = alpha_trig(x[0], x[1]);  // once, for N and N H̄_g⁻¹
+    const T n = lit<T>(s) * det_H_g_bar_numerator(pt, at.t);
     // The enclosure of s·N(α) raised to L (the true value lies there): never a divisor near 0.
     const T n_floor = floor_at(n, L);
-    const Mat3<T> m = H_g_bar_inverse_times_N(pt, x[0], x[1], x[2]);
+    const Mat3<T> m = H_g_bar_inverse_times_N(pt, at, x[2]);
     T sum = lit<T>(0);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) sum += sqr(m(i, j));
@@ -156,7 +157,7 @@ struct NegDfDetaSq {
   FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const TransverseValue<T> tv = transverse(lift<T>(p), x[0], x[1], x[2]);
+    const PsiValue<T> tv = psi_value(lift<T>(p), fc_trig(x[0], x[1]), x[2]);
     return -(tv.df_g_deta(0) * tv.df_g_deta(0) + tv.df_g_deta(1) * tv.df_g_deta(1) +
              tv.df_g_deta(2) * tv.df_g_deta(2));
   }

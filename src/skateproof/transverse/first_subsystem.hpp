@@ -35,18 +35,22 @@ Mat3<T> A_g(const Vec3<T>& f_g) {
   return a;
 }
 
+/// The first column of H_g (16): (cos f3, sin f3, x4).
+template <typename T>
+Vec3<T> H_g_e1(const T& x4, const Vec3<T>& f_g) {
+  using std::cos;
+  using std::sin;
+  return Vec3<T>(cos(f_g(2)), sin(f_g(2)), x4);
+}
+
 /// Eq. (18), rebuilt from (13) and (15) because the OCR garbles it: column 1 is
 /// (cos f_g3, sin f_g3, x4), columns 2–3 are −∂f_g/∂α (row i holds −∂f_gi/∂α; the OCR shows
 /// rows 1 and 2 swapped). Confirmed by differentiating z_g along random motions
 /// (tests/transverse/first_subsystem_test.cpp, "(16)").
 template <typename T>
 Mat3<T> H_g(const T& x4, const Vec3<T>& f_g, const Mat32<T>& df_g_dalpha) {
-  using std::cos;
-  using std::sin;
   Mat3<T> h;
-  h(0, 0) = cos(f_g(2));
-  h(1, 0) = sin(f_g(2));
-  h(2, 0) = x4;
+  h.col(0) = H_g_e1(x4, f_g);
   h.template rightCols<2>() = -df_g_dalpha;
   return h;
 }

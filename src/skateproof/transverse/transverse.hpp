@@ -161,6 +161,21 @@ struct TransverseValue {
   T dx4_deta;
 };
 
+/// The part of TransverseValue that needs no derivative in α: f_g, x4* and ∂f_g/∂η̄_r of (35),
+/// for the suprema that use only these (cheaper than transverse(): no ∂Ψ/∂f_c · ∂f_c/∂α).
+template <typename T>
+struct PsiValue {
+  Vec3<T> f_g;
+  T x4_star;
+  Vec3<T> df_g_deta;
+};
+template <typename T>
+PsiValue<T> psi_value(const FcParams<T>& p, const FcTrig<T>& t, const T& eta) {
+  const Vec4<T> fc = f_c(p, t);
+  const Vec4<T> f = Psi(fc, eta);
+  return PsiValue<T>{f.template head<3>(), T(f(3) + eta), dPsi_deta(fc, eta).template head<3>()};
+}
+
 /// Eq. (35): f(α, t) = Ψ(f_c(α), η̄_r(t)), x4* = f4 + η̄_r, with the chain rule for derivatives.
 template <typename T>
 TransverseValue<T> transverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta) {
