@@ -44,6 +44,10 @@ ControlEval control_at(const Scenario& sc, const Regime& r, const SimVector& y, 
                              sc.reference.u_r_dot_piece(r.piece, t), s, r.sat);
 }
 
+Step1Result<double> step1_at(const Scenario& sc, const Regime& r, const SimVector& y, double t) {
+  return step1(sc.control, r.mode, to_closed_loop(sc, y), sc.reference.u_r_piece(r.piece, t));
+}
+
 ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
                                       const ClState<double>& s) {
   ClState<double> d = e.drift;
@@ -142,6 +146,14 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
   // With breakpoint_rows, grid samples within hold_tol of the breakpoint that ends the
   // segment wait: the two one-sided rows written after the segment replace them.
   double hold = std::numeric_limits<double>::infinity();
+  auto emit = [&](const Regime& r, const SimVector& ys, double ts, int side) {
+    if (opt.observe) {
+      opt.observe(r, ys, ts, side);
+      return;
+    }
+    res.samples.push_back(make_sample(sc, r, ys, ts));
+    res.samples.back().side = side;
+  };
   auto emit_until = [&](double t_hi, bool inclusive) {
     if (!opt.record) return;
     if (t_hi >= hold) {
@@ -156,14 +168,19 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
         } else {
           stepper.calc_state(next_sample, ys);
         }
-        res.samples.push_back(make_sample(sc, reg, ys, next_sample));
+        emit(reg, ys, next_sample, 0);
       }
       next_sample = sc.t_start + sc.sample * double(++n_samples);
     }
   };
   if (opt.record) {
+    if (!opt.observe) {  // the grid rows (a few more at jumps): no reallocation while recording
+      const double from = std::max(sc.t_start, opt.record_from);
+      const double rows = (t_end - from) / sc.sample + 2;
+      if (rows > 0 && rows < 1e7) res.samples.reserve(std::size_t(rows));
+    }
     reg = regime_between(sc, t, bounds.front(), sat);
-    if (t >= opt.record_from) res.samples.push_back(make_sample(sc, reg, y, t));
+    if (t >= opt.record_from) emit(reg, y, t, 0);
     next_sample = sc.t_start + sc.sample * double(++n_samples);
   }
 
@@ -242,12 +259,8 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
       while (next_sample <= b + hold_tol)
         next_sample = sc.t_start + sc.sample * double(++n_samples);
       if (b >= opt.record_from) {
-        Sample left = make_sample(sc, reg, y, b);
-        left.side = -1;
-        res.samples.push_back(left);
-        Sample right = make_sample(sc, regime_between(sc, b, bounds[bi + 1], sat), y, b);
-        right.side = 1;
-        res.samples.push_back(right);
+        emit(reg, y, b, -1);
+        emit(regime_between(sc, b, bounds[bi + 1], sat), y, b, 1);
       }
     }
   }

@@ -6,6 +6,7 @@
 /// step straddles a discontinuity or a kink.
 #include <array>
 #include <atomic>
+#include <functional>
 #include <vector>
 
 #include "skateproof/control/controller.hpp"
@@ -33,6 +34,9 @@ SimVector from_closed_loop(const Scenario& sc, const ClState<double>& s);
 
 /// Controller at (y, t) in regime r.
 ControlEval control_at(const Scenario& sc, const Regime& r, const SimVector& y, double t);
+/// Step 1 alone at (y, t) in regime r: control_at(...).s1, bitwise, at a quarter of the cost
+/// (no ẋ* by autodiff, no step 2).
+Step1Result<double> step1_at(const Scenario& sc, const Regime& r, const SimVector& y, double t);
 
 /// dy/dt of the closed loop in regime r; `eval` (if non-null) receives the controller output.
 void closed_loop_rhs(const Scenario& sc, const Regime& r, const SimVector& y, SimVector& dy,
@@ -65,6 +69,10 @@ struct SimStats {
   bool stopped = false;  // max_steps reached or cancelled before t_end
 };
 
+/// A sample instant handed to SimOptions::observe: the regime in force, the integrated vector
+/// (on the dense output) and t; side as in Sample.
+using SampleObserver = std::function<void(const Regime& r, const SimVector& y, double t, int side)>;
+
 struct SimOptions {
   double tol_scale = 1.0;                     // multiplies abs_tol and rel_tol
   bool record = true;                         // keep samples every sc.sample seconds
@@ -73,6 +81,10 @@ struct SimOptions {
   bool breakpoint_rows = false;               // both one-sided samples at each jump (Sample)
   long max_steps = 0;                         // > 0: stop (stats.stopped) after this many steps
   const std::atomic<bool>* cancel = nullptr;  // checked every step; set: stop (stats.stopped)
+  /// If set (with record), called at every sample instant instead of storing a Sample: for a
+  /// caller that needs only part of one (a Monte-Carlo run reads 5 of its fields at 10^4
+  /// instants; make_sample evaluates the whole controller and a Sample is ~100 doubles).
+  SampleObserver observe;
 };
 
 struct SimResult {

@@ -55,47 +55,35 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
   const RunSpec spec = draw_run(c, index);
   Scenario sc = make_scenario(c, spec);
   if (hooks.mutate_control) hooks.mutate_control(sc.control);
-  SimOptions o;
-  o.max_steps = c.max_steps;
-  o.cancel = cancel;
-  o.record_from = c.t_end - c.tail;
-  const SimResult res = simulate(sc, o);
-  if (res.stats.stopped && cancel && cancel->load()) return std::nullopt;
   RunRecord r;
   r.index = index;
   r.seed = spec.seed;
   r.kinds = spec.kinds;
-  r.steps = res.stats.steps;
-  r.t_reached = res.t_final;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  r.observed.fill(nan);
-  r.window_ratio.fill(nan);
-  bool finite = true;
-  for (int i = 0; i < kStateDim; ++i) finite = finite && std::isfinite(res.final_y[std::size_t(i)]);
-  if (!finite) {
-    r.status = RunStatus::kNonFinite;
-    return r;
-  }
-  if (res.stats.stopped) {
-    r.status = RunStatus::kBudget;
-    return r;
-  }
+  // The tail is checked as the run goes, sample by sample: each needs x̃4, x̃5, z_g and g̃ of
+  // step 1 (step1_at gives them bitwise as make_sample would), and the first one also |z_ξ|.
   std::array<double, kQuantities> m{0, 0, 0, 0}, ratio{0, 0, 0, 0};
   const double t_tail = c.t_end - c.tail;
   std::optional<WindowBound> wb;
   double t1 = 0;
-  for (const Sample& s : res.samples) {
-    if (s.t < t_tail) continue;
-    const std::array<double, kQuantities> v = {std::fabs(s.s(idx::x4) - s.x_star(0)),
-                                               std::fabs(s.s(idx::x5) - s.x_star(1)), s.z_g.norm(),
-                                               s.g_tilde.norm()};
+  bool finite = true;
+  SimOptions o;
+  o.max_steps = c.max_steps;
+  o.cancel = cancel;
+  o.record_from = t_tail;
+  o.observe = [&](const Regime& reg, const SimVector& y, double t, int /*side*/) {
+    if (t < t_tail) return;
+    const ClState<double> s = to_closed_loop(sc, y);
+    const Step1Result<double> s1 = step1_at(sc, reg, y, t);
+    const std::array<double, kQuantities> v = {std::fabs(s(idx::x4) - s1.tv.x4_star),
+                                               std::fabs(s(idx::x5) - s1.v_g(0)), s1.z_g.norm(),
+                                               s1.g_tilde.norm()};
     if (!wb) {  // the window starts at its first sample, after the last switch (spec.cpp)
-      t1 = s.t;
+      t1 = t;
       r.z_g_t1 = v[2];
-      r.z_xi_t1 = s.z_xi.norm();
+      r.z_xi_t1 = control_at(sc, reg, y, t).s2.z_xi.norm();
       wb = window ? window(r.z_xi_t1, r.z_g_t1) : WindowBound{};
     }
-    const std::array<double, kQuantities> b = wb->at(s.t - t1);
+    const std::array<double, kQuantities> b = wb->at(t - t1);
     for (std::size_t q = 0; q < v.size(); ++q) {
       if (!std::isfinite(v[q])) finite = false;
       m[q] = std::max(m[q], v[q]);
@@ -104,6 +92,28 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
         if (exceeds(v[q], b[q])) r.window_violations |= 1u << q;
       }
     }
+  };
+  const SimResult res = simulate(sc, o);
+  if (res.stats.stopped && cancel && cancel->load()) return std::nullopt;
+  r.steps = res.stats.steps;
+  r.t_reached = res.t_final;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.observed.fill(nan);
+  r.window_ratio.fill(nan);
+  bool final_finite = true;
+  for (int i = 0; i < kStateDim; ++i)
+    final_finite = final_finite && std::isfinite(res.final_y[std::size_t(i)]);
+  if (!final_finite) {
+    r.status = RunStatus::kNonFinite;
+    r.window_violations = 0;
+    r.z_g_t1 = r.z_xi_t1 = 0;
+    return r;
+  }
+  if (res.stats.stopped) {
+    r.status = RunStatus::kBudget;
+    r.window_violations = 0;
+    r.z_g_t1 = r.z_xi_t1 = 0;
+    return r;
   }
   if (!finite) {
     r.status = RunStatus::kNonFinite;
