@@ -1,6 +1,6 @@
 # Interval tests depend on hardware rounding modes: label "interval" so that a valgrind
 # pass can exclude them (ctest -LE interval); valgrind does not honour rounding modes.
-skateproof_test(scalar_test SOURCES interval_test.cpp interval_eigen_test.cpp
+skateproof_test(scalar_test SOURCES autodiff_test.cpp interval_test.cpp interval_eigen_test.cpp
                 interval_fold_test.cpp interval_promises_test.cpp
                 LIBS skateproof::scalar PkgConfig::MPFR LABELS interval)
 # Deliberately built without -frounding-math: documents the unsound constant folding. clang

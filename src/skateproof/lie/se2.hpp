@@ -29,9 +29,8 @@ Mat3<T> identity3() {
 /// R(θ) of (3).
 template <typename T>
 Mat2<T> rot(const T& theta) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(theta), s = sin(theta);
+  const SinCos<T> t = sin_cos(theta);
+  const T &c = t.c, &s = t.s;
   Mat2<T> r;
   r << c, -s, s, c;
   return r;

@@ -2,6 +2,8 @@
 /// Forward-mode autodiff glue (DESIGN.md: the third scalar). AD<N, T> carries a value and
 /// N partial derivatives, each of type T (double, or Interval for mean-value forms).
 #include <Eigen/Core>
+#include <cmath>
+#include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace skateproof {
@@ -28,6 +30,31 @@ struct Literal<Eigen::AutoDiffScalar<DerType>> {
 template <typename T>
 T lit(double x) {
   return Literal<T>::make(x);
+}
+
+/// sin x and cos x of one angle, for formulas that need both (R(θ) of (3), H_g of (18), f_c of
+/// (37)).
+template <typename T>
+struct SinCos {
+  T s, c;
+};
+template <typename T>
+SinCos<T> sin_cos(const T& x) {
+  using std::cos;
+  using std::sin;
+  return SinCos<T>{sin(x), cos(x)};
+}
+/// Autodiff over double: Eigen's sin and cos of an AutoDiffScalar each evaluate both sin and
+/// cos of the value, so the pair cost two sincos calls (a third of the simulation's time went
+/// to sincos); here one. The rules are Eigen's, (sin v, v' cos v) and (cos v, v' (−sin v)), so
+/// the results are bitwise those of sin(x) and cos(x) (tests/scalar/autodiff_test.cpp).
+template <typename DerType,
+          std::enable_if_t<std::is_same_v<typename DerType::Scalar, double>, int> = 0>
+SinCos<Eigen::AutoDiffScalar<DerType>> sin_cos(const Eigen::AutoDiffScalar<DerType>& x) {
+  const double sv = std::sin(x.value()), cv = std::cos(x.value());
+  return SinCos<Eigen::AutoDiffScalar<DerType>>{
+      Eigen::AutoDiffScalar<DerType>(sv, x.derivatives() * cv),
+      Eigen::AutoDiffScalar<DerType>(cv, x.derivatives() * (-sv))};
 }
 
 /// Seeds an independent variable: value x, derivative e_i.

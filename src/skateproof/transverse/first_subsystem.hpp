@@ -41,11 +41,10 @@ Mat3<T> A_g(const Vec3<T>& f_g) {
 /// (tests/transverse/first_subsystem_test.cpp, "(16)").
 template <typename T>
 Mat3<T> H_g(const T& x4, const Vec3<T>& f_g, const Mat32<T>& df_g_dalpha) {
-  using std::cos;
-  using std::sin;
   Mat3<T> h;
-  h(0, 0) = cos(f_g(2));
-  h(1, 0) = sin(f_g(2));
+  const SinCos<T> t = sin_cos(f_g(2));
+  h(0, 0) = t.c;
+  h(1, 0) = t.s;
   h(2, 0) = x4;
   h.template rightCols<2>() = -df_g_dalpha;
   return h;

@@ -37,9 +37,9 @@ struct FcTrig {
 
 template <typename T>
 FcTrig<T> fc_trig(const T& a1, const T& a2) {
-  using std::cos;
   using std::sin;
-  return FcTrig<T>{sin(a1), cos(a1), sin(a2), cos(a2), sin(lit<T>(2) * a1), sin(lit<T>(2) * a2)};
+  const SinCos<T> t1 = sin_cos(a1), t2 = sin_cos(a2);
+  return FcTrig<T>{t1.s, t1.c, t2.s, t2.c, sin(lit<T>(2) * a1), sin(lit<T>(2) * a2)};
 }
 
 /// Eq. (37), from the trigonometric values of α.
@@ -84,10 +84,12 @@ struct AlphaTrig {
   FcTrig<T> t;
   T c2a1, c2a2;
 };
+/// The values of fc_trig(a1, a2) and cos 2α_i, with each angle's sin and cos formed together.
 template <typename T>
 AlphaTrig<T> alpha_trig(const T& a1, const T& a2) {
-  using std::cos;
-  return AlphaTrig<T>{fc_trig(a1, a2), T(cos(lit<T>(2) * a1)), T(cos(lit<T>(2) * a2))};
+  const SinCos<T> t1 = sin_cos(a1), t2 = sin_cos(a2);
+  const SinCos<T> d1 = sin_cos(T(lit<T>(2) * a1)), d2 = sin_cos(T(lit<T>(2) * a2));
+  return AlphaTrig<T>{FcTrig<T>{t1.s, t1.c, t2.s, t2.c, d1.s, d2.s}, d1.c, d2.c};
 }
 template <typename T>
 Mat42<T> df_c_dalpha(const FcParams<T>& p, const T& a1, const T& a2) {
