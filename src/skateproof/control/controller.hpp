@@ -97,8 +97,9 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
   r.g_tilde = pose_error(g_r, r.g);
   r.z_g = z_g(r.g_tilde, r.tv.f_g);
   r.p_g = p_g(r.g_tilde, u_r);
-  r.q_g = q_g(r.z_g, r.tv, s(idx::eta_dot), r.p_g);
-  r.B_g = B_g(r.z_g, r.tv);
+  const Mat3<T> ra = RA_g(r.z_g, r.tv.f_g);  // shared by (21)'s B_g and q_g
+  r.q_g = q_g(ra, r.z_g, r.tv, s(idx::eta_dot), r.p_g);
+  r.B_g = B_g(ra, r.tv);
   const Vec3<T> rhs = c.K_g.template cast<T>() * r.z_g + r.q_g;
   r.v_g = tf_law<T>(c.step1 == 24, r.B_g, r.z_g, rhs, c.W_g.inverse(), c.eps_g);
   r.eta_star = eta_star(c, u_r);
@@ -114,9 +115,11 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
 /// The part of the closed-loop derivative that does not involve (u1, u2, β̇): components x4,
 /// x5, x6 and β are zero (they are the u-driven ones). x* depends on none of x4, x5, x6, β
 /// (tests/control: "x* does not depend on the u-driven states"), so ẋ* = ∇x*·drift + ∂x*/∂t.
+/// With η* and θ̄̇ given (step 1 has them: the Step1Result overload saves their tanh).
 template <typename T>
 ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r,
-                 const T& alpha1_dot, const T& alpha2_dot) {
+                 const T& alpha1_dot, const T& alpha2_dot, const T& eta_star_u,
+                 const T& theta_bar_dot_s) {
   using std::cos;
   using std::sin;
   ClState<T> d = ClState<T>::Constant(T(0));
@@ -131,15 +134,21 @@ ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r
   d(idx::a1) = alpha1_dot;
   d(idx::a2) = alpha2_dot;
   d(idx::eta) = s(idx::eta_dot);
-  d(idx::eta_dot) = -T(c.eta_a) * s(idx::eta_dot) - T(c.eta_b) * (s(idx::eta) - eta_star(c, u_r));
-  d(idx::theta_bar) = theta_bar_dot(c, s);
+  d(idx::eta_dot) = -T(c.eta_a) * s(idx::eta_dot) - T(c.eta_b) * (s(idx::eta) - eta_star_u);
+  d(idx::theta_bar) = theta_bar_dot_s;
   return d;
 }
 
 template <typename T>
 ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r,
+                 const T& alpha1_dot, const T& alpha2_dot) {
+  return drift(c, s, u_r, alpha1_dot, alpha2_dot, eta_star(c, u_r), theta_bar_dot(c, s));
+}
+
+template <typename T>
+ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r,
                  const Step1Result<T>& r) {
-  return drift(c, s, u_r, r.v_g(1), r.v_g(2));
+  return drift(c, s, u_r, r.v_g(1), r.v_g(2), r.eta_star, r.theta_bar_dot);
 }
 
 /// Step 2 (Sec. IV.C) from x = (x4, x5, x6), x* and ẋ*, β.

@@ -159,17 +159,36 @@ Mat3<T> H_g_bar_inverse_times_N(const FcParams<T>& p, const T& a1, const T& a2, 
   return H_g_bar_inverse_times_N(p, alpha_trig(a1, a2), eta);
 }
 
+/// R̄(z_g3) A_g, the left factor of both B_g and q_g in (21): a caller that needs both (the
+/// controller, in every evaluation) forms it once, which gives bitwise the same B_g and q_g.
+template <typename T>
+Mat3<T> RA_g(const Vec3<T>& zg, const Vec3<T>& f_g) {
+  return rot_bar(zg(2)) * A_g(f_g);
+}
+
+/// Eq. (21): B_g = R̄(z_g3) A_g H̄_g, from ra = RA_g(z_g, f_g).
+template <typename T>
+Mat3<T> B_g(const Mat3<T>& ra, const TransverseValue<T>& tv) {
+  return ra * H_g_bar(tv);
+}
 /// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.
 template <typename T>
 Mat3<T> B_g(const Vec3<T>& zg, const TransverseValue<T>& tv) {
-  return rot_bar(zg(2)) * A_g(tv.f_g) * H_g_bar(tv);
+  return B_g(RA_g(zg, tv.f_g), tv);
 }
 
+/// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r,
+/// from ra = RA_g(z_g, f_g).
+template <typename T>
+Vec3<T> q_g(const Mat3<T>& ra, const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot,
+            const Vec3<T>& pg) {
+  const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
+  return ra * (-df_dt + rot_bar(T(-zg(2))) * pg);
+}
 /// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r.
 template <typename T>
 Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot, const Vec3<T>& pg) {
-  const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
-  return rot_bar(zg(2)) * A_g(tv.f_g) * (-df_dt + rot_bar(T(-zg(2))) * pg);
+  return q_g(RA_g(zg, tv.f_g), zg, tv, eta_dot, pg);
 }
 
 }  // namespace skateproof
