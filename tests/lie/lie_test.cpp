@@ -2,6 +2,8 @@
 // random elements; double and autodiff scalars.
 #include <catch2/catch.hpp>
 #include <Eigen/LU>
+#include <bit>
+#include <cstdint>
 #include <random>
 
 #include "skateproof/lie/chained.hpp"
@@ -56,6 +58,37 @@ TEMPLATE_TEST_CASE("SE(2) group axioms (1)", "[lie]", double, (AD<2, double>)) {
     // (a • b)⁻¹ = b⁻¹ • a⁻¹
     CHECK(
         vec_close<T>(se2_inverse(se2_compose(a, b)), se2_compose(se2_inverse(b), se2_inverse(a))));
+  }
+}
+
+TEST_CASE("se2_between(a, b) is bitwise se2_inverse(a) • b", "[lie]") {
+  // Bitwise, value and derivatives: the controller's pose error uses it, and simulations
+  // must reproduce their earlier runs.
+  using A = AD<2, double>;
+  std::mt19937_64 rng(20182);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  auto same = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
+  for (int k = 0; k < 500; ++k) {
+    Vec3<A> a, b;
+    for (int i = 0; i < 3; ++i) {
+      a(i) = A(u(rng), Eigen::Vector2d(u(rng), u(rng)));
+      b(i) = A(u(rng), Eigen::Vector2d(u(rng), u(rng)));
+    }
+    const Vec3<A> got = se2_between(a, b), want = se2_compose(se2_inverse(a), b);
+    Vec3<double> ad, bd;
+    for (int i = 0; i < 3; ++i) {
+      ad(i) = a(i).value();
+      bd(i) = b(i).value();
+    }
+    const Vec3<double> got_d = se2_between(ad, bd), want_d = se2_compose(se2_inverse(ad), bd);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(same(got(i).value(), want(i).value()));
+      CHECK(same(got(i).derivatives()(0), want(i).derivatives()(0)));
+      CHECK(same(got(i).derivatives()(1), want(i).derivatives()(1)));
+      CHECK(same(got_d(i), want_d(i)));
+    }
   }
 }
 

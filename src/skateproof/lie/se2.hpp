@@ -62,6 +62,18 @@ Vec3<T> se2_inverse(const Vec3<T>& g) {
   return r;
 }
 
+/// a⁻¹ • b, bitwise se2_compose(se2_inverse(a), b) with R(−a3) formed once instead of twice
+/// (the controller's pose error g̃ = g_r⁻¹ • g, in every evaluation).
+template <typename T>
+Vec3<T> se2_between(const Vec3<T>& a, const Vec3<T>& b) {
+  const Mat2<T> r = rot(T(-a(2)));
+  const Vec2<T> a_inv = -(r * a.template head<2>());  // se2_inverse(a), first two entries
+  Vec3<T> out;
+  out.template head<2>() = a_inv + r * b.template head<2>();
+  out(2) = T(-a(2)) + b(2);
+  return out;
+}
+
 /// The neutral element e = (0, 0, 0).
 template <typename T>
 Vec3<T> se2_identity() {

@@ -11,7 +11,7 @@ namespace skateproof {
 /// g̃ = g_r⁻¹ • g (after (12)).
 template <typename T>
 Vec3<T> pose_error(const Vec3<T>& g_r, const Vec3<T>& g) {
-  return se2_compose(se2_inverse(g_r), g);
+  return se2_between(g_r, g);  // = se2_compose(se2_inverse(g_r), g)
 }
 
 /// Eq. (14): p_g(g̃, t) = −u_r + (g̃2 u_r3, −g̃1 u_r3, 0).
