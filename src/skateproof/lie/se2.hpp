@@ -29,9 +29,8 @@ Mat3<T> identity3() {
 /// R(θ) of (3).
 template <typename T>
 Mat2<T> rot(const T& theta) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(theta), s = sin(theta);
+  const SinCos<T> t = sin_cos(theta);
+  const T &c = t.c, &s = t.s;
   Mat2<T> r;
   r << c, -s, s, c;
   return r;
@@ -61,6 +60,18 @@ Vec3<T> se2_inverse(const Vec3<T>& g) {
   r.template head<2>() = -(rot(T(-g(2))) * g.template head<2>());
   r(2) = -g(2);
   return r;
+}
+
+/// a⁻¹ • b, bitwise se2_compose(se2_inverse(a), b) with R(−a3) formed once instead of twice
+/// (the controller's pose error g̃ = g_r⁻¹ • g, in every evaluation).
+template <typename T>
+Vec3<T> se2_between(const Vec3<T>& a, const Vec3<T>& b) {
+  const Mat2<T> r = rot(T(-a(2)));
+  const Vec2<T> a_inv = -(r * a.template head<2>());  // se2_inverse(a), first two entries
+  Vec3<T> out;
+  out.template head<2>() = a_inv + r * b.template head<2>();
+  out(2) = T(-a(2)) + b(2);
+  return out;
 }
 
 /// The neutral element e = (0, 0, 0).

@@ -11,7 +11,7 @@ namespace skateproof {
 /// g̃ = g_r⁻¹ • g (after (12)).
 template <typename T>
 Vec3<T> pose_error(const Vec3<T>& g_r, const Vec3<T>& g) {
-  return se2_compose(se2_inverse(g_r), g);
+  return se2_between(g_r, g);  // = se2_compose(se2_inverse(g_r), g)
 }
 
 /// Eq. (14): p_g(g̃, t) = −u_r + (g̃2 u_r3, −g̃1 u_r3, 0).
@@ -38,9 +38,8 @@ Mat3<T> A_g(const Vec3<T>& f_g) {
 /// The first column of H_g (16): (cos f3, sin f3, x4).
 template <typename T>
 Vec3<T> H_g_e1(const T& x4, const Vec3<T>& f_g) {
-  using std::cos;
-  using std::sin;
-  return Vec3<T>(cos(f_g(2)), sin(f_g(2)), x4);
+  const SinCos<T> t = sin_cos(f_g(2));
+  return Vec3<T>(t.c, t.s, x4);
 }
 
 /// Eq. (18), rebuilt from (13) and (15) because the OCR garbles it: column 1 is
@@ -164,17 +163,36 @@ Mat3<T> H_g_bar_inverse_times_N(const FcParams<T>& p, const T& a1, const T& a2, 
   return H_g_bar_inverse_times_N(p, alpha_trig(a1, a2), eta);
 }
 
+/// R̄(z_g3) A_g, the left factor of both B_g and q_g in (21): a caller that needs both (the
+/// controller, in every evaluation) forms it once, which gives bitwise the same B_g and q_g.
+template <typename T>
+Mat3<T> RA_g(const Vec3<T>& zg, const Vec3<T>& f_g) {
+  return rot_bar(zg(2)) * A_g(f_g);
+}
+
+/// Eq. (21): B_g = R̄(z_g3) A_g H̄_g, from ra = RA_g(z_g, f_g).
+template <typename T>
+Mat3<T> B_g(const Mat3<T>& ra, const TransverseValue<T>& tv) {
+  return ra * H_g_bar(tv);
+}
 /// Eq. (21): B_g = R̄(z_g3) A_g H̄_g.
 template <typename T>
 Mat3<T> B_g(const Vec3<T>& zg, const TransverseValue<T>& tv) {
-  return rot_bar(zg(2)) * A_g(tv.f_g) * H_g_bar(tv);
+  return B_g(RA_g(zg, tv.f_g), tv);
 }
 
+/// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r,
+/// from ra = RA_g(z_g, f_g).
+template <typename T>
+Vec3<T> q_g(const Mat3<T>& ra, const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot,
+            const Vec3<T>& pg) {
+  const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
+  return ra * (-df_dt + rot_bar(T(-zg(2))) * pg);
+}
 /// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r.
 template <typename T>
 Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot, const Vec3<T>& pg) {
-  const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
-  return rot_bar(zg(2)) * A_g(tv.f_g) * (-df_dt + rot_bar(T(-zg(2))) * pg);
+  return q_g(RA_g(zg, tv.f_g), zg, tv, eta_dot, pg);
 }
 
 }  // namespace skateproof
