@@ -1,7 +1,8 @@
-// bench_bounds [PARAMS] [BOUNDS] [REPEATS]: CPU and wall time, on one thread, of
-//   (1) certify PARAMS with the Appendix constants (certify's suprema), and
+// bench_bounds [PARAMS] [BOUNDS] [REPEATS]: CPU and wall time of
+//   (1) certify PARAMS with the Appendix constants (certify's suprema), on one thread, and
 //   (2) `bounds` on PARAMS with BOUNDS (certify without constants, then every supremum of
-//       appendix/suprema.hpp), with the time and box count of each supremum.
+//       appendix/suprema.hpp, its cases in parallel on oneTBB's default threads, as the
+//       command runs), with the time and box count of each supremum.
 // Defaults: data/params/paper-section5.toml, data/bounds/paper-section5.toml, 3 repeats.
 // Goals: (1) < 0.1 s, (2) < 1 s. Prints one line per run and the medians.
 #include <algorithm>
@@ -108,8 +109,9 @@ static int run(int argc, char** argv) {
                 cpu_now() - t0);
   }
   std::printf(
-      "bench_bounds %s: certify with constants median %.4f s CPU (%.4f s wall); bounds median "
-      "%.4f s CPU (%.4f s wall); one thread, %d runs\n",
+      "bench_bounds %s: certify with constants (one thread) median %.4f s CPU (%.4f s wall); "
+      "bounds median "
+      "%.4f s CPU (%.4f s wall), cases in parallel; %d runs\n",
       params_file.c_str(), median(c_cpu), median(c_wall), median(b_cpu), median(b_wall), repeats);
   return 0;
 }
