@@ -1,2 +1,2 @@
-skateproof_test(transverse_test SOURCES transverse_test.cpp first_subsystem_test.cpp
+skateproof_test(transverse_test SOURCES transverse_test.cpp first_subsystem_test.cpp symmetry_test.cpp
                 LIBS skateproof::transverse LABELS transverse)

@@ -15,6 +15,7 @@
 #include "skateproof/scalar/scalars.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 #include "skateproof/transverse/second_subsystem.hpp"
+#include "skateproof/transverse/symmetry.hpp"
 
 namespace skateproof::certify {
 namespace {
@@ -221,13 +222,37 @@ double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o
   return -r.L;
 }
 
-CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOptions& o) {
+FcParams<double> case_params(const Params& prm, int mu, int eps_sign) {
+  const auto& tr = prm.transverse;
+  return FcParams<double>{eps_sign * tr.eps1, tr.eps2, eps_sign * tr.eps3, tr.eps4, double(mu)};
+}
+
+// The Appendix suprema of a certified case c with parameters p: max |det H̄_g|, ε_f's two
+// parts, sup ‖H̄_g⁻¹‖ (with the case's sign and L) and sup ‖∂f_g/∂η̄‖. For μ = 0 and a
+// symmetric η̄ range, symmetry M (transverse/symmetry.hpp) maps α1 ∈ [π, 2π] onto [0, π]
+// and leaves every one of these quantities unchanged, so α1 ∈ [0, π] attains the suprema.
+void case_constants(CaseResult& c, const FcParams<double>& p, const Params& prm,
+                    const CertifyOptions& o) {
+  BoxDomain<3> dom = torus_domain(prm);
+  if (o.use_symmetry && p.mu == 0 && eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi))
+    dom.axis[0].hi = interval_pi();
+  const double s = c.sign;
+  c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
+  c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
+  c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
+  c.inv_Hg_norm_upper = sqrt_up(sup_of_neg(NegInvSq{p, s, c.L}, dom, o, prm));
+  c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
+}
+
+// Hypothesis 1 for case (μ, eps_sign), and its Appendix suprema when `constants` is set.
+CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOptions& o,
+                    bool constants) {
   const auto t0 = std::chrono::steady_clock::now();
   CaseResult c;
   c.mu = mu;
   c.eps_sign = eps_sign;
   const auto& tr = prm.transverse;
-  const FcParams<double> p{eps_sign * tr.eps1, tr.eps2, eps_sign * tr.eps3, tr.eps4, double(mu)};
+  const FcParams<double> p = case_params(prm, mu, eps_sign);
   const BoxDomain<3> dom = torus_domain(prm);
 
   // Hypothesis 1 over α ∈ T² only, with η̄ at the ends of its range (SignedDetEnds), on the
@@ -343,13 +368,7 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
              (rv == RegionVerdict::kTransverse ? "transverse" : "not transverse");
     c.undecided_reason = why;
   }
-  if (o.constants && c.verdict == Verdict::kCertified) {
-    c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
-    c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
-    c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
-    c.inv_Hg_norm_upper = sqrt_up(sup_of_neg(NegInvSq{p, s, c.L}, dom, o, prm));
-    c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
-  }
+  if (constants && c.verdict == Verdict::kCertified) case_constants(c, p, prm, o);
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return c;
 }
@@ -411,15 +430,39 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
     specs.push_back({mu, 1});
     if (prm.transverse.sign_switch) specs.push_back({mu, -1});
   }
+  // Symmetry S (transverse/symmetry.hpp): where the η̄ range is symmetric, every supremum of
+  // case_constants is the same for (μ, −) as for (μ, +), so the (μ, −) case takes those of
+  // (μ, +). The suprema are reported only when every case is certified (res.constants), so
+  // a (μ, −) case whose (μ, +) is not certified needs none.
+  const bool mirror = o.use_symmetry && prm.transverse.sign_switch &&
+                      eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi) && o.constants;
   res.cases.resize(specs.size());
   std::atomic<std::size_t> done{0};
   {
     std::optional<tbb::global_control> gc;
     if (o.threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
     tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
-      res.cases[i] = run_case(prm, specs[i].mu, specs[i].sign, o);
+      const bool own = o.constants && !(mirror && specs[i].sign < 0);
+      res.cases[i] = run_case(prm, specs[i].mu, specs[i].sign, o, own);
       if (o.progress) o.progress(++done, specs.size());
     });
+    if (mirror)
+      for (std::size_t i = 0; i + 1 < specs.size(); i += 2) {  // (μ, +) then (μ, −)
+        const CaseResult& plus = res.cases[i];
+        CaseResult& minus = res.cases[i + 1];
+        if (plus.verdict != Verdict::kCertified || minus.verdict != Verdict::kCertified) continue;
+        // N^+(Sα) = N^−(α): proven signs that differ would contradict S.
+        if (plus.sign != minus.sign)
+          throw std::logic_error(
+              "certify: the signs of det H_g_bar of cases (mu, +) and (mu, -) differ, against "
+              "symmetry S");
+        minus.max_abs_upper = plus.max_abs_upper;
+        minus.f_g_sup = plus.f_g_sup;
+        minus.x4_star_sup = plus.x4_star_sup;
+        minus.inv_Hg_norm_upper = plus.inv_Hg_norm_upper;
+        minus.dfg_deta_norm_upper = plus.dfg_deta_norm_upper;
+        minus.constants_by_symmetry = true;
+      }
   }
 
   // Hypothesis 2: det H_ξ(β) over T (paper: ≡ ε5ε6/2), and ε_h = max |h|.
@@ -535,6 +578,7 @@ nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
     cj["x4_star_sup_upper"] = bound(k, c.x4_star_sup);
     cj["inv_Hg_norm_upper"] = bound(k, c.inv_Hg_norm_upper);
     cj["dfg_deta_norm_upper"] = bound(k, c.dfg_deta_norm_upper);
+    cj["constants_by_symmetry"] = k && c.constants_by_symmetry;
     cj["boxes"] = c.boxes;
     cj["leaves"] = c.leaves.size();
     cj["remaining_boxes"] = c.remaining_boxes;

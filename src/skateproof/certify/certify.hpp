@@ -27,6 +27,9 @@ struct CertifyOptions {
   Form form = Form::kBest;
   bool constants = true;  // also ε_f, ε_h, sup ‖H̄_g⁻¹‖, sup ‖∂f_g/∂η̄‖, max |det|
   int threads = 0;        // 0: oneTBB's default
+  /// Search the suprema with symmetries S and M (transverse/symmetry.hpp) where they apply;
+  /// false searches every case over the whole torus (tests compare the two).
+  bool use_symmetry = true;
   /// Called after each case with (cases done, cases in all), from worker threads.
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -55,6 +58,9 @@ struct CaseResult {
   std::vector<Leaf<3>> leaves;   // the partition, with proven bounds on sign·det
   // Appendix suprema over the domain (upper bounds, proven), with constants.
   double f_g_sup = 0, x4_star_sup = 0, inv_Hg_norm_upper = 0, dfg_deta_norm_upper = 0;
+  // Whether those suprema (and max_abs_upper) are case (μ, +)'s, equal to this (μ, −) case's
+  // by symmetry S (transverse/symmetry.hpp), rather than searched for this case.
+  bool constants_by_symmetry = false;
 };
 
 struct CertifyResult {
