@@ -19,7 +19,7 @@ if(MODE STREQUAL "check")
   file(MAKE_DIRECTORY ${WORK}/coq/paper-section5)
   file(COPY ${DEFS}/Skateproof.v DESTINATION ${WORK}/coq/paper-section5)
   # The per-set script copies ${SRC} into ${WORK} and runs coq_makefile and make there (its -j2
-  # changes nothing: Skateproof.v, Region.v, Assumptions.v form a chain).
+  # changes little: Skateproof.v, then Region.v and Symmetry.v, then Assumptions.v).
   set(SRC ${THEOREMS})
   set(WORK ${_dir})
   include(${DEFS}/../check_coq.cmake)
