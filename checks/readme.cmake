@@ -15,7 +15,7 @@
 # in a scratch copy of the repository (WORK/repo; build folders, .git and out/ are not copied),
 # with `skateproof` on PATH (WORK/bin/skateproof -> EXE), so nothing the README runs can change
 # the tree it is tested from. Only timings are masked, on both sides, before comparing:
-#   "0.277 s]" -> "<T> s]"     "in 1.36 s" -> "in <T> s"     ", 1.62 s" at a line's end -> ", <T> s"
+#   "0.277 s]" -> "<T> s]" ("s;" too)     "in 1.36 s" -> "in <T> s"     ", 1.62 s" at a line's end -> ", <T> s"
 #   "118.3 sets/s" -> "<R> sets/s" (any word/s)     "\"seconds\": 0.51" -> "\"seconds\": <T>"
 # and the progress lines some commands write to stderr after a second of work are dropped
 # (drop_progress below): their presence is itself a timing.
@@ -57,7 +57,7 @@ endfunction()
 
 # Timings only (see the header); applied to decoded text.
 function(mask out text)
-  string(REGEX REPLACE "[0-9][0-9.e+-]* s\\]" "<T> s]" text "${text}")
+  string(REGEX REPLACE "[0-9][0-9.e+-]* s([];])" "<T> s\\1" text "${text}")
   string(REGEX REPLACE "in [0-9][0-9.e+-]* s" "in <T> s" text "${text}")
   string(REGEX REPLACE ", [0-9][0-9.e+-]* s(\n|$)" ", <T> s\\1" text "${text}")
   string(REGEX REPLACE "[0-9][0-9.e+-]* ([a-z]+)/s" "<R> \\1/s" text "${text}")

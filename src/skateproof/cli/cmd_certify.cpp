@@ -56,7 +56,10 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
         os << "undecided: " << c.undecided_reason << " (" << c.remaining_boxes
            << " boxes unresolved; smallest |det| proven at a point <= " << upper(c.U) << ")";
     }
-    os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s]\n";
+    os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s";
+    // Symmetry S (transverse/symmetry.hpp): this case's suprema were not searched again.
+    if (r.constants && c.constants_by_symmetry) os << "; Appendix suprema by symmetry";
+    os << "]\n";
   }
   os << "\nHypothesis 2: det H_xi(beta) in " << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9)
      << " for all beta; eps5 eps6 / 2 = " << io::nearest(t.eps5 * t.eps6 / 2, 9)
