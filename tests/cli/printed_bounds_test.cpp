@@ -180,7 +180,8 @@ TEST_CASE("montecarlo summary: the predicted limsup is rounded up", "[print][mon
     quantities[name] = {{"predicted_upper", bounds[k++ % 4]},
                         {"claimed", true},
                         {"observed", {{"p50", 0.01}, {"max", 0.02}}},
-                        {"window_ratio", {{"p50", 0.1}, {"p90", 0.2}, {"max", 0.3}}}};
+                        {"window_ratio", {{"p50", 0.1}, {"p90", 0.2}, {"max", 0.3}}},
+                        {"above_bound_within_slack", {{"runs", 0}, {"max", nullptr}}}};
   }
   nlohmann::ordered_json s = {{"campaign", "c.toml"},
                               {"hash", "0"},

@@ -3,9 +3,11 @@
 // from the rigorous bounds to the predicted limsups, and one-line input errors.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "skateproof/sim/campaign/campaign.hpp"
 
@@ -367,4 +369,42 @@ TEST_CASE("bad campaign input: one line FILE: KEY: problem", "[campaign]") {
     s.replace(s.find("eta_star_max = 0.89"), 19, "eta_star_max = 0.9");
     CHECK(err(s) == "reference.eta_star_max: exceeds eta_bar_max of " + bounds);
   }
+}
+
+TEST_CASE("summary: ratios above 1 within the slack are counted and named, not violations",
+          "[campaign]") {
+  TempDir d("within_slack");
+  const Campaign c = load_campaign(d.file("c.toml", small_campaign()));
+  Predicted p = no_bounds();
+  p.upper = {0.04, 2.0, 30.0, 31.0};
+  p.claimed = {true, true, true, true};
+  p.regime = "proven";
+  p.reason = "proven: test";
+  // Three ok runs: x̃4 ratio 1 + 2⁻¹⁵ with no violation bit (above, inside the slack), 1.5 with
+  // its bit (a violation), 0.9 (below).
+  std::vector<RunRecord> recs(3);
+  const double above = 1 + std::ldexp(1.0, -15);  // 1.000030517578125 exactly
+  const double r4[3] = {above, 1.5, 0.9};
+  for (std::size_t i = 0; i < 3; ++i) {
+    recs[i].index = long(i);
+    recs[i].status = RunStatus::kOk;
+    recs[i].observed = {0.04 * r4[i], 0.5, 0.1, 0.2};
+    recs[i].window_ratio = {r4[i], 0.25, 0.01, 0.02};
+    recs[i].window_violations = i == 1 ? 1u : 0u;
+  }
+  const nlohmann::ordered_json s = summarize(campaign_meta(c, p), recs);
+  CHECK(s.at("violations").get<long>() == 1);
+  const auto& w4 = s.at("quantities").at("x4_tilde").at("above_bound_within_slack");
+  CHECK(w4.at("runs").get<long>() == 1);
+  CHECK(w4.at("max").get<double>() == above);  // the run inside the slack, not the violation
+  const auto& w5 = s.at("quantities").at("x5_tilde").at("above_bound_within_slack");
+  CHECK(w5.at("runs").get<long>() == 0);
+  CHECK(w5.at("max").is_null());
+  std::ostringstream os;
+  CHECK(print_summary(s, os) == 1);
+  const std::string out = os.str();
+  CHECK(out.find("x4_tilde: 1 run above the bound by less than the slack") != std::string::npos);
+  CHECK(out.find("x5_tilde: ") == std::string::npos);
+  // The largest of those ratios rounded up to 7 digits (1.0000305... -> 1.000031), not 1.5.
+  CHECK(out.find("largest observed/bound 1.000031:") != std::string::npos);
 }

@@ -39,10 +39,16 @@ Predicted predict(const Campaign& c, int threads = 0, double kappa_scale = 1.0);
 WindowBound window_bound(const Predicted& p, double delta, double z_g_t1);
 
 /// Relative and absolute slack above a predicted bound before an observation counts as a
-/// violation: it must dominate the integration error of the tail maxima. bench_campaign
-/// measures their change under 100× tighter tolerances: ≤ 2.2e-5 on the Sec. V campaign
-/// at 1e-8 (z_g, g̃; x̃5 changes by up to 4e-4 only because the samples miss the peaks of a
-/// fast oscillation, which lowers a maximum and cannot create a violation).
+/// violation: it must dominate the numerical error of a sample against its own run's bound.
+/// Evidence: |x̃4| attains its bound (an identity of step 2), and in the 1000-run campaigns
+/// proven-regime and edge-regime 337 runs each exceed it, by at most 9.8e-5 and 5.6e-5
+/// relative (3.9e-6 and 4.5e-6 absolute: the integration error of z_ξ's decay), inside the
+/// slack (1e-4 relative + 1e-4 absolute = 2.6e-3 and 1.3e-3 relative at |ε5| = 0.04, 0.08).
+/// bench_campaign also measures how far the runs themselves move under 100× tighter tolerances: the
+/// window ratios by ≤ 2.2e-4 on the Sec. V campaign, but by up to 5.5e-3 (x̃5) on proven-regime
+/// and 3.2e-2 (x̃5), 3.2e-3 (x̃4) on edge-regime, where the fast β of a small ε5 makes trajectories
+/// part ways (each with its own δ = |z_ξ(t1)| and bound); a ratio that close to 1 is not resolved
+/// by one run at the campaign tolerance.
 inline constexpr double kSlackRel = 1e-4, kSlackAbs = 1e-4;
 bool exceeds(double observed, double upper);
 

@@ -100,15 +100,23 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
     // Conservatism of the claimed finite-window bound: max over each run's window of
     // observed(t)/bound(t), quantiles over the runs.
     std::vector<double> wr;
+    long within_slack = 0;  // runs above their bound somewhere, but never by the slack
+    double within_max = 0;
     for (const RunRecord& r : records)
-      if (r.status == RunStatus::kOk && std::isfinite(r.window_ratio[q]))
+      if (r.status == RunStatus::kOk && std::isfinite(r.window_ratio[q])) {
         wr.push_back(r.window_ratio[q]);
+        if (r.window_ratio[q] > 1 && !(r.window_violations >> q & 1u))
+          ++within_slack, within_max = std::max(within_max, r.window_ratio[q]);
+      }
     std::sort(wr.begin(), wr.end());
     if (!wr.empty())
       e["window_ratio"] = {
           {"p50", quantile(wr, 0.5)}, {"p90", quantile(wr, 0.9)}, {"max", wr.back()}};
     else
       e["window_ratio"] = nullptr;
+    e["above_bound_within_slack"] = {
+        {"runs", within_slack},
+        {"max", within_slack > 0 ? nlohmann::ordered_json(within_max) : nlohmann::ordered_json()}};
     if (!v.empty()) {
       double sum = 0;
       for (double x : v) sum += x;  // ascending order: deterministic
@@ -172,6 +180,19 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
                   wr.is_null() ? "-" : num(wr.at("p90")).c_str(),
                   wr.is_null() ? "-" : num(wr.at("max")).c_str(), nv);
     os << line;
+  }
+  // Ratios above 1 that are not violations: the table's nearest rounding would show them as 1.
+  for (const char* q : kQuantityNames) {
+    const auto& e = s.at("quantities").at(q);
+    const auto& ws = e.at("above_bound_within_slack");
+    const long n = ws.at("runs").get<long>();
+    if (n > 0) {
+      std::snprintf(line, sizeof line, "%g relative + %g absolute", kSlackRel, kSlackAbs);
+      os << "  " << q << ": " << n << " run" << (n == 1 ? "" : "s")
+         << " above the bound by less than the slack (" << line << "), largest observed/bound "
+         << io::upper(ws.at("max").get<double>(), 7)
+         << ": within the numerical error, not counted as violations\n";
+    }
   }
   const long v = s.at("violations").get<long>();
   for (const auto& r : s.at("violating_runs")) {
