@@ -3,7 +3,7 @@
 # include only headers of L itself and of layers before L in the order below, and the
 # independent checker only io/ (it must share no code with certify/ or the formulas it
 # re-checks). So no cycle can form. Fails with every offending include listed.
-set(order io scalar lie transverse model reference control certify appendix checker gate coq sim
+set(order io dist scalar lie transverse model reference control certify appendix checker gate coq sim
           campaign cli)
 set(allowed_checker io checker)
 file(GLOB_RECURSE files RELATIVE ${SRC} ${SRC}/*.hpp ${SRC}/*.cpp)
@@ -11,9 +11,6 @@ list(FILTER files EXCLUDE REGEX "^$")
 set(bad "")
 foreach(f ${files})
   string(REGEX MATCH "^[^/]+" layer "${f}")
-  if(f MATCHES "^sim/campaign/")
-    set(layer campaign)
-  endif()
   list(FIND order ${layer} li)
   if(li LESS 0)
     list(APPEND bad "${f}: folder '${layer}' is not a layer of the order")
@@ -23,9 +20,6 @@ foreach(f ${files})
   foreach(inc ${incs})
     string(REGEX REPLACE "^#include \"skateproof/([^\"]+)\".*" "\\1" path "${inc}")
     string(REGEX MATCH "^[^/]+" to "${path}")
-    if(path MATCHES "^sim/campaign/")
-      set(to campaign)
-    endif()
     list(FIND order ${to} ti)
     if(layer STREQUAL "checker")
       list(FIND allowed_checker ${to} ok)

@@ -8,7 +8,7 @@
 # output file must equal the reference's byte for byte (runs.rec: the same lines, in any order).
 # Both run with relative output paths from their own folder, so the commands written into the
 # outputs' headers are the same. With KILL=R:K, rank R kills itself (SIGKILL) after K finished
-# units (cli/distribute.hpp's test hook): the job must fail and leave between K and all-but-one
+# units (dist/transport.hpp's test hook): the job must fail and leave between K and all-but-one
 # runs recorded; the same command with --resume under mpirun must then reach the reference.
 if(MODE STREQUAL "montecarlo")
   # The campaign: INPUT (checks/campaigns/short-proven.toml) with 20 runs, its relative paths

@@ -1,8 +1,9 @@
 # The library, one target per layer (skateproof::<layer>), each linking only what it needs.
 # Dependencies run one way (docs/architecture.md):
-#   io (domain-free formats and files)
+#   io, dist (domain-free: formats and files; the MPI transport)
 #   scalar -> lie -> transverse -> model -> reference -> control      the paper's objects
-#   certify, appendix, checker, coq, sim                               what is done with them
+#   certify, appendix, checker, gate, coq, sim                         what is done with them
+#   campaign                                                           runs against the bounds
 #   cli                                                                the `skateproof` program
 # skateproof_layer(NAME [SOURCES ...] [DEPS ...]) builds a layer library: INTERFACE when it has
 # no sources. Includes read "skateproof/<layer>/<file>.hpp".
@@ -27,7 +28,8 @@ function(skateproof_layer name)
   install(TARGETS ${tgt} EXPORT skateproofTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-foreach(layer io scalar lie transverse model reference control certify appendix checker gate coq sim cli)
+foreach(layer io dist scalar lie transverse model reference control certify appendix checker gate coq sim campaign
+              cli)
   add_subdirectory(skateproof/${layer})
 endforeach()
 if(SKATEPROOF_BUILD_BENCHMARKS)

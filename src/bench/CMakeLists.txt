@@ -11,5 +11,5 @@ skateproof_bench(bench_verify skateproof::checker)
 skateproof_bench(bench_sim skateproof::sim)
 skateproof_bench(bench_campaign skateproof::campaign)
 # [mpirun -np N] bench_mpi CAMPAIGN.toml: docs/mpi.md's figures.
-skateproof_bench(bench_mpi skateproof::campaign cli_distribute)
+skateproof_bench(bench_mpi skateproof::campaign skateproof::dist)
 skateproof_bench(bench_bounds skateproof::appendix)

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 int main(int argc, char** argv) {
   using namespace skateproof;

@@ -15,13 +15,13 @@
 #include <filesystem>
 #include <string>
 
-#include "skateproof/cli/distribute.hpp"
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/dist/transport.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 int main(int argc, char** argv) {
   using namespace skateproof;
   using namespace skateproof::campaign;
-  namespace dist = skateproof::cli::dist;
+  namespace dist = skateproof::dist;
   const dist::Session mpi;
   if (argc < 2) {
     if (mpi.rank() == 0) std::fprintf(stderr, "usage: %s CAMPAIGN.toml [RUNS] [EMPTY]\n", argv[0]);

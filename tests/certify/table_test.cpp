@@ -1,12 +1,15 @@
 // Grid expansion and table formatting: src/skateproof/model/grid.hpp,
 // src/skateproof/certify/table.hpp.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "skateproof/model/grid.hpp"
 #include "skateproof/certify/table.hpp"
 
 using namespace skateproof;
+using certify::TableRow;
 
 namespace {
 const char* kPlant = "[plant]\nm = 50.0\nl = 0.3\nJ = 0.1\nJb = 3.0\n";
@@ -103,4 +106,23 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, no wall time"
   certify::write_markdown(md, {a}, {"hello"});
   CHECK(md.str().find("| 0.15 | 2 | 0.8 | 0.64 | 0.6 | 0.6 | 1 | yes | -1 | 1 | yes | certified | "
                       "0.00324999 | 0.00329121 |  | 1234 |") != std::string::npos);
+}
+
+TEST_CASE("table: a row survives its MPI wire format field for field", "[io][table][wire]") {
+  Params p;
+  p.source = "g.toml#3";
+  p.transverse.eps1 = 0.15;
+  // Positional aggregate initialisation: with -Wextra (missing-field-initializers) and -Werror,
+  // a field added to TableRow and not here breaks the build, so this test names every field;
+  // the defaulted operator== compares every field too. Each value is not the default and not
+  // a decimal (the bits must come back exactly).
+  const TableRow r{p, true, "certified", 0.1 / 3, std::nextafter(0.2, 1.0), -1.0 / 7, 1234567, 0.3};
+  const std::string w = certify::to_wire(r);
+  CHECK(certify::table_row_from_wire(w, p) == r);
+  TableRow absent = r;
+  absent.L.reset();
+  absent.max_abs_upper.reset();
+  CHECK(certify::table_row_from_wire(certify::to_wire(absent), p) == absent);
+  CHECK_THROWS_AS(certify::table_row_from_wire(w + " 1", p), std::logic_error);       // left over
+  CHECK_THROWS_AS(certify::table_row_from_wire("1 certified", p), std::logic_error);  // short
 }

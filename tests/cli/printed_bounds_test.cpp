@@ -15,7 +15,7 @@
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/certify/table.hpp"
 #include "skateproof/model/params.hpp"
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 using namespace skateproof;
 using skateproof::testing::compare_decimal;

@@ -12,7 +12,7 @@
 #include "skateproof/control/controller_file.hpp"
 #include "skateproof/io/error.hpp"
 #include "skateproof/io/files.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/spec.hpp"
 #include "skateproof/sim/scenario.hpp"
 
 namespace {

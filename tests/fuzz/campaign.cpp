@@ -4,7 +4,7 @@
 #include <string>
 
 #include "harness.hpp"
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = skateproof::fuzz::write_input("campaign.toml", data, size);

@@ -10,7 +10,7 @@
 #include "skateproof/checker/reader.hpp"
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/model/params.hpp"
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 #include "skateproof/sim/report.hpp"
 
 namespace {

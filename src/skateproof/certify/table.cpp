@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 #include "skateproof/io/decimal.hpp"
+#include "skateproof/io/wire.hpp"
 
 namespace skateproof::certify {
 namespace {
@@ -127,6 +130,27 @@ std::vector<TableRow> build_table(const std::vector<Params>& sets, const Certify
     }
   });
   return rows;
+}
+
+std::string to_wire(const TableRow& r) {
+  return std::to_string(int(r.condition_38)) + ' ' + r.verdict + ' ' + io::wire_bits(r.L) + ' ' +
+         io::wire_bits(r.U) + ' ' + io::wire_bits(r.max_abs_upper) + ' ' + std::to_string(r.boxes) +
+         ' ' + io::wire_bits(r.seconds);
+}
+
+TableRow table_row_from_wire(const std::string& s, const Params& p) {
+  io::WireReader f(s);
+  TableRow r;
+  r.params = p;
+  r.condition_38 = f.whole() != 0;
+  r.verdict = f.word();
+  r.L = f.maybe();
+  r.U = f.maybe();
+  r.max_abs_upper = f.maybe();
+  r.boxes = f.whole();
+  r.seconds = f.real();
+  if (!f.done()) throw std::logic_error("distribute: a table row message with words left over");
+  return r;
 }
 
 }  // namespace skateproof::certify

@@ -21,10 +21,16 @@ struct TableRow {
   std::optional<double> max_abs_upper;  // proven max |det H̄_g| ≤ this (with constants)
   unsigned long long boxes = 0;
   double seconds = 0;
+  bool operator==(const TableRow&) const = default;
 };
 
 /// One row: certify p with co; L, U and max |det| over its cases.
 TableRow table_row(const Params& p, const CertifyOptions& co);
+
+/// A row as a result message between MPI ranks (io/wire.hpp): every field but the parameters,
+/// which both ends know (the unit is the set's index). from_wire(to_wire(r), r.params) == r.
+std::string to_wire(const TableRow& r);
+TableRow table_row_from_wire(const std::string& s, const Params& p);
 
 /// What a caller of build_table can watch and stop.
 struct TableHooks {

@@ -44,7 +44,7 @@ void register_map(CLI::App& app) {
       ->check(skateproof::cli::thread_count());
   sub->add_flag("--no-plot", o->no_plot, "write the CSV only (no gnuplot needed)");
   cli::on_run(sub, [o]() -> int {
-    const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
+    const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     // gnuplot first: when it is missing, nothing is computed and nothing is written.
     std::string terminal;
     if (!o->no_plot) {

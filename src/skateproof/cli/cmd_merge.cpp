@@ -9,7 +9,7 @@
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/files.hpp"
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 void register_merge(CLI::App& app) {
   struct Opts {

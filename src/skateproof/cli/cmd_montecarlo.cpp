@@ -22,7 +22,7 @@
 #include "skateproof/cli/distributed.hpp"
 #include "skateproof/cli/progress.hpp"
 #include "skateproof/io/files.hpp"
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 namespace {
 
@@ -65,7 +65,7 @@ void register_montecarlo(CLI::App& app) {
   sub->add_option("--test-hook", o->test_hooks, "")->group("");  // hidden: see above
   skateproof::cli::on_run(sub, [o]() -> int {
     using namespace skateproof;
-    const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
+    const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     using namespace skateproof::campaign;
     int si = 0, sn = 0;
     char extra = 0;

@@ -46,7 +46,7 @@ void register_table(CLI::App& app) {
   sub->add_flag("--constants", o->constants,
                 "also prove max |det H_g_bar| (about 2 s per set instead of ~0.1 s)");
   cli::on_run(sub, [o]() -> int {
-    const cli::dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
+    const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     const std::vector<Params> sets = load_grid(o->grid);
     io::prepare_output_dir(o->out);  // before any work
     certify::CertifyOptions co;

@@ -10,74 +10,27 @@
 #include <stdexcept>
 #include <string>
 
-#include "skateproof/io/hash.hpp"
+#include "skateproof/io/wire.hpp"
 #include "skateproof/scalar/interval.hpp"
-#include "skateproof/sim/campaign/records.hpp"
+#include "skateproof/campaign/records.hpp"
 
 namespace skateproof::cli {
 namespace {
 
-// Results travel between ranks of one job (same build), doubles as their exact bits.
-std::string bits(double x) { return io::hex64(std::bit_cast<std::uint64_t>(x)); }
-
-class Fields {
- public:
-  explicit Fields(const std::string& s) : is_(s) {}
-  std::string word() {
-    std::string w;
-    if (!(is_ >> w)) throw std::logic_error("distribute: short result message");
-    return w;
-  }
-  double real() {
-    const auto u = io::parse_hex64(word());
-    if (!u) throw std::logic_error("distribute: malformed number in a result message");
-    return std::bit_cast<double>(*u);
-  }
-  std::optional<double> maybe() {
-    const std::string w = word();
-    if (w == "-") return std::nullopt;
-    const auto u = io::parse_hex64(w);
-    if (!u) throw std::logic_error("distribute: malformed number in a result message");
-    return std::bit_cast<double>(*u);
-  }
-  unsigned long long whole() { return std::stoull(word()); }
-
- private:
-  std::istringstream is_;
-};
-
-std::string encode_row(const certify::TableRow& r) {
-  const auto opt = [](const std::optional<double>& x) { return x ? bits(*x) : std::string("-"); };
-  return std::to_string(int(r.condition_38)) + ' ' + r.verdict + ' ' + opt(r.L) + ' ' + opt(r.U) +
-         ' ' + opt(r.max_abs_upper) + ' ' + std::to_string(r.boxes) + ' ' + bits(r.seconds);
-}
-
-certify::TableRow decode_row(const std::string& s, const Params& p) {
-  Fields f(s);
-  certify::TableRow r;
-  r.params = p;
-  r.condition_38 = f.whole() != 0;
-  r.verdict = f.word();
-  r.L = f.maybe();
-  r.U = f.maybe();
-  r.max_abs_upper = f.maybe();
-  r.boxes = f.whole();
-  r.seconds = f.real();
-  return r;
-}
-
 std::string encode_cell(const certify::MapCell& c) {
   std::ostringstream o;
-  o << c.depth << ' ' << c.ix << ' ' << c.iy << ' ' << bits(c.x_lo) << ' ' << bits(c.x_hi) << ' '
-    << bits(c.y_lo) << ' ' << bits(c.y_hi) << ' ' << int(c.status) << ' ' << c.sign << ' '
-    << bits(c.margin) << ' ' << bits(c.det_lower) << ' ' << bits(c.alpha_pos[0]) << ' '
-    << bits(c.alpha_pos[1]) << ' ' << bits(c.alpha_neg[0]) << ' ' << bits(c.alpha_neg[1]) << ' '
-    << c.boxes << ' ' << int(c.by_theorem) << ' ' << int(c.bnb_decided);
+  o << c.depth << ' ' << c.ix << ' ' << c.iy << ' ' << io::wire_bits(c.x_lo) << ' '
+    << io::wire_bits(c.x_hi) << ' ' << io::wire_bits(c.y_lo) << ' ' << io::wire_bits(c.y_hi) << ' '
+    << int(c.status) << ' ' << c.sign << ' ' << io::wire_bits(c.margin) << ' '
+    << io::wire_bits(c.det_lower) << ' ' << io::wire_bits(c.alpha_pos[0]) << ' '
+    << io::wire_bits(c.alpha_pos[1]) << ' ' << io::wire_bits(c.alpha_neg[0]) << ' '
+    << io::wire_bits(c.alpha_neg[1]) << ' ' << c.boxes << ' ' << int(c.by_theorem) << ' '
+    << int(c.bnb_decided);
   return o.str();
 }
 
 certify::MapCell decode_cell(const std::string& s) {
-  Fields f(s);
+  io::WireReader f(s);
   certify::MapCell c;
   c.depth = int(f.whole());
   c.ix = std::uint32_t(f.whole());
@@ -166,7 +119,7 @@ std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
   if (s.rank() != 0) {
     dist::serve(s, worker_threads(threads), [&](const std::vector<std::string>& units) {
       return each(units, [&](const std::string& u) {
-        return encode_row(certify::table_row(sets.at(std::stoul(u)), co));
+        return certify::to_wire(certify::table_row(sets.at(std::stoul(u)), co));
       });
     });
     return std::nullopt;
@@ -175,7 +128,7 @@ std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
   dist::Dispatcher d(s);
   std::size_t done = 0;
   if (!d.round(index_units(sets.size()), [&](std::size_t k, std::string&& r) {
-        rows[k] = decode_row(r, sets[k]);
+        rows[k] = certify::table_row_from_wire(r, sets[k]);
         if (hooks.progress) hooks.progress(++done, sets.size());
       }))
     throw std::logic_error("distribute: a table row came back unfinished");

@@ -1,6 +1,6 @@
 #pragma once
 /// The work of `montecarlo`, `table` and `map` on one process or across MPI ranks
-/// (distribute.hpp, docs/mpi.md): each call does the one-process thing when the session is not
+/// (dist/transport.hpp, docs/mpi.md): each call does the one-process thing when the session is not
 /// distributed; on rank 0 of several it hands the units out (runs, rows, the cells of one depth)
 /// and returns the same result, in the same order; on a worker it computes chunks until rank 0
 /// is done and returns nullopt (the worker writes nothing).
@@ -9,8 +9,8 @@
 
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/certify/table.hpp"
-#include "skateproof/cli/distribute.hpp"
-#include "skateproof/sim/campaign/execute.hpp"
+#include "skateproof/dist/transport.hpp"
+#include "skateproof/campaign/execute.hpp"
 
 namespace skateproof::cli {
 

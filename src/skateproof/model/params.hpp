@@ -11,6 +11,7 @@ namespace skateproof {
 /// Sec. II: m, l, J, J_b in SI units.
 struct PlantParams {
   double m = 0, l = 0, J = 0, Jb = 0;
+  bool operator==(const PlantParams&) const = default;
 };
 
 /// (37), (39): ε1..ε6; μ values to certify; whether (ε1, ε3) → (−ε1, −ε3) is also certified.
@@ -18,11 +19,13 @@ struct TransverseConfig {
   double eps1 = 0, eps2 = 0, eps3 = 0, eps4 = 0, eps5 = 0, eps6 = 0;
   std::vector<int> mu;
   bool sign_switch = false;
+  bool operator==(const TransverseConfig&) const = default;
 };
 
 /// Where H̄_g must be invertible: α ∈ T², η̄_r ∈ [eta_lo, eta_hi].
 struct Domain {
   double eta_lo = 0, eta_hi = 0;
+  bool operator==(const Domain&) const = default;
 };
 
 struct Params {
@@ -32,6 +35,7 @@ struct Params {
   Domain domain;
   /// Optional [gate] min_margin: check fails when the certified L is below it (0 = none).
   double min_margin = 0;
+  bool operator==(const Params&) const = default;
 };
 
 /// Loads and validates a parameter file; throws InputError on any problem.

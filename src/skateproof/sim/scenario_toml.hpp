@@ -1,6 +1,6 @@
 #pragma once
 /// The TOML pieces of a scenario file that other inputs (campaigns,
-/// src/skateproof/sim/campaign/campaign.hpp) share, so that the controller tables are parsed and
+/// src/skateproof/campaign/campaign.hpp) share, so that the controller tables are parsed and
 /// validated in one place.
 #include <string>
 #include <toml++/toml.h>

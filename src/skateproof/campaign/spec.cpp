@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/spec.hpp"
 
 #include <algorithm>
 #include <cmath>

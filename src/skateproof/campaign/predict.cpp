@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/predict.hpp"
+#include "skateproof/campaign/predict.hpp"
 
 #include <cmath>
 #include <limits>

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace skateproof::cli::dist {
+namespace skateproof::dist {
 
 /// MPI for the lifetime of the object, when the process was started by an MPI launcher
 /// (OpenMPI's or PMIx's environment) and MPI was built in.
@@ -81,4 +81,4 @@ using Compute = std::function<std::vector<std::string>(const std::vector<std::st
 /// aborts the whole job (exit 4): a worker never decides alone to give up.
 void serve(const Session& s, long concurrency, const Compute& compute);
 
-}  // namespace skateproof::cli::dist
+}  // namespace skateproof::dist

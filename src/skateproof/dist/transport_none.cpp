@@ -1,10 +1,10 @@
-// distribute.hpp without MPI (SKATEPROOF_MPI=OFF): always one process, so the commands take
+// transport.hpp without MPI (SKATEPROOF_MPI=OFF): always one process, so the commands take
 // their one-process path and neither the dispatcher nor a worker is ever made.
 #include <stdexcept>
 
-#include "skateproof/cli/distribute.hpp"
+#include "skateproof/dist/transport.hpp"
 
-namespace skateproof::cli::dist {
+namespace skateproof::dist {
 
 Session::Session() = default;
 Session::~Session() { (void)initialised_; }  // never set without MPI
@@ -24,4 +24,4 @@ void serve(const Session&, long, const Compute&) {
   throw std::logic_error("distribute: built without MPI");
 }
 
-}  // namespace skateproof::cli::dist
+}  // namespace skateproof::dist

@@ -7,7 +7,7 @@
 
 #include "skateproof/reference/reference.hpp"
 #include "skateproof/sim/scenario.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/spec.hpp"
 
 namespace skateproof::campaign {
 

@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/execute.hpp"
+#include "skateproof/campaign/execute.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -13,7 +13,7 @@
 
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
-#include "skateproof/sim/campaign/records.hpp"
+#include "skateproof/campaign/records.hpp"
 
 namespace skateproof::campaign {
 

@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/draw.hpp"
+#include "skateproof/campaign/draw.hpp"
 
 #include <cmath>
 #include <numbers>

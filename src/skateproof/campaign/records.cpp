@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/records.hpp"
+#include "skateproof/campaign/records.hpp"
 
 #include <algorithm>
 #include <cmath>

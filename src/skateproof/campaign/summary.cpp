@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/summary.hpp"
+#include "skateproof/campaign/summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/hash.hpp"
 #include "skateproof/io/json.hpp"
-#include "skateproof/sim/campaign/records.hpp"
-#include "skateproof/sim/campaign/predict.hpp"
+#include "skateproof/campaign/records.hpp"
+#include "skateproof/campaign/predict.hpp"
 
 namespace skateproof::campaign {
 

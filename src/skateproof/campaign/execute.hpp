@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "skateproof/sim/campaign/predict.hpp"
-#include "skateproof/sim/campaign/run.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/predict.hpp"
+#include "skateproof/campaign/run.hpp"
+#include "skateproof/campaign/spec.hpp"
 
 namespace skateproof::campaign {
 
@@ -34,7 +34,7 @@ struct ExecResult {
 /// OUT/runs.rec of the campaign's slice, open for appending: written fresh with its header, or
 /// (with `resume`) checked to belong to the same campaign (hash) and slice and rewritten without
 /// a torn last line. Without `resume`, an existing OUT/runs.rec is an error (InputError).
-/// What execute() runs on, and what rank 0 of an MPI job writes through (cli/distribute.hpp).
+/// What execute() runs on, and what rank 0 of an MPI job writes through (dist/transport.hpp).
 class RecordLog {
  public:
   RecordLog(const Campaign& c, const Predicted& p, const ExecOptions& o);

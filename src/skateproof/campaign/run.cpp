@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/run.hpp"
+#include "skateproof/campaign/run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "skateproof/sim/closed_loop.hpp"
-#include "skateproof/sim/campaign/draw.hpp"
-#include "skateproof/sim/campaign/predict.hpp"
+#include "skateproof/campaign/draw.hpp"
+#include "skateproof/campaign/predict.hpp"
 
 namespace skateproof::campaign {
 

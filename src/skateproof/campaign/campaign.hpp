@@ -16,11 +16,11 @@
 /// std::mt19937_64 (whose output sequence the standard fixes), and uniforms built from its raw
 /// 64-bit output (never std::uniform_real_distribution, whose output is library-specific), so
 /// each run's record is bit-identical for any thread count and any shard split.
-#include "skateproof/sim/campaign/draw.hpp"
-#include "skateproof/sim/campaign/execute.hpp"
-#include "skateproof/sim/campaign/outputs.hpp"
-#include "skateproof/sim/campaign/predict.hpp"
-#include "skateproof/sim/campaign/records.hpp"
-#include "skateproof/sim/campaign/run.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
-#include "skateproof/sim/campaign/summary.hpp"
+#include "skateproof/campaign/draw.hpp"
+#include "skateproof/campaign/execute.hpp"
+#include "skateproof/campaign/outputs.hpp"
+#include "skateproof/campaign/predict.hpp"
+#include "skateproof/campaign/records.hpp"
+#include "skateproof/campaign/run.hpp"
+#include "skateproof/campaign/spec.hpp"
+#include "skateproof/campaign/summary.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "skateproof/control/config.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/spec.hpp"
 
 namespace skateproof::campaign {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 namespace fs = std::filesystem;
 using namespace skateproof;

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "skateproof/appendix/bounds.hpp"
-#include "skateproof/sim/campaign/run.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/run.hpp"
+#include "skateproof/campaign/spec.hpp"
 
 namespace skateproof::campaign {
 

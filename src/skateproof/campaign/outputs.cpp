@@ -1,4 +1,4 @@
-#include "skateproof/sim/campaign/outputs.hpp"
+#include "skateproof/campaign/outputs.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
 #include "skateproof/io/process.hpp"
-#include "skateproof/sim/campaign/records.hpp"
+#include "skateproof/campaign/records.hpp"
 
 namespace skateproof::campaign {
 

@@ -5,7 +5,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "skateproof/sim/campaign/run.hpp"
+#include "skateproof/campaign/run.hpp"
 
 namespace skateproof::campaign {
 

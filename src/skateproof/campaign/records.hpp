@@ -7,9 +7,9 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "skateproof/sim/campaign/predict.hpp"
-#include "skateproof/sim/campaign/run.hpp"
-#include "skateproof/sim/campaign/spec.hpp"
+#include "skateproof/campaign/predict.hpp"
+#include "skateproof/campaign/run.hpp"
+#include "skateproof/campaign/spec.hpp"
 
 namespace skateproof::campaign {
 

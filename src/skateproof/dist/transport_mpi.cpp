@@ -1,4 +1,4 @@
-// The MPI side of distribute.hpp: point-to-point messages of bytes on MPI_COMM_WORLD.
+// The MPI side of transport.hpp: point-to-point messages of bytes on MPI_COMM_WORLD.
 //   worker -> 0, tag kTagUp:   [concurrency] once, then the results of each chunk:
 //                              [count] ([unit] [length] bytes)*
 //   0 -> worker, tag kTagDown: a chunk [count] ([unit] [length] bytes)*; count 0 means stop.
@@ -17,9 +17,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "skateproof/cli/distribute.hpp"
+#include "skateproof/dist/transport.hpp"
 
-namespace skateproof::cli::dist {
+namespace skateproof::dist {
 namespace {
 
 constexpr int kTagUp = 1, kTagDown = 2;
@@ -248,4 +248,4 @@ void serve(const Session& s, long concurrency, const Compute& compute) {
   }
 }
 
-}  // namespace skateproof::cli::dist
+}  // namespace skateproof::dist

@@ -1,4 +1,4 @@
-// Monte-Carlo campaigns (src/skateproof/sim/campaign/campaign.hpp): portable seeds, results
+// Monte-Carlo campaigns (src/skateproof/campaign/campaign.hpp): portable seeds, results
 // independent of the thread count and of the shard split, resume after an interruption, the mapping
 // from the rigorous bounds to the predicted limsups, and one-line input errors.
 #include <catch2/catch.hpp>
@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "skateproof/sim/campaign/campaign.hpp"
+#include "skateproof/campaign/campaign.hpp"
 
 namespace fs = std::filesystem;
 using namespace skateproof;
