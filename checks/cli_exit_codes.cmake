@@ -38,6 +38,28 @@ expect(verify-certificate-directory 2 "not a regular file"
        verify-certificate "${WORK}")
 expect(verify-params-directory 2 "not a regular file"
        verify-certificate "${ROOT}/proofs/certificates/paper-section5.cert" --params "${WORK}")
+# Every TOML reader goes through io's one parse path: a key path of 60 000 parts (which once
+# overflowed toml++'s stack) is one line and exit 2 in each, the checker's own reader included.
+set(_deep "${ROOT}/tests/fuzz/regressions")
+set(_too_deep ": \\(file\\): a key path has more than 64 parts\n$")
+foreach(_kind dotted-key table-header)
+  expect(params-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
+         certify "${_deep}/params/deep-${_kind}.toml")
+  expect(grid-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
+         table "${_deep}/grid/deep-${_kind}.toml" --out "${WORK}/deep-table")
+  expect(slice-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
+         map "${_deep}/slice/deep-${_kind}.toml" --out "${WORK}/deep-map" --no-plot)
+  expect(checker-params-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
+         verify-certificate "${ROOT}/proofs/certificates/paper-section5.cert"
+         --params "${_deep}/checker_params/deep-${_kind}.toml")
+  expect(scenario-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
+         simulate "${_deep}/scenario/deep-${_kind}.toml" --out "${WORK}/deep-sim" --no-plots)
+endforeach()
+foreach(_d deep-table deep-map deep-sim)
+  if(EXISTS "${WORK}/${_d}")
+    set(_failures "${_failures}\na refused deep-key command wrote ${WORK}/${_d}")
+  endif()
+endforeach()
 # Usage: a mistyped subcommand names the nearest one; ranges say what they accept.
 expect(mistyped-subcommand 2 "unknown subcommand 'certfy'; did you mean 'certify'\\?" certfy x)
 expect(tolerance-zero 2 "--tolerance: must be >= 1e-09 and <= 1, got 0"

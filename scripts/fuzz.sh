@@ -17,7 +17,7 @@ build=${SKATEPROOF_FUZZ_BUILD:-build-fuzz}
 # As in scripts/test.sh: warnings are errors in CI only.
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
-read -r -a targets <<< "${SKATEPROOF_FUZZ_TARGETS:-certificate params grid slice scenario campaign bounds control_state records}"
+read -r -a targets <<< "${SKATEPROOF_FUZZ_TARGETS:-certificate params grid slice scenario campaign bounds control_state records checker_params}"
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKATEPROOF_FUZZ=ON \
   -DSKATEPROOF_BUILD_BENCHMARKS=OFF -DCMAKE_COMPILE_WARNING_AS_ERROR=$werror >/dev/null

@@ -29,6 +29,6 @@ CC=clang CXX=clang++ bash scripts/setup.sh build-fuzz -DSKATEPROOF_FUZZ=ON \
 (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -LE "coq|certificate|slow|claims|readme|mpi|package")
 
-# Fuzzing: every target for a bounded time (the whole step about 2.5 min on 2 cores).
+# Fuzzing: every target for a bounded time (ten targets, the whole step about 2.5 min on 2 cores).
 SKATEPROOF_FUZZ_BUILD=build-fuzz SKATEPROOF_FUZZ_SECONDS=${SKATEPROOF_FUZZ_SECONDS:-30} \
   bash scripts/fuzz.sh

@@ -3,7 +3,7 @@
 # build it also links replay_main.cpp: fuzz_replay_<target>, which CTest runs over
 # regressions/<target>/ and corpus/<target>/, so regressions are checked without clang.
 set(SKATEPROOF_FUZZ_TARGETS certificate params grid slice scenario campaign bounds control_state
-    records)
+    records checker_params)
 
 add_library(skateproof_fuzz_support STATIC harness.cpp cert_model.cpp oracle.cpp)
 target_include_directories(skateproof_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,6 +21,7 @@ set(_libs_campaign skateproof::campaign)
 set(_libs_bounds skateproof::appendix)
 set(_libs_control_state skateproof::sim)
 set(_libs_records skateproof::campaign)
+set(_libs_checker_params skateproof::checker)
 
 foreach(t ${SKATEPROOF_FUZZ_TARGETS})
   add_executable(fuzz_replay_${t} ${t}.cpp replay_main.cpp)

@@ -226,14 +226,7 @@ const char* to_string(CellStatus s) {
 }
 
 Slice parse_slice(const std::string& text, const std::string& name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    fail(name, "(file)", os.str());
-  }
+  const toml::table root = tomlcheck::parse_text(text, name);
   for (const auto& [k, v] : root) {
     const std::string s(k.str());
     if (s != "slice" && s != "refine") fail(name, s, "unknown key");

@@ -16,4 +16,4 @@ find_package(Arb REQUIRED)
 
 skateproof_layer(checker
   SOURCES reader.cpp coverage.cpp det_hg.cpp det_closed.cpp kappa.cpp param_values.cpp verify.cpp
-  DEPS tomlplusplus::tomlplusplus CGAL::CGAL Arb::arb PkgConfig::MPFR PkgConfig::GMP TBB::tbb)
+  DEPS skateproof::io tomlplusplus::tomlplusplus CGAL::CGAL Arb::arb PkgConfig::MPFR PkgConfig::GMP TBB::tbb)

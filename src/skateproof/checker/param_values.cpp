@@ -3,11 +3,10 @@
 #include <toml++/toml.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
-#include <iterator>
-#include <sstream>
+
+#include "skateproof/io/error.hpp"
+#include "skateproof/io/toml_check.hpp"
 
 namespace skateproof::checker {
 namespace {
@@ -51,22 +50,13 @@ double real(const std::string& file, const std::string& key, const toml::node* n
 }  // namespace
 
 ParamValues read_param_values(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))  // a directory would throw in the read
-    fail(path, "(file)",
-         std::filesystem::exists(path, ec) ? "cannot read file (not a regular file)"
-                                           : "cannot read file (not found)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "(file)", "cannot read file");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) fail(path, "(file)", "cannot read file");
+  // The library's one TOML parse path (io/ is the one layer the checker may use): its size
+  // limit, key-depth guard and syntax message.
   toml::table root;
   try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    fail(path, "(file)", os.str());
+    root = tomlcheck::parse(path);
+  } catch (const InputError& e) {
+    throw ParamsFileError(e.what());
   }
   only(path, root, "", {"plant", "transverse", "domain", "gate"});
   ParamValues v;

@@ -16,6 +16,7 @@
 #include <toml++/toml.h>
 
 #include "skateproof/checker/reader.hpp"
+#include "skateproof/io/toml_check.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
@@ -371,7 +372,7 @@ std::map<std::string, std::string> coq_development(const Params& p, const std::s
   f["Params.v"] = pv.str();
   // The same values as the user wrote them (0.15 = 15/100): the paper's values. Every theorem is
   // stated and proven for these too, so that neither reading of the file is left unproven.
-  const toml::table doc = toml::parse(params_text);
+  const toml::table doc = tomlcheck::parse_text(params_text, p.source);
   const toml::array* eta = doc["domain"]["eta_bar"].as_array();
   const auto eta_node = [&](std::size_t k) { return eta ? eta->get(k) : nullptr; };
   std::ostringstream dv;

@@ -63,17 +63,23 @@ void check_key_depth(const std::string& text, const std::string& file) {
   }
 }
 
-toml::table parse(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
-  const std::string text = io::read_file(path, kMaxTomlBytes);
-  check_key_depth(text, path);
+std::string read_text(const std::string& path) { return io::read_file(path, kMaxTomlBytes); }
+
+toml::table parse_text(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxTomlBytes)
+    fail(file, "(file)",
+         "larger than " + std::to_string(kMaxTomlBytes) + " bytes (" + std::to_string(text.size()) +
+             ")");
+  check_key_depth(text, file);
   try {
-    return toml::parse(text, path);
+    return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    fail(path, "(file)", os.str());
+    fail(file, "(file)", os.str());
   }
 }
+
+toml::table parse(const std::string& path) { return parse_text(read_text(path), path); }
 
 }  // namespace skateproof::tomlcheck

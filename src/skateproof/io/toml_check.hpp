@@ -1,6 +1,7 @@
 #pragma once
-/// Validation helpers for the TOML inputs of the reference and scenario files: every problem
-/// becomes one InputError line `FILE: KEY: problem`.
+/// The one TOML parse path (parse, parse_text: one size limit, one key-depth guard, one syntax
+/// message) and the validation helpers of the TOML readers: every problem becomes one
+/// InputError line `FILE: KEY: problem`.
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -35,8 +36,16 @@ inline constexpr std::size_t kMaxTomlKeyParts = 64;
 /// kMaxTomlKeyParts parts. Reads only the lexical structure: strings, comments, arrays.
 void check_key_depth(const std::string& text, const std::string& file);
 
-/// Parses a file; a syntax error, an unreadable file or one larger than kMaxTomlBytes is
-/// reported as KEY "(file)".
+/// The one TOML parse path of every reader (the checker's included): `text`, named `file` in
+/// messages, larger than kMaxTomlBytes, with a key path deeper than kMaxTomlKeyParts, or not
+/// TOML is one InputError `FILE: (file): problem`.
+toml::table parse_text(const std::string& text, const std::string& file);
+
+/// The text of a TOML file (at most kMaxTomlBytes); missing, not a regular file, unreadable or
+/// larger is one InputError `FILE: (file): problem` (io::read_file).
+std::string read_text(const std::string& path);
+
+/// parse_text(read_text(path), path).
 toml::table parse(const std::string& path);
 
 inline void reject_unknown(const std::string& file, const toml::table& t, const std::string& prefix,

@@ -1,13 +1,9 @@
 #include "skateproof/model/grid.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <toml++/toml.h>
 
-#include "skateproof/io/files.hpp"
 #include "skateproof/io/toml_check.hpp"
 
 namespace skateproof {
@@ -53,14 +49,7 @@ std::vector<double> axis(const std::string& file, const std::string& key, const 
 }  // namespace
 
 std::vector<Params> parse_grid(const std::string& text, const std::string& name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    fail(name, "(file)", os.str());
-  }
+  const toml::table root = tomlcheck::parse_text(text, name);
   for (const auto& [k, v] : root) {
     const std::string s(k.str());
     if (s != "plant" && s != "grid") fail(name, s, "unknown key");
@@ -156,8 +145,7 @@ std::vector<Params> parse_grid(const std::string& text, const std::string& name)
 }
 
 std::vector<Params> load_grid(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
-  return parse_grid(io::read_file(path, tomlcheck::kMaxTomlBytes), path);
+  return parse_grid(tomlcheck::read_text(path), path);
 }
 
 }  // namespace skateproof

@@ -1,12 +1,9 @@
 #include "skateproof/model/params.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <set>
-#include <sstream>
 #include <toml++/toml.h>
 
-#include "skateproof/io/files.hpp"
 #include "skateproof/io/toml_check.hpp"
 
 namespace skateproof {
@@ -38,17 +35,7 @@ double nonzero(const std::string& file, const std::string& key, double x) {
 }  // namespace
 
 Params load_params(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
-  const std::string text = io::read_file(path, tomlcheck::kMaxTomlBytes);
-  tomlcheck::check_key_depth(text, path);
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    fail(path, "(file)", os.str());
-  }
+  const toml::table root = tomlcheck::parse(path);
   reject_unknown(path, root, "", {"plant", "transverse", "domain", "gate"});
   Params p;
   p.source = path;
