@@ -26,7 +26,8 @@ constexpr double kRel = 1e-9;
 // The Sec. V gains with the proven-regime ε5 (data/params/proven-regime.toml).
 ControlConfig config() {
   ControlConfig c;
-  c.eps1 = 0.15, c.eps2 = 2.0, c.eps3 = 0.8, c.eps4 = 0.64, c.eps5 = 0.04, c.eps6 = 0.6;
+  c.transverse.eps1 = 0.15, c.transverse.eps2 = 2.0, c.transverse.eps3 = 0.8;
+  c.transverse.eps4 = 0.64, c.transverse.eps5 = 0.04, c.transverse.eps6 = 0.6;
   c.step1 = 24;
   c.K_g = Eigen::Matrix3d::Identity();
   c.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
@@ -99,7 +100,7 @@ TEST_CASE("coupling: |T4| <= |x4~| [kappa(zKz + |z q|) + (sqrt(eps_g)/2)|b||e1 B
   for (int i = 0; i < 10000; ++i) {
     const int mu = int(gen() & 1u);
     const double sg = (gen() & 2u) ? 1.0 : -1.0;
-    const Mode m{sg * c.eps1, sg * c.eps3, double(mu)};
+    const Mode m{sg * c.transverse.eps1, sg * c.transverse.eps3, double(mu)};
     const double a1 = 2 * M_PI * u01(gen), a2 = 2 * M_PI * u01(gen);
     const double eta = E * (2 * u01(gen) - 1), eta_dot = ed * (2 * u01(gen) - 1);
     // |z_g| log-uniform in [1e-3, 1e4], random direction and heading.
@@ -141,7 +142,7 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
   const ControlConfig c = config();
   // A maximiser of κ(α, η̄) for |η̄| <= 0.89 found by `bounds` (μ = 1, sign +): any point
   // works for the limit; this one makes the limit the campaign's κ ≈ 10.06.
-  const Mode m{c.eps1, c.eps3, 1.0};
+  const Mode m{c.transverse.eps1, c.transverse.eps3, 1.0};
   const double a1 = 2.7615, a2 = 0.8286, eta = -0.89;
   const TransverseValue<double> tv = transverse(fc_params<double>(c, m), a1, a2, eta);
   const Mat3<double> H = H_g_bar(tv), Hi = H.inverse();
@@ -198,7 +199,7 @@ TEST_CASE("coupling: the eta_bar-end reduction of kappa (24) and |f_12|", "[appe
   for (int i = 0; i < 2000; ++i) {
     const int mu = int(gen() & 1u);
     const double sg = (gen() & 2u) ? 1.0 : -1.0;
-    const Mode m{sg * c.eps1, sg * c.eps3, double(mu)};
+    const Mode m{sg * c.transverse.eps1, sg * c.transverse.eps3, double(mu)};
     const FcParams<double> p = fc_params<double>(c, m);
     const double a1 = 2 * M_PI * u01(gen), a2 = 2 * M_PI * u01(gen);
     const double E = i % 2 ? 0.89 : 1.0;

@@ -22,28 +22,6 @@ T root(const T& x, double delta) {
   return sqrt(y);
 }
 
-/// A constant given as an enclosure, lifted to T (the value of autodiff, also nested).
-template <typename T>
-struct Lift {
-  static T make(const Interval& x) { return T(x); }
-};
-template <>
-struct Lift<double> {
-  static double make(const Interval& x) { return median(x); }
-};
-template <typename Der>
-struct Lift<Eigen::AutoDiffScalar<Der>> {
-  using D = typename Eigen::internal::remove_all<Der>::type;
-  using V = typename D::Scalar;
-  static Eigen::AutoDiffScalar<Der> make(const Interval& x) {
-    return Eigen::AutoDiffScalar<Der>(Lift<V>::make(x), D::Constant(lit<V>(0.0)));
-  }
-};
-template <typename T>
-T lift(const Interval& x) {
-  return Lift<T>::make(x);
-}
-
 /// H̄_g⁻¹ at (α, η̄) = N(α)H̄_g⁻¹ / N(α), the closed form of transverse/first_subsystem.hpp
 /// (cofactors whose η̄² terms cancel, over the Coq-proven closed-form det), so the interval
 /// enclosure has neither the cancellation of a 3×3 adjugate nor a division by an enclosure of
@@ -154,8 +132,8 @@ T A_g_norm(const TV<T>& tv, double delta = 0) {
 /// z-free part|.
 template <typename T, template <typename> class TV>
 T feed_forward(const TV<T>& tv, const ClassConstants& k, double delta = 0) {
-  return root(norm_sq(tv.df_g_deta), delta) * lift<T>(k.eta_dot) + lift<T>(k.M) +
-         lift<T>(k.M3) * root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta);
+  return root(norm_sq(tv.df_g_deta), delta) * lit<T>(k.eta_dot) + lit<T>(k.M) +
+         lit<T>(k.M3) * root(T(sqr(tv.f_g(0)) + sqr(tv.f_g(1))), delta);
 }
 
 /// §6 [B]: β1(α, η̄) = |b| |e1ᵀH̄⁻¹| (‖A_g⁻¹‖ ‖K_g‖ + M3) ≥ |b| (|e1ᵀH̄⁻¹A_g⁻¹| ‖K_g‖ +
@@ -164,7 +142,7 @@ template <typename T>
 T beta1(const HgPoint<T>& q, const Mat3<T>& W, const ClassConstants& k, double delta = 0) {
   const Vec3<T> r1 = q.inv.row(0).transpose();
   return b_norm(q.inv, W, delta) * root(norm_sq(r1), delta) *
-         (A_g_norm(q.tv, delta) * lift<T>(k.K_norm) + lift<T>(k.M3));
+         (A_g_norm(q.tv, delta) * lit<T>(k.K_norm) + lit<T>(k.M3));
 }
 
 /// §6 [B]: β0(α, η̄) = |b| |e1ᵀH̄⁻¹| (|∂f_g/∂η̄| η̇ + M + M3 |f_12|).

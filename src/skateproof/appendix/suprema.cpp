@@ -44,14 +44,14 @@ struct NegPointwise {
                          lit<T>(p.mu)};
     Mat3<T> w;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) w(i, j) = lift<T>(W(i, j));
+      for (int j = 0; j < 3; ++j) w(i, j) = lit<T>(W(i, j));
     auto all = [](const T& v) { return std::array<T, 4>{-v, -v, -v, -v}; };
     // Each quantity evaluates only what it uses: H̄_g⁻¹ alone, the transverse values alone,
     // or both.
     switch (q) {
       case Quantity::kKappa24: {
         const Mat3<T> inv = hg_inverse(pt, tr, eta, sign, floor);
-        const auto b = kappa24_branches(inv, w, lift<T>(w11_inv), delta);
+        const auto b = kappa24_branches(inv, w, lit<T>(w11_inv), delta);
         return {-b[0], -b[1], -b[0], -b[1]};
       }
       case Quantity::kInvHg: {
@@ -91,8 +91,8 @@ struct NegPointwise {
     const HgPoint<T> h = hg_point(pt, tr, eta, sign, floor);
     switch (q) {
       case Quantity::kKappa22: {
-        const Vec3<T> kd(lift<T>(k_diag(0)), lift<T>(k_diag(1)), lift<T>(k_diag(2)));
-        const auto b = kappa22_branches(h, kd, lift<T>(k.M3), delta);
+        const Vec3<T> kd(lit<T>(k_diag(0)), lit<T>(k_diag(1)), lit<T>(k_diag(2)));
+        const auto b = kappa22_branches(h, kd, lit<T>(k.M3), delta);
         return {-b[0], -b[1], -b[2], -b[3]};
       }
       case Quantity::kBeta1:
@@ -276,7 +276,7 @@ struct NegX5 {
   T operator()(const std::array<T, 1>& b) const {
     using std::cos;
     using std::sin;
-    return -(lift<T>(A) * sin(lit<T>(2) * b[0]) + lift<T>(C) * cos(b[0]));
+    return -(lit<T>(A) * sin(lit<T>(2) * b[0]) + lit<T>(C) * cos(b[0]));
   }
 };
 }  // namespace

@@ -10,10 +10,12 @@
 namespace skateproof {
 
 struct ControlConfig {
-  PlantParams plant;                                                  // m, l, J, J_b (Sec. II)
-  double eps1 = 0, eps2 = 0, eps3 = 0, eps4 = 0, eps5 = 0, eps6 = 0;  // (37), (39)
-  int step1 = 24;                                                     // (22) or (24): x5*, α̇
-  int step2 = 33;                                                     // (32) or (33): u1, u2, β̇
+  PlantParams plant;  // m, l, J, J_b (Sec. II)
+  // ε1..ε6 of (37), (39): the scenario's parameter set, with the μ values and sign switch it
+  // certifies (which the switching rule below should stay within).
+  TransverseConfig transverse;
+  int step1 = 24;  // (22) or (24): x5*, α̇
+  int step2 = 33;  // (32) or (33): u1, u2, β̇
   Eigen::Matrix3d K_g = Eigen::Matrix3d::Identity(), W_g = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d K_xi = Eigen::Matrix3d::Identity(), W_xi = Eigen::Matrix3d::Identity();
   double eps_g = 0.01, eps_xi = 0.01;
@@ -23,7 +25,8 @@ struct ControlConfig {
   // θ̄ filter (Sec. V): θ̄̇ = A tanh(B (θ − θ̄)).
   double theta_A = 3, theta_B = 2;
   // (ε1, ε3, μ) switch (Sec. V): low mode (ε1, ε3, mu_low) when |u_r1| < threshold, else
-  // (s ε1, s ε3, mu_high) with s = sgn(u_r1) if sign_switch, else s = 1.
+  // (s ε1, s ε3, mu_high) with s = sgn(u_r1) if sign_switch, else s = 1. (The controller's
+  // rule, from the scenario; transverse.sign_switch says whether the set certifies s = −1.)
   double threshold = 0.1;
   int mu_low = 0, mu_high = 1;
   bool sign_switch = true;
@@ -39,9 +42,10 @@ struct Mode {
 
 /// The mode for a given u_r1: low when |u_r1| < threshold.
 inline Mode mode_for(const ControlConfig& c, double u_r1) {
-  if (u_r1 < c.threshold && u_r1 > -c.threshold) return {c.eps1, c.eps3, double(c.mu_low)};
+  const TransverseConfig& e = c.transverse;
+  if (u_r1 < c.threshold && u_r1 > -c.threshold) return {e.eps1, e.eps3, double(c.mu_low)};
   const double s = (c.sign_switch && u_r1 < 0) ? -1.0 : 1.0;
-  return {s * c.eps1, s * c.eps3, double(c.mu_high)};
+  return {s * e.eps1, s * e.eps3, double(c.mu_high)};
 }
 
 }  // namespace skateproof

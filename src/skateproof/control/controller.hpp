@@ -56,7 +56,7 @@ Vec3<T> tf_law(bool weighted, const Mat3<T>& B, const Vec3<T>& z, const Vec3<T>&
 
 template <typename T>
 FcParams<T> fc_params(const ControlConfig& c, const Mode& m) {
-  return FcParams<T>{T(m.eps1), T(c.eps2), T(m.eps3), T(c.eps4), T(m.mu)};
+  return FcParams<T>{T(m.eps1), T(c.transverse.eps2), T(m.eps3), T(c.transverse.eps4), T(m.mu)};
 }
 
 /// Everything step 1 and (26) compute from the closed-loop state and u_r.
@@ -164,7 +164,7 @@ template <typename T>
 Step2Result<T> step2(const ControlConfig& c, const Vec3<T>& x456, const Vec3<T>& x_star,
                      const Vec3<T>& x_star_dot, const T& beta) {
   Step2Result<T> r;
-  const HParams<T> hp{T(c.eps5), T(c.eps6)};
+  const HParams<T> hp{T(c.transverse.eps5), T(c.transverse.eps6)};
   r.xi = xi(x456, x_star);                     // (27)
   r.p_xi = p_xi(r.xi, x_star(0), x_star_dot);  // (29)
   r.h = h_fn(hp, beta);                        // (39)
@@ -183,7 +183,8 @@ Vec3<T> z_xi_of_state(const ControlConfig& c, const Mode& mode, const ClState<T>
                       const Vec3<T>& u_r) {
   const Step1Result<T> r = step1(c, mode, s, u_r);
   const Vec3<T> x456(s(idx::x4), s(idx::x5), s(idx::x6));
-  return z_xi(xi(x456, r.x_star()), h_fn(HParams<T>{T(c.eps5), T(c.eps6)}, s(idx::beta)));
+  return z_xi(xi(x456, r.x_star()),
+              h_fn(HParams<T>{T(c.transverse.eps5), T(c.transverse.eps6)}, s(idx::beta)));
 }
 
 /// Saturation policy: kAuto applies the gain min(1, τ_max/|τ_ψ^c|); kOff and kOn fix the

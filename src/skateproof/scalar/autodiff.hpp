@@ -6,29 +6,44 @@
 #include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "skateproof/scalar/interval.hpp"
+
 namespace skateproof {
 
 template <int N, typename T = double>
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<T, N, 1>>;
 
-/// A numeric literal as a T: T(x) for double and Interval; for autodiff (also nested, for
-/// second derivatives) the literal with zero derivatives, which T(x) cannot build when T's
-/// value type is not constructible from double in one step.
+/// A constant as a T: T(x) for double and Interval; for autodiff (also nested, for second
+/// derivatives) the constant with zero derivatives, which T(x) cannot build when T's value type
+/// is not constructible from double in one step. From a double, or from an enclosure (Interval):
+/// an enclosure stays one for Interval and for autodiff over it; as a double (a floating-point
+/// evaluation, which proves nothing) it is the enclosure's midpoint.
 template <typename T>
 struct Literal {
   static T make(double x) { return T(x); }
+  static T make(const Interval& x) { return T(x); }
+};
+template <>
+struct Literal<double> {
+  static double make(double x) { return x; }
+  static double make(const Interval& x) { return median(x); }
 };
 template <typename DerType>
 struct Literal<Eigen::AutoDiffScalar<DerType>> {
   using Der = typename Eigen::internal::remove_all<DerType>::type;
   using Value = typename Der::Scalar;
-  static Eigen::AutoDiffScalar<DerType> make(double x) {
+  template <typename X>
+  static Eigen::AutoDiffScalar<DerType> make(const X& x) {
     return Eigen::AutoDiffScalar<DerType>(Literal<Value>::make(x),
                                           Der::Constant(Literal<Value>::make(0.0)));
   }
 };
 template <typename T>
 T lit(double x) {
+  return Literal<T>::make(x);
+}
+template <typename T>
+T lit(const Interval& x) {
   return Literal<T>::make(x);
 }
 

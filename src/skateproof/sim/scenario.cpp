@@ -22,12 +22,7 @@ std::string resolve_path(const std::string& file, const std::string& rel) {
 
 void apply_params(const Params& p, ControlConfig& c) {
   c.plant = p.plant;
-  c.eps1 = p.transverse.eps1;
-  c.eps2 = p.transverse.eps2;
-  c.eps3 = p.transverse.eps3;
-  c.eps4 = p.transverse.eps4;
-  c.eps5 = p.transverse.eps5;
-  c.eps6 = p.transverse.eps6;
+  c.transverse = p.transverse;
 }
 
 std::string parse_controller(const std::string& path, const toml::table& root, ControlConfig& c) {
