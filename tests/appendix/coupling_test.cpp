@@ -56,7 +56,7 @@ Point state_with_z(const ControlConfig& c, const Mode& m, double a1, double a2, 
   p.s(idx::eta) = eta;
   p.s(idx::eta_dot) = eta_dot;
   p.s(idx::xr) = g_r(0), p.s(idx::yr) = g_r(1), p.s(idx::thr) = g_r(2);
-  const TransverseValue<double> tv = transverse(fc_params<double>(c, m), a1, a2, eta);
+  const TransverseValue<double> tv = transverse_value(fc_params<double>(c, m), a1, a2, eta);
   const Vec3<double> g = se2_compose(g_r, se2_compose(z, tv.f_g));
   p.s(idx::x1) = g(0), p.s(idx::x2) = g(1), p.s(idx::x3) = g(2);
   return p;
@@ -144,7 +144,7 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
   // works for the limit; this one makes the limit the campaign's κ ≈ 10.06.
   const Mode m{c.transverse.eps1, c.transverse.eps3, 1.0};
   const double a1 = 2.7615, a2 = 0.8286, eta = -0.89;
-  const TransverseValue<double> tv = transverse(fc_params<double>(c, m), a1, a2, eta);
+  const TransverseValue<double> tv = transverse_value(fc_params<double>(c, m), a1, a2, eta);
   const Mat3<double> H = H_g_bar(tv), Hi = H.inverse();
   const Eigen::Vector3d w_half = c.W_g.diagonal().cwiseSqrt();
   const Eigen::Vector3d a = Eigen::Vector3d(1, 0, 0).cwiseQuotient(w_half);

@@ -339,7 +339,7 @@ std::array<double, 5> sampled_max(const FcParams<double>& p, double lo, double h
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k <= 8; ++k) {
-        const auto tv = transverse(p, 2 * kPi * i / n, 2 * kPi * j / n, lo + (hi - lo) * k / 8);
+        const auto tv = transverse_value(p, 2 * kPi * i / n, 2 * kPi * j / n, lo + (hi - lo) * k / 8);
         const Mat3<double> h = H_g_bar(tv);
         const double v[5] = {std::fabs(h.determinant()), tv.f_g.norm(), std::fabs(tv.x4_star),
                              h.inverse().norm(), tv.df_g_deta.norm()};

@@ -173,7 +173,7 @@ TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[c
         std::array<double, 3> u;
         for (double& x : u) x = double(gen() >> 11) * 0x1.0p-53;
         const double a1 = 2 * M_PI * u[0], a2 = 2 * M_PI * u[1], eta = -0.89 + 1.78 * u[2];
-        const Mat3<double> h = H_g_bar(transverse(fp, a1, a2, eta));
+        const Mat3<double> h = H_g_bar(transverse_value(fp, a1, a2, eta));
         const double mine = h.inverse().norm();  // Frobenius
         const auto theirs = k.at_unit_point(u);
         REQUIRE(theirs[0] <= theirs[1]);
@@ -185,7 +185,7 @@ TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[c
 
 TEST_CASE("f_g, x4_star, dfg_deta: the checker's transcriptions agree with the certifier's",
           "[checker]") {
-  // |f_g|, |x4*|, |∂f_g/∂η̄|: the checker's Arb transcription against transverse() (35)–(37)
+  // |f_g|, |x4*|, |∂f_g/∂η̄|: the checker's Arb transcription against transverse_value() (35)–(37)
   // in double, at random points of both η̄ signs. The double values are O(1) sums of a few
   // dozen rounded terms, so their error is below 1e-14 (1 + |value|); 1e-12 is ample, and a
   // wrong term (an O(ε) change) fails.
@@ -204,7 +204,7 @@ TEST_CASE("f_g, x4_star, dfg_deta: the checker's transcriptions agree with the c
           std::array<double, 3> u;
           for (double& x : u) x = double(gen() >> 11) * 0x1.0p-53;
           const double a1 = 2 * M_PI * u[0], a2 = 2 * M_PI * u[1], eta = -0.89 + 1.78 * u[2];
-          const TransverseValue<double> tv = transverse(fp, a1, a2, eta);
+          const TransverseValue<double> tv = transverse_value(fp, a1, a2, eta);
           const double mine = kind == NK::kFg   ? tv.f_g.norm()
                               : kind == NK::kX4 ? std::fabs(tv.x4_star)
                                                 : tv.df_g_deta.norm();

@@ -61,10 +61,10 @@ TEST_CASE("(16): ż_g = R̄(z3) A_g (H_g [x5; α̇] − ∂f_g/∂t + R̄(−z3)
     }
     const FcParams<AD1> pa{AD1(p.eps1), AD1(p.eps2), AD1(p.eps3), AD1(p.eps4), AD1(p.mu)};
     const TransverseValue<AD1> tva =
-        transverse(pa, AD1(a10 + t * ad1), AD1(a20 + t * ad2), AD1(eta0 + t * etad));
+        transverse_value(pa, AD1(a10 + t * ad1), AD1(a20 + t * ad2), AD1(eta0 + t * etad));
     const Vec3<AD1> z = z_g(pose_error(gr, g), tva.f_g);
 
-    const TransverseValue<double> tv = transverse(p, a10, a20, eta0);
+    const TransverseValue<double> tv = transverse_value(p, a10, a20, eta0);
     const Vec3<double> gt = pose_error(gr0, g0);
     const Vec3<double> zv = z_g(gt, tv.f_g);
     const Vec3<double> v(x5, ad1, ad2);

@@ -47,7 +47,7 @@ FcParams<Interval> lift(const FcParams<double>& p) {
 }
 
 TransverseValue<double> tv_at(const FcParams<double>& p, const std::array<double, 3>& x) {
-  return transverse(p, x[0], x[1], x[2]);
+  return transverse_value(p, x[0], x[1], x[2]);
 }
 
 // The identities of symmetry.hpp between v = value at x and m = value at the mirrored point:
@@ -113,13 +113,13 @@ TEST_CASE("S and M hold for interval enclosures at exactly mirrored points", "[t
   const Interval pi = interval_pi();
   for (const auto& c : cases()) {
     const Interval a1(c.x[0]), a2(c.x[1]), eta(c.x[2]);
-    const auto v_minus = transverse(lift(negated(c.p)), a1, a2, eta);
+    const auto v_minus = transverse_value(lift(negated(c.p)), a1, a2, eta);
     // S: (π − α1, α2, −η̄), with π enclosed: the true values at the exact point lie inside.
-    const auto s = transverse(lift(c.p), Interval(pi - a1), a2, Interval(-eta));
+    const auto s = transverse_value(lift(c.p), Interval(pi - a1), a2, Interval(-eta));
     check_identities(v_minus, s, 1, -1, interval_agree);
     if (c.p.mu == 0) {
-      const auto v = transverse(lift(c.p), a1, a2, eta);
-      const auto m = transverse(lift(c.p), Interval(pi + a1), Interval(-a2), Interval(-eta));
+      const auto v = transverse_value(lift(c.p), a1, a2, eta);
+      const auto m = transverse_value(lift(c.p), Interval(pi + a1), Interval(-a2), Interval(-eta));
       check_identities(v, m, -1, 1, interval_agree);
     }
   }

@@ -6,6 +6,7 @@
 
 #include "skateproof/scalar/autodiff.hpp"
 #include "support/tolerances.hpp"
+#include "skateproof/transverse/case.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 #include "skateproof/transverse/second_subsystem.hpp"
 #include "skateproof/transverse/transverse.hpp"
@@ -44,9 +45,7 @@ std::vector<Point> points() {
 
 using AD3 = AD<3, double>;
 
-FcParams<AD3> lift(const FcParams<double>& p) {
-  return {AD3(p.eps1), AD3(p.eps2), AD3(p.eps3), AD3(p.eps4), AD3(p.mu)};
-}
+FcParams<AD3> lift(const FcParams<double>& p) { return transverse::fc_params_as<AD3>(p); }
 
 }  // namespace
 
@@ -81,12 +80,13 @@ TEST_CASE("∂Ψ/∂f_c and ∂Ψ/∂η̄ of (36) match autodiff", "[transverse]
   }
 }
 
-TEST_CASE("transverse(): chain rule for f_g and x4* matches autodiff of (35)", "[transverse]") {
+TEST_CASE("transverse_value(): chain rule for f_g and x4* matches autodiff of (35)",
+          "[transverse]") {
   for (const auto& pt : points()) {
     const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1),
               eta = ad_variable<3, double>(pt.eta, 2);
     const Vec4<AD3> f = Psi(f_c(lift(pt.p), a1, a2), eta);
-    const TransverseValue<double> tv = transverse(pt.p, pt.a1, pt.a2, pt.eta);
+    const TransverseValue<double> tv = transverse_value(pt.p, pt.a1, pt.a2, pt.eta);
     for (int i = 0; i < 3; ++i) {
       CHECK(close(tv.f_g(i), f(i).value()));
       CHECK(close(tv.df_g_dalpha(i, 0), f(i).derivatives()(0)));
@@ -103,7 +103,7 @@ TEST_CASE("transverse(): chain rule for f_g and x4* matches autodiff of (35)", "
 
 TEST_CASE("psi_value(): f_g, x4* and ∂f_g/∂η̄ match autodiff of (35)", "[transverse]") {
   // The α-derivative-free part of (35) that the Appendix suprema use, checked on its own (not
-  // against transverse(), which shares its code); and H_g's first column (16) as H_g_e1.
+  // against transverse_value(), which shares its code); and H_g's first column (16) as H_g_e1.
   for (const auto& pt : points()) {
     const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1),
               eta = ad_variable<3, double>(pt.eta, 2);
@@ -193,7 +193,7 @@ TEST_CASE("closed form N(α) H̄_g⁻¹: H̄_g · (N H̄_g⁻¹) = N(α) I", "[t
   // of their moduli (1e-12 of it covers a few dozen roundings of O(1) terms), and a wrong
   // cofactor leaves an error of the order of the sum itself.
   for (const auto& pt : points()) {
-    const Mat3<double> h = H_g_bar(transverse(pt.p, pt.a1, pt.a2, pt.eta));
+    const Mat3<double> h = H_g_bar(transverse_value(pt.p, pt.a1, pt.a2, pt.eta));
     const Mat3<double> m = H_g_bar_inverse_times_N(pt.p, pt.a1, pt.a2, pt.eta);
     const double n = det_H_g_bar_numerator(pt.p, pt.a1, pt.a2);
     for (int i = 0; i < 3; ++i)
@@ -224,4 +224,31 @@ TEST_CASE("det H̄_g over an η̄ range is smallest in modulus at an end of the 
       CHECK(std::fabs(det_H_g_bar_closed(pt.p, pt.a1, pt.a2, eta)) >= m * (1 - 1e-12));
     }
   }
+}
+
+TEST_CASE("Case: the cases of a set in output order, and f_c's parameters for each scalar",
+          "[transverse][case]") {
+  using transverse::Case;
+  CHECK(transverse::cases({0, 1}, true) == std::vector<Case>{{0, 1}, {0, -1}, {1, 1}, {1, -1}});
+  CHECK(transverse::cases({1}, false) == std::vector<Case>{{1, 1}});
+  CHECK(transverse::cases({}, true).empty());
+  // (s ε1, ε2, s ε3, ε4, μ), exactly (a sign change rounds nothing), for every scalar.
+  const Case k{1, -1};
+  const FcParams<double> d = k.fc_params(0.15, 2.0, 0.8, 0.64);
+  CHECK(d.eps1 == -0.15);
+  CHECK(d.eps2 == 2.0);
+  CHECK(d.eps3 == -0.8);
+  CHECK(d.eps4 == 0.64);
+  CHECK(d.mu == 1.0);
+  const FcParams<Interval> i = k.fc_params<Interval>(0.15, 2.0, 0.8, 0.64);
+  CHECK((i.eps1.lower() == -0.15 && i.eps1.upper() == -0.15));
+  CHECK((i.eps3.lower() == -0.8 && i.eps3.upper() == -0.8));
+  const FcParams<AD3> a = k.fc_params<AD3>(0.15, 2.0, 0.8, 0.64);
+  CHECK(a.eps1.value() == -0.15);
+  CHECK(a.eps4.value() == 0.64);
+  CHECK(a.eps4.derivatives().isZero(0));  // a parameter is a constant of the formula
+  // And one formula on them agrees across scalars (the value part equals the double result).
+  const Vec4<double> fd = f_c(d, 0.3, 1.1);
+  const Vec4<AD3> fa = f_c(a, AD3(0.3), AD3(1.1));
+  for (int r = 0; r < 4; ++r) CHECK(close(fa(r).value(), fd(r)));
 }

@@ -91,7 +91,7 @@ template <typename T>
 Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>& s,
                      const Vec3<T>& u_r) {
   Step1Result<T> r;
-  r.tv = transverse(fc_params<T>(c, mode), s(idx::a1), s(idx::a2), s(idx::eta));
+  r.tv = transverse_value(fc_params<T>(c, mode), s(idx::a1), s(idx::a2), s(idx::eta));
   r.g = Vec3<T>(s(idx::x1), s(idx::x2), s(idx::x3));
   const Vec3<T> g_r(s(idx::xr), s(idx::yr), s(idx::thr));
   r.g_tilde = pose_error(g_r, r.g);

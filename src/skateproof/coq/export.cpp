@@ -19,6 +19,7 @@
 #include "skateproof/io/toml_check.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
+#include "skateproof/transverse/case.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 namespace skateproof {
@@ -258,24 +259,14 @@ CoqBound coq_round_down(double x, int digits) {
   return b;
 }
 
-namespace {
-std::vector<std::pair<int, int>> case_list(const Params& p) {
-  std::vector<std::pair<int, int>> v;
-  for (int mu : p.transverse.mu) {
-    v.emplace_back(mu, 1);
-    if (p.transverse.sign_switch) v.emplace_back(mu, -1);
-  }
-  return v;
-}
-}  // namespace
-
 std::vector<CoqCase> coq_cases_sampled(const Params& p, int level, double margin) {
   constexpr int kGrid = 256;
   const double two_pi = 2 * std::acos(-1.0);
   std::vector<CoqCase> out;
-  for (auto [mu, sg] : case_list(p)) {
-    const auto& t = p.transverse;
-    const FcParams<double> fp{sg * t.eps1, t.eps2, sg * t.eps3, t.eps4, double(mu)};
+  const auto& t = p.transverse;
+  for (const transverse::Case& k : transverse::cases(t.mu, t.sign_switch)) {
+    const int mu = k.mu, sg = k.eps_sign;
+    const FcParams<double> fp = k.fc_params(t.eps1, t.eps2, t.eps3, t.eps4);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int i = 0; i < kGrid; ++i)
       for (int j = 0; j < kGrid; ++j)

@@ -11,7 +11,7 @@ namespace {
 
 constexpr std::size_t kMaxSets = 1'000'000;
 
-// The shared `FILE: KEY: problem` helpers (reference/toml_check.hpp).
+// The shared `FILE: KEY: problem` helpers (io/toml_check.hpp).
 using tomlcheck::fail;
 using tomlcheck::number;
 

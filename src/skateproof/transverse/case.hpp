@@ -3,6 +3,8 @@
 /// f_c with (s ε1, ε2, s ε3, ε4, μ), s = sgn(u_r1) when the sign switches, so a parameter set is
 /// certified case by case. The one place that turns a case into f_c's parameters, for every
 /// scalar (certify, appendix, map, Coq export). The independent checker has its own on purpose.
+#include <vector>
+
 #include "skateproof/scalar/autodiff.hpp"
 #include "skateproof/transverse/transverse.hpp"
 
@@ -27,5 +29,16 @@ struct Case {
     return fc_params_as<T>(FcParams<double>{s * eps1, eps2, s * eps3, eps4, double(mu)});
   }
 };
+
+/// The cases of a set, in the order every output lists them: each μ of `mu` in turn, with s = +1
+/// and then, when `sign_switch`, s = −1.
+inline std::vector<Case> cases(const std::vector<int>& mu, bool sign_switch) {
+  std::vector<Case> v;
+  for (int m : mu) {
+    v.push_back({m, 1});
+    if (sign_switch) v.push_back({m, -1});
+  }
+  return v;
+}
 
 }  // namespace skateproof::transverse

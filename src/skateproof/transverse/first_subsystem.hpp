@@ -63,7 +63,7 @@ Mat3<T> H_g_bar(const TransverseValue<T>& tv) {
 /// det H̄_g(α, η̄_r): the quantity hypothesis 1 of Prop. 4.1 bounds away from zero.
 template <typename T>
 T det_H_g_bar(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
-  return det3(H_g_bar(transverse(p, a1, a2, eta)));
+  return det3(H_g_bar(transverse_value(p, a1, a2, eta)));
 }
 
 /// Numerator of the closed form of det H̄_g (below): it depends on α only, not on η̄_r or μ.

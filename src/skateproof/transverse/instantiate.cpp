@@ -20,7 +20,8 @@ namespace skateproof {
   template Vec4<T> Psi<T>(const Vec4<T>&, const T&);                                            \
   template Mat4<T> dPsi_dfc<T>(const Vec4<T>&, const T&);                                       \
   template Vec4<T> dPsi_deta<T>(const Vec4<T>&, const T&);                                      \
-  template TransverseValue<T> transverse<T>(const FcParams<T>&, const T&, const T&, const T&);  \
+  template TransverseValue<T> transverse_value<T>(const FcParams<T>&, const T&, const T&,       \
+                                                  const T&);                                    \
   template Vec3<T> h_fn<T>(const HParams<T>&, const T&);                                        \
   template Vec3<T> dh_dbeta<T>(const HParams<T>&, const T&);                                    \
   template T det3<T>(const Mat3<T>&);                                                           \

@@ -38,7 +38,7 @@ Mat3<T> A_xi(const Vec3<T>& zxi, const Vec3<T>& h) {
 /// Eq. (31), rebuilt from (28) and (30) because the OCR garbles it:
 /// H_ξ = [[1, 0, −h1'], [0, h1, −h2'], [0, 1, −h3']], so det H_ξ = h2' − h1 h3' = ε5ε6/2 for
 /// (39). Confirmed by differentiating z_ξ along random motions
-/// (tests/transverse/second_subsystem_test.cpp, "(31)").
+/// (tests/transverse/first_subsystem_test.cpp, "(28) and (31)").
 template <typename T>
 Mat3<T> H_xi(const Vec3<T>& h, const Vec3<T>& dh) {
   Mat3<T> m = Mat3<T>::Constant(lit<T>(0));

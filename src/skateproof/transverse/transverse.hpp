@@ -164,7 +164,7 @@ struct TransverseValue {
 };
 
 /// The part of TransverseValue that needs no derivative in α: f_g, x4* and ∂f_g/∂η̄_r of (35),
-/// for the suprema that use only these (cheaper than transverse(): no ∂Ψ/∂f_c · ∂f_c/∂α).
+/// for the suprema that use only these (cheaper than transverse_value(): no ∂Ψ/∂f_c · ∂f_c/∂α).
 template <typename T>
 struct PsiValue {
   Vec3<T> f_g;
@@ -180,7 +180,7 @@ PsiValue<T> psi_value(const FcParams<T>& p, const FcTrig<T>& t, const T& eta) {
 
 /// Eq. (35): f(α, t) = Ψ(f_c(α), η̄_r(t)), x4* = f4 + η̄_r, with the chain rule for derivatives.
 template <typename T>
-TransverseValue<T> transverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta) {
+TransverseValue<T> transverse_value(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta) {
   const Vec4<T> fc = f_c(p, at.t);
   const Vec4<T> f = Psi(fc, eta);
   const Mat4<T> jp = dPsi_dfc(fc, eta);
@@ -205,8 +205,8 @@ TransverseValue<T> transverse(const FcParams<T>& p, const AlphaTrig<T>& at, cons
   return v;
 }
 template <typename T>
-TransverseValue<T> transverse(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
-  return transverse(p, alpha_trig(a1, a2), eta);
+TransverseValue<T> transverse_value(const FcParams<T>& p, const T& a1, const T& a2, const T& eta) {
+  return transverse_value(p, alpha_trig(a1, a2), eta);
 }
 
 /// Parameters of h (39).
