@@ -2,6 +2,7 @@
 # Dependencies run one way (docs/architecture.md):
 #   io (domain-free formats and files)
 #   scalar -> lie -> transverse -> model -> reference -> control      the paper's objects
+#   bnb (after lie: branch and bound and paver, generic over the function)
 #   certify, appendix, checker, coq, sim                               what is done with them
 #   cli                                                                the `skateproof` program
 # skateproof_layer(NAME [SOURCES ...] [DEPS ...]) builds a layer library: INTERFACE when it has
@@ -27,7 +28,7 @@ function(skateproof_layer name)
   install(TARGETS ${tgt} EXPORT skateproofTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-foreach(layer io scalar lie transverse model reference control certify appendix checker gate coq sim cli)
+foreach(layer io scalar lie bnb transverse model reference control certify appendix checker gate coq sim cli)
   add_subdirectory(skateproof/${layer})
 endforeach()
 if(SKATEPROOF_BUILD_BENCHMARKS)

@@ -19,7 +19,7 @@ function(skateproof_test name)
                        PROPERTIES LABELS "${_label}_slow")
 endfunction()
 
-foreach(layer io scalar lie transverse model reference control certify appendix checker coq sim cli)
+foreach(layer io scalar lie bnb transverse model reference control certify appendix checker coq sim cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

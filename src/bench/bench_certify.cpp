@@ -17,10 +17,10 @@ static int run(int argc, char** argv) {
                                "/data/params/paper-section5.toml";
   const std::uint64_t budget = argc > 2 ? std::stoull(argv[2]) : 200000;
   const Params p = load_params(file);
-  const std::pair<const char*, Form> forms[] = {{"natural", Form::kNatural},
-                                                {"mean-value", Form::kMeanValue},
-                                                {"best", Form::kBest},
-                                                {"taylor2", Form::kTaylor2}};
+  const std::pair<const char*, bnb::Form> forms[] = {{"natural", bnb::Form::kNatural},
+                                                     {"mean-value", bnb::Form::kMeanValue},
+                                                     {"best", bnb::Form::kBest},
+                                                     {"taylor2", bnb::Form::kTaylor2}};
   std::printf("%s, 1 thread, tolerance 1 %%, at most %llu boxes per case\n", file.c_str(),
               static_cast<unsigned long long>(budget));
   for (const auto& [name, form] : forms) {

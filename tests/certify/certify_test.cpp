@@ -7,11 +7,12 @@
 #include <random>
 
 #include "skateproof/certify/certify.hpp"
-#include "skateproof/certify/engine.hpp"
+#include "skateproof/bnb/search.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 using namespace skateproof;
 using namespace skateproof::certify;
+using namespace skateproof::bnb;
 
 namespace {
 

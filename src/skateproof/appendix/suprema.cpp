@@ -6,15 +6,15 @@
 #include <limits>
 #include <stdexcept>
 
-#include "skateproof/certify/engine.hpp"
+#include "skateproof/bnb/search.hpp"
 
 namespace skateproof::appendix {
 namespace {
 
-using certify::Axis;
-using certify::BoxDomain;
-using certify::EngineOptions;
-using certify::minimize;
+using bnb::Axis;
+using bnb::BoxDomain;
+using bnb::EngineOptions;
+using bnb::minimize;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // δ of root() in the searches: the bounds grow by at most 1e-4 (absolute), far below their
@@ -215,7 +215,7 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
       L = r.L;
       best = {r.u_point[0], r.u_point[1], -o.eta_max};
       s.boxes += r.boxes;
-      s.converged = s.converged && r.stop == certify::Stop::kConverged;
+      s.converged = s.converged && r.stop == bnb::Stop::kConverged;
       if (o.keep_leaves) {
         // −F ≤ −lower on each leaf: an upper bound of the δ-form, hence of the quantity.
         std::vector<SupLeaf> cells;
@@ -231,7 +231,7 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
       L = r.L;
       best = r.u_point;
       s.boxes += r.boxes;
-      s.converged = s.converged && r.stop == certify::Stop::kConverged;
+      s.converged = s.converged && r.stop == bnb::Stop::kConverged;
       if (o.keep_leaves) {
         std::vector<SupLeaf> cells;
         cells.reserve(r.leaves.size());
@@ -299,7 +299,7 @@ Supremum x5_limsup(double eps5, double eps6, double X, std::uint64_t max_boxes) 
   s.attained = -r.U;
   s.at = {r.u_point[0], 0, 0};
   s.boxes = r.boxes;
-  s.converged = r.stop == certify::Stop::kConverged;
+  s.converged = r.stop == bnb::Stop::kConverged;
   return s;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// The suprema of the sharp Appendix bounds (proofs/appendix-bounds.md §4–7), each the
 /// supremum of a pointwise expression of appendix/coupling.hpp over α ∈ T², η̄ ∈ [−E, E] and
-/// every certified case (μ, sign), by the interval branch and bound of certify/engine.hpp:
+/// every certified case (μ, sign), by the interval branch and bound of bnb/search.hpp:
 /// a proven upper bound, and the value proven at the best point found (a lower bound).
 /// Budgets are box counts only, so the results do not depend on timing or thread count.
 #include <array>
@@ -52,7 +52,7 @@ struct SupOptions {
   bool keep_leaves = false;
 };
 
-/// A dyadic cell of α × [−E, E] (level, index per axis, as certify/engine.hpp) with a proven
+/// A dyadic cell of α × [−E, E] (level, index per axis, as bnb/cells.hpp) with a proven
 /// upper bound of the quantity on it.
 struct SupLeaf {
   std::array<std::uint8_t, 3> level{};  // η̄: 0 for the end-reduced (the whole range)

@@ -10,6 +10,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "skateproof/bnb/search.hpp"
 #include "skateproof/certify/region.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/scalar/scalars.hpp"
@@ -19,6 +20,15 @@
 
 namespace skateproof::certify {
 namespace {
+
+using bnb::Axis;
+using bnb::BoxDomain;
+using bnb::EngineOptions;
+using bnb::EngineResult;
+using bnb::kMaxLevel;
+using bnb::Leaf;
+using bnb::minimize;
+using bnb::Stop;
 
 template <typename T>
 FcParams<T> lift(const FcParams<double>& p) {

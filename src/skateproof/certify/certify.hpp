@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "skateproof/bnb/cells.hpp"
 #include "skateproof/certify/certificate.hpp"
-#include "skateproof/certify/engine.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace skateproof::certify {
@@ -24,7 +24,7 @@ struct CertifyOptions {
   double tolerance = 0.01;              // wanted relative gap (U − L)/U on min |det H̄_g|
   std::uint64_t max_boxes = 5'000'000;  // per case
   double max_seconds = 120;             // per case
-  Form form = Form::kBest;
+  bnb::Form form = bnb::Form::kBest;
   bool constants = true;  // also ε_f, ε_h, sup ‖H̄_g⁻¹‖, sup ‖∂f_g/∂η̄‖, max |det|
   int threads = 0;        // 0: oneTBB's default
   /// Search the suprema with symmetries S and M (transverse/symmetry.hpp) where they apply;
@@ -54,8 +54,8 @@ struct CaseResult {
   std::uint64_t depth_limited = 0;    // undecided: of those, boxes at the depth limit
   std::string undecided_reason;       // undecided: why the search stopped, and what is known
   double seconds = 0;
-  Stop stop = Stop::kBoxBudget;  // why the branch and bound stopped
-  std::vector<Leaf<3>> leaves;   // the partition, with proven bounds on sign·det
+  bnb::Stop stop = bnb::Stop::kBoxBudget;  // why the branch and bound stopped
+  std::vector<bnb::Leaf<3>> leaves;        // the partition, with proven bounds on sign·det
   // Appendix suprema over the domain (upper bounds, proven), with constants.
   double f_g_sup = 0, x4_star_sup = 0, inv_Hg_norm_upper = 0, dfg_deta_norm_upper = 0;
   // Whether those suprema (and max_abs_upper) are case (μ, +)'s, equal to this (μ, −) case's

@@ -15,7 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "skateproof/certify/engine.hpp"
+#include "skateproof/bnb/paver.hpp"
+#include "skateproof/bnb/search.hpp"
 #include "skateproof/certify/region.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
@@ -378,20 +379,20 @@ MapCell classify_cell_bnb(const Slice& s, int depth, std::uint32_t ix, std::uint
   const Interval p = e[0] * e[1] * e[2] * e[3];
   const double sign = p.lower() > 0 ? 1.0 : p.upper() < 0 ? -1.0 : 0.0;
   if (sign == 0) return c;
-  certify::BoxDomain<4> dom;
-  dom.axis[0] = certify::Axis{Interval(0.0), interval_two_pi()};
+  bnb::BoxDomain<4> dom;
+  dom.axis[0] = bnb::Axis{Interval(0.0), interval_two_pi()};
   dom.axis[1] = dom.axis[0];
-  dom.axis[2] = certify::Axis{Interval(X.lower()), Interval(X.upper())};
-  dom.axis[3] = certify::Axis{Interval(Y.lower()), Interval(Y.upper())};
-  certify::EngineOptions eo;
+  dom.axis[2] = bnb::Axis{Interval(X.lower()), Interval(X.upper())};
+  dom.axis[3] = bnb::Axis{Interval(Y.lower()), Interval(Y.upper())};
+  bnb::EngineOptions eo;
   eo.tolerance = 0.5;  // margin within a factor 2 of min |N| on the cell: enough for a map
   eo.max_boxes = s.max_boxes;
   eo.max_seconds = std::numeric_limits<double>::infinity();  // boxes only: reproducible
   eo.init_levels = {2, 2, 0, 0};
   eo.stop_when_negative = true;
-  const certify::EngineResult<4> r = certify::minimize<4>(SignedN{&s, sign}, dom, eo);
+  const bnb::EngineResult<4> r = bnb::minimize<4>(SignedN{&s, sign}, dom, eo);
   c.boxes = r.boxes;
-  if (r.stop == certify::Stop::kNegative || !(r.L > 0)) return c;
+  if (r.stop == bnb::Stop::kNegative || !(r.L > 0)) return c;
   c.status = CellStatus::kTransverse;
   c.sign = int(sign);
   c.margin = r.L;
@@ -429,70 +430,47 @@ MapResult build_map(const Slice& s, const ClassifyLevel& classify, const MapHook
   if (!rounding_self_test())
     throw std::runtime_error(
         "directed rounding does not work on this machine or build: refusing to certify");
-  MapResult m;
-  using Id = std::array<std::uint32_t, 2>;
-  std::vector<Id> level;
-  const std::uint32_t n0 = 1u << s.initial_depth;
-  for (std::uint32_t i = 0; i < n0; ++i)
-    for (std::uint32_t j = 0; j < n0; ++j) level.push_back({i, j});
-  for (int depth = s.initial_depth; !level.empty(); ++depth) {
-    std::vector<MapCell> out(level.size());
-    std::uint64_t round_skipped = 0;
-    if (classify) {
-      out = classify(depth, level);
-      if (out.size() != level.size()) throw std::logic_error("build_map: cells per round");
-    } else {
-      std::atomic<std::size_t> done{0};
-      std::atomic<std::uint64_t> skipped{0};
-      std::mutex report;
-      tbb::parallel_for(std::size_t(0), level.size(), [&](std::size_t k) {
-        if (hooks.cancel && hooks.cancel->load()) {
-          // Not classified: undecided, which is true of a cell nothing was proven about.
-          MapCell& c = out[k];
-          c.depth = depth;
-          c.ix = level[k][0];
-          c.iy = level[k][1];
-          const auto b = cell_bounds(s, depth, c.ix, c.iy);
-          c.x_lo = b[0];
-          c.x_hi = b[1];
-          c.y_lo = b[2];
-          c.y_hi = b[3];
-          ++skipped;
-          return;
-        }
-        out[k] = classify_cell(s, depth, level[k][0], level[k][1]);
-        const std::size_t d = ++done;
-        if (hooks.progress) {
-          const std::lock_guard<std::mutex> lock(report);
-          hooks.progress(depth, d, level.size());
-        }
-      });
-      round_skipped = skipped;
-    }
-    const bool stop = hooks.cancel && hooks.cancel->load();
-    m.interrupted = m.interrupted || stop;
-    m.cells_skipped += round_skipped;
-    m.cells_classified += level.size() - round_skipped;
-    std::vector<Id> next;
-    for (const MapCell& c : out) {
-      m.boxes += c.boxes;
-      if (c.status == CellStatus::kUndecided && depth < s.max_depth && !stop) {
-        for (std::uint32_t a = 0; a < 2; ++a)
-          for (std::uint32_t b = 0; b < 2; ++b) next.push_back({2 * c.ix + a, 2 * c.iy + b});
-      } else {
-        m.leaves.push_back(c);
-      }
-    }
-    level = std::move(next);
-  }
-  // By position: the lower-left corner in units of the finest cells.
-  auto key = [&](const MapCell& c) {
-    const int sh = s.max_depth - c.depth;
-    return std::pair<std::uint64_t, std::uint64_t>(std::uint64_t(c.ix) << sh, std::uint64_t(c.iy)
-                                                                                  << sh);
+  // A cell not classified (cancelled): undecided, which is true of a cell nothing was proven
+  // about.
+  auto skipped_cell = [&](int depth, const bnb::CellIndex<2>& id) {
+    MapCell c;
+    c.depth = depth;
+    c.ix = id[0];
+    c.iy = id[1];
+    const auto b = cell_bounds(s, depth, c.ix, c.iy);
+    c.x_lo = b[0];
+    c.x_hi = b[1];
+    c.y_lo = b[2];
+    c.y_hi = b[3];
+    return c;
   };
-  std::sort(m.leaves.begin(), m.leaves.end(),
-            [&](const MapCell& a, const MapCell& b) { return key(a) < key(b); });
+  std::atomic<std::uint64_t> skipped{0};
+  bnb::PaverRound<2, MapCell> round = classify;
+  if (!round)
+    round = bnb::parallel_round<2, MapCell>(
+        [&](int depth, const bnb::CellIndex<2>& id) {
+          return classify_cell(s, depth, id[0], id[1]);
+        },
+        {hooks.progress, hooks.cancel, skipped_cell, &skipped});
+  MapResult m;
+  const bnb::Paving<2, MapCell> p = bnb::pave<2, MapCell>(
+      {s.initial_depth, s.max_depth},
+      [&](int depth, const std::vector<bnb::CellIndex<2>>& cells) {
+        std::vector<MapCell> out = round(depth, cells);
+        for (const MapCell& c : out) m.boxes += c.boxes;
+        return out;
+      },
+      [](const MapCell& c) {
+        return c.status == CellStatus::kUndecided    ? bnb::Decision::kUnknown
+               : c.status == CellStatus::kTransverse ? bnb::Decision::kYes
+                                                     : bnb::Decision::kNo;
+      },
+      [&] { return hooks.cancel && hooks.cancel->load(); });
+  m.interrupted = p.stopped;
+  m.cells_skipped = skipped;
+  m.cells_classified = p.cells_tested - m.cells_skipped;
+  m.leaves.reserve(p.leaves.size());
+  for (const auto& l : p.leaves) m.leaves.push_back(l.value);
   return m;
 }
 

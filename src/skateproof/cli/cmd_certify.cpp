@@ -118,10 +118,10 @@ void register_certify(CLI::App& app) {
     co.max_seconds = o->max_seconds;
     co.threads = o->threads;
     co.constants = !o->no_constants;
-    co.form = o->form == "natural"      ? Form::kNatural
-              : o->form == "mean-value" ? Form::kMeanValue
-              : o->form == "taylor2"    ? Form::kTaylor2
-                                        : Form::kBest;
+    co.form = o->form == "natural"      ? bnb::Form::kNatural
+              : o->form == "mean-value" ? bnb::Form::kMeanValue
+              : o->form == "taylor2"    ? bnb::Form::kTaylor2
+                                        : bnb::Form::kBest;
     const auto t0 = std::chrono::steady_clock::now();
     std::mutex mu;
     co.progress = [&](std::size_t done, std::size_t total) {
