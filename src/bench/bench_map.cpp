@@ -15,6 +15,7 @@
 #include "guard.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/certify/paving.hpp"
+#include "skateproof/cli/slice_file.hpp"
 
 using namespace skateproof;
 
@@ -32,7 +33,7 @@ static int run(int argc, char** argv) {
       path = a;
   }
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-  const certify::Slice s = certify::load_slice(path);
+  const certify::Slice s = cli::load_slice(path);
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "skateproof/certify/paving.hpp"
+#include "skateproof/cli/slice_file.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 using namespace skateproof;
@@ -133,7 +134,7 @@ TEST_CASE("region: polynomial form equals the square-root form; boxes enclose po
 
 TEST_CASE("region: agrees with every decided cell of the shipped maps", "[region]") {
   for (const std::string stem : {"small", "paper-neighbourhood"}) {
-    const certify::Slice s = certify::load_slice(slice_file(stem));
+    const certify::Slice s = cli::load_slice(slice_file(stem));
     std::ifstream in(std::string(SKATEPROOF_SOURCE_DIR) + "/data/maps/" + stem + ".csv");
     REQUIRE(in);
     std::string line;

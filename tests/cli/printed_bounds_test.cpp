@@ -14,6 +14,8 @@
 #include "exact_decimal.hpp"
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/certify/table.hpp"
+#include "skateproof/cli/map_output.hpp"
+#include "skateproof/cli/slice_file.hpp"
 #include "skateproof/model/params.hpp"
 #include "skateproof/sim/campaign/campaign.hpp"
 
@@ -131,7 +133,7 @@ TEST_CASE("table CSV and Markdown: L rounded down, U and max |det| up, parameter
 
 TEST_CASE("map CSV: margin and |det| lower bounds rounded down, cell corners exact",
           "[print][map]") {
-  const certify::Slice s = certify::parse_slice(R"([slice]
+  const certify::Slice s = cli::parse_slice(R"([slice]
 x = "eps3/eps1"
 x_range = [1.0, 3.0]
 y = "eps4/eps2"
@@ -145,9 +147,9 @@ initial_depth = 2
 max_depth = 3
 max_boxes = 5000
 )",
-                                                "s.toml");
+                                            "s.toml");
   const certify::MapResult m = certify::build_map(s);
-  std::istringstream in(certify::map_csv(m, {"header"}));
+  std::istringstream in(cli::map_csv(m, {"header"}));
   std::string line;
   std::size_t i = 0, with_margin = 0;
   while (std::getline(in, line)) {

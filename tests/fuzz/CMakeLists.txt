@@ -15,7 +15,7 @@ target_link_libraries(skateproof_fuzz_support PUBLIC skateproof::io Boost::boost
 set(_libs_certificate skateproof::checker)
 set(_libs_params skateproof::model)
 set(_libs_grid skateproof::model)
-set(_libs_slice skateproof::certify)
+set(_libs_slice cli_map)
 set(_libs_scenario skateproof::sim)
 set(_libs_campaign skateproof::campaign)
 set(_libs_bounds skateproof::appendix)

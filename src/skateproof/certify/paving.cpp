@@ -1,65 +1,20 @@
 #include "skateproof/certify/paving.hpp"
 
-#include <tbb/parallel_for.h>
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <mutex>
 #include <numbers>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "skateproof/bnb/paver.hpp"
 #include "skateproof/bnb/search.hpp"
 #include "skateproof/certify/region.hpp"
-#include "skateproof/io/decimal.hpp"
-#include "skateproof/io/files.hpp"
-#include "skateproof/io/toml_check.hpp"
 #include "skateproof/scalar/interval.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 namespace skateproof::certify {
 namespace {
-
-// The shared `FILE: KEY: problem` helpers (reference/toml_check.hpp).
-using tomlcheck::fail;
-using tomlcheck::integer;
-using tomlcheck::number;
-
-std::array<double, 2> pair(const std::string& file, const std::string& key, const toml::node& n,
-                           const char* what) {
-  const auto* a = n.as_array();
-  if (!a || a->size() != 2) fail(file, key, std::string("expected ") + what);
-  return {number(file, key + "[0]", *a->get(0)), number(file, key + "[1]", *a->get(1))};
-}
-
-// "epsI" or "epsI/epsJ", I, J ∈ 1..4.
-SliceAxis parse_axis(const std::string& file, const std::string& key, const toml::node& n) {
-  const auto* s = n.as_string();
-  const char* kWant = "expected \"epsI\" or \"epsI/epsJ\" with I, J in 1..4";
-  if (!s) fail(file, key, kWant);
-  const std::string t = s->get();
-  auto eps = [&](const std::string& u) {
-    if (u.size() != 4 || u.compare(0, 3, "eps") != 0 || u[3] < '1' || u[3] > '4')
-      fail(file, key, kWant + (" (got \"" + t + "\")"));
-    return u[3] - '0';
-  };
-  SliceAxis a;
-  a.name = t;
-  const auto slash = t.find('/');
-  a.num = eps(t.substr(0, slash));
-  if (slash != std::string::npos) {
-    a.den = eps(t.substr(slash + 1));
-    if (a.den == a.num) fail(file, key, "a ratio of an eps to itself");
-  }
-  return a;
-}
 
 // The slice point's ε1..ε4 for any scalar (double, Interval, autodiff): the fixed values, with
 // the axes' entries replaced (a ratio axis sets ε_num = x·ε_den, ε_den fixed).
@@ -188,25 +143,6 @@ double w_sup(const std::array<Interval, 4>& e, int mu, int sg, const Domain& d) 
   return sup;
 }
 
-std::string label(const std::string& axis) {  // "eps3/eps1" → "ε_3/ε_1" (gnuplot enhanced)
-  std::string out;
-  for (std::size_t i = 0; i < axis.size(); ++i) {
-    if (axis.compare(i, 3, "eps") == 0) {
-      out += "ε_";
-      i += 2;
-    } else {
-      out += axis[i];
-    }
-  }
-  return out;
-}
-
-std::string quote(const std::string& s) {  // a gnuplot single-quoted string
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string num(double x, const char* f) {
   char b[64];
   std::snprintf(b, sizeof b, f, x);
@@ -214,131 +150,6 @@ std::string num(double x, const char* f) {
 }
 
 }  // namespace
-
-const char* to_string(CellStatus s) {
-  switch (s) {
-    case CellStatus::kTransverse:
-      return "transverse";
-    case CellStatus::kNotTransverse:
-      return "not_transverse";
-    default:
-      return "undecided";
-  }
-}
-
-Slice parse_slice(const std::string& text, const std::string& name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    fail(name, "(file)", os.str());
-  }
-  for (const auto& [k, v] : root) {
-    const std::string s(k.str());
-    if (s != "slice" && s != "refine") fail(name, s, "unknown key");
-  }
-  const auto* sl = root.get("slice") ? root.get("slice")->as_table() : nullptr;
-  if (!sl) fail(name, "slice", "missing table");
-  const std::set<std::string> keys{"x",       "x_range", "y",         "y_range", "eps1",
-                                   "eps2",    "eps3",    "eps4",      "mu",      "sign_switch",
-                                   "eta_bar", "mark",    "mark_label"};
-  for (const auto& [k, v] : *sl)
-    if (!keys.count(std::string(k.str())))
-      fail(name, "slice." + std::string(k.str()), "unknown key");
-  auto need = [&](const char* k) -> const toml::node& {
-    if (!sl->get(k)) fail(name, std::string("slice.") + k, "missing key");
-    return *sl->get(k);
-  };
-
-  Slice s;
-  s.source = name;
-  s.x = parse_axis(name, "slice.x", need("x"));
-  s.y = parse_axis(name, "slice.y", need("y"));
-  if (s.y.num == s.x.num)
-    fail(name, "slice.y", "sets eps" + std::to_string(s.y.num) + " like slice.x");
-  for (const auto* a : {&s.x, &s.y}) {
-    const std::string key = a == &s.x ? "slice.x" : "slice.y";
-    if (a->den && (a->den == s.x.num || a->den == s.y.num))
-      fail(name, key,
-           "denominator eps" + std::to_string(a->den) + " must be a fixed parameter, not an axis");
-  }
-  for (auto* a : {&s.x, &s.y}) {
-    const std::string key = a == &s.x ? "slice.x_range" : "slice.y_range";
-    const auto r = pair(name, key, need(a == &s.x ? "x_range" : "y_range"), "[lo, hi]");
-    if (!(r[0] < r[1])) fail(name, key, "needs lo < hi");
-    a->lo = r[0], a->hi = r[1];
-  }
-  for (int i = 1; i <= 4; ++i) {
-    const std::string k = "eps" + std::to_string(i), key = "slice." + k;
-    const bool axis = i == s.x.num || i == s.y.num;
-    if (axis) {
-      if (sl->get(k)) fail(name, key, "set by an axis; remove it");
-      continue;
-    }
-    s.eps[i - 1] = number(name, key, need(k.c_str()));
-    if (s.eps[i - 1] == 0) fail(name, key, "must be non-zero");
-  }
-  const toml::node& mu = need("mu");
-  std::vector<const toml::node*> mus;
-  if (const auto* a = mu.as_array()) {
-    for (std::size_t i = 0; i < a->size(); ++i) mus.push_back(a->get(i));
-  } else {
-    mus.push_back(&mu);
-  }
-  if (mus.empty()) fail(name, "slice.mu", "empty list");
-  for (const auto* m : mus) {
-    const auto* i = m->as_integer();
-    if (!i || (i->get() != 0 && i->get() != 1)) fail(name, "slice.mu", "each value must be 0 or 1");
-    s.mu.push_back(int(i->get()));
-  }
-  if (const auto* ss = sl->get("sign_switch")) {
-    if (!ss->as_boolean()) fail(name, "slice.sign_switch", "expected true or false");
-    s.sign_switch = ss->as_boolean()->get();
-  }
-  const auto eb = pair(name, "slice.eta_bar", need("eta_bar"), "[lo, hi]");
-  if (!(eb[0] <= eb[1])) fail(name, "slice.eta_bar", "needs lo <= hi");
-  s.domain = Domain{eb[0], eb[1]};
-  if (const auto* m = sl->get("mark")) s.mark = pair(name, "slice.mark", *m, "[x, y]");
-  if (const auto* ml = sl->get("mark_label")) {
-    if (!ml->as_string()) fail(name, "slice.mark_label", "expected a string");
-    if (!s.mark) fail(name, "slice.mark_label", "needs slice.mark");
-    s.mark_label = ml->as_string()->get();
-  }
-
-  if (const auto* rn = root.get("refine")) {
-    const auto* rt = rn->as_table();
-    if (!rt) fail(name, "refine", "expected a table");
-    for (const auto& [k, v] : *rt) {
-      const std::string kk(k.str());
-      if (kk != "initial_depth" && kk != "max_depth" && kk != "max_boxes")
-        fail(name, "refine." + kk, "unknown key");
-    }
-    if (const auto* n = rt->get("max_depth")) {
-      const long long d = integer(name, "refine.max_depth", *n);
-      if (d < 1 || d > 20) fail(name, "refine.max_depth", "expected an integer in [1, 20]");
-      s.max_depth = int(d);
-    }
-    if (const auto* n = rt->get("initial_depth")) {
-      const long long d = integer(name, "refine.initial_depth", *n);
-      if (d < 0 || d > 10) fail(name, "refine.initial_depth", "expected an integer in [0, 10]");
-      s.initial_depth = int(d);
-    }
-    if (const auto* n = rt->get("max_boxes")) {
-      const long long b = integer(name, "refine.max_boxes", *n);
-      if (b < 1) fail(name, "refine.max_boxes", "must be positive");
-      s.max_boxes = std::uint64_t(b);
-    }
-  }
-  if (s.initial_depth > s.max_depth) fail(name, "refine.initial_depth", "exceeds refine.max_depth");
-  return s;
-}
-
-Slice load_slice(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) fail(path, "(file)", "cannot read file");
-  return parse_slice(io::read_file(path, tomlcheck::kMaxTomlBytes), path);
-}
 
 std::array<double, 4> cell_bounds(const Slice& s, int depth, std::uint32_t ix, std::uint32_t iy) {
   return {corner_enclosure(s.x, depth, ix).lower(), corner_enclosure(s.x, depth, ix + 1ull).upper(),
@@ -474,32 +285,6 @@ MapResult build_map(const Slice& s, const ClassifyLevel& classify, const MapHook
   return m;
 }
 
-std::string map_csv(const MapResult& m, const std::vector<std::string>& header) {
-  std::ostringstream os;
-  for (const auto& h : header) os << "# " << h << "\n";
-  os << "x_lo,x_hi,y_lo,y_hi,status,depth,sign,margin_N,det_lower,boxes,a1_pos,a2_pos,a1_neg,a2_"
-        "neg\n";
-  for (const MapCell& c : m.leaves) {
-    os << num(c.x_lo, "%.17g") << ',' << num(c.x_hi, "%.17g") << ',' << num(c.y_lo, "%.17g") << ','
-       << num(c.y_hi, "%.17g") << ',' << to_string(c.status) << ',' << c.depth << ',';
-    if (c.status == CellStatus::kTransverse && !c.bnb_decided)
-      os << c.sign << ",,";
-    else if (c.status == CellStatus::kTransverse)
-      // Both are lower bounds (of s N and of |det H_g_bar|): rounded down.
-      os << c.sign << ',' << io::lower(c.margin, 9) << ',' << io::lower(c.det_lower, 9);
-    else
-      os << ",,";
-    os << ',' << c.boxes << ',';
-    if (c.status == CellStatus::kNotTransverse && c.bnb_decided)
-      os << num(c.alpha_pos[0], "%.17g") << ',' << num(c.alpha_pos[1], "%.17g") << ','
-         << num(c.alpha_neg[0], "%.17g") << ',' << num(c.alpha_neg[1], "%.17g");
-    else
-      os << ",,,";
-    os << '\n';
-  }
-  return os.str();
-}
-
 std::vector<std::array<double, 4>> condition_38_boundary(const Slice& s, int n) {
   auto at = [&](double x, double y) {
     const auto e = slice_eps(s, x, y);
@@ -537,65 +322,6 @@ std::vector<std::array<double, 4>> condition_38_boundary(const Slice& s, int n) 
         seg.push_back({pts[k][0], pts[k][1], pts[k + 1][0], pts[k + 1][1]});
     }
   return seg;
-}
-
-std::string map_gnuplot(const Slice& s, const MapResult& m, const std::string& png,
-                        const std::string& png_terminal, const std::string& svg,
-                        const std::string& title) {
-  std::ostringstream g;
-  g << "# written by skateproof map; data inline\n$cells << EOD\n";
-  for (const MapCell& c : m.leaves)
-    g << num(c.x_lo, "%.17g") << ' ' << num(c.x_hi, "%.17g") << ' ' << num(c.y_lo, "%.17g") << ' '
-      << num(c.y_hi, "%.17g") << ' '
-      << (c.status == CellStatus::kTransverse      ? 1
-          : c.status == CellStatus::kNotTransverse ? 2
-                                                   : 0)
-      << '\n';
-  g << "EOD\n$b38 << EOD\n";
-  for (const auto& q : condition_38_boundary(s, 256))
-    g << num(q[0], "%.9g") << ' ' << num(q[1], "%.9g") << '\n'
-      << num(q[2], "%.9g") << ' ' << num(q[3], "%.9g") << "\n\n";
-  g << "EOD\n$c38 << EOD\n";
-  constexpr int kDots = 48;  // where (38) holds, as a sparse grid of dots
-  for (int i = 0; i < kDots; ++i)
-    for (int j = 0; j < kDots; ++j) {
-      const double x = s.x.lo + (s.x.hi - s.x.lo) * (i + 0.5) / kDots;
-      const double y = s.y.lo + (s.y.hi - s.y.lo) * (j + 0.5) / kDots;
-      const auto e = slice_eps(s, x, y);
-      if (condition_38(e[0], e[1], e[2], e[3]))
-        g << num(x, "%.9g") << ' ' << num(y, "%.9g") << '\n';
-    }
-  g << "EOD\n";
-  if (s.mark)
-    g << "$mark << EOD\n"
-      << num((*s.mark)[0], "%.17g") << ' ' << num((*s.mark)[1], "%.17g") << "\nEOD\n";
-  g << "set title " << quote(title) << " noenhanced\n"
-    << "set xlabel " << quote(label(s.x.name)) << "\nset ylabel " << quote(label(s.y.name)) << "\n"
-    << "set xrange [" << num(s.x.lo, "%.17g") << ":" << num(s.x.hi, "%.17g") << "]\n"
-    << "set yrange [" << num(s.y.lo, "%.17g") << ":" << num(s.y.hi, "%.17g") << "]\n"
-    << "set key outside right top box opaque\nset tics out\n";
-  const int d = s.max_depth;
-  g << "plot $cells using (($1+$2)/2):(($3+$4)/2):(($2-$1)/2):(($4-$3)/2):"
-       "($5==1 ? 0x74c476 : $5==2 ? 0xfb6a4a : 0xbdbdbd) with boxxyerror fs solid 1.0 noborder "
-       "lc rgb variable notitle, \\\n"
-    << "  $cells using (($1+$2)/2):(($3+$4)/2):(($2-$1)/2):(($4-$3)/2) with boxxyerror fs empty "
-       "lw 0.3 lc rgb '#636363' notitle, \\\n"
-    << "  NaN with boxes fs solid 1.0 lc rgb '#74c476' title 'transverse (proven, every point)', "
-       "\\\n"
-    << "  NaN with boxes fs solid 1.0 lc rgb '#fb6a4a' title 'not transverse (proven, every "
-       "point)', \\\n"
-    << "  NaN with boxes fs solid 1.0 lc rgb '#bdbdbd' title 'undecided at depth " << d << "', \\\n"
-    << "  $b38 with lines lw 2 lc rgb 'black' title 'boundary of (38)', \\\n"
-    << "  $c38 with points pt 7 ps 0.25 lc rgb 'black' title '(38) holds'";
-  if (s.mark)
-    g << ", \\\n  $mark with points pt 9 ps 2 lc rgb '#08519c' title " << quote(s.mark_label);
-  g << "\n";
-  std::ostringstream out;
-  out << "set terminal " << png_terminal << " size 1400,900 enhanced\nset output " << quote(png)
-      << "\n"
-      << g.str() << "set terminal svg size 1400,900 enhanced background '#ffffff'\nset output "
-      << quote(svg) << "\nreplot\nunset output\n";
-  return out.str();
 }
 
 }  // namespace skateproof::certify

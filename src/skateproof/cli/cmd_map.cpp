@@ -1,13 +1,11 @@
 // `skateproof map SLICE.toml [--out PREFIX] [--threads N] [--no-plot]`: a certified paving of a
 // 2-D slice of parameter space into transverse / not transverse / undecided cells
 // (src/skateproof/certify/paving.hpp, format data/maps/README.md), written as PREFIX.csv,
-// PREFIX.png and PREFIX.svg (gnuplot) with the boundary of condition (38) overlaid. Every output is
-// written to a temporary file and renamed only when all of them exist, so a failure leaves nothing
-// half-done. Progress goes to stderr (cli/progress.hpp); Ctrl-C stops the refinement after the
-// cells in hand: the cells not classified stay undecided, the map is written, and the exit is 3.
-// Exit 0 when written, 2 bad input or gnuplot missing, 3 interrupted.
-#include <unistd.h>
-
+// PREFIX.png and PREFIX.svg (gnuplot) with the boundary of condition (38) overlaid
+// (cli/map_output.hpp: each output to a temporary file, renamed only when all of them exist, so a
+// failure leaves nothing half-done). Progress goes to stderr (cli/progress.hpp); Ctrl-C stops the
+// refinement after the cells in hand: the cells not classified stay undecided, the map is written,
+// and the exit is 3. Exit 0 when written, 2 bad input or gnuplot missing, 3 interrupted.
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -19,7 +17,9 @@
 
 #include "skateproof/cli/command.hpp"
 #include "skateproof/cli/distributed.hpp"
+#include "skateproof/cli/map_output.hpp"
 #include "skateproof/cli/progress.hpp"
+#include "skateproof/cli/slice_file.hpp"
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/certify/region.hpp"
 #include "skateproof/certify/table.hpp"
@@ -53,7 +53,7 @@ void register_map(CLI::App& app) {
             "gnuplot: not found (install gnuplot-nox, or pass --no-plot); nothing written");
       terminal = io::gnuplot_png_terminal();
     }
-    const certify::Slice s = certify::load_slice(o->slice);
+    const certify::Slice s = cli::load_slice(o->slice);
     const std::string prefix =
         o->out.empty() ? std::filesystem::path(o->slice).stem().string() : o->out;
     io::prepare_output_prefix(prefix);  // before any work
@@ -116,8 +116,7 @@ void register_map(CLI::App& app) {
       header.push_back("INTERRUPTED: the refinement stopped early; " +
                        std::to_string(m.cells_skipped) +
                        " cells were not classified (undecided, 0 boxes); run the command again");
-    const std::string csv = prefix + ".csv", png = prefix + ".png", svg = prefix + ".svg";
-    io::write_file_atomic(csv + ".part", certify::map_csv(m, header));  // renamed below
+    std::optional<cli::MapPlot> plot;
     if (!o->no_plot) {
       // The title names what is held fixed: the ε's no axis sets, μ, the sign switch, η̄.
       std::string fixed;
@@ -131,28 +130,9 @@ void register_map(CLI::App& app) {
                                 (s.sign_switch ? " with sign switch" : "") + ", eta_bar in [" +
                                 io::nearest(s.domain.eta_lo, 6) + ", " +
                                 io::nearest(s.domain.eta_hi, 6) + "]";
-      // gnuplot runs in the output directory and writes files of fixed, plain names there, which
-      // are renamed afterwards: no part of the user's path (a quote, a newline) is in the script.
-      const std::filesystem::path dir = std::filesystem::path(prefix).has_parent_path()
-                                            ? std::filesystem::path(prefix).parent_path()
-                                            : std::filesystem::path(".");
-      const std::string tag = ".skateproof-map-" + std::to_string(::getpid());
-      const std::string png_tmp = tag + ".png", svg_tmp = tag + ".svg";
-      io::write_file_atomic((dir / (tag + ".gp")).string(),
-                            certify::map_gnuplot(s, m, png_tmp, terminal, svg_tmp, title));
-      const bool ok = io::run_gnuplot(dir.string(), tag + ".gp");
-      std::error_code ec;
-      std::filesystem::remove(dir / (tag + ".gp"), ec);
-      if (!ok || !std::filesystem::exists(dir / png_tmp) ||
-          !std::filesystem::exists(dir / svg_tmp)) {
-        for (const auto& f : {std::filesystem::path(csv + ".part"), dir / png_tmp, dir / svg_tmp})
-          std::filesystem::remove(f, ec);
-        throw InputError("gnuplot: failed to draw " + png + " / " + svg + "; nothing written");
-      }
-      std::filesystem::rename(dir / png_tmp, png);
-      std::filesystem::rename(dir / svg_tmp, svg);
+      plot = cli::MapPlot{terminal, title};
     }
-    std::filesystem::rename(csv + ".part", csv);
+    cli::write_map(prefix, s, m, header, plot);
     std::cout << prefix << (o->no_plot ? ".csv: " : ".{csv,png,svg}: ") << counts << " in "
               << io::nearest(secs, 3) << " s: " << m.cells_classified << " cells classified ("
               << io::nearest(secs > 0 ? double(m.cells_classified) / secs : 0.0, 4) << " cells/s), "

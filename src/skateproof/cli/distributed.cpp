@@ -66,40 +66,6 @@ certify::TableRow decode_row(const std::string& s, const Params& p) {
   return r;
 }
 
-std::string encode_cell(const certify::MapCell& c) {
-  std::ostringstream o;
-  o << c.depth << ' ' << c.ix << ' ' << c.iy << ' ' << bits(c.x_lo) << ' ' << bits(c.x_hi) << ' '
-    << bits(c.y_lo) << ' ' << bits(c.y_hi) << ' ' << int(c.status) << ' ' << c.sign << ' '
-    << bits(c.margin) << ' ' << bits(c.det_lower) << ' ' << bits(c.alpha_pos[0]) << ' '
-    << bits(c.alpha_pos[1]) << ' ' << bits(c.alpha_neg[0]) << ' ' << bits(c.alpha_neg[1]) << ' '
-    << c.boxes << ' ' << int(c.by_theorem) << ' ' << int(c.bnb_decided);
-  return o.str();
-}
-
-certify::MapCell decode_cell(const std::string& s) {
-  Fields f(s);
-  certify::MapCell c;
-  c.depth = int(f.whole());
-  c.ix = std::uint32_t(f.whole());
-  c.iy = std::uint32_t(f.whole());
-  c.x_lo = f.real();
-  c.x_hi = f.real();
-  c.y_lo = f.real();
-  c.y_hi = f.real();
-  const auto st = f.whole();
-  if (st > 2) throw std::logic_error("distribute: malformed cell status");
-  c.status = certify::CellStatus(st);
-  c.sign = std::stoi(f.word());
-  c.margin = f.real();
-  c.det_lower = f.real();
-  c.alpha_pos = {f.real(), f.real()};
-  c.alpha_neg = {f.real(), f.real()};
-  c.boxes = f.whole();
-  c.by_theorem = f.whole() != 0;
-  c.bnb_decided = f.whole() != 0;
-  return c;
-}
-
 // A unit that is an index: its decimal spelling.
 std::vector<std::string> index_units(std::size_t n) {
   std::vector<std::string> u;
@@ -197,7 +163,7 @@ std::optional<certify::MapResult> run_map(const dist::Session& s, const certify:
         int depth = 0;
         std::uint32_t ix = 0, iy = 0;
         if (!(is >> depth >> ix >> iy)) throw std::logic_error("distribute: malformed cell unit");
-        return encode_cell(certify::classify_cell(slice, depth, ix, iy));
+        return certify::encode_cell(certify::classify_cell(slice, depth, ix, iy));
       });
     });
     return std::nullopt;
@@ -212,7 +178,7 @@ std::optional<certify::MapResult> run_map(const dist::Session& s, const certify:
         std::vector<certify::MapCell> out(cells.size());
         std::size_t done = 0;
         if (!d.round(units, [&](std::size_t k, std::string&& r) {
-              out[k] = decode_cell(r);
+              out[k] = certify::decode_cell(r);
               if (hooks.progress) hooks.progress(depth, ++done, cells.size());
             }))
           throw std::logic_error("distribute: a map cell came back unfinished");
