@@ -1,7 +1,8 @@
 # The library, one target per layer (skateproof::<layer>), each linking only what it needs.
 # Dependencies run one way (docs/architecture.md):
 #   io, dist (domain-free: formats and files; the MPI transport)
-#   scalar -> lie -> transverse -> model -> reference -> control      the paper's objects
+#   scalar -> lie -> bnb -> transverse -> model -> reference -> control   the paper's objects;
+#                                                                    bnb: branch and bound, paver
 #   certify, appendix, checker, gate, coq, sim                         what is done with them
 #   campaign                                                           runs against the bounds
 #   cli                                                                the `skateproof` program
@@ -28,8 +29,8 @@ function(skateproof_layer name)
   install(TARGETS ${tgt} EXPORT skateproofTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-foreach(layer io dist scalar lie transverse model reference control certify appendix checker gate coq sim campaign
-              cli)
+foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim
+              campaign cli)
   add_subdirectory(skateproof/${layer})
 endforeach()
 if(SKATEPROOF_BUILD_BENCHMARKS)
