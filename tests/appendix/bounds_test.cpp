@@ -11,6 +11,7 @@
 
 #include "skateproof/appendix/bounds.hpp"
 #include "skateproof/appendix/suprema.hpp"
+#include "skateproof/cli/bounds_json.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace {

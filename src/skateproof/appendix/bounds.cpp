@@ -5,45 +5,21 @@
 #include <limits>
 #include <stdexcept>
 
-#include "skateproof/control/controller_file.hpp"
-#include "skateproof/model/params.hpp"
 #include "skateproof/io/decimal.hpp"
-#include "skateproof/io/toml_check.hpp"
+#include "skateproof/io/error.hpp"
+#include "skateproof/model/params.hpp"
 
 namespace skateproof::bounds {
 
 namespace {
 
-using tomlcheck::fail;
 namespace bn = boost::numeric;
 
 double lo(const Interval& x) { return bn::lower(x); }
 
-/// A class bound read from decimal text: the double one ulp above, so that the value meant
-/// by the text is certainly below it.
-double up_one_ulp(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
-
-Mat3 gain_matrix(const std::string& file, const toml::table& t, const std::string& name) {
-  const std::string key = "control." + name;
-  const toml::node& n = tomlcheck::require(file, t, "control", name);
-  const auto* a = n.as_array();
-  if (!a || a->size() != 3) fail(file, key, "expected 3 numbers (diagonal) or 3 rows of 3");
-  Mat3 m{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (const auto* row = (*a)[i].as_array()) {
-      if (row->size() != 3) fail(file, key, "each row needs 3 numbers");
-      for (std::size_t j = 0; j < 3; ++j) m[i][j] = tomlcheck::number(file, key, (*row)[j]);
-    } else {
-      m[i][i] = tomlcheck::number(file, key, (*a)[i]);
-    }
-  }
-  return m;
-}
-
-double nonneg(const std::string& file, const toml::table& t, const std::string& name) {
-  const double x = tomlcheck::require_number(file, t, "reference_class", name);
-  if (x < 0) fail(file, "reference_class." + name, "must be non-negative");
-  return x;
+/// A gain or class the bounds cannot use: the file's KEY, as the reader words its problems.
+[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
+  throw InputError(file + ": " + key + ": " + what);
 }
 
 Interval sym(const Mat3& a, std::size_t i, std::size_t j) {
@@ -51,62 +27,6 @@ Interval sym(const Mat3& a, std::size_t i, std::size_t j) {
 }
 
 }  // namespace
-
-BoundsInput load_bounds_input(const std::string& path) {
-  const toml::table root = tomlcheck::parse(path);
-  tomlcheck::reject_unknown(path, root, "",
-                            {"description", "reference_class", "controller", "control"});
-  BoundsInput in;
-  in.source = path;
-  if (const toml::node* d = root.get("description")) {
-    if (!d->as_string()) fail(path, "description", "expected a string");
-    in.description = d->as_string()->get();
-  }
-  const toml::table& rc = tomlcheck::require_table(path, root, "", "reference_class");
-  tomlcheck::reject_unknown(path, rc, "reference_class",
-                            {"u_r_max", "u_r3_max", "eta_bar_max", "eta_bar_dot_max"});
-  ReferenceClass& r = in.reference;
-  r.u_r_max = nonneg(path, rc, "u_r_max");
-  r.u_r3_max = rc.get("u_r3_max") ? nonneg(path, rc, "u_r3_max") : r.u_r_max;
-  if (r.u_r3_max > r.u_r_max) fail(path, "reference_class.u_r3_max", "exceeds u_r_max");
-  r.eta_bar_max = nonneg(path, rc, "eta_bar_max");
-  r.eta_bar_dot_max = nonneg(path, rc, "eta_bar_dot_max");
-  r.u_r_max = up_one_ulp(r.u_r_max);
-  r.u_r3_max = up_one_ulp(r.u_r3_max);
-  r.eta_bar_dot_max = up_one_ulp(r.eta_bar_dot_max);
-
-  if (root.get("controller")) {
-    // The step-1 gains of the controller file the scenarios and campaigns use (one source).
-    ControlConfig c;
-    controller_of(path, root, c);
-    in.gains.step1 = c.step1;
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t j = 0; j < 3; ++j) {
-        in.gains.K_g[i][j] = c.K_g(i, j);
-        in.gains.W_g[i][j] = c.step1 == 24 ? c.W_g(i, j) : double(i == j);
-      }
-    if (c.step1 == 24) in.gains.eps_g = up_one_ulp(c.eps_g);
-    return in;
-  }
-  const toml::table& ct = tomlcheck::require_table(path, root, "", "control");
-  tomlcheck::reject_unknown(path, ct, "control", {"step1", "K_g", "W_g", "eps_g"});
-  const long long s =
-      tomlcheck::integer(path, "control.step1", tomlcheck::require(path, ct, "control", "step1"));
-  if (s != 22 && s != 24) fail(path, "control.step1", "expected 22 or 24");
-  in.gains.step1 = static_cast<int>(s);
-  in.gains.K_g = gain_matrix(path, ct, "K_g");
-  if (in.gains.step1 == 24) {
-    in.gains.W_g = gain_matrix(path, ct, "W_g");
-    in.gains.eps_g = tomlcheck::require_number(path, ct, "control", "eps_g");
-    if (!(in.gains.eps_g > 0)) fail(path, "control.eps_g", "must be positive");
-    in.gains.eps_g = up_one_ulp(in.gains.eps_g);
-  } else {
-    if (ct.get("W_g")) fail(path, "control.W_g", "only used by step1 = 24");
-    if (ct.get("eps_g")) fail(path, "control.eps_g", "only used by step1 = 24");
-    for (std::size_t i = 0; i < 3; ++i) in.gains.W_g[i][i] = 1.0;
-  }
-  return in;
-}
 
 Relaxation BoundsResult::relax(double X4, double X5) const {
   namespace bn = boost::numeric;
@@ -272,81 +192,6 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
     r.relaxation_rate_lower = rl.a;
   }
   return r;
-}
-
-namespace {
-nlohmann::json sup_json(const appendix::Supremum& s) {
-  return {{"upper", s.upper},
-          {"attained", s.attained},
-          {"at",
-           {{"alpha1", s.at[0]},
-            {"alpha2", s.at[1]},
-            {"eta_bar", s.at[2]},
-            {"mu", s.mu},
-            {"eps_sign", s.eps_sign}}},
-          {"boxes", s.boxes},
-          {"converged", s.converged}};
-}
-nlohmann::json finite_or_null(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
-}  // namespace
-
-nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
-  nlohmann::json j;
-  j["bounds_file"] = in.source;
-  j["description"] = in.description;
-  j["regime"] = r.regime;
-  j["reason"] = r.reason;
-  j["proven"] = r.regime == "proven";
-  j["step1"] = in.gains.step1;
-  j["eta_bar_range"] = {-r.eta_max, r.eta_max};
-  j["kappa"] = sup_json(r.kappa);
-  if (r.kappa_used != r.kappa.upper) j["kappa"]["used_test_hook"] = r.kappa_used;
-  j["kappa_eps5"] = {{"upper", r.kappa_eps5_upper}, {"attained", r.kappa_eps5_attained}};
-  j["eps5_bar_lower"] = r.eps5_bar_lower;
-  j["limsup"] = {{"x4_tilde", r.limsup_x4},
-                 {"x5_tilde", r.limsup_x5},
-                 {"z_g", finite_or_null(r.limsup_z_g)},
-                 {"g_tilde", finite_or_null(r.limsup_g)}};
-  j["relaxation_rate_lower"] =
-      r.regime == "proven" ? nlohmann::json(r.relaxation_rate_lower) : nlohmann::json(nullptr);
-  nlohmann::json s;
-  s["inv_Hg_norm"] = sup_json(r.inv_Hg);
-  s["sigma1"] = sup_json(r.sigma1);
-  s["f_12"] = sup_json(r.f12);
-  s["dfg_deta_norm"] = sup_json(r.dfg_deta);
-  s["x4_star"] = sup_json(r.x4_star);
-  s["f_g"] = sup_json(r.f_g);
-  s["x5_limsup"] = sup_json(r.x5);
-  if (r.step1 == 24) {
-    s["q0"] = sup_json(r.q0);
-    s["beta1"] = sup_json(r.beta1);
-    s["beta0"] = sup_json(r.beta0);
-  } else {
-    s["rho22"] = sup_json(r.rho22);
-  }
-  j["suprema"] = s;
-  if (r.regime == "proven") {
-    const Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
-    j["small_gain"] = {{"a_lower", rl.a}, {"b1_upper", rl.b1}, {"b0_upper", rl.b0}};
-  } else {
-    j["small_gain"] = nullptr;
-  }
-  j["lambda_min_lower"] = r.lambda_min.lower();
-  j["K_g_norm_upper"] = r.K_norm.upper();
-  j["eps_h_upper"] = r.eps_h.upper();
-  j["eps_f_upper"] = std::max(r.f_g.upper, r.x4_star.upper);
-  j["f_g_sup_upper"] = r.f_g.upper;
-  j["inv_Hg_norm_upper"] = r.inv_Hg.upper;
-  j["dfg_deta_norm_upper"] = r.dfg_deta.upper;
-  j["inputs"] = {{"u_r_max", in.reference.u_r_max},
-                 {"u_r3_max", in.reference.u_r3_max},
-                 {"eta_bar_max", in.reference.eta_bar_max},
-                 {"eta_bar_dot_max", in.reference.eta_bar_dot_max},
-                 {"eps_g", in.gains.eps_g}};
-  j["boxes"] = r.boxes;
-  return j;
 }
 
 namespace {

@@ -7,45 +7,18 @@
 /// bound (appendix/suprema.hpp), printed next to a value proven at a point; every derived
 /// quantity is evaluated in interval arithmetic at those bounds (each formula is monotone in
 /// them), and box budgets, never seconds, bound the work, so the results are reproducible.
+/// The bounds file is read by control/bounds_file.hpp, the JSON written by cli/bounds_json.hpp.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "skateproof/appendix/suprema.hpp"
 #include "skateproof/certify/certify.hpp"
+#include "skateproof/control/bounds_file.hpp"
 #include "skateproof/scalar/interval.hpp"
 
 namespace skateproof::bounds {
-
-using Mat3 = std::array<std::array<double, 3>, 3>;
-
-/// The stated reference class (an assumption of the bound, not checked by the tool).
-struct ReferenceClass {
-  double u_r_max = 0;          // sup_t |u_r(t)|
-  double u_r3_max = 0;         // sup_t |u_r3(t)| (≤ u_r_max; defaults to it)
-  double eta_bar_max = 0;      // sup_t |η̄(t)|, must lie in the certified domain
-  double eta_bar_dot_max = 0;  // sup_t |η̄̇(t)|
-};
-
-/// Step-1 control (22) or (24) and its gains.
-struct Gains {
-  int step1 = 24;
-  Mat3 K_g{};
-  Mat3 W_g{};        // (24) only
-  double eps_g = 0;  // (24) only
-};
-
-struct BoundsInput {
-  std::string source, description;
-  ReferenceClass reference;
-  Gains gains;
-};
-
-/// Loads a bounds file (data/bounds/*.toml); throws InputError (`FILE: KEY: problem`).
-BoundsInput load_bounds_input(const std::string& path);
 
 struct Options {
   std::uint64_t max_boxes = 400'000;  // per case and supremum
@@ -96,8 +69,6 @@ struct BoundsResult {
 /// (control.K_g / control.W_g) when the gains are not usable.
 BoundsResult compute(const Params& p, const certify::CertifyResult& cr, const BoundsInput& in,
                      const Options& o = {});
-
-nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in);
 
 /// The certificate's kappa24 records (docs/certificate.md), one per case of `cr`: κ's α
 /// partition (from compute with Options::keep_record_leaves), every box claiming the case's

@@ -12,6 +12,7 @@
 
 #include "skateproof/appendix/bounds.hpp"
 #include "skateproof/certify/certify.hpp"
+#include "skateproof/cli/bounds_json.hpp"
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"

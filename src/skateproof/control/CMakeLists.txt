@@ -1,3 +1,3 @@
-skateproof_layer(control SOURCES controller.cpp controller_file.cpp
+skateproof_layer(control SOURCES bounds_file.cpp controller.cpp controller_file.cpp
                  DEPS skateproof::transverse skateproof::reference skateproof::model skateproof::io
                       tomlplusplus::tomlplusplus Eigen3::Eigen)

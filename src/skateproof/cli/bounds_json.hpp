@@ -1,0 +1,15 @@
+#pragma once
+/// The JSON object of `skateproof bounds --json` (docs/formats-outputs.md), from the result of
+/// the Appendix bounds (appendix/bounds.hpp): output, so it lives with the program, not in the
+/// proof room.
+#include <nlohmann/json.hpp>
+
+#include "skateproof/appendix/bounds.hpp"
+
+namespace skateproof::bounds {
+
+/// Every supremum with the point where it is attained, the limsups (null when not proven),
+/// the small-gain coefficients and the inputs, as `skateproof bounds --json` prints them.
+nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in);
+
+}  // namespace skateproof::bounds
