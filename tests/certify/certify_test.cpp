@@ -17,6 +17,11 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
+// The reason as `skateproof certify` words it (cli/certify_json.hpp).
+std::string reason(const CaseResult& c) {
+  return undecided_reason(c, BudgetNames{"--max-boxes", "--max-seconds"});
+}
+
 struct Det {
   FcParams<double> p;
   template <typename T>
@@ -252,13 +257,15 @@ TEST_CASE("undecided results: U is an upper bound of |det| at its point, the rea
     CHECK(r.verdict == Verdict::kUndecided);
     CHECK(exit_code(r.verdict) == 3);
     for (const auto& c : r.cases) {
-      INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << c.undecided_reason);
+      INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << reason(c));
       CHECK(c.verdict == Verdict::kUndecided);
       CHECK(c.U > 0.0);
       CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
-      CHECK(c.undecided_reason.find("underflow") != std::string::npos);
+      CHECK(reason(c).find("underflow") != std::string::npos);
+      CHECK((c.undecided.margin_underflows || c.undecided.det_underflows));
+      CHECK(c.undecided.region == RegionVerdict::kTransverse);
       // x = 16/3 and z = −2.1e82: transverse by the theorem, and the message says so.
-      CHECK(c.undecided_reason.find("the set is transverse") != std::string::npos);
+      CHECK(reason(c).find("the set is transverse") != std::string::npos);
     }
   }
   SECTION("a budget that is reached is named") {
@@ -270,7 +277,9 @@ TEST_CASE("undecided results: U is an upper bound of |det| at its point, the rea
     for (const auto& c : r.cases) {
       if (c.verdict != Verdict::kUndecided) continue;  // certified despite the budget
       CHECK(c.stop == Stop::kBoxBudget);
-      CHECK(c.undecided_reason.find("box budget reached (64 boxes per case") == 0);
+      CHECK(c.undecided.cause == UndecidedCause::kBoxBudget);
+      CHECK(c.undecided.max_boxes == 64);
+      CHECK(reason(c).find("box budget reached (64 boxes per case") == 0);
       CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
     }
   }
@@ -292,8 +301,7 @@ TEST_CASE("a thin region: U stays above |det| at its point", "[certify]") {
     o.max_boxes = 20'000;
     const CertifyResult r = certify::certify(p, o);
     const CaseResult& c = r.cases.at(0);
-    INFO("eps3 " << e3 << " verdict " << to_string(c.verdict) << " U " << c.U << ": "
-                 << c.undecided_reason);
+    INFO("eps3 " << e3 << " verdict " << to_string(c.verdict) << " U " << c.U << ": " << reason(c));
     if (c.verdict == Verdict::kViolated) {
       CHECK(c.witness);
       CHECK(c.U == 0.0);
@@ -304,10 +312,10 @@ TEST_CASE("a thin region: U stays above |det| at its point", "[certify]") {
         // on elsewhere and says so (it used to stop at the first such box, "budget").
         ++undecided;
         CHECK(c.stop == Stop::kDepthLimit);
+        CHECK(c.undecided.cause == UndecidedCause::kDepthLimit);
         CHECK(c.depth_limited > 0);
         CHECK(c.boxes < o.max_boxes);
-        CHECK(c.undecided_reason.find("boxes at the depth limit (dyadic level 31") !=
-              std::string::npos);
+        CHECK(reason(c).find("boxes at the depth limit (dyadic level 31") != std::string::npos);
       }
     }
   }
@@ -322,7 +330,7 @@ TEST_CASE("eps ~ 1e100: scaled by homogeneity, the transverse set is certified",
   const CertifyResult r = certify::certify(p, small_budget());
   CHECK(r.verdict == Verdict::kCertified);
   for (const auto& c : r.cases) {
-    INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << c.undecided_reason);
+    INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << reason(c));
     CHECK(c.verdict == Verdict::kCertified);
     CHECK(c.L > 0);
     CHECK(c.L <= c.U);

@@ -99,21 +99,6 @@ double scaled_up(double x, const Scaling& sc) {
   return std::isfinite(x) ? (Interval(x) * Interval(sc.inv_kappa())).upper() : x;
 }
 
-const char* stop_text(Stop s) {
-  switch (s) {
-    case Stop::kConverged:
-      return "converged";
-    case Stop::kNegative:
-      return "negative point";
-    case Stop::kBoxBudget:
-      return "box budget";
-    case Stop::kTimeBudget:
-      return "time budget";
-    default:
-      return "depth limit";
-  }
-}
-
 // −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
 struct NegFgSq {
   FcParams<double> p;
@@ -329,44 +314,30 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
     for (const auto& l : r.leaves)
       if (!(l.lower > 0)) ++c.remaining_boxes;
     c.depth_limited = r.depth_limited;
-    // Why the search stopped, exactly, and what is known.
-    std::string why;
+    // Why the search stopped, exactly, and what is known (worded by undecided_reason).
+    Undecided& u = c.undecided;
     switch (r.stop) {
       case Stop::kBoxBudget:
-        why =
-            "box budget reached (" + std::to_string(o.max_boxes) + " boxes per case, --max-boxes)";
+        u.cause = UndecidedCause::kBoxBudget;
+        u.max_boxes = o.max_boxes;
         break;
       case Stop::kTimeBudget:
-        why =
-            "time budget reached (" + io::nearest(o.max_seconds, 6) + " s per case, --max-seconds)";
+        u.cause = UndecidedCause::kTimeBudget;
+        u.max_seconds = o.max_seconds;
         break;
       case Stop::kDepthLimit:
-        why = std::to_string(r.depth_limited) + " boxes at the depth limit (dyadic level " +
-              std::to_string(kMaxLevel) +
-              " in every dimension) where the enclosure does not exclude det = 0; every other "
-              "box was searched to the end";
+        u.cause = UndecidedCause::kDepthLimit;
         break;
       case Stop::kNegative:
-        why = "det H_g_bar < 0 is proven at a point, but no point with det > 0 was verified";
+        u.cause = UndecidedCause::kNegativeOnly;
         break;
       default:
-        why = "the tolerance was reached with a lower bound L <= 0";
+        u.cause = UndecidedCause::kTolerance;
     }
-    if (r.L > 0 && !(L > 0))
-      why +=
-          "; sign*det H_g_bar > 0 is proven on every box (scaled), but the margin L "
-          "underflows binary64, so no positive margin can be stated";
-    else if (c.U < DBL_MIN)
-      why += "; |det H_g_bar| <= " + io::upper(c.U) +
-             " at a point, below binary64's normal range (2.2e-308): enclosures cannot "
-             "separate det from 0 there (underflow)";
-    if (!std::isfinite(r.L) && !(r.L > 0))
-      why += "; the enclosures of det H_g_bar overflow binary64 at these eps";
-    const RegionVerdict rv = region_verdict(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
-    if (rv != RegionVerdict::kUndecided)
-      why += std::string("; by ") + kRegionTheorem + " the set is " +
-             (rv == RegionVerdict::kTransverse ? "transverse" : "not transverse");
-    c.undecided_reason = why;
+    u.margin_underflows = r.L > 0 && !(L > 0);
+    u.det_underflows = !u.margin_underflows && c.U < DBL_MIN;
+    u.det_overflows = !std::isfinite(r.L) && !(r.L > 0);
+    u.region = region_verdict(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
   }
   if (constants && c.verdict == Verdict::kCertified) case_constants(c, p, prm, o);
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -507,88 +478,43 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   return res;
 }
 
-namespace {
-
-nlohmann::json point_json(const std::array<double, 3>& q) { return {q[0], q[1], q[2]}; }
-
-// A proven upper bound, or null when it was not computed (never a 0 that reads as a bound).
-nlohmann::json bound(bool computed, double x) {
-  return computed ? nlohmann::json(x) : nlohmann::json();
-}
-
-nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants) {
-  double L = std::numeric_limits<double>::infinity(), U = L, maxu = 0;
-  int sign = 0;
-  bool first = true, certified = true;
-  nlohmann::json witness = nullptr;
-  for (const CaseResult* c : cs) {
-    U = std::min(U, c->U);
-    maxu = std::max(maxu, c->max_abs_upper);
-    if (c->verdict != Verdict::kCertified) certified = false;
-    L = std::min(L, c->verdict == Verdict::kCertified ? c->L : 0.0);
-    if (first)
-      sign = c->sign, first = false;
-    else if (sign != c->sign)
-      sign = 0;
-    if (c->witness && witness.is_null())
-      witness = {{"positive", point_json(c->witness->positive)},
-                 {"negative", point_json(c->witness->negative)}};
+std::string undecided_reason(const CaseResult& c, const BudgetNames& names) {
+  const Undecided& u = c.undecided;
+  std::string why;
+  switch (u.cause) {
+    case UndecidedCause::kBoxBudget:
+      why = "box budget reached (" + std::to_string(u.max_boxes) + " boxes per case, " +
+            names.max_boxes + ")";
+      break;
+    case UndecidedCause::kTimeBudget:
+      why = "time budget reached (" + io::nearest(u.max_seconds, 6) + " s per case, " +
+            names.max_seconds + ")";
+      break;
+    case UndecidedCause::kDepthLimit:
+      why = std::to_string(c.depth_limited) + " boxes at the depth limit (dyadic level " +
+            std::to_string(kMaxLevel) +
+            " in every dimension) where the enclosure does not exclude det = 0; every other "
+            "box was searched to the end";
+      break;
+    case UndecidedCause::kNegativeOnly:
+      why = "det H_g_bar < 0 is proven at a point, but no point with det > 0 was verified";
+      break;
+    case UndecidedCause::kTolerance:
+      why = "the tolerance was reached with a lower bound L <= 0";
   }
-  if (!certified) sign = 0;
-  return {{"min_abs_lower", L},
-          {"min_abs_upper", U},
-          {"sign", sign},
-          {"max_abs_upper", bound(constants, maxu)},
-          {"witness", witness}};
-}
-
-}  // namespace
-
-nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
-  std::vector<const CaseResult*> all;
-  for (const auto& c : r.cases) all.push_back(&c);
-  nlohmann::json j;
-  j["verdict"] = to_string(r.verdict);
-  j["params"] = prm.source;
-  j["condition_38"] = r.condition_38;
-  const bool k = r.constants;
-  j["det_Hg"] = det_json(all, k);
-  j["det_Hxi"] = {{"value_lower", r.det_Hxi_lower},
-                  {"value_upper", r.det_Hxi_upper},
-                  {"half_eps5_eps6", prm.transverse.eps5 * prm.transverse.eps6 / 2},
-                  {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
-  j["eps_f_upper"] = bound(k, r.eps_f_upper);
-  j["eps_h_upper"] = r.eps_h_upper;
-  j["inv_Hg_norm_upper"] = bound(k, r.inv_Hg_norm_upper);
-  j["dfg_deta_norm_upper"] = bound(k, r.dfg_deta_norm_upper);
-  j["boxes"] = r.boxes;
-  j["seconds"] = r.seconds;
-  j["cases"] = nlohmann::json::array();
-  for (const auto& c : r.cases) {
-    nlohmann::json cj;
-    cj["mu"] = c.mu;
-    cj["eps_sign"] = c.eps_sign;
-    cj["eps1"] = c.eps_sign * prm.transverse.eps1;
-    cj["eps3"] = c.eps_sign * prm.transverse.eps3;
-    cj["verdict"] = to_string(c.verdict);
-    cj["det_Hg"] = det_json({&c}, k);
-    cj["det_Hg"]["min_abs_upper_at"] = point_json(c.U_point);
-    cj["eps_f_upper"] = bound(k, std::max(c.f_g_sup, c.x4_star_sup));
-    cj["f_g_sup_upper"] = bound(k, c.f_g_sup);
-    cj["x4_star_sup_upper"] = bound(k, c.x4_star_sup);
-    cj["inv_Hg_norm_upper"] = bound(k, c.inv_Hg_norm_upper);
-    cj["dfg_deta_norm_upper"] = bound(k, c.dfg_deta_norm_upper);
-    cj["constants_by_symmetry"] = k && c.constants_by_symmetry;
-    cj["boxes"] = c.boxes;
-    cj["leaves"] = c.leaves.size();
-    cj["remaining_boxes"] = c.remaining_boxes;
-    cj["stop"] = stop_text(c.stop);
-    cj["undecided_reason"] =
-        c.verdict == Verdict::kUndecided ? nlohmann::json(c.undecided_reason) : nlohmann::json();
-    cj["seconds"] = c.seconds;
-    j["cases"].push_back(cj);
-  }
-  return j;
+  if (u.margin_underflows)
+    why +=
+        "; sign*det H_g_bar > 0 is proven on every box (scaled), but the margin L "
+        "underflows binary64, so no positive margin can be stated";
+  else if (u.det_underflows)
+    why += "; |det H_g_bar| <= " + io::upper(c.U) +
+           " at a point, below binary64's normal range (2.2e-308): enclosures cannot "
+           "separate det from 0 there (underflow)";
+  if (u.det_overflows) why += "; the enclosures of det H_g_bar overflow binary64 at these eps";
+  if (u.region != RegionVerdict::kUndecided)
+    why += std::string("; by ") + kRegionTheorem + " the set is " +
+           (u.region == RegionVerdict::kTransverse ? "transverse" : "not transverse");
+  return why;
 }
 
 }  // namespace skateproof::certify

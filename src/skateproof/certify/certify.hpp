@@ -9,10 +9,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "skateproof/certify/certificate.hpp"
 #include "skateproof/certify/engine.hpp"
+#include "skateproof/certify/region.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace skateproof::certify {
@@ -38,6 +37,23 @@ struct Witness {
   std::array<double, 3> positive, negative;  // (α1, α2, η̄) with det > 0 resp. < 0, proven
 };
 
+/// Why an undecided case's search stopped.
+enum class UndecidedCause { kBoxBudget, kTimeBudget, kDepthLimit, kNegativeOnly, kTolerance };
+
+/// An undecided case: the cause, the budget that stopped it and what is known besides. The
+/// caller words it (undecided_reason), naming its own budget options.
+struct Undecided {
+  UndecidedCause cause = UndecidedCause::kTolerance;
+  std::uint64_t max_boxes = 0;  // kBoxBudget: the budget per case
+  double max_seconds = 0;       // kTimeBudget: the budget per case
+  /// sign·det H̄_g > 0 proven on every box (scaled), but the margin L underflows binary64.
+  bool margin_underflows = false;
+  /// |det H̄_g| ≤ U < DBL_MIN at a point: enclosures cannot separate det from 0 there.
+  bool det_underflows = false;
+  bool det_overflows = false;  // the enclosures of det H̄_g overflow binary64 at these ε
+  RegionVerdict region = RegionVerdict::kUndecided;  // the exact region's verdict (region.hpp)
+};
+
 struct CaseResult {
   int mu = 0;
   int eps_sign = 1;  // +1: (ε1, ε3) of the file; −1: (−ε1, −ε3)
@@ -52,7 +68,7 @@ struct CaseResult {
   std::uint64_t boxes = 0;
   std::uint64_t remaining_boxes = 0;  // undecided: boxes not yet proven
   std::uint64_t depth_limited = 0;    // undecided: of those, boxes at the depth limit
-  std::string undecided_reason;       // undecided: why the search stopped, and what is known
+  Undecided undecided;                // undecided: why the search stopped, and what is known
   double seconds = 0;
   Stop stop = Stop::kBoxBudget;  // why the branch and bound stopped
   std::vector<Leaf<3>> leaves;   // the partition, with proven bounds on sign·det
@@ -83,8 +99,15 @@ struct CertifyResult {
 /// when directed rounding does not work on this machine.
 CertifyResult certify(const Params& params, const CertifyOptions& options);
 
-/// The JSON object of DESIGN.md.
-nlohmann::json to_json(const CertifyResult& r, const Params& params);
+/// What a caller calls the per-case budgets (CertifyOptions::max_boxes, max_seconds), e.g.
+/// the command line's flags, for undecided_reason.
+struct BudgetNames {
+  std::string max_boxes, max_seconds;
+};
+
+/// One line: why the undecided case `c` stopped and what is known, the budget that stopped it
+/// named as `names` says (the JSON and text outputs' `undecided_reason`).
+std::string undecided_reason(const CaseResult& c, const BudgetNames& names);
 
 /// The certificate cases (certify/certificate.hpp) of a certified result: the partition of
 /// each case (α cells, each with the whole η̄ range) with its proven bounds, each weakened by

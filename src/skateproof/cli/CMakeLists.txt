@@ -13,7 +13,7 @@ else()
 endif()
 target_include_directories(cli_distribute PUBLIC ${PROJECT_SOURCE_DIR}/src)
 add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp bounds_json.cpp
-               ${SKATEPROOF_CMD_SOURCES})
+               certify_json.cpp ${SKATEPROOF_CMD_SOURCES})
 target_compile_definitions(skateproof PRIVATE SKATEPROOF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skateproof PRIVATE
   skateproof::certify skateproof::appendix skateproof::checker skateproof::gate skateproof::coq skateproof::sim

@@ -6,6 +6,7 @@
 
 #include "skateproof/certify/certificate.hpp"
 #include "skateproof/certify/certify.hpp"
+#include "skateproof/cli/certify_json.hpp"
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
@@ -53,7 +54,7 @@ void print_human(const CertifyResult& r, const Params& p, bool constants, std::o
            << v(c.witness->negative[2]) << ")";
         break;
       default:
-        os << "undecided: " << c.undecided_reason << " (" << c.remaining_boxes
+        os << "undecided: " << undecided_reason(c, kBudgetFlags) << " (" << c.remaining_boxes
            << " boxes unresolved; smallest |det| proven at a point <= " << upper(c.U) << ")";
     }
     os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s";

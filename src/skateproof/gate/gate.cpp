@@ -19,6 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// `check` certifies with certify's default budgets and names them as `skateproof certify`'s
+// flags do (cli/certify_json.hpp), the words its reports have always used.
+const certify::BudgetNames kCertifyFlags{"--max-boxes", "--max-seconds"};
+
 // Lower and upper bounds as shown: rounded outward; values (points, inputs) exactly.
 std::string lo(double x) { return io::lower(x, 6); }
 std::string up(double x) { return io::upper(x, 6); }
@@ -141,7 +145,7 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
                          ": no witness found by the branch and bound)");
     if (c.verdict == certify::Verdict::kUndecided)
       return done(3, file + ": UNDECIDED: " + by_theorem + cs +
-                         " not decided: " + c.undecided_reason + " (" +
+                         " not decided: " + certify::undecided_reason(c, kCertifyFlags) + " (" +
                          std::to_string(c.remaining_boxes) + " boxes unresolved)");
     if (c.L < L) L = c.L;
     if (c.L < p.min_margin)

@@ -1,0 +1,110 @@
+#include "skateproof/cli/certify_json.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+namespace skateproof::certify {
+
+namespace {
+
+// The engine's stop, as the JSON names it.
+const char* stop_text(Stop s) {
+  switch (s) {
+    case Stop::kConverged:
+      return "converged";
+    case Stop::kNegative:
+      return "negative point";
+    case Stop::kBoxBudget:
+      return "box budget";
+    case Stop::kTimeBudget:
+      return "time budget";
+    default:
+      return "depth limit";
+  }
+}
+
+nlohmann::json point_json(const std::array<double, 3>& q) { return {q[0], q[1], q[2]}; }
+
+// A proven upper bound, or null when it was not computed (never a 0 that reads as a bound).
+nlohmann::json bound(bool computed, double x) {
+  return computed ? nlohmann::json(x) : nlohmann::json();
+}
+
+nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants) {
+  double L = std::numeric_limits<double>::infinity(), U = L, maxu = 0;
+  int sign = 0;
+  bool first = true, certified = true;
+  nlohmann::json witness = nullptr;
+  for (const CaseResult* c : cs) {
+    U = std::min(U, c->U);
+    maxu = std::max(maxu, c->max_abs_upper);
+    if (c->verdict != Verdict::kCertified) certified = false;
+    L = std::min(L, c->verdict == Verdict::kCertified ? c->L : 0.0);
+    if (first)
+      sign = c->sign, first = false;
+    else if (sign != c->sign)
+      sign = 0;
+    if (c->witness && witness.is_null())
+      witness = {{"positive", point_json(c->witness->positive)},
+                 {"negative", point_json(c->witness->negative)}};
+  }
+  if (!certified) sign = 0;
+  return {{"min_abs_lower", L},
+          {"min_abs_upper", U},
+          {"sign", sign},
+          {"max_abs_upper", bound(constants, maxu)},
+          {"witness", witness}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
+  std::vector<const CaseResult*> all;
+  for (const auto& c : r.cases) all.push_back(&c);
+  nlohmann::json j;
+  j["verdict"] = to_string(r.verdict);
+  j["params"] = prm.source;
+  j["condition_38"] = r.condition_38;
+  const bool k = r.constants;
+  j["det_Hg"] = det_json(all, k);
+  j["det_Hxi"] = {{"value_lower", r.det_Hxi_lower},
+                  {"value_upper", r.det_Hxi_upper},
+                  {"half_eps5_eps6", prm.transverse.eps5 * prm.transverse.eps6 / 2},
+                  {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
+  j["eps_f_upper"] = bound(k, r.eps_f_upper);
+  j["eps_h_upper"] = r.eps_h_upper;
+  j["inv_Hg_norm_upper"] = bound(k, r.inv_Hg_norm_upper);
+  j["dfg_deta_norm_upper"] = bound(k, r.dfg_deta_norm_upper);
+  j["boxes"] = r.boxes;
+  j["seconds"] = r.seconds;
+  j["cases"] = nlohmann::json::array();
+  for (const auto& c : r.cases) {
+    nlohmann::json cj;
+    cj["mu"] = c.mu;
+    cj["eps_sign"] = c.eps_sign;
+    cj["eps1"] = c.eps_sign * prm.transverse.eps1;
+    cj["eps3"] = c.eps_sign * prm.transverse.eps3;
+    cj["verdict"] = to_string(c.verdict);
+    cj["det_Hg"] = det_json({&c}, k);
+    cj["det_Hg"]["min_abs_upper_at"] = point_json(c.U_point);
+    cj["eps_f_upper"] = bound(k, std::max(c.f_g_sup, c.x4_star_sup));
+    cj["f_g_sup_upper"] = bound(k, c.f_g_sup);
+    cj["x4_star_sup_upper"] = bound(k, c.x4_star_sup);
+    cj["inv_Hg_norm_upper"] = bound(k, c.inv_Hg_norm_upper);
+    cj["dfg_deta_norm_upper"] = bound(k, c.dfg_deta_norm_upper);
+    cj["constants_by_symmetry"] = k && c.constants_by_symmetry;
+    cj["boxes"] = c.boxes;
+    cj["leaves"] = c.leaves.size();
+    cj["remaining_boxes"] = c.remaining_boxes;
+    cj["stop"] = stop_text(c.stop);
+    cj["undecided_reason"] = c.verdict == Verdict::kUndecided
+                                 ? nlohmann::json(undecided_reason(c, kBudgetFlags))
+                                 : nlohmann::json();
+    cj["seconds"] = c.seconds;
+    j["cases"].push_back(cj);
+  }
+  return j;
+}
+
+}  // namespace skateproof::certify
