@@ -2,4 +2,4 @@
 # parameter slice (map).
 skateproof_layer(certify SOURCES certify.cpp certificate.cpp table.cpp paving.cpp map_cell.cpp
                  DEPS skateproof::bnb skateproof::transverse skateproof::scalar skateproof::model skateproof::io
-                      TBB::tbb nlohmann_json::nlohmann_json)
+                      TBB::tbb)

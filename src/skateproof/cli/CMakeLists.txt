@@ -6,7 +6,8 @@ file(GLOB SKATEPROOF_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c
 add_library(cli_map STATIC slice_file.cpp map_output.cpp)
 target_link_libraries(cli_map PUBLIC skateproof::certify skateproof::io)
 target_include_directories(cli_map PUBLIC ${PROJECT_SOURCE_DIR}/src)
-add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp ${SKATEPROOF_CMD_SOURCES})
+add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp bounds_json.cpp
+               certify_json.cpp ${SKATEPROOF_CMD_SOURCES})
 target_compile_definitions(skateproof PRIVATE SKATEPROOF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skateproof PRIVATE
   skateproof::certify skateproof::appendix skateproof::checker skateproof::gate skateproof::coq skateproof::sim
