@@ -195,4 +195,37 @@ Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot, c
   return q_g(RA_g(zg, tv.f_g), zg, tv, eta_dot, pg);
 }
 
+/// (14)–(21) for one scalar T, as `PREFIX template` declarations: explicit instantiation
+/// declarations (PREFIX extern) below for the out-of-line scalars, so that users do not compile
+/// them again, and definitions for every supported scalar in transverse/instantiate.cpp.
+#define SKATEPROOF_FIRST_SUBSYSTEM_FORMULAS(PREFIX, T)                                        \
+  PREFIX template Vec3<T> pose_error<T>(const Vec3<T>&, const Vec3<T>&);                      \
+  PREFIX template Vec3<T> p_g<T>(const Vec3<T>&, const Vec3<T>&);                             \
+  PREFIX template Vec3<T> z_g<T>(const Vec3<T>&, const Vec3<T>&);                             \
+  PREFIX template Mat3<T> A_g<T>(const Vec3<T>&);                                             \
+  PREFIX template Vec3<T> H_g_e1<T>(const T&, const Vec3<T>&);                                \
+  PREFIX template Mat3<T> H_g<T>(const T&, const Vec3<T>&, const Mat32<T>&);                  \
+  PREFIX template Mat3<T> H_g_bar<T>(const TransverseValue<T>&);                              \
+  PREFIX template T det_H_g_bar<T>(const FcParams<T>&, const T&, const T&, const T&);         \
+  PREFIX template T det_H_g_bar_numerator<T>(const FcParams<T>&, const FcTrig<T>&);           \
+  PREFIX template T det_H_g_bar_numerator<T>(const FcParams<T>&, const T&, const T&);         \
+  PREFIX template T det_H_g_bar_closed<T>(const FcParams<T>&, const T&, const T&, const T&);  \
+  PREFIX template std::array<T, 2> det_H_g_bar_closed_ends<T>(                                \
+      const FcParams<T>&, const T&, const T&, const T&, const T&, const T&);                  \
+  PREFIX template Mat3<T> H_g_bar_inverse_times_N<T>(const FcParams<T>&, const AlphaTrig<T>&, \
+                                                     const T&);                               \
+  PREFIX template Mat3<T> H_g_bar_inverse_times_N<T>(const FcParams<T>&, const T&, const T&,  \
+                                                     const T&);                               \
+  PREFIX template Mat3<T> RA_g<T>(const Vec3<T>&, const Vec3<T>&);                            \
+  PREFIX template Mat3<T> B_g<T>(const Mat3<T>&, const TransverseValue<T>&);                  \
+  PREFIX template Mat3<T> B_g<T>(const Vec3<T>&, const TransverseValue<T>&);                  \
+  PREFIX template Vec3<T> q_g<T>(const Mat3<T>&, const Vec3<T>&, const TransverseValue<T>&,   \
+                                 const T&, const Vec3<T>&);                                   \
+  PREFIX template Vec3<T> q_g<T>(const Vec3<T>&, const TransverseValue<T>&, const T&,         \
+                                 const Vec3<T>&);
+
+#define SKATEPROOF_X(T) SKATEPROOF_FIRST_SUBSYSTEM_FORMULAS(extern, T)
+SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(SKATEPROOF_X)
+#undef SKATEPROOF_X
+
 }  // namespace skateproof

@@ -63,4 +63,20 @@ Vec3<T> q_xi(const Vec3<T>& pxi, const Vec3<T>& h) {
   return Vec3<T>(pxi(0), -h(2) * pxi(0) + pxi(1), pxi(2));
 }
 
+/// (27)–(31) for one scalar T, as `PREFIX template` declarations: explicit instantiation
+/// declarations (PREFIX extern) below for the out-of-line scalars, so that users do not compile
+/// them again, and definitions for every supported scalar in transverse/instantiate.cpp.
+#define SKATEPROOF_SECOND_SUBSYSTEM_FORMULAS(PREFIX, T)                            \
+  PREFIX template Vec3<T> xi<T>(const Vec3<T>&, const Vec3<T>&);                   \
+  PREFIX template Vec3<T> p_xi<T>(const Vec3<T>&, const T&, const Vec3<T>&);       \
+  PREFIX template Vec3<T> z_xi<T>(const Vec3<T>&, const Vec3<T>&);                 \
+  PREFIX template Mat3<T> A_xi<T>(const Vec3<T>&, const Vec3<T>&);                 \
+  PREFIX template Mat3<T> H_xi<T>(const Vec3<T>&, const Vec3<T>&);                 \
+  PREFIX template Mat3<T> B_xi<T>(const Vec3<T>&, const Vec3<T>&, const Vec3<T>&); \
+  PREFIX template Vec3<T> q_xi<T>(const Vec3<T>&, const Vec3<T>&);
+
+#define SKATEPROOF_X(T) SKATEPROOF_SECOND_SUBSYSTEM_FORMULAS(extern, T)
+SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(SKATEPROOF_X)
+#undef SKATEPROOF_X
+
 }  // namespace skateproof

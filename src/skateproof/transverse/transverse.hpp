@@ -6,8 +6,19 @@
 
 #include "skateproof/scalar/autodiff.hpp"
 #include "skateproof/scalar/interval.hpp"  // sqr for double and Interval
+#include "skateproof/scalar/scalars.hpp"
 
 #include "skateproof/lie/se2.hpp"
+
+/// The scalars whose transverse formulas are compiled once, in instantiate.cpp (extern template
+/// below and in first_ and second_subsystem.hpp): the interval and autodiff ones of the
+/// certifier and the Appendix, the costliest to compile, whose run time interval operations
+/// dominate (bench_bounds unchanged). double and AD<1, double>, the controller's and the
+/// simulation's, stay inline: as calls, bench_sim's runs took 42% longer.
+#define SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(X) \
+  X(::skateproof::ADd3)                           \
+  X(::skateproof::Interval)                       \
+  X(::skateproof::ADi3)
 
 namespace skateproof {
 
@@ -243,5 +254,32 @@ T det3(const Mat3<T>& m) {
          m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
          m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
 }
+
+/// (35)–(37), (39) and their derivatives for one scalar T, as `PREFIX template` declarations:
+/// explicit instantiation declarations (PREFIX extern) below, so that users do not compile them
+/// again, and their definitions for every supported scalar in transverse/instantiate.cpp.
+#define SKATEPROOF_TRANSVERSE_FORMULAS(PREFIX, T)                                           \
+  PREFIX template FcTrig<T> fc_trig<T>(const T&, const T&);                                 \
+  PREFIX template Vec4<T> f_c<T>(const FcParams<T>&, const FcTrig<T>&);                     \
+  PREFIX template Vec4<T> f_c<T>(const FcParams<T>&, const T&, const T&);                   \
+  PREFIX template Mat42<T> df_c_dalpha<T>(const FcParams<T>&, const FcTrig<T>&, const T&,   \
+                                          const T&);                                        \
+  PREFIX template AlphaTrig<T> alpha_trig<T>(const T&, const T&);                           \
+  PREFIX template Mat42<T> df_c_dalpha<T>(const FcParams<T>&, const T&, const T&);          \
+  PREFIX template Vec4<T> Psi<T>(const Vec4<T>&, const T&);                                 \
+  PREFIX template Mat4<T> dPsi_dfc<T>(const Vec4<T>&, const T&);                            \
+  PREFIX template Vec4<T> dPsi_deta<T>(const Vec4<T>&, const T&);                           \
+  PREFIX template PsiValue<T> psi_value<T>(const FcParams<T>&, const FcTrig<T>&, const T&); \
+  PREFIX template TransverseValue<T> transverse<T>(const FcParams<T>&, const AlphaTrig<T>&, \
+                                                   const T&);                               \
+  PREFIX template TransverseValue<T> transverse<T>(const FcParams<T>&, const T&, const T&,  \
+                                                   const T&);                               \
+  PREFIX template Vec3<T> h_fn<T>(const HParams<T>&, const T&);                             \
+  PREFIX template Vec3<T> dh_dbeta<T>(const HParams<T>&, const T&);                         \
+  PREFIX template T det3<T>(const Mat3<T>&);
+
+#define SKATEPROOF_X(T) SKATEPROOF_TRANSVERSE_FORMULAS(extern, T)
+SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(SKATEPROOF_X)
+#undef SKATEPROOF_X
 
 }  // namespace skateproof
