@@ -188,11 +188,11 @@ TEST_CASE("bounds: regime verdicts, Sec. V outside, eps5 = 0.04 proven", "[appen
     CHECK(r.kappa.attained == Approx(10.06).epsilon(0.005));
     CHECK(r.eps5_bar_lower * r.kappa.upper <= 1.0);
     if (e5 == 0.6) {
-      CHECK(r.regime == "outside");
+      CHECK(r.regime == bounds::Regime::kOutside);
       CHECK(r.reason.rfind("outside: kappa |eps5| >= 6.0", 0) == 0);
       CHECK(std::isinf(r.limsup_z_g));
     } else {
-      CHECK(r.regime == "proven");
+      CHECK(r.regime == bounds::Regime::kProven);
       CHECK(r.reason.rfind("proven: kappa |eps5| <= 0.40", 0) == 0);
       CHECK(r.limsup_x4 >= 0.04);
       CHECK(r.limsup_x4 <= 0.04 * (1 + 1e-15));

@@ -37,7 +37,7 @@ TEST_CASE("a wrong sign in K_xi is caught as a violation of (49)", "[campaign][s
   std::ofstream(f) << text;
   const Campaign c = load_campaign(f);
   const Predicted p = predict(c);
-  REQUIRE(p.regime == "outside");
+  REQUIRE(p.regime == bounds::Regime::kOutside);
   REQUIRE(p.claimed == std::array<bool, 4>{true, true, false, false});
 
   ExecOptions o;

@@ -249,7 +249,7 @@ TEST_CASE("predicted bounds and their finite-window form, by hand", "[campaign]"
   // κ = 10, λ = 1, |ε5| = 0.05, X5 = 1, σ1 = 4, sup|f_12| = 0.75 (σ3 = 1.25), Q0 = 2,
   // β1 = 100, β0 = 50, √ε_g/2 = 0.05, sup|f_g| = 0.5, sup|x4*| = 2, |ε6| = 0.5.
   bounds::BoundsResult r;
-  r.regime = "proven";
+  r.regime = bounds::Regime::kProven;
   r.reason = "proven: hand";
   r.step1 = 24;
   r.kappa.upper = r.kappa_used = 10;
@@ -270,7 +270,7 @@ TEST_CASE("predicted bounds and their finite-window form, by hand", "[campaign]"
   r.limsup_z_g = rl.B;
   r.limsup_g = rl.B + 0.5;
   const Predicted p = predicted_from(r, true, 5.0);
-  CHECK(p.regime == "proven");
+  CHECK(p.regime == bounds::Regime::kProven);
   CHECK(p.upper[0] == 0.05);
   CHECK(p.upper[2] == rl.B);
   for (bool b : p.claimed) CHECK(b);
@@ -296,7 +296,7 @@ TEST_CASE("predicted bounds and their finite-window form, by hand", "[campaign]"
   CHECK(std::isinf(big[2]));
   CHECK(std::isfinite(big[0]));
 
-  r.regime = "outside";  // only (49')
+  r.regime = bounds::Regime::kOutside;  // only (49')
   const Predicted out = predicted_from(r, true, 5.0);
   CHECK(std::isinf(out.upper[2]));
   CHECK((out.claimed == std::array<bool, 4>{true, true, false, false}));
@@ -314,6 +314,24 @@ TEST_CASE("predicted bounds and their finite-window form, by hand", "[campaign]"
   nf.status = RunStatus::kNonFinite;
   CHECK(violates(nf, p));
   CHECK_FALSE(violates(nf, rob));
+}
+
+TEST_CASE("the regime survives the meta line, and an unknown word is refused", "[campaign]") {
+  TempDir t("mc_regime");
+  const Campaign c = load_campaign(t.file("c.toml", small_campaign()));
+  for (const std::optional<bounds::Regime> r :
+       {std::optional<bounds::Regime>{}, std::optional{bounds::Regime::kProven},
+        std::optional{bounds::Regime::kOutside}, std::optional{bounds::Regime::kUndecided}}) {
+    Predicted p = no_bounds();
+    p.regime = r;
+    const nlohmann::ordered_json m = campaign_meta(c, p);
+    CHECK(m.at("regime") == (r ? bounds::to_string(*r) : "none"));
+    REQUIRE_FALSE(meta_problem(m));
+    CHECK(predicted_from_meta(m).regime == r);
+  }
+  nlohmann::ordered_json m = campaign_meta(c, no_bounds());
+  m["regime"] = "likely";
+  CHECK(meta_problem(m) == std::string("meta: 'regime' is not proven, outside, undecided or none"));
 }
 
 TEST_CASE("bad campaign input: one line FILE: KEY: problem", "[campaign]") {
@@ -378,7 +396,7 @@ TEST_CASE("summary: ratios above 1 within the slack are counted and named, not v
   Predicted p = no_bounds();
   p.upper = {0.04, 2.0, 30.0, 31.0};
   p.claimed = {true, true, true, true};
-  p.regime = "proven";
+  p.regime = bounds::Regime::kProven;
   p.reason = "proven: test";
   // Three ok runs: x̃4 ratio 1 + 2⁻¹⁵ with no violation bit (above, inside the slack), 1.5 with
   // its bit (a violation), 0.9 (below).

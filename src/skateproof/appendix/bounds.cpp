@@ -169,15 +169,15 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
   r.eps5_bar_lower = (Interval(1.0) / Interval(r.kappa.upper)).lower();
   const std::string range = " (|eta_bar| <= " + io::upper(r.eta_max) + ")";
   if (r.kappa_eps5_upper < 1) {
-    r.regime = "proven";
+    r.regime = Regime::kProven;
     r.reason = "proven: kappa |eps5| <= " + io::upper(r.kappa_eps5_upper, 4) + " < 1" + range;
   } else if (r.kappa_eps5_attained >= 1) {
-    r.regime = "outside";
+    r.regime = Regime::kOutside;
     r.reason = "outside: kappa |eps5| >= " + io::lower(r.kappa_eps5_attained, 4) +
                " >= 1 at a verified point" + range +
                ": the small-gain step of the Appendix does not apply";
   } else {
-    r.regime = "undecided";
+    r.regime = Regime::kUndecided;
     r.reason = "undecided: kappa |eps5| in " +
                io::outward(r.kappa_eps5_attained, r.kappa_eps5_upper, 4) + range;
   }
@@ -185,7 +185,7 @@ BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const 
   r.limsup_x5 = r.x5.upper;
   const double inf = std::numeric_limits<double>::infinity();
   r.limsup_z_g = r.limsup_g = inf;
-  if (r.regime == "proven") {
+  if (r.regime == Regime::kProven) {
     const Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
     r.limsup_z_g = rl.B;
     r.limsup_g = (Interval(rl.B) + Interval(r.f_g.upper)).upper();

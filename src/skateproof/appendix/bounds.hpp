@@ -10,7 +10,9 @@
 /// The bounds file is read by control/bounds_file.hpp, the JSON written by cli/bounds_json.hpp.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skateproof/appendix/suprema.hpp"
@@ -39,9 +41,32 @@ struct Relaxation {
   double a = 0, b1 = 0, b0 = 0, B = 0;
 };
 
+/// The Appendix's verdict: proven (κ|ε5| < 1 is proven, so the small-gain step applies),
+/// outside (κ|ε5| ≥ 1 at a verified point: it does not), undecided (neither is proven).
+enum class Regime { kProven, kOutside, kUndecided };
+
+/// "proven", "outside", "undecided": the words of every output (JSON, runs.rec, summaries).
+inline const char* to_string(Regime r) {
+  switch (r) {
+    case Regime::kProven:
+      return "proven";
+    case Regime::kOutside:
+      return "outside";
+    default:
+      return "undecided";
+  }
+}
+
+/// to_string's inverse; nullopt for any other word.
+inline std::optional<Regime> regime_from_string(std::string_view s) {
+  for (Regime r : {Regime::kProven, Regime::kOutside, Regime::kUndecided})
+    if (s == to_string(r)) return r;
+  return std::nullopt;
+}
+
 struct BoundsResult {
-  std::string regime = "undecided";  // "proven" | "outside" | "undecided"
-  std::string reason;                // e.g. "kappa |eps5| <= 0.405 < 1"
+  Regime regime = Regime::kUndecided;
+  std::string reason;  // e.g. "kappa |eps5| <= 0.405 < 1"
   int step1 = 24;
   double eta_max = 0;  // κ and the suprema are over |η̄| ≤ eta_max
   appendix::Supremum kappa, inv_Hg, sigma1, f12, dfg_deta, x4_star, f_g, beta1, beta0, q0, rho22,

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "skateproof/bnb/search.hpp"
+#include "skateproof/transverse/case.hpp"
 
 namespace skateproof::appendix {
 namespace {
@@ -205,8 +206,8 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
   EngineOptions e2 = e;
   e2.init_levels = {3, 3};
   for (const CaseSpec& c : cases) {
-    const FcParams<double> p{c.eps_sign * tr.eps1, tr.eps2, c.eps_sign * tr.eps3, tr.eps4,
-                             double(c.mu)};
+    const FcParams<double> p =
+        transverse::Case{c.mu, c.eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
     const NegPointwise fn{q, p, double(c.sign), c.L, W, w11_inverse(o.W_g), kd, o.k, kDelta};
     double L = 0;
     std::array<double, 3> best{};

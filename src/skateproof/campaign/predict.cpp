@@ -27,7 +27,7 @@ Predicted predicted_from(const bounds::BoundsResult& r, bool nominal, double lam
   p.upper = {r.limsup_x4, r.limsup_x5, kInf, kInf};
   const bool claim = nominal && lambda_xi > 0;
   p.claimed = {claim, claim, false, false};
-  if (r.regime == "proven") {
+  if (r.regime == bounds::Regime::kProven) {
     p.upper[2] = r.limsup_z_g;
     p.upper[3] = r.limsup_g;  // |g̃| ≤ |z_g| + sup|f_g| (15)
     p.claimed[2] = p.claimed[3] = claim;
@@ -66,7 +66,7 @@ WindowBound window_bound(const Predicted& p, double delta, double z_g_t1) {
   w.x5 = r.limsup_x5;
   w.c5 = r.x5_zxi_gain();
   w.f_g = r.f_g.upper;
-  if (r.regime == "proven") {
+  if (r.regime == bounds::Regime::kProven) {
     const double X4 = (Interval(r.limsup_x4) + Interval(delta)).upper();
     const double X5 = (Interval(r.limsup_x5) + Interval(w.c5) * Interval(delta)).upper();
     const bounds::Relaxation rl = r.relax(X4, X5);

@@ -15,7 +15,7 @@ namespace skateproof::campaign {
 struct Predicted {
   std::array<double, kQuantities> upper{};  // the limsups (asymptotic form)
   std::array<bool, kQuantities> claimed{};  // a violation of a claimed bound is exit 1
-  std::string regime = "none";  // "proven", "outside", "undecided" or "none" (no bounds file)
+  std::optional<bounds::Regime> regime;  // nullopt: none predicted (no bounds file)
   std::string reason;           // the verdict's reason, e.g. "proven: kappa |eps5| <= 0.41 < 1"
   double kappa_upper = 0, kappa_attained = 0, kappa_eps5_upper = 0;
   double lambda_xi = 0;  // the campaign's λ_ξ (lower bound)

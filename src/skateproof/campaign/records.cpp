@@ -105,7 +105,7 @@ nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p) {
   m["nominal"] = c.nominal();
   m["friction_k"] = c.friction_k;
   m["tau_max"] = io::number_or_null(c.control.tau_max);
-  m["regime"] = p.regime;
+  m["regime"] = p.regime ? bounds::to_string(*p.regime) : "none";
   m["reason"] = p.reason;
   m["kappa_upper"] = io::number_or_null(p.kappa_upper);
   m["kappa_attained"] = io::number_or_null(p.kappa_attained);
@@ -140,6 +140,9 @@ std::optional<std::string> meta_problem(const nlohmann::ordered_json& meta) {
   };
   for (const char* k : {"campaign", "description", "hash", "params", "regime", "reason"})
     if (!has(k, {T::string})) return std::string("meta: '") + k + "' missing or not a string";
+  if (const std::string r = meta.at("regime").get<std::string>();
+      r != "none" && !bounds::regime_from_string(r))
+    return "meta: 'regime' is not proven, outside, undecided or none";
   if (!has("bounds", {T::string, T::null})) return "meta: 'bounds' missing or not a string/null";
   if (!has("nominal", {T::boolean})) return "meta: 'nominal' missing or not a boolean";
   if (!has("runs", {T::number_unsigned, T::number_integer}))
@@ -162,7 +165,8 @@ std::optional<std::string> meta_problem(const nlohmann::ordered_json& meta) {
 
 Predicted predicted_from_meta(const nlohmann::ordered_json& meta) {
   Predicted p;
-  p.regime = meta.at("regime").get<std::string>();
+  const std::string regime = meta.at("regime").get<std::string>();
+  if (regime != "none") p.regime = bounds::regime_from_string(regime);  // meta_problem checked it
   p.reason = meta.at("reason").get<std::string>();
   p.kappa_upper = number(meta.at("kappa_upper"), kInf);
   p.kappa_attained = number(meta.at("kappa_attained"), std::nan(""));

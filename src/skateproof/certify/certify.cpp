@@ -14,6 +14,7 @@
 #include "skateproof/certify/region.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/scalar/scalars.hpp"
+#include "skateproof/transverse/case.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 #include "skateproof/transverse/second_subsystem.hpp"
 #include "skateproof/transverse/symmetry.hpp"
@@ -30,11 +31,6 @@ using bnb::Leaf;
 using bnb::minimize;
 using bnb::Stop;
 
-template <typename T>
-FcParams<T> lift(const FcParams<double>& p) {
-  return FcParams<T>{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4), lit<T>(p.mu)};
-}
-
 // sign · det H̄_g(α, η̄): hypothesis 1 of Prop. 4.1, (19), through its closed form
 // (first_subsystem.hpp; proven in Coq, re-checked on the determinant by the checker).
 struct SignedDet {
@@ -42,7 +38,7 @@ struct SignedDet {
   double s;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    return lit<T>(s) * det_H_g_bar_closed(lift<T>(p), x[0], x[1], x[2]);
+    return lit<T>(s) * det_H_g_bar_closed(transverse::fc_params_as<T>(p), x[0], x[1], x[2]);
   }
 };
 
@@ -55,8 +51,8 @@ struct SignedDetEnds {
   double s, eta_lo, eta_hi, nu;
   template <typename T>
   std::array<T, 2> operator()(const std::array<T, 2>& a) const {
-    const auto d =
-        det_H_g_bar_closed_ends(lift<T>(p), a[0], a[1], lit<T>(eta_lo), lit<T>(eta_hi), lit<T>(nu));
+    const auto d = det_H_g_bar_closed_ends(transverse::fc_params_as<T>(p), a[0], a[1],
+                                           lit<T>(eta_lo), lit<T>(eta_hi), lit<T>(nu));
     return {lit<T>(s) * d[0], lit<T>(s) * d[1]};
   }
 };
@@ -114,7 +110,7 @@ struct NegFgSq {
   FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const PsiValue<T> tv = psi_value(lift<T>(p), fc_trig(x[0], x[1]), x[2]);
+    const PsiValue<T> tv = psi_value(transverse::fc_params_as<T>(p), fc_trig(x[0], x[1]), x[2]);
     return -(tv.f_g(0) * tv.f_g(0) + tv.f_g(1) * tv.f_g(1) + tv.f_g(2) * tv.f_g(2));
   }
 };
@@ -122,7 +118,7 @@ struct NegX4Sq {
   FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const PsiValue<T> tv = psi_value(lift<T>(p), fc_trig(x[0], x[1]), x[2]);
+    const PsiValue<T> tv = psi_value(transverse::fc_params_as<T>(p), fc_trig(x[0], x[1]), x[2]);
     return -(tv.x4_star * tv.x4_star);
   }
 };
@@ -135,7 +131,7 @@ struct NegInvSq {
   double s, L;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const FcParams<T> pt = lift<T>(p);
+    const FcParams<T> pt = transverse::fc_params_as<T>(p);
     const AlphaTrig<T> at = alpha_trig(x[0], x[1]);  // once, for N and N H̄_g⁻¹
     const T n = lit<T>(s) * det_H_g_bar_numerator(pt, at.t);
     // The enclosure of s·N(α) raised to L (the true value lies there): never a divisor near 0.
@@ -153,7 +149,7 @@ struct NegDfDetaSq {
   FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const PsiValue<T> tv = psi_value(lift<T>(p), fc_trig(x[0], x[1]), x[2]);
+    const PsiValue<T> tv = psi_value(transverse::fc_params_as<T>(p), fc_trig(x[0], x[1]), x[2]);
     return -(tv.df_g_deta(0) * tv.df_g_deta(0) + tv.df_g_deta(1) * tv.df_g_deta(1) +
              tv.df_g_deta(2) * tv.df_g_deta(2));
   }
@@ -219,7 +215,7 @@ double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o
 
 FcParams<double> case_params(const Params& prm, int mu, int eps_sign) {
   const auto& tr = prm.transverse;
-  return FcParams<double>{eps_sign * tr.eps1, tr.eps2, eps_sign * tr.eps3, tr.eps4, double(mu)};
+  return transverse::Case{mu, eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
 }
 
 // The Appendix suprema of a certified case c with parameters p: max |det H̄_g|, ε_f's two
@@ -256,7 +252,8 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
   const double eta_lo = prm.domain.eta_lo, eta_hi = prm.domain.eta_hi;
   // The sign to prove: that of N(α) at the centre of T² (the sign of det, closed form); if
   // undecided there, try +, and the other sign if det < 0 is then proven at a point.
-  const Interval n0 = det_H_g_bar_numerator(lift<Interval>(sc.p), interval_pi(), interval_pi());
+  const Interval n0 =
+      det_H_g_bar_numerator(transverse::fc_params_as<Interval>(sc.p), interval_pi(), interval_pi());
   double s = cerlt(n0, 0.0) ? -1.0 : 1.0;
   BoxDomain<2> dom2;
   dom2.axis = {dom.axis[0], dom.axis[1]};
@@ -403,14 +400,8 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
         "directed rounding does not work on this machine or build: refusing to certify");
   const auto t0 = std::chrono::steady_clock::now();
   CertifyResult res;
-  struct Spec {
-    int mu, sign;
-  };
-  std::vector<Spec> specs;
-  for (int mu : prm.transverse.mu) {
-    specs.push_back({mu, 1});
-    if (prm.transverse.sign_switch) specs.push_back({mu, -1});
-  }
+  const std::vector<transverse::Case> specs =
+      transverse::cases(prm.transverse.mu, prm.transverse.sign_switch);
   // Symmetry S (transverse/symmetry.hpp): where the η̄ range is symmetric, every supremum of
   // case_constants is the same for (μ, −) as for (μ, +), so the (μ, −) case takes those of
   // (μ, +). The suprema are reported only when every case is certified (res.constants), so
@@ -423,8 +414,8 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
     std::optional<tbb::global_control> gc;
     if (o.threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
     tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
-      const bool own = o.constants && !(mirror && specs[i].sign < 0);
-      res.cases[i] = run_case(prm, specs[i].mu, specs[i].sign, o, own);
+      const bool own = o.constants && !(mirror && specs[i].eps_sign < 0);
+      res.cases[i] = run_case(prm, specs[i].mu, specs[i].eps_sign, o, own);
       if (o.progress) o.progress(++done, specs.size());
     });
     if (mirror)

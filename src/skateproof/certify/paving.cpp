@@ -11,6 +11,7 @@
 #include "skateproof/bnb/search.hpp"
 #include "skateproof/certify/region.hpp"
 #include "skateproof/scalar/interval.hpp"
+#include "skateproof/transverse/case.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
 
 namespace skateproof::certify {
@@ -209,9 +210,8 @@ MapCell classify_cell_bnb(const Slice& s, int depth, std::uint32_t ix, std::uint
   c.margin = r.L;
   // |det H̄_g| = |N|/(1 + w²)^{3/2} ≥ margin/(1 + W²)^{3/2}, W ≥ |w| for every μ and sign.
   double W = 0;
-  for (int mu : s.mu)
-    for (int sg : {1, -1})
-      if (sg == 1 || s.sign_switch) W = std::max(W, w_sup(e, mu, sg, s.domain));
+  for (const transverse::Case& k : transverse::cases(s.mu, s.sign_switch))
+    W = std::max(W, w_sup(e, k.mu, k.eps_sign, s.domain));
   c.det_lower = (Interval(c.margin) / pow_three_halves(Interval(1.0) + sqr(Interval(W)))).lower();
   return c;
 }

@@ -27,9 +27,9 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
   nlohmann::json j;
   j["bounds_file"] = in.source;
   j["description"] = in.description;
-  j["regime"] = r.regime;
+  j["regime"] = to_string(r.regime);
   j["reason"] = r.reason;
-  j["proven"] = r.regime == "proven";
+  j["proven"] = r.regime == Regime::kProven;
   j["step1"] = in.gains.step1;
   j["eta_bar_range"] = {-r.eta_max, r.eta_max};
   j["kappa"] = sup_json(r.kappa);
@@ -40,8 +40,8 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
                  {"x5_tilde", r.limsup_x5},
                  {"z_g", finite_or_null(r.limsup_z_g)},
                  {"g_tilde", finite_or_null(r.limsup_g)}};
-  j["relaxation_rate_lower"] =
-      r.regime == "proven" ? nlohmann::json(r.relaxation_rate_lower) : nlohmann::json(nullptr);
+  j["relaxation_rate_lower"] = r.regime == Regime::kProven ? nlohmann::json(r.relaxation_rate_lower)
+                                                           : nlohmann::json(nullptr);
   nlohmann::json s;
   s["inv_Hg_norm"] = sup_json(r.inv_Hg);
   s["sigma1"] = sup_json(r.sigma1);
@@ -58,7 +58,7 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
     s["rho22"] = sup_json(r.rho22);
   }
   j["suprema"] = s;
-  if (r.regime == "proven") {
+  if (r.regime == Regime::kProven) {
     const Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
     j["small_gain"] = {{"a_lower", rl.a}, {"b1_upper", rl.b1}, {"b0_upper", rl.b0}};
   } else {

@@ -66,7 +66,7 @@ void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, c
      << "Predicted limsups (upper bounds):\n"
      << "  |x4~| <= " << io::upper(r.limsup_x4) << "   (49'): |eps5|, an identity of step 2\n"
      << "  |x5~| <= " << io::upper(r.limsup_x5) << "   (49'): sup|h2 + x4* h3|\n";
-  if (r.regime == "proven") {
+  if (r.regime == bounds::Regime::kProven) {
     const bounds::Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
     os << "  |z_g| <= " << io::upper(r.limsup_z_g) << "   (sec. 8: a = " << io::lower(rl.a)
        << ", b1 = " << io::upper(rl.b1) << ", b0 = " << io::upper(rl.b0) << ")\n"
@@ -159,6 +159,6 @@ void register_bounds(CLI::App& app) {
     } else {
       print_human(r, in, p, std::cout);
     }
-    return (o->require_proven && r.regime != "proven") ? 1 : 0;
+    return (o->require_proven && r.regime != bounds::Regime::kProven) ? 1 : 0;
   });
 }
