@@ -57,7 +57,7 @@ Point state_with_z(const ControlConfig& c, const Mode& m, double a1, double a2, 
   p.s(idx::eta_dot) = eta_dot;
   p.s(idx::xr) = g_r(0), p.s(idx::yr) = g_r(1), p.s(idx::thr) = g_r(2);
   const TransverseValue<double> tv = transverse_value(fc_params<double>(c, m), a1, a2, eta);
-  const Vec3<double> g = se2_compose(g_r, se2_compose(z, tv.f_g));
+  const Vec3<double> g = lie::se2_compose(g_r, lie::se2_compose(z, tv.f_g));
   p.s(idx::x1) = g(0), p.s(idx::x2) = g(1), p.s(idx::x3) = g(2);
   return p;
 }
@@ -72,7 +72,7 @@ Coupling coupling(const ControlConfig& c, const Point& p) {
   Coupling k;
   k.r = step1(c, p.mode, p.s, p.u_r);
   const Vec3<double>& z = k.r.z_g;
-  const Vec3<double> ae3 = rot_bar(z(2)) * A_g(k.r.tv.f_g) * Vec3<double>(0, 0, 1);
+  const Vec3<double> ae3 = lie::rot_bar(z(2)) * A_g(k.r.tv.f_g) * Vec3<double>(0, 0, 1);
   k.T4_per_x4 = k.r.v_g(0) * z.dot(ae3);
   k.zKz = z.dot(c.K_g * z);
   k.zq = z.dot(k.r.q_g);
@@ -161,7 +161,7 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
     // u = W^{-1/2}B_gᵀz = s u*: z = R̄(z3) A_g⁻ᵀ H̄⁻ᵀ W^{1/2} s u*, z3 its third component.
     const Eigen::Vector3d v =
         A_g(tv.f_g).transpose().inverse() * Hi.transpose() * w_half.cwiseProduct(s * u_star);
-    const Eigen::Vector3d z = rot_bar(v(2)) * v;
+    const Eigen::Vector3d z = lie::rot_bar(v(2)) * v;
     // u_r = 0 and η̄̇ = 0: q_g = 0, so only the ε_g terms ([A]'s |u|²/(|u|² + ε_g) and [B])
     // separate the ratio from 1, both by O(ε_g/|u|²).
     const Point p =

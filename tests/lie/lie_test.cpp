@@ -12,6 +12,7 @@
 #include "support/tolerances.hpp"
 
 using namespace skateproof;
+using namespace skateproof::lie;  // the layer under test
 using skateproof::test::close;
 
 namespace {

@@ -26,8 +26,8 @@ TEST_CASE("(13): ġ̃ along (10)'s pose equations", "[transverse]") {
     const double x4 = u(rng), x5 = u(rng);
     const AD1 t = ad_variable<1, double>(0.0, 0);
     // ġ = R̄(θ)(x5, 0, x4 x5) (3)+(10); ġ_r = R̄(θ_r) u_r (12).
-    const Vec3<double> gdot = rot_bar(g0(2)) * Vec3<double>(x5, 0, x4 * x5);
-    const Vec3<double> grdot = rot_bar(gr0(2)) * ur;
+    const Vec3<double> gdot = lie::rot_bar(g0(2)) * Vec3<double>(x5, 0, x4 * x5);
+    const Vec3<double> grdot = lie::rot_bar(gr0(2)) * ur;
     Vec3<AD1> g, gr;
     for (int k = 0; k < 3; ++k) {
       g(k) = g0(k) + t * gdot(k);
@@ -52,8 +52,8 @@ TEST_CASE("(16): ż_g = R̄(z3) A_g (H_g [x5; α̇] − ∂f_g/∂t + R̄(−z3)
     const double x4 = u(rng), x5 = u(rng), a10 = ua(rng), a20 = ua(rng), eta0 = u(rng);
     const double ad1 = u(rng), ad2 = u(rng), etad = u(rng);
     const AD1 t = ad_variable<1, double>(0.0, 0);
-    const Vec3<double> gdot = rot_bar(g0(2)) * Vec3<double>(x5, 0, x4 * x5);
-    const Vec3<double> grdot = rot_bar(gr0(2)) * ur;
+    const Vec3<double> gdot = lie::rot_bar(g0(2)) * Vec3<double>(x5, 0, x4 * x5);
+    const Vec3<double> grdot = lie::rot_bar(gr0(2)) * ur;
     Vec3<AD1> g, gr;
     for (int k = 0; k < 3; ++k) {
       g(k) = g0(k) + t * gdot(k);
@@ -68,16 +68,16 @@ TEST_CASE("(16): ż_g = R̄(z3) A_g (H_g [x5; α̇] − ∂f_g/∂t + R̄(−z3)
     const Vec3<double> gt = pose_error(gr0, g0);
     const Vec3<double> zv = z_g(gt, tv.f_g);
     const Vec3<double> v(x5, ad1, ad2);
-    const Vec3<double> rhs =
-        rot_bar(zv(2)) * A_g(tv.f_g) *
-        (H_g(x4, tv.f_g, tv.df_g_dalpha) * v - tv.df_g_deta * etad + rot_bar(-zv(2)) * p_g(gt, ur));
+    const Vec3<double> rhs = lie::rot_bar(zv(2)) * A_g(tv.f_g) *
+                             (H_g(x4, tv.f_g, tv.df_g_dalpha) * v - tv.df_g_deta * etad +
+                              lie::rot_bar(-zv(2)) * p_g(gt, ur));
     for (int k = 0; k < 3; ++k) CHECK(close(z(k).derivatives()(0), rhs(k), 1e-11, 1e-11));
     // (20)–(21): the same derivative as B_g v + q_g when x4 = x4*.
     const Mat3<double> bg = B_g(zv, tv);
     const Vec3<double> qg = q_g(zv, tv, etad, p_g(gt, ur));
     const Vec3<double> rhs2 =
-        rot_bar(zv(2)) * A_g(tv.f_g) *
-        (H_g_bar(tv) * v - tv.df_g_deta * etad + rot_bar(-zv(2)) * p_g(gt, ur));
+        lie::rot_bar(zv(2)) * A_g(tv.f_g) *
+        (H_g_bar(tv) * v - tv.df_g_deta * etad + lie::rot_bar(-zv(2)) * p_g(gt, ur));
     const Vec3<double> rhs21 = bg * v + qg;
     for (int k = 0; k < 3; ++k) CHECK(close(rhs2(k), rhs21(k), 1e-11, 1e-11));
     CHECK(close(det3(bg), det3(H_g_bar(tv)), 1e-11, 1e-11));  // det R̄ = det A_g = 1

@@ -155,11 +155,11 @@ TEST_CASE("z_g = e iff g̃ = f_g (15); z_ξ = 0 iff ξ = h (30)", "[transverse]"
     const Vec3<double> z0 = z_g(f, f);
     for (int k = 0; k < 3; ++k) CHECK(std::fabs(z0(k)) <= 1e-15);
     // z_g • f_g = g̃, so z_g determines g̃: z_g = e forces g̃ = f_g.
-    const Vec3<double> back = se2_compose(z_g(g, f), f);
+    const Vec3<double> back = lie::se2_compose(z_g(g, f), f);
     for (int k = 0; k < 3; ++k) CHECK(close(back(k), g(k)));
     const Vec3<double> zx0 = z_xi(f, f);
     for (int k = 0; k < 3; ++k) CHECK(std::fabs(zx0(k)) <= 1e-15);
-    const Vec3<double> backx = chained_compose(z_xi(g, f), f);
+    const Vec3<double> backx = lie::chained_compose(z_xi(g, f), f);
     for (int k = 0; k < 3; ++k) CHECK(close(backx(k), g(k)));
   }
 }

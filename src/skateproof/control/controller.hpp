@@ -127,7 +127,7 @@ ClState<T> drift(const ControlConfig& c, const ClState<T>& s, const Vec3<T>& u_r
   d(idx::x2) = sin(s(idx::x3)) * s(idx::x5);
   d(idx::x3) = s(idx::x4) * s(idx::x5);
   d(idx::x7) = s(idx::x6);
-  const Vec3<T> gr_dot = rot_bar(s(idx::thr)) * u_r;  // (12)
+  const Vec3<T> gr_dot = lie::rot_bar(s(idx::thr)) * u_r;  // (12)
   d(idx::xr) = gr_dot(0);
   d(idx::yr) = gr_dot(1);
   d(idx::thr) = gr_dot(2);

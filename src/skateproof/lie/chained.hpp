@@ -3,7 +3,7 @@
 /// a ⋆ b = (a1 + b1, a2 + b2 + a1 b3, a3 + b3), neutral element e = 0.
 #include "skateproof/lie/se2.hpp"
 
-namespace skateproof {
+namespace skateproof::lie {
 
 /// a ⋆ b (Sec. IV.C).
 template <typename T>
@@ -22,4 +22,4 @@ Vec3<T> chained_identity() {
   return Vec3<T>::Constant(lit<T>(0));
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::lie

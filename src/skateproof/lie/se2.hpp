@@ -5,26 +5,9 @@
 #include <Eigen/Core>
 
 #include "skateproof/scalar/autodiff.hpp"
+#include "skateproof/scalar/matrix.hpp"
 
-namespace skateproof {
-
-template <typename T>
-using Vec2 = Eigen::Matrix<T, 2, 1>;
-template <typename T>
-using Vec3 = Eigen::Matrix<T, 3, 1>;
-template <typename T>
-using Mat2 = Eigen::Matrix<T, 2, 2>;
-template <typename T>
-using Mat3 = Eigen::Matrix<T, 3, 3>;
-
-/// The 3×3 identity, built from lit<T> so that every scalar (also nested autodiff, which
-/// Eigen's Identity() cannot build from an int) works.
-template <typename T>
-Mat3<T> identity3() {
-  Mat3<T> m = Mat3<T>::Constant(lit<T>(0));
-  m(0, 0) = m(1, 1) = m(2, 2) = lit<T>(1);
-  return m;
-}
+namespace skateproof::lie {
 
 /// R(θ) of (3).
 template <typename T>
@@ -80,4 +63,4 @@ Vec3<T> se2_identity() {
   return Vec3<T>::Constant(lit<T>(0));
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::lie

@@ -73,7 +73,7 @@ Reference load_reference(const std::string& path);
 /// Eq. (12): ġ_r = R̄(θ_r) u_r.
 template <typename T>
 Vec3<T> g_r_dot(const Vec3<T>& g_r, const Vec3<T>& u_r) {
-  return rot_bar(g_r(2)) * u_r;
+  return lie::rot_bar(g_r(2)) * u_r;
 }
 
 }  // namespace skateproof

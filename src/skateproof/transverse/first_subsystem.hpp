@@ -11,7 +11,7 @@ namespace skateproof {
 /// g̃ = g_r⁻¹ • g (after (12)).
 template <typename T>
 Vec3<T> pose_error(const Vec3<T>& g_r, const Vec3<T>& g) {
-  return se2_between(g_r, g);  // = se2_compose(se2_inverse(g_r), g)
+  return lie::se2_between(g_r, g);  // = lie::se2_compose(lie::se2_inverse(g_r), g)
 }
 
 /// Eq. (14): p_g(g̃, t) = −u_r + (g̃2 u_r3, −g̃1 u_r3, 0).
@@ -23,7 +23,7 @@ Vec3<T> p_g(const Vec3<T>& g_tilde, const Vec3<T>& u_r) {
 /// Eq. (15): z_g = g̃ • f_g⁻¹.
 template <typename T>
 Vec3<T> z_g(const Vec3<T>& g_tilde, const Vec3<T>& f_g) {
-  return se2_compose(g_tilde, se2_inverse(f_g));
+  return lie::se2_compose(g_tilde, lie::se2_inverse(f_g));
 }
 
 /// Eq. (17).
@@ -167,7 +167,7 @@ Mat3<T> H_g_bar_inverse_times_N(const FcParams<T>& p, const T& a1, const T& a2, 
 /// controller, in every evaluation) forms it once, which gives bitwise the same B_g and q_g.
 template <typename T>
 Mat3<T> RA_g(const Vec3<T>& zg, const Vec3<T>& f_g) {
-  return rot_bar(zg(2)) * A_g(f_g);
+  return lie::rot_bar(zg(2)) * A_g(f_g);
 }
 
 /// Eq. (21): B_g = R̄(z_g3) A_g H̄_g, from ra = RA_g(z_g, f_g).
@@ -187,7 +187,7 @@ template <typename T>
 Vec3<T> q_g(const Mat3<T>& ra, const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot,
             const Vec3<T>& pg) {
   const Vec3<T> df_dt = tv.df_g_deta * eta_dot;
-  return ra * (-df_dt + rot_bar(T(-zg(2))) * pg);
+  return ra * (-df_dt + lie::rot_bar(T(-zg(2))) * pg);
 }
 /// Eq. (21): q_g = R̄(z_g3) A_g (−∂f_g/∂t + R̄(−z_g3) p_g), with ∂f_g/∂t = ∂f_g/∂η̄_r · η̄̇_r.
 template <typename T>

@@ -10,13 +10,13 @@
 
 namespace skateproof {
 
-#define SKATEPROOF_INSTANTIATE_LIE(T)                                  \
-  template Mat2<T> rot<T>(const T&);                                   \
-  template Mat3<T> rot_bar<T>(const T&);                               \
-  template Vec3<T> se2_compose<T>(const Vec3<T>&, const Vec3<T>&);     \
-  template Vec3<T> se2_inverse<T>(const Vec3<T>&);                     \
-  template Vec3<T> chained_compose<T>(const Vec3<T>&, const Vec3<T>&); \
-  template Vec3<T> chained_inverse<T>(const Vec3<T>&);
+#define SKATEPROOF_INSTANTIATE_LIE(T)                                       \
+  template Mat2<T> lie::rot<T>(const T&);                                   \
+  template Mat3<T> lie::rot_bar<T>(const T&);                               \
+  template Vec3<T> lie::se2_compose<T>(const Vec3<T>&, const Vec3<T>&);     \
+  template Vec3<T> lie::se2_inverse<T>(const Vec3<T>&);                     \
+  template Vec3<T> lie::chained_compose<T>(const Vec3<T>&, const Vec3<T>&); \
+  template Vec3<T> lie::chained_inverse<T>(const Vec3<T>&);
 
 #define SKATEPROOF_X(T)                    \
   SKATEPROOF_INSTANTIATE_LIE(T)            \

@@ -9,7 +9,7 @@ namespace skateproof {
 /// Eq. (27): ξ = x*⁻¹ ⋆ x with x = (x4, x5, x6), x* = (x4*, x5*, x6*).
 template <typename T>
 Vec3<T> xi(const Vec3<T>& x456, const Vec3<T>& x456_star) {
-  return chained_compose(chained_inverse(x456_star), x456);
+  return lie::chained_compose(lie::chained_inverse(x456_star), x456);
 }
 
 /// Eq. (29): p_ξ = (−ẋ4*, −ẋ5* + x4* ẋ6* − ẋ4* ξ3, −ẋ6*).
@@ -23,7 +23,7 @@ Vec3<T> p_xi(const Vec3<T>& xi_v, const T& x4_star, const Vec3<T>& x456_star_dot
 /// Eq. (30): z_ξ = ξ ⋆ h⁻¹.
 template <typename T>
 Vec3<T> z_xi(const Vec3<T>& xi_v, const Vec3<T>& h) {
-  return chained_compose(xi_v, chained_inverse(h));
+  return lie::chained_compose(xi_v, lie::chained_inverse(h));
 }
 
 /// Eq. (31): A_ξ = [[1,0,0],[−h3, 1, z_ξ1],[0,0,1]].
