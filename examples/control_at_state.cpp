@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
               << ", mu = " << nearest(mode.mu, 9) << "\n"
               << "u_r = " << vec(u_r) << "\n"
               << "z_g = " << vec(e.s1.z_g) << "\n"
-              << "det H_g_bar = " << nearest(det3(H_g_bar(e.s1.tv)), 9) << "\n"
+              << "det H_g_bar = " << nearest(transverse::det3(transverse::H_g_bar(e.s1.tv)), 9)
+              << "\n"
               << "x_star = " << vec(e.x_star) << "\n"
               << "z_xi = " << vec(e.s2.z_xi) << "\n"
               << "(u1, u2, beta_dot) = (" << nearest(e.u1, 9) << ", " << nearest(e.u2, 9) << ", "

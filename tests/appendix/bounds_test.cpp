@@ -54,7 +54,7 @@ TEST_CASE("eps_h closed form contains the sampled max of |h| and is tight", "[ap
     double m = 0;
     for (int i = 0; i <= 100000; ++i) {
       const double b = 2 * M_PI * i / 100000;
-      const Vec3<double> h = h_fn(HParams<double>{e5, e6}, b);
+      const Vec3<double> h = h_fn(transverse::HParams<double>{e5, e6}, b);
       m = std::max(m, h.norm());
     }
     const Interval eh = appendix::eps_h_closed(e5, e6);
@@ -97,7 +97,8 @@ TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima",
   const appendix::Supremum q0 = appendix::supremum(Quantity::kQ0, p, cases, o);
   double km = 0, im = 0, qm = 0;
   for (const auto& c : cases) {
-    const FcParams<double> fp{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.8, 0.64, double(c.mu)};
+    const transverse::FcParams<double> fp{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.8, 0.64,
+                                          double(c.mu)};
     for (int i = 0; i < 120; ++i)
       for (int j = 0; j < 120; ++j)
         for (double eta : {-0.3, -0.1, 0.1, 0.3}) {

@@ -56,7 +56,8 @@ Point state_with_z(const ControlConfig& c, const Mode& m, double a1, double a2, 
   p.s(idx::eta) = eta;
   p.s(idx::eta_dot) = eta_dot;
   p.s(idx::xr) = g_r(0), p.s(idx::yr) = g_r(1), p.s(idx::thr) = g_r(2);
-  const TransverseValue<double> tv = transverse_value(fc_params<double>(c, m), a1, a2, eta);
+  const transverse::TransverseValue<double> tv =
+      transverse_value(fc_params<double>(c, m), a1, a2, eta);
   const Vec3<double> g = lie::se2_compose(g_r, lie::se2_compose(z, tv.f_g));
   p.s(idx::x1) = g(0), p.s(idx::x2) = g(1), p.s(idx::x3) = g(2);
   return p;
@@ -72,12 +73,12 @@ Coupling coupling(const ControlConfig& c, const Point& p) {
   Coupling k;
   k.r = step1(c, p.mode, p.s, p.u_r);
   const Vec3<double>& z = k.r.z_g;
-  const Vec3<double> ae3 = lie::rot_bar(z(2)) * A_g(k.r.tv.f_g) * Vec3<double>(0, 0, 1);
+  const Vec3<double> ae3 = lie::rot_bar(z(2)) * transverse::A_g(k.r.tv.f_g) * Vec3<double>(0, 0, 1);
   k.T4_per_x4 = k.r.v_g(0) * z.dot(ae3);
   k.zKz = z.dot(c.K_g * z);
   k.zq = z.dot(k.r.q_g);
   k.e1Binv_r = (k.r.B_g.inverse() * (c.K_g * z + k.r.q_g))(0);
-  const double sign = det3(H_g_bar(k.r.tv)) > 0 ? 1.0 : -1.0;
+  const double sign = transverse::det3(H_g_bar(k.r.tv)) > 0 ? 1.0 : -1.0;
   const HgPoint<double> h =
       hg_point(fc_params<double>(c, p.mode), p.s(idx::a1), p.s(idx::a2), p.s(idx::eta), sign, 0.0);
   const auto br = kappa24_branches(h.inv, Mat3<double>(c.W_g), 1.0 / c.W_g(0, 0));
@@ -119,9 +120,9 @@ TEST_CASE("coupling: |T4| <= |x4~| [kappa(zKz + |z q|) + (sqrt(eps_g)/2)|b||e1 B
                        std::sqrt(c.eps_g) / 2 * k.b * std::fabs(k.e1Binv_r);
     CHECK(std::fabs(k.T4_per_x4) <= rhs * (1 + kRel) + 1e-300);
     // §4: zᵀq_g has no part quadratic in z_g, and §6 bounds it and e1ᵀB⁻¹r.
-    const TransverseValue<double>& tv = k.r.tv;
+    const transverse::TransverseValue<double>& tv = k.r.tv;
     CHECK(std::fabs(k.zq) <= k.z * q0_bound(tv, cls) * (1 + kRel));
-    const double sign = det3(H_g_bar(tv)) > 0 ? 1.0 : -1.0;
+    const double sign = transverse::det3(H_g_bar(tv)) > 0 ? 1.0 : -1.0;
     const HgPoint<double> h = hg_point(fc_params<double>(c, m), a1, a2, eta, sign, 0.0);
     const double r1 = h.inv.row(0).norm();
     const double beta1_over_b = r1 * (A_g_norm(tv) * 1.0 + M3);
@@ -144,7 +145,8 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
   // works for the limit; this one makes the limit the campaign's κ ≈ 10.06.
   const Mode m{c.transverse.eps1, c.transverse.eps3, 1.0};
   const double a1 = 2.7615, a2 = 0.8286, eta = -0.89;
-  const TransverseValue<double> tv = transverse_value(fc_params<double>(c, m), a1, a2, eta);
+  const transverse::TransverseValue<double> tv =
+      transverse_value(fc_params<double>(c, m), a1, a2, eta);
   const Mat3<double> H = H_g_bar(tv), Hi = H.inverse();
   const Eigen::Vector3d w_half = c.W_g.diagonal().cwiseSqrt();
   const Eigen::Vector3d a = Eigen::Vector3d(1, 0, 0).cwiseQuotient(w_half);
@@ -159,8 +161,8 @@ TEST_CASE("coupling: kappa is attained, the ratio tends to 1 along the worst dir
   CHECK(kappa > 10.0);
   for (double s : {1.0, 10.0, 100.0, 1000.0}) {
     // u = W^{-1/2}B_gᵀz = s u*: z = R̄(z3) A_g⁻ᵀ H̄⁻ᵀ W^{1/2} s u*, z3 its third component.
-    const Eigen::Vector3d v =
-        A_g(tv.f_g).transpose().inverse() * Hi.transpose() * w_half.cwiseProduct(s * u_star);
+    const Eigen::Vector3d v = transverse::A_g(tv.f_g).transpose().inverse() * Hi.transpose() *
+                              w_half.cwiseProduct(s * u_star);
     const Eigen::Vector3d z = lie::rot_bar(v(2)) * v;
     // u_r = 0 and η̄̇ = 0: q_g = 0, so only the ε_g terms ([A]'s |u|²/(|u|² + ε_g) and [B])
     // separate the ratio from 1, both by O(ε_g/|u|²).
@@ -200,10 +202,10 @@ TEST_CASE("coupling: the eta_bar-end reduction of kappa (24) and |f_12|", "[appe
     const int mu = int(gen() & 1u);
     const double sg = (gen() & 2u) ? 1.0 : -1.0;
     const Mode m{sg * c.transverse.eps1, sg * c.transverse.eps3, double(mu)};
-    const FcParams<double> p = fc_params<double>(c, m);
+    const transverse::FcParams<double> p = fc_params<double>(c, m);
     const double a1 = 2 * M_PI * u01(gen), a2 = 2 * M_PI * u01(gen);
     const double E = i % 2 ? 0.89 : 1.0;
-    const FcTrig<double> t = fc_trig(a1, a2);
+    const transverse::FcTrig<double> t = transverse::fc_trig(a1, a2);
     const Vec4<double> fc = f_c(p, t);
     const Mat42<double> dfc = df_c_dalpha(p, a1, a2);
     const double N = det_H_g_bar_numerator(p, t), sign = N > 0 ? 1.0 : -1.0;

@@ -24,11 +24,11 @@ std::string reason(const CaseResult& c) {
 }
 
 struct Det {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const FcParams<T> q{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
-                        lit<T>(p.mu)};
+    const transverse::FcParams<T> q{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
+                                    lit<T>(p.mu)};
     return det_H_g_bar(q, x[0], x[1], x[2]);
   }
 };
@@ -42,7 +42,7 @@ BoxDomain<3> domain(double lo, double hi) {
 }
 
 // Dense grid minimum of det in double: an upper bound of the true minimum (up to rounding).
-double sampled_min(const FcParams<double>& p, double lo, double hi, int n) {
+double sampled_min(const transverse::FcParams<double>& p, double lo, double hi, int n) {
   double m = INFINITY;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
@@ -75,8 +75,8 @@ TEST_CASE("L is never above a dense-sampled minimum (random sets, every form)", 
   std::mt19937_64 rng(2018);
   std::uniform_real_distribution<double> ue(0.1, 1.0), us(-1.0, 1.0);
   for (int t = 0; t < 6; ++t) {
-    const FcParams<double> p{ue(rng) * (us(rng) < 0 ? -1 : 1), 2 * ue(rng), ue(rng), ue(rng),
-                             double(t % 2)};
+    const transverse::FcParams<double> p{ue(rng) * (us(rng) < 0 ? -1 : 1), 2 * ue(rng), ue(rng),
+                                         ue(rng), double(t % 2)};
     const double lo = -ue(rng), hi = ue(rng);
     const double smin = sampled_min(p, lo, hi, 60);
     for (Form f : {Form::kNatural, Form::kMeanValue, Form::kBest}) {
@@ -137,7 +137,8 @@ TEST_CASE("verdicts: a violated set yields a verified witness", "[certify]") {
   for (const auto& c : r.cases) {
     REQUIRE(c.verdict == Verdict::kViolated);
     REQUIRE(c.witness);
-    const FcParams<double> fp{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.15, 0.64, double(c.mu)};
+    const transverse::FcParams<double> fp{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.15, 0.64,
+                                          double(c.mu)};
     const auto& w = *c.witness;
     CHECK(det_H_g_bar(fp, w.positive[0], w.positive[1], w.positive[2]) > 0);
     CHECK(det_H_g_bar(fp, w.negative[0], w.negative[1], w.negative[2]) < 0);
@@ -147,7 +148,7 @@ TEST_CASE("verdicts: a violated set yields a verified witness", "[certify]") {
 TEST_CASE("a sign change too small for a coarse grid is still found", "[certify]") {
   // ε4 = 0.05: det H̄_g dips to about −4.7e-5 against a maximum of 6e-3; an 8×8×3 grid at
   // cell centres sees only positive values (its minimum is about 7e-4).
-  const FcParams<double> fp{0.15, 2.0, 0.8, 0.05, 0.0};
+  const transverse::FcParams<double> fp{0.15, 2.0, 0.8, 0.05, 0.0};
   double coarse = INFINITY;
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
@@ -236,8 +237,9 @@ namespace {
 // interval arithmetic: the lower end of |enclosure| is below the true |det|.
 double abs_det_lower(const Params& p, int mu, int eps_sign, const std::array<double, 3>& q) {
   const auto& t = p.transverse;
-  const FcParams<Interval> fp{Interval(eps_sign * t.eps1), Interval(t.eps2),
-                              Interval(eps_sign * t.eps3), Interval(t.eps4), Interval(double(mu))};
+  const transverse::FcParams<Interval> fp{Interval(eps_sign * t.eps1), Interval(t.eps2),
+                                          Interval(eps_sign * t.eps3), Interval(t.eps4),
+                                          Interval(double(mu))};
   const Interval v = det_H_g_bar(fp, Interval(q[0]), Interval(q[1]), Interval(q[2]));
   return v.lower() > 0 ? v.lower() : v.upper() < 0 ? -v.upper() : 0.0;
 }
@@ -343,7 +345,8 @@ namespace {
 
 // Largest values over a grid of the whole torus × η̄ range, in double, for one case: |det H̄_g|,
 // |f_g|, |x4*|, ‖H̄_g⁻¹‖_F and ‖∂f_g/∂η̄‖ (lower bounds of the suprema, up to rounding).
-std::array<double, 5> sampled_max(const FcParams<double>& p, double lo, double hi, int n) {
+std::array<double, 5> sampled_max(const transverse::FcParams<double>& p, double lo, double hi,
+                                  int n) {
   std::array<double, 5> m{};
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
@@ -384,7 +387,8 @@ TEST_CASE("Appendix suprema: above sampled maxima of every case, the same with s
     CHECK_FALSE(without.cases[i].constants_by_symmetry);
     const auto up = case_uppers(c), full = case_uppers(without.cases[i]);
     const auto smax = sampled_max(
-        FcParams<double>{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.8, 0.64, double(c.mu)}, -1, 1, 96);
+        transverse::FcParams<double>{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.8, 0.64, double(c.mu)},
+        -1, 1, 96);
     for (int q = 0; q < 5; ++q) {
       INFO("case " << i << " quantity " << q << ": " << up[q] << " (full search " << full[q]
                    << "), sampled " << smax[q]);

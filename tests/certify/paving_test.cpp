@@ -43,7 +43,7 @@ max_boxes = 5000
 )";
 
 double N(const std::array<double, 4>& e, double a1, double a2) {
-  return det_H_g_bar_numerator(FcParams<double>{e[0], e[1], e[2], e[3], 0.0}, a1, a2);
+  return det_H_g_bar_numerator(transverse::FcParams<double>{e[0], e[1], e[2], e[3], 0.0}, a1, a2);
 }
 
 // By hand: with A = ε1ε2ε3ε4/4, N/A = 1 + (4/(3x)) s1 s2 − (1/(3z)) c1 s1 c2, x = ε3/ε1,
@@ -108,7 +108,7 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
           const double eta = s.domain.eta_lo + (s.domain.eta_hi - s.domain.eta_lo) * u01(rng);
           for (int mu : s.mu)
             for (double sg : {1.0, -1.0}) {
-              const FcParams<double> p{sg * e[0], e[1], sg * e[2], e[3], double(mu)};
+              const transverse::FcParams<double> p{sg * e[0], e[1], sg * e[2], e[3], double(mu)};
               const double d = det_H_g_bar(p, a1, a2, eta);
               CHECK(c.sign * d > 0);
               CHECK(std::fabs(d) >= c.det_lower * (1 - 1e-9));
@@ -122,7 +122,7 @@ TEST_CASE("map: every status is a property of every point of its cell", "[io][ma
         CHECK(nmin < 0);
         CHECK(nmax > 0);
         // ... and at the witnesses, in the full determinant (η̄ = 0, μ = 0).
-        const FcParams<double> p{e[0], e[1], e[2], e[3], 0.0};
+        const transverse::FcParams<double> p{e[0], e[1], e[2], e[3], 0.0};
         CHECK(det_H_g_bar(p, c.alpha_pos[0], c.alpha_pos[1], 0.0) > 0);
         CHECK(det_H_g_bar(p, c.alpha_neg[0], c.alpha_neg[1], 0.0) < 0);
       }

@@ -131,7 +131,7 @@ TEST_CASE("kappa24: the checker's transcription agrees with the certifier's", "[
   double worst = 0;
   for (int mu = 0; mu < 2; ++mu)
     for (int es : {1, -1}) {
-      const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
+      const transverse::FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
       // The sign of N(α) (constant: the set is transverse), floor 0 for the checker.
       const double sign = det_H_g_bar_numerator(fp, 0.3, 0.4) > 0 ? 1 : -1;
       const checker::Kappa k({t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, W, int(sign),
@@ -164,7 +164,7 @@ TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[c
   double worst = 0;
   for (int mu = 0; mu < 2; ++mu)
     for (int es : {1, -1}) {
-      const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
+      const transverse::FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
       const double sign = det_H_g_bar_numerator(fp, 0.3, 0.4) > 0 ? 1 : -1;
       const checker::NormClaim k(checker::NormKind::kInvHg,
                                  {t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, int(sign),
@@ -197,14 +197,14 @@ TEST_CASE("f_g, x4_star, dfg_deta: the checker's transcriptions agree with the c
     double worst = 0;
     for (int mu = 0; mu < 2; ++mu)
       for (int es : {1, -1}) {
-        const FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
+        const transverse::FcParams<double> fp{es * t.eps1, t.eps2, es * t.eps3, t.eps4, double(mu)};
         const checker::NormClaim k(kind, {t.eps1, t.eps2, t.eps3, t.eps4, mu, es, -0.89, 0.89}, 1,
                                    0.0);
         for (int i = 0; i < 500; ++i) {
           std::array<double, 3> u;
           for (double& x : u) x = double(gen() >> 11) * 0x1.0p-53;
           const double a1 = 2 * M_PI * u[0], a2 = 2 * M_PI * u[1], eta = -0.89 + 1.78 * u[2];
-          const TransverseValue<double> tv = transverse_value(fp, a1, a2, eta);
+          const transverse::TransverseValue<double> tv = transverse_value(fp, a1, a2, eta);
           const double mine = kind == NK::kFg   ? tv.f_g.norm()
                               : kind == NK::kX4 ? std::fabs(tv.x4_star)
                                                 : tv.df_g_deta.norm();

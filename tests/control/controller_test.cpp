@@ -203,8 +203,9 @@ TEST_CASE("(42) along the full closed loop (10): the printed factor 1 must be 2"
       const Step1Result<double>& r = p.e.s1;
       const Vec3<double> v_actual(s(idx::x5), r.v_g(1), r.v_g(2));
       const Vec3<double> delta =
-          H_g(s(idx::x4), r.tv.f_g, r.tv.df_g_dalpha) * v_actual - H_g_bar(r.tv) * r.v_g;
-      const double cross = r.z_g.dot(lie::rot_bar(r.z_g(2)) * A_g(r.tv.f_g) * delta);
+          transverse::H_g(s(idx::x4), r.tv.f_g, r.tv.df_g_dalpha) * v_actual -
+          H_g_bar(r.tv) * r.v_g;
+      const double cross = r.z_g.dot(lie::rot_bar(r.z_g(2)) * transverse::A_g(r.tv.f_g) * delta);
       const double base = -2.0 * r.z_g.dot(c.K_g * r.z_g);
       const double scale = std::fabs(base) + std::fabs(cross);
       INFO("law " << law << " t " << t);

@@ -20,18 +20,18 @@ constexpr double kPi = 3.141592653589793;
 
 // The arguments an entry point does not take as harness inputs.
 struct Setting {
-  FcParams<double> p;
-  HParams<double> h;
+  transverse::FcParams<double> p;
+  transverse::HParams<double> h;
   Vec3<double> z_g, p_g, z_xi;
   double eta_dot;
 };
 
 template <typename T>
-FcParams<T> lift(const FcParams<double>& p) {
+transverse::FcParams<T> lift(const transverse::FcParams<double>& p) {
   return {lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4), lit<T>(p.mu)};
 }
 template <typename T>
-HParams<T> lift(const HParams<double>& h) {
+transverse::HParams<T> lift(const transverse::HParams<double>& h) {
   return {lit<T>(h.eps5), lit<T>(h.eps6)};
 }
 template <typename T>
@@ -71,9 +71,9 @@ struct PsiFormula {  // (36) and ∂Ψ/∂f_c, ∂Ψ/∂η̄, at f_c = f_c(α)
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
     const Vec4<T> fc(x[0], x[1], x[2], x[3]);
     std::vector<T> o;
-    put(o, Psi(fc, x[4]));
-    put(o, dPsi_dfc(fc, x[4]));
-    put(o, dPsi_deta(fc, x[4]));
+    put(o, transverse::Psi(fc, x[4]));
+    put(o, transverse::dPsi_dfc(fc, x[4]));
+    put(o, transverse::dPsi_deta(fc, x[4]));
     return o;
   }
   std::array<double, kIn> inputs(double a1, double a2, double eta, double) const {
@@ -88,7 +88,7 @@ struct TransverseFormula {  // f (35): f_g, x4* and their partial derivatives
   Setting s;
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
-    const TransverseValue<T> v = transverse_value(lift<T>(s.p), x[0], x[1], x[2]);
+    const transverse::TransverseValue<T> v = transverse_value(lift<T>(s.p), x[0], x[1], x[2]);
     std::vector<T> o;
     put(o, v.f_g);
     o.push_back(v.x4_star);
@@ -109,7 +109,8 @@ struct PsiValueFormula {  // f_g, x4* and ∂f_g/∂η̄ of (35) without α-deri
   Setting s;
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
-    const PsiValue<T> v = psi_value(lift<T>(s.p), fc_trig(x[0], x[1]), x[2]);
+    const transverse::PsiValue<T> v =
+        psi_value(lift<T>(s.p), transverse::fc_trig(x[0], x[1]), x[2]);
     std::vector<T> o;
     put(o, v.f_g);
     o.push_back(v.x4_star);
@@ -156,7 +157,7 @@ struct DetFormula {  // det H̄_g: by cofactors, the closed form, N(α), the clo
   Setting s;
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
-    const FcParams<T> p = lift<T>(s.p);
+    const transverse::FcParams<T> p = lift<T>(s.p);
     const std::array<T, 2> ends =
         det_H_g_bar_closed_ends(p, x[0], x[1], T(x[2] - lit<T>(0.25)), x[2], lit<T>(1));
     return {det_H_g_bar(p, x[0], x[1], x[2]), det_H_g_bar_closed(p, x[0], x[1], x[2]),
@@ -189,7 +190,7 @@ struct AgFormula {  // A_g (17) at f_g = f_g(α, η̄)
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
     std::vector<T> o;
-    put(o, A_g(Vec3<T>(x[0], x[1], x[2])));
+    put(o, transverse::A_g(Vec3<T>(x[0], x[1], x[2])));
     return o;
   }
   std::array<double, kIn> inputs(double a1, double a2, double eta, double) const {
@@ -237,9 +238,9 @@ struct HxiFormula {  // H_ξ (31) at h(β), h'(β)
   Setting s;
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
-    const HParams<T> h = lift<T>(s.h);
+    const transverse::HParams<T> h = lift<T>(s.h);
     std::vector<T> o;
-    put(o, H_xi(h_fn(h, x[0]), dh_dbeta(h, x[0])));
+    put(o, transverse::H_xi(h_fn(h, x[0]), dh_dbeta(h, x[0])));
     return o;
   }
   std::array<double, kIn> inputs(double, double, double, double beta) const { return {beta}; }
@@ -253,7 +254,7 @@ struct AxiFormula {  // A_ξ (31), in (z_ξ1, β)
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
     const Vec3<T> zxi(x[0], lit<T>(s.z_xi(1)), lit<T>(s.z_xi(2)));
     std::vector<T> o;
-    put(o, A_xi(zxi, h_fn(lift<T>(s.h), x[1])));
+    put(o, transverse::A_xi(zxi, h_fn(lift<T>(s.h), x[1])));
     return o;
   }
   std::array<double, kIn> inputs(double, double, double, double beta) const {
@@ -267,10 +268,10 @@ struct BxiFormula {  // B_ξ (31), in (z_ξ1, β)
   Setting s;
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
-    const HParams<T> h = lift<T>(s.h);
+    const transverse::HParams<T> h = lift<T>(s.h);
     const Vec3<T> zxi(x[0], lit<T>(s.z_xi(1)), lit<T>(s.z_xi(2)));
     std::vector<T> o;
-    put(o, B_xi(zxi, h_fn(h, x[1]), dh_dbeta(h, x[1])));
+    put(o, transverse::B_xi(zxi, h_fn(h, x[1]), dh_dbeta(h, x[1])));
     return o;
   }
   std::array<double, kIn> inputs(double, double, double, double beta) const {
@@ -285,7 +286,7 @@ struct QxiFormula {  // q_ξ (31), in (p_ξ, β)
   template <typename T>
   std::vector<T> operator()(const std::array<T, kIn>& x) const {
     std::vector<T> o;
-    put(o, q_xi(Vec3<T>(x[0], x[1], x[2]), h_fn(lift<T>(s.h), x[3])));
+    put(o, transverse::q_xi(Vec3<T>(x[0], x[1], x[2]), h_fn(lift<T>(s.h), x[3])));
     return o;
   }
   std::array<double, kIn> inputs(double, double, double, double beta) const {

@@ -19,7 +19,7 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 
 struct Case {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   std::array<double, 3> x;
 };
 
@@ -30,23 +30,25 @@ std::vector<Case> cases() {
   std::uniform_real_distribution<double> ua(0.0, 2 * kPi), ue(-1.5, 1.5), up(0.05, 2.5);
   for (int i = 0; i < 400; ++i) {
     const double mu = (i % 2) ? 1.0 : 0.0;
-    const FcParams<double> p = i < 100 ? FcParams<double>{0.15, 2.0, 0.8, 0.64, mu}
-                                       : FcParams<double>{ue(rng), up(rng), ue(rng), up(rng), mu};
+    const transverse::FcParams<double> p =
+        i < 100 ? transverse::FcParams<double>{0.15, 2.0, 0.8, 0.64, mu}
+                : transverse::FcParams<double>{ue(rng), up(rng), ue(rng), up(rng), mu};
     v.push_back({p, {ua(rng), ua(rng), ue(rng)}});
   }
   return v;
 }
 
 template <typename T>
-FcParams<T> negated(const FcParams<T>& p) {  // (−ε1, ε2, −ε3, ε4, μ)
-  return FcParams<T>{-p.eps1, p.eps2, -p.eps3, p.eps4, p.mu};
+transverse::FcParams<T> negated(const transverse::FcParams<T>& p) {  // (−ε1, ε2, −ε3, ε4, μ)
+  return transverse::FcParams<T>{-p.eps1, p.eps2, -p.eps3, p.eps4, p.mu};
 }
 
-FcParams<Interval> lift(const FcParams<double>& p) {
+transverse::FcParams<Interval> lift(const transverse::FcParams<double>& p) {
   return {Interval(p.eps1), Interval(p.eps2), Interval(p.eps3), Interval(p.eps4), Interval(p.mu)};
 }
 
-TransverseValue<double> tv_at(const FcParams<double>& p, const std::array<double, 3>& x) {
+transverse::TransverseValue<double> tv_at(const transverse::FcParams<double>& p,
+                                          const std::array<double, 3>& x) {
   return transverse_value(p, x[0], x[1], x[2]);
 }
 
@@ -54,8 +56,9 @@ TransverseValue<double> tv_at(const FcParams<double>& p, const std::array<double
 // f_g(m) = diag(−1, −1, 1) f_g(x), x4*(m) = −x4*(x), ∂f_g/∂η̄(m) = diag(1, 1, −1) ∂f_g/∂η̄(x),
 // H̄_g(m) = diag(1, 1, −1) H̄_g(x) diag(1, c2, c3). `agree(a, b)` compares one entry.
 template <typename T, typename Agree>
-void check_identities(const TransverseValue<T>& v, const TransverseValue<T>& m, double c2,
-                      double c3, const Agree& agree) {
+void check_identities(const transverse::TransverseValue<T>& v,
+                      const transverse::TransverseValue<T>& m, double c2, double c3,
+                      const Agree& agree) {
   const double fs[3] = {-1, -1, 1}, es[3] = {1, 1, -1}, cs[3] = {1, c2, c3};
   for (int i = 0; i < 3; ++i) {
     agree(m.f_g(i), T(fs[i] * v.f_g(i)));
@@ -81,10 +84,10 @@ auto interval_agree = [](const Interval& a, const Interval& b) {
 TEST_CASE("S maps case (mu, -) onto case (mu, +) with orthogonal signs", "[transverse]") {
   for (const auto& c : cases()) {
     const auto v = tv_at(negated(c.p), c.x);
-    const auto m = tv_at(c.p, sign_mirror(c.x));
+    const auto m = tv_at(c.p, transverse::sign_mirror(c.x));
     check_identities(v, m, 1, -1, [](double a, double b) { CHECK(close(a, b)); });
     // Closed forms: det H̄_g and its numerator N are equal at the two points (det D = 1).
-    const auto sx = sign_mirror(c.x);
+    const auto sx = transverse::sign_mirror(c.x);
     CHECK(close(det_H_g_bar_closed(c.p, sx[0], sx[1], sx[2]),
                 det_H_g_bar_closed(negated(c.p), c.x[0], c.x[1], c.x[2])));
     CHECK(close(det_H_g_bar_numerator(c.p, sx[0], sx[1]),
@@ -96,7 +99,7 @@ TEST_CASE("M maps case (0, s) onto itself; it does not hold for mu = 1", "[trans
   int mu1_broken = 0, mu1 = 0;
   for (const auto& c : cases()) {
     const auto v = tv_at(c.p, c.x);
-    const auto m = tv_at(c.p, mu0_mirror(c.x));
+    const auto m = tv_at(c.p, transverse::mu0_mirror(c.x));
     if (c.p.mu == 0) {
       check_identities(v, m, -1, 1, [](double a, double b) { CHECK(close(a, b)); });
     } else {

@@ -19,7 +19,7 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 
 struct Point {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   double a1, a2, eta;
 };
 
@@ -45,7 +45,9 @@ std::vector<Point> points() {
 
 using AD3 = AD<3, double>;
 
-FcParams<AD3> lift(const FcParams<double>& p) { return transverse::fc_params_as<AD3>(p); }
+transverse::FcParams<AD3> lift(const transverse::FcParams<double>& p) {
+  return transverse::fc_params_as<AD3>(p);
+}
 
 }  // namespace
 
@@ -70,9 +72,9 @@ TEST_CASE("∂Ψ/∂f_c and ∂Ψ/∂η̄ of (36) match autodiff", "[transverse]
     Vec4<AD5> fca;
     for (int i = 0; i < 4; ++i) fca(i) = ad_variable<5, double>(fc(i), i);
     const AD5 eta = ad_variable<5, double>(pt.eta, 4);
-    const Vec4<AD5> r = Psi(fca, eta);
-    const Mat4<double> j = dPsi_dfc(fc, pt.eta);
-    const Vec4<double> je = dPsi_deta(fc, pt.eta);
+    const Vec4<AD5> r = transverse::Psi(fca, eta);
+    const Mat4<double> j = transverse::dPsi_dfc(fc, pt.eta);
+    const Vec4<double> je = transverse::dPsi_deta(fc, pt.eta);
     for (int i = 0; i < 4; ++i) {
       for (int k = 0; k < 4; ++k) CHECK(close(j(i, k), r(i).derivatives()(k)));
       CHECK(close(je(i), r(i).derivatives()(4)));
@@ -85,8 +87,8 @@ TEST_CASE("transverse_value(): chain rule for f_g and x4* matches autodiff of (3
   for (const auto& pt : points()) {
     const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1),
               eta = ad_variable<3, double>(pt.eta, 2);
-    const Vec4<AD3> f = Psi(f_c(lift(pt.p), a1, a2), eta);
-    const TransverseValue<double> tv = transverse_value(pt.p, pt.a1, pt.a2, pt.eta);
+    const Vec4<AD3> f = transverse::Psi(f_c(lift(pt.p), a1, a2), eta);
+    const transverse::TransverseValue<double> tv = transverse_value(pt.p, pt.a1, pt.a2, pt.eta);
     for (int i = 0; i < 3; ++i) {
       CHECK(close(tv.f_g(i), f(i).value()));
       CHECK(close(tv.df_g_dalpha(i, 0), f(i).derivatives()(0)));
@@ -107,14 +109,15 @@ TEST_CASE("psi_value(): f_g, x4* and ∂f_g/∂η̄ match autodiff of (35)", "[t
   for (const auto& pt : points()) {
     const AD3 a1 = ad_variable<3, double>(pt.a1, 0), a2 = ad_variable<3, double>(pt.a2, 1),
               eta = ad_variable<3, double>(pt.eta, 2);
-    const Vec4<AD3> f = Psi(f_c(lift(pt.p), a1, a2), eta);
-    const PsiValue<double> v = psi_value(pt.p, fc_trig(pt.a1, pt.a2), pt.eta);
+    const Vec4<AD3> f = transverse::Psi(f_c(lift(pt.p), a1, a2), eta);
+    const transverse::PsiValue<double> v =
+        psi_value(pt.p, transverse::fc_trig(pt.a1, pt.a2), pt.eta);
     for (int i = 0; i < 3; ++i) {
       CHECK(close(v.f_g(i), f(i).value()));
       CHECK(close(v.df_g_deta(i), f(i).derivatives()(2)));
     }
     CHECK(close(v.x4_star, f(3).value() + pt.eta));
-    const Vec3<double> e1 = H_g_e1(v.x4_star, v.f_g);
+    const Vec3<double> e1 = transverse::H_g_e1(v.x4_star, v.f_g);
     CHECK(close(e1(0), std::cos(f(2).value())));
     CHECK(close(e1(1), std::sin(f(2).value())));
     CHECK(close(e1(2), v.x4_star));
@@ -125,14 +128,14 @@ TEST_CASE("h (39): dh/dβ matches autodiff and det H_ξ = ε5ε6/2", "[transvers
   std::mt19937_64 rng(39);
   std::uniform_real_distribution<double> ub(-10.0, 10.0), ue(-2.0, 2.0);
   for (int i = 0; i < 500; ++i) {
-    const HParams<double> hp{ue(rng), ue(rng)};
+    const transverse::HParams<double> hp{ue(rng), ue(rng)};
     const double beta = (i < 4) ? i * kPi / 2 : ub(rng);
     const AD<1, double> b = ad_variable<1, double>(beta, 0);
     const Vec3<AD<1, double>> ha =
-        h_fn(HParams<AD<1, double>>{AD<1, double>(hp.eps5), AD<1, double>(hp.eps6)}, b);
+        h_fn(transverse::HParams<AD<1, double>>{AD<1, double>(hp.eps5), AD<1, double>(hp.eps6)}, b);
     const Vec3<double> dh = dh_dbeta(hp, beta);
     for (int k = 0; k < 3; ++k) CHECK(close(dh(k), ha(k).derivatives()(0)));
-    const double det = det3(H_xi(h_fn(hp, beta), dh));
+    const double det = transverse::det3(transverse::H_xi(h_fn(hp, beta), dh));
     CHECK(close(det, hp.eps5 * hp.eps6 / 2));
   }
 }
@@ -143,7 +146,7 @@ TEST_CASE("det3 agrees with Eigen's LU determinant", "[transverse]") {
   for (int i = 0; i < 200; ++i) {
     Mat3<double> m;
     for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = u(rng);
-    CHECK(close(det3(m), m.determinant(), 1e-12, 1e-12));
+    CHECK(close(transverse::det3(m), m.determinant(), 1e-12, 1e-12));
   }
 }
 
@@ -152,14 +155,14 @@ TEST_CASE("z_g = e iff g̃ = f_g (15); z_ξ = 0 iff ξ = h (30)", "[transverse]"
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   for (int i = 0; i < 200; ++i) {
     const Vec3<double> f(u(rng), u(rng), u(rng)), g(u(rng), u(rng), u(rng));
-    const Vec3<double> z0 = z_g(f, f);
+    const Vec3<double> z0 = transverse::z_g(f, f);
     for (int k = 0; k < 3; ++k) CHECK(std::fabs(z0(k)) <= 1e-15);
     // z_g • f_g = g̃, so z_g determines g̃: z_g = e forces g̃ = f_g.
-    const Vec3<double> back = lie::se2_compose(z_g(g, f), f);
+    const Vec3<double> back = lie::se2_compose(transverse::z_g(g, f), f);
     for (int k = 0; k < 3; ++k) CHECK(close(back(k), g(k)));
-    const Vec3<double> zx0 = z_xi(f, f);
+    const Vec3<double> zx0 = transverse::z_xi(f, f);
     for (int k = 0; k < 3; ++k) CHECK(std::fabs(zx0(k)) <= 1e-15);
-    const Vec3<double> backx = lie::chained_compose(z_xi(g, f), f);
+    const Vec3<double> backx = lie::chained_compose(transverse::z_xi(g, f), f);
     for (int k = 0; k < 3; ++k) CHECK(close(backx(k), g(k)));
   }
 }
@@ -169,7 +172,7 @@ TEST_CASE("(27): ξ = (x̃4, x̃5 − x4* x̃6, x̃6)", "[transverse]") {
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   for (int i = 0; i < 200; ++i) {
     const Vec3<double> x(u(rng), u(rng), u(rng)), xs(u(rng), u(rng), u(rng));
-    const Vec3<double> v = xi(x, xs);
+    const Vec3<double> v = transverse::xi(x, xs);
     CHECK(close(v(0), x(0) - xs(0)));
     CHECK(close(v(1), (x(1) - xs(1)) - xs(0) * (x(2) - xs(2))));
     CHECK(close(v(2), x(2) - xs(2)));
@@ -234,16 +237,16 @@ TEST_CASE("Case: the cases of a set in output order, and f_c's parameters for ea
   CHECK(transverse::cases({}, true).empty());
   // (s ε1, ε2, s ε3, ε4, μ), exactly (a sign change rounds nothing), for every scalar.
   const Case k{1, -1};
-  const FcParams<double> d = k.fc_params(0.15, 2.0, 0.8, 0.64);
+  const transverse::FcParams<double> d = k.fc_params(0.15, 2.0, 0.8, 0.64);
   CHECK(d.eps1 == -0.15);
   CHECK(d.eps2 == 2.0);
   CHECK(d.eps3 == -0.8);
   CHECK(d.eps4 == 0.64);
   CHECK(d.mu == 1.0);
-  const FcParams<Interval> i = k.fc_params<Interval>(0.15, 2.0, 0.8, 0.64);
+  const transverse::FcParams<Interval> i = k.fc_params<Interval>(0.15, 2.0, 0.8, 0.64);
   CHECK((i.eps1.lower() == -0.15 && i.eps1.upper() == -0.15));
   CHECK((i.eps3.lower() == -0.8 && i.eps3.upper() == -0.8));
-  const FcParams<AD3> a = k.fc_params<AD3>(0.15, 2.0, 0.8, 0.64);
+  const transverse::FcParams<AD3> a = k.fc_params<AD3>(0.15, 2.0, 0.8, 0.64);
   CHECK(a.eps1.value() == -0.15);
   CHECK(a.eps4.value() == 0.64);
   CHECK(a.eps4.derivatives().isZero(0));  // a parameter is a constant of the formula

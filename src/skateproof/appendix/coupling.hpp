@@ -28,8 +28,8 @@ T root(const T& x, double delta) {
 /// det H̄_g. `sign` is the certified sign of N on the case, `floor` ≤ |N| (the certified L of
 /// the case works: |N| ≥ L(1+w²)^{3/2} ≥ L).
 template <typename T>
-Mat3<T> hg_inverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta, double sign,
-                   double floor) {
+Mat3<T> hg_inverse(const transverse::FcParams<T>& p, const transverse::AlphaTrig<T>& at,
+                   const T& eta, double sign, double floor) {
   const T abs_n = floor_at(T(lit<T>(sign) * det_H_g_bar_numerator(p, at.t)), floor);
   const T inv_n = lit<T>(sign) / abs_n;
   Mat3<T> m = H_g_bar_inverse_times_N(p, at, eta);
@@ -42,23 +42,23 @@ Mat3<T> hg_inverse(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta, d
 template <typename T>
 struct HgPoint {
   using Scalar = T;
-  PsiValue<T> tv;
+  transverse::PsiValue<T> tv;
   Mat3<T> inv;  // H̄_g⁻¹
 };
 
 template <typename T>
-HgPoint<T> hg_point(const FcParams<T>& p, const AlphaTrig<T>& at, const T& eta, double sign,
-                    double floor) {
+HgPoint<T> hg_point(const transverse::FcParams<T>& p, const transverse::AlphaTrig<T>& at,
+                    const T& eta, double sign, double floor) {
   return HgPoint<T>{psi_value(p, at.t, eta), hg_inverse(p, at, eta, sign, floor)};
 }
 template <typename T>
-HgPoint<T> hg_point(const FcParams<T>& p, const T& a1, const T& a2, const T& eta, double sign,
-                    double floor) {
-  return hg_point(p, alpha_trig(a1, a2), eta, sign, floor);
+HgPoint<T> hg_point(const transverse::FcParams<T>& p, const T& a1, const T& a2, const T& eta,
+                    double sign, double floor) {
+  return hg_point(p, transverse::alpha_trig(a1, a2), eta, sign, floor);
 }
 template <typename T>
-Mat3<T> hg_inverse(const FcParams<T>& p, const T& a1, const T& a2, const T& eta, double sign,
-                   double floor) {
+Mat3<T> hg_inverse(const transverse::FcParams<T>& p, const T& a1, const T& a2, const T& eta,
+                   double sign, double floor) {
   return hg_inverse(p, alpha_trig(a1, a2), eta, sign, floor);
 }
 
@@ -107,12 +107,12 @@ T b_norm(const Mat3<T>& inv, const Mat3<T>& W, double delta = 0) {
 }
 
 // The functions below that take `const TV& tv` use its f_g, x4_star and df_g_deta only: a
-// TransverseValue or the cheaper PsiValue (transverse.hpp).
+// transverse::TransverseValue or the cheaper transverse::PsiValue (transverse.hpp).
 
 /// |A_g H̄_g e1|² = |(c f3 + f2 x4*, s f3 − f1 x4*, x4*)|² (§6, T5: σ1).
 template <typename T, template <typename> class TV>
 T sigma1_sq(const TV<T>& tv) {
-  return norm_sq(mat_vec(A_g(tv.f_g), H_g_e1(tv.x4_star, tv.f_g)));
+  return norm_sq(mat_vec(transverse::A_g(tv.f_g), transverse::H_g_e1(tv.x4_star, tv.f_g)));
 }
 
 /// Class constants of the lower-order terms (proofs/appendix-bounds.md §6), as enclosures.

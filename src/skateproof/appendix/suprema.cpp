@@ -25,7 +25,7 @@ constexpr double kDelta = 1e-8;
 // The negated pointwise expression (the engine minimises min_k F_k), as up to four branches.
 struct NegPointwise {
   Quantity q;
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   double sign, floor;
   Mat3<Interval> W;
   Interval w11_inv;
@@ -35,14 +35,14 @@ struct NegPointwise {
 
   template <typename T>
   std::array<T, 4> operator()(const std::array<T, 3>& x) const {
-    return at(alpha_trig(x[0], x[1]), x[2]);
+    return at(transverse::alpha_trig(x[0], x[1]), x[2]);
   }
 
   // At the trigonometric values of α (shared by the two ends of NegPointwiseEnds) and η̄.
   template <typename T>
-  std::array<T, 4> at(const AlphaTrig<T>& tr, const T& eta) const {
-    const FcParams<T> pt{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
-                         lit<T>(p.mu)};
+  std::array<T, 4> at(const transverse::AlphaTrig<T>& tr, const T& eta) const {
+    const transverse::FcParams<T> pt{lit<T>(p.eps1), lit<T>(p.eps2), lit<T>(p.eps3), lit<T>(p.eps4),
+                                     lit<T>(p.mu)};
     Mat3<T> w;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) w(i, j) = lit<T>(W(i, j));
@@ -69,7 +69,7 @@ struct NegPointwise {
         break;  // below, with H̄_g⁻¹
       default: {
         // f_g, x4* and ∂f_g/∂η̄ only: no derivative in α, no H̄_g⁻¹.
-        const PsiValue<T> tv = psi_value(pt, tr.t, eta);
+        const transverse::PsiValue<T> tv = psi_value(pt, tr.t, eta);
         switch (q) {
           case Quantity::kSigma1:
             return all(root(sigma1_sq(tv), delta));
@@ -122,7 +122,7 @@ struct NegPointwiseEnds {
   double eta_lo, eta_hi;
   template <typename T>
   std::array<T, 4> operator()(const std::array<T, 2>& a) const {
-    const AlphaTrig<T> tr = alpha_trig(a[0], a[1]);
+    const transverse::AlphaTrig<T> tr = transverse::alpha_trig(a[0], a[1]);
     const auto lo = f.at(tr, lit<T>(eta_lo));
     const auto hi = f.at(tr, lit<T>(eta_hi));
     // κ's two branches are slots 0 and 1 (2 and 3 repeat them); |f_12| fills all four.
@@ -141,13 +141,13 @@ Interval w11_inverse(const Mat3<double>& W) {
 
 // A proven lower bound of ‖H̄_g⁻¹‖₂ at a point: |H̄_g⁻¹ v|/|v| for v the top right singular
 // vector computed in double (any v gives a lower bound; this one makes it tight).
-double inv_norm2_lower(const FcParams<double>& p, const CaseSpec& c,
+double inv_norm2_lower(const transverse::FcParams<double>& p, const CaseSpec& c,
                        const std::array<double, 3>& q) {
   const HgPoint<double> hd = hg_point(p, q[0], q[1], q[2], double(c.sign), 0.0);
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(hd.inv, Eigen::ComputeFullV);
   const Eigen::Vector3d v = svd.matrixV().col(0);
-  const FcParams<Interval> pi{Interval(p.eps1), Interval(p.eps2), Interval(p.eps3),
-                              Interval(p.eps4), Interval(p.mu)};
+  const transverse::FcParams<Interval> pi{Interval(p.eps1), Interval(p.eps2), Interval(p.eps3),
+                                          Interval(p.eps4), Interval(p.mu)};
   const HgPoint<Interval> hi =
       hg_point(pi, Interval(q[0]), Interval(q[1]), Interval(q[2]), double(c.sign), c.L);
   Vec3<Interval> w;
@@ -206,7 +206,7 @@ Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& ca
   EngineOptions e2 = e;
   e2.init_levels = {3, 3};
   for (const CaseSpec& c : cases) {
-    const FcParams<double> p =
+    const transverse::FcParams<double> p =
         transverse::Case{c.mu, c.eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
     const NegPointwise fn{q, p, double(c.sign), c.L, W, w11_inverse(o.W_g), kd, o.k, kDelta};
     double L = 0;

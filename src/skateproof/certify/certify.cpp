@@ -34,7 +34,7 @@ using bnb::Stop;
 // sign · det H̄_g(α, η̄): hypothesis 1 of Prop. 4.1, (19), through its closed form
 // (first_subsystem.hpp; proven in Coq, re-checked on the determinant by the checker).
 struct SignedDet {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   double s;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
@@ -47,7 +47,7 @@ struct SignedDet {
 // (det_H_g_bar_closed_ends), so a 2-D search bounds the whole 3-D domain. In the scaled
 // form: p, η_lo, η_hi are ε̃, η̃ and the values are κ·det H̄_g (Scaling below).
 struct SignedDetEnds {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   double s, eta_lo, eta_hi, nu;
   template <typename T>
   std::array<T, 2> operator()(const std::array<T, 2>& a) const {
@@ -65,7 +65,7 @@ struct SignedDetEnds {
 // unscaled results times powers of two.
 struct Scaling {
   int a = 0, b = 0;
-  FcParams<double> p;  // ε̃, μ
+  transverse::FcParams<double> p;  // ε̃, μ
   double eta_lo = 0, eta_hi = 0, nu = 1;
   double inv_kappa() const { return std::ldexp(1.0, -b); }
 };
@@ -75,7 +75,7 @@ bool exact_scale(double x, int k, double& out) {
   return std::isfinite(out) && std::ldexp(out, k) == x && (out == 0 || std::isnormal(out));
 }
 
-Scaling scaling_for(const FcParams<double>& p, double eta_lo, double eta_hi) {
+Scaling scaling_for(const transverse::FcParams<double>& p, double eta_lo, double eta_hi) {
   Scaling sc;
   const int a = p.eps1 != 0 && std::isfinite(p.eps1) ? std::ilogb(p.eps1) : 0;
   const int b = p.eps2 != 0 && std::isfinite(p.eps2) ? std::ilogb(p.eps2) : 0;
@@ -107,18 +107,20 @@ double scaled_up(double x, const Scaling& sc) {
 
 // −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
 struct NegFgSq {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const PsiValue<T> tv = psi_value(transverse::fc_params_as<T>(p), fc_trig(x[0], x[1]), x[2]);
+    const transverse::PsiValue<T> tv =
+        psi_value(transverse::fc_params_as<T>(p), transverse::fc_trig(x[0], x[1]), x[2]);
     return -(tv.f_g(0) * tv.f_g(0) + tv.f_g(1) * tv.f_g(1) + tv.f_g(2) * tv.f_g(2));
   }
 };
 struct NegX4Sq {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const PsiValue<T> tv = psi_value(transverse::fc_params_as<T>(p), fc_trig(x[0], x[1]), x[2]);
+    const transverse::PsiValue<T> tv =
+        psi_value(transverse::fc_params_as<T>(p), transverse::fc_trig(x[0], x[1]), x[2]);
     return -(tv.x4_star * tv.x4_star);
   }
 };
@@ -127,12 +129,13 @@ struct NegX4Sq {
 // first_subsystem.hpp, with s·N(α) ≥ L on the case (|N| = |det H̄_g|(1+w²)^{3/2} ≥ L). The
 // sup and the inf of |det| are taken at the same α, unlike sup ‖adj H̄_g‖ / L.
 struct NegInvSq {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   double s, L;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const FcParams<T> pt = transverse::fc_params_as<T>(p);
-    const AlphaTrig<T> at = alpha_trig(x[0], x[1]);  // once, for N and N H̄_g⁻¹
+    const transverse::FcParams<T> pt = transverse::fc_params_as<T>(p);
+    const transverse::AlphaTrig<T> at =
+        transverse::alpha_trig(x[0], x[1]);  // once, for N and N H̄_g⁻¹
     const T n = lit<T>(s) * det_H_g_bar_numerator(pt, at.t);
     // The enclosure of s·N(α) raised to L (the true value lies there): never a divisor near 0.
     const T n_floor = floor_at(n, L);
@@ -146,10 +149,11 @@ struct NegInvSq {
 
 // −‖∂f_g/∂η̄‖²: ∂f_g/∂t = ∂f_g/∂η̄ · η̄̇_r (35).
 struct NegDfDetaSq {
-  FcParams<double> p;
+  transverse::FcParams<double> p;
   template <typename T>
   T operator()(const std::array<T, 3>& x) const {
-    const PsiValue<T> tv = psi_value(transverse::fc_params_as<T>(p), fc_trig(x[0], x[1]), x[2]);
+    const transverse::PsiValue<T> tv =
+        psi_value(transverse::fc_params_as<T>(p), transverse::fc_trig(x[0], x[1]), x[2]);
     return -(tv.df_g_deta(0) * tv.df_g_deta(0) + tv.df_g_deta(1) * tv.df_g_deta(1) +
              tv.df_g_deta(2) * tv.df_g_deta(2));
   }
@@ -157,19 +161,19 @@ struct NegDfDetaSq {
 
 // ± det H_ξ(β) (31) and −|h(β)|² (39).
 struct DetHxi {
-  HParams<double> hp;
+  transverse::HParams<double> hp;
   double s;
   template <typename T>
   T operator()(const std::array<T, 1>& b) const {
-    const HParams<T> q{lit<T>(hp.eps5), lit<T>(hp.eps6)};
-    return lit<T>(s) * det3(H_xi(h_fn(q, b[0]), dh_dbeta(q, b[0])));
+    const transverse::HParams<T> q{lit<T>(hp.eps5), lit<T>(hp.eps6)};
+    return lit<T>(s) * transverse::det3(transverse::H_xi(h_fn(q, b[0]), dh_dbeta(q, b[0])));
   }
 };
 struct NegHSq {
-  HParams<double> hp;
+  transverse::HParams<double> hp;
   template <typename T>
   T operator()(const std::array<T, 1>& b) const {
-    const Vec3<T> h = h_fn(HParams<T>{lit<T>(hp.eps5), lit<T>(hp.eps6)}, b[0]);
+    const Vec3<T> h = h_fn(transverse::HParams<T>{lit<T>(hp.eps5), lit<T>(hp.eps6)}, b[0]);
     return -(h(0) * h(0) + h(1) * h(1) + h(2) * h(2));
   }
 };
@@ -213,7 +217,7 @@ double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o
   return -r.L;
 }
 
-FcParams<double> case_params(const Params& prm, int mu, int eps_sign) {
+transverse::FcParams<double> case_params(const Params& prm, int mu, int eps_sign) {
   const auto& tr = prm.transverse;
   return transverse::Case{mu, eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
 }
@@ -222,10 +226,11 @@ FcParams<double> case_params(const Params& prm, int mu, int eps_sign) {
 // parts, sup ‖H̄_g⁻¹‖ (with the case's sign and L) and sup ‖∂f_g/∂η̄‖. For μ = 0 and a
 // symmetric η̄ range, symmetry M (transverse/symmetry.hpp) maps α1 ∈ [π, 2π] onto [0, π]
 // and leaves every one of these quantities unchanged, so α1 ∈ [0, π] attains the suprema.
-void case_constants(CaseResult& c, const FcParams<double>& p, const Params& prm,
+void case_constants(CaseResult& c, const transverse::FcParams<double>& p, const Params& prm,
                     const CertifyOptions& o) {
   BoxDomain<3> dom = torus_domain(prm);
-  if (o.use_symmetry && p.mu == 0 && eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi))
+  if (o.use_symmetry && p.mu == 0 &&
+      transverse::eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi))
     dom.axis[0].hi = interval_pi();
   const double s = c.sign;
   c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
@@ -243,7 +248,7 @@ CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOption
   c.mu = mu;
   c.eps_sign = eps_sign;
   const auto& tr = prm.transverse;
-  const FcParams<double> p = case_params(prm, mu, eps_sign);
+  const transverse::FcParams<double> p = case_params(prm, mu, eps_sign);
   const BoxDomain<3> dom = torus_domain(prm);
 
   // Hypothesis 1 over α ∈ T² only, with η̄ at the ends of its range (SignedDetEnds), on the
@@ -407,7 +412,8 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   // (μ, +). The suprema are reported only when every case is certified (res.constants), so
   // a (μ, −) case whose (μ, +) is not certified needs none.
   const bool mirror = o.use_symmetry && prm.transverse.sign_switch &&
-                      eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi) && o.constants;
+                      transverse::eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi) &&
+                      o.constants;
   res.cases.resize(specs.size());
   std::atomic<std::size_t> done{0};
   {
@@ -438,7 +444,7 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   }
 
   // Hypothesis 2: det H_ξ(β) over T (paper: ≡ ε5ε6/2), and ε_h = max |h|.
-  const HParams<double> hp{prm.transverse.eps5, prm.transverse.eps6};
+  const transverse::HParams<double> hp{prm.transverse.eps5, prm.transverse.eps6};
   BoxDomain<1> bd;
   bd.axis[0] = Axis{Interval(0.0), interval_two_pi()};
   EngineOptions e1;

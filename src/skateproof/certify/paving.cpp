@@ -35,7 +35,7 @@ std::array<T, 4> eps_at(const Slice& s, const T& x, const T& y) {
 template <typename T>
 T numerator(const Slice& s, const T& a1, const T& a2, const T& x, const T& y) {
   const std::array<T, 4> e = eps_at(s, x, y);
-  return det_H_g_bar_numerator(FcParams<T>{e[0], e[1], e[2], e[3], lit<T>(0)}, a1, a2);
+  return det_H_g_bar_numerator(transverse::FcParams<T>{e[0], e[1], e[2], e[3], lit<T>(0)}, a1, a2);
 }
 
 // sign · N over (α1, α2, x, y): the function the 4-D branch and bound minimises.
@@ -128,8 +128,8 @@ Interval numerator_on_cell(const Slice& s, const std::array<double, 2>& a, const
 // Proven upper bound of |w|, w = f_c3 + η̄ f_c1 (the w of (36) and of det_H_g_bar_closed),
 // over T² × [η_lo, η_hi] × the cell, for one μ and sign of (ε1, ε3): 8 × 8 α boxes.
 double w_sup(const std::array<Interval, 4>& e, int mu, int sg, const Domain& d) {
-  const FcParams<Interval> p{Interval(double(sg)) * e[0], e[1], Interval(double(sg)) * e[2], e[3],
-                             Interval(double(mu))};
+  const transverse::FcParams<Interval> p{Interval(double(sg)) * e[0], e[1],
+                                         Interval(double(sg)) * e[2], e[3], Interval(double(mu))};
   const Interval eta(d.eta_lo, d.eta_hi);
   const Interval step = interval_two_pi() / Interval(8.0);
   double sup = 0;

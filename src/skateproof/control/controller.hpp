@@ -33,7 +33,7 @@ Mat3<T> inverse3(const Mat3<T>& m) {
   a(2, 0) = m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0);
   a(2, 1) = m(0, 1) * m(2, 0) - m(0, 0) * m(2, 1);
   a(2, 2) = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-  const T d = det3(m);
+  const T d = transverse::det3(m);
   return a / d;
 }
 
@@ -55,15 +55,16 @@ Vec3<T> tf_law(bool weighted, const Mat3<T>& B, const Vec3<T>& z, const Vec3<T>&
 }
 
 template <typename T>
-FcParams<T> fc_params(const ControlConfig& c, const Mode& m) {
-  return FcParams<T>{T(m.eps1), T(c.transverse.eps2), T(m.eps3), T(c.transverse.eps4), T(m.mu)};
+transverse::FcParams<T> fc_params(const ControlConfig& c, const Mode& m) {
+  return transverse::FcParams<T>{T(m.eps1), T(c.transverse.eps2), T(m.eps3), T(c.transverse.eps4),
+                                 T(m.mu)};
 }
 
 /// Everything step 1 and (26) compute from the closed-loop state and u_r.
 template <typename T>
 struct Step1Result {
   using Scalar = T;
-  TransverseValue<T> tv;  // f_g, x4* and partials at (α, η̄_r)
+  transverse::TransverseValue<T> tv;  // f_g, x4* and partials at (α, η̄_r)
   Vec3<T> g, g_tilde, z_g, p_g, q_g;
   Mat3<T> B_g;
   Vec3<T> v_g;      // (x5*, α̇)
@@ -94,10 +95,10 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
   r.tv = transverse_value(fc_params<T>(c, mode), s(idx::a1), s(idx::a2), s(idx::eta));
   r.g = Vec3<T>(s(idx::x1), s(idx::x2), s(idx::x3));
   const Vec3<T> g_r(s(idx::xr), s(idx::yr), s(idx::thr));
-  r.g_tilde = pose_error(g_r, r.g);
-  r.z_g = z_g(r.g_tilde, r.tv.f_g);
-  r.p_g = p_g(r.g_tilde, u_r);
-  const Mat3<T> ra = RA_g(r.z_g, r.tv.f_g);  // shared by (21)'s B_g and q_g
+  r.g_tilde = transverse::pose_error(g_r, r.g);
+  r.z_g = transverse::z_g(r.g_tilde, r.tv.f_g);
+  r.p_g = transverse::p_g(r.g_tilde, u_r);
+  const Mat3<T> ra = transverse::RA_g(r.z_g, r.tv.f_g);  // shared by (21)'s B_g and q_g
   r.q_g = q_g(ra, r.z_g, r.tv, s(idx::eta_dot), r.p_g);
   r.B_g = B_g(ra, r.tv);
   const Vec3<T> rhs = c.K_g.template cast<T>() * r.z_g + r.q_g;
@@ -164,14 +165,14 @@ template <typename T>
 Step2Result<T> step2(const ControlConfig& c, const Vec3<T>& x456, const Vec3<T>& x_star,
                      const Vec3<T>& x_star_dot, const T& beta) {
   Step2Result<T> r;
-  const HParams<T> hp{T(c.transverse.eps5), T(c.transverse.eps6)};
-  r.xi = xi(x456, x_star);                     // (27)
-  r.p_xi = p_xi(r.xi, x_star(0), x_star_dot);  // (29)
-  r.h = h_fn(hp, beta);                        // (39)
+  const transverse::HParams<T> hp{T(c.transverse.eps5), T(c.transverse.eps6)};
+  r.xi = transverse::xi(x456, x_star);                     // (27)
+  r.p_xi = transverse::p_xi(r.xi, x_star(0), x_star_dot);  // (29)
+  r.h = h_fn(hp, beta);                                    // (39)
   r.dh = dh_dbeta(hp, beta);
-  r.z_xi = z_xi(r.xi, r.h);    // (30)
-  r.q_xi = q_xi(r.p_xi, r.h);  // (31)
-  r.B_xi = B_xi(r.z_xi, r.h, r.dh);
+  r.z_xi = transverse::z_xi(r.xi, r.h);    // (30)
+  r.q_xi = transverse::q_xi(r.p_xi, r.h);  // (31)
+  r.B_xi = transverse::B_xi(r.z_xi, r.h, r.dh);
   const Vec3<T> rhs = c.K_xi.template cast<T>() * r.z_xi + r.q_xi;
   r.v_xi = tf_law<T>(c.step2 == 33, r.B_xi, r.z_xi, rhs, c.W_xi.inverse(), c.eps_xi);
   return r;
@@ -183,8 +184,9 @@ Vec3<T> z_xi_of_state(const ControlConfig& c, const Mode& mode, const ClState<T>
                       const Vec3<T>& u_r) {
   const Step1Result<T> r = step1(c, mode, s, u_r);
   const Vec3<T> x456(s(idx::x4), s(idx::x5), s(idx::x6));
-  return z_xi(xi(x456, r.x_star()),
-              h_fn(HParams<T>{T(c.transverse.eps5), T(c.transverse.eps6)}, s(idx::beta)));
+  return transverse::z_xi(
+      transverse::xi(x456, r.x_star()),
+      h_fn(transverse::HParams<T>{T(c.transverse.eps5), T(c.transverse.eps6)}, s(idx::beta)));
 }
 
 /// Saturation policy: kAuto applies the gain min(1, τ_max/|τ_ψ^c|); kOff and kOn fix the

@@ -266,7 +266,7 @@ std::vector<CoqCase> coq_cases_sampled(const Params& p, int level, double margin
   const auto& t = p.transverse;
   for (const transverse::Case& k : transverse::cases(t.mu, t.sign_switch)) {
     const int mu = k.mu, sg = k.eps_sign;
-    const FcParams<double> fp = k.fc_params(t.eps1, t.eps2, t.eps3, t.eps4);
+    const transverse::FcParams<double> fp = k.fc_params(t.eps1, t.eps2, t.eps3, t.eps4);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int i = 0; i < kGrid; ++i)
       for (int j = 0; j < kGrid; ++j)

@@ -15,6 +15,14 @@ template <typename T>
 using Mat2 = Eigen::Matrix<T, 2, 2>;
 template <typename T>
 using Mat3 = Eigen::Matrix<T, 3, 3>;
+template <typename T>
+using Vec4 = Eigen::Matrix<T, 4, 1>;
+template <typename T>
+using Mat4 = Eigen::Matrix<T, 4, 4>;
+template <typename T>
+using Mat42 = Eigen::Matrix<T, 4, 2>;
+template <typename T>
+using Mat32 = Eigen::Matrix<T, 3, 2>;
 
 /// The 3×3 identity, built from lit<T> so that every scalar (also nested autodiff, which
 /// Eigen's Identity() cannot build from an int) works.

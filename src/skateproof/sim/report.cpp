@@ -93,7 +93,7 @@ nlohmann::ordered_json control_report(const Scenario& sc, const ControlQuery& q)
   o["f"] = arr(f);
   o["g_tilde"] = arr(e.s1.g_tilde);
   o["z_g"] = arr(e.s1.z_g);
-  o["det_Hg_bar"] = det3(H_g_bar(e.s1.tv));
+  o["det_Hg_bar"] = transverse::det3(H_g_bar(e.s1.tv));
   o["x_star"] = arr(e.x_star);
   o["x_star_dot"] = arr(e.x_star_dot);
   o["alpha_dot"] = {e.s1.v_g(1), e.s1.v_g(2)};

@@ -6,7 +6,7 @@
 #include "skateproof/lie/se2.hpp"
 #include "skateproof/transverse/transverse.hpp"
 
-namespace skateproof {
+namespace skateproof::transverse {
 
 /// g̃ = g_r⁻¹ • g (after (12)).
 template <typename T>
@@ -228,4 +228,4 @@ Vec3<T> q_g(const Vec3<T>& zg, const TransverseValue<T>& tv, const T& eta_dot, c
 SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(SKATEPROOF_X)
 #undef SKATEPROOF_X
 
-}  // namespace skateproof
+}  // namespace skateproof::transverse

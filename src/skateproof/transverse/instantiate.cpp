@@ -8,22 +8,27 @@
 #include "skateproof/transverse/second_subsystem.hpp"
 #include "skateproof/transverse/transverse.hpp"
 
-namespace skateproof {
+namespace skateproof::lie {
 
-#define SKATEPROOF_INSTANTIATE_LIE(T)                                       \
-  template Mat2<T> lie::rot<T>(const T&);                                   \
-  template Mat3<T> lie::rot_bar<T>(const T&);                               \
-  template Vec3<T> lie::se2_compose<T>(const Vec3<T>&, const Vec3<T>&);     \
-  template Vec3<T> lie::se2_inverse<T>(const Vec3<T>&);                     \
-  template Vec3<T> lie::chained_compose<T>(const Vec3<T>&, const Vec3<T>&); \
-  template Vec3<T> lie::chained_inverse<T>(const Vec3<T>&);
+#define SKATEPROOF_X(T)                                                \
+  template Mat2<T> rot<T>(const T&);                                   \
+  template Mat3<T> rot_bar<T>(const T&);                               \
+  template Vec3<T> se2_compose<T>(const Vec3<T>&, const Vec3<T>&);     \
+  template Vec3<T> se2_inverse<T>(const Vec3<T>&);                     \
+  template Vec3<T> chained_compose<T>(const Vec3<T>&, const Vec3<T>&); \
+  template Vec3<T> chained_inverse<T>(const Vec3<T>&);
+SKATEPROOF_FOR_EACH_SCALAR(SKATEPROOF_X)
+#undef SKATEPROOF_X
+
+}  // namespace skateproof::lie
+
+namespace skateproof::transverse {
 
 #define SKATEPROOF_X(T)                    \
-  SKATEPROOF_INSTANTIATE_LIE(T)            \
   SKATEPROOF_TRANSVERSE_FORMULAS(, T)      \
   SKATEPROOF_FIRST_SUBSYSTEM_FORMULAS(, T) \
   SKATEPROOF_SECOND_SUBSYSTEM_FORMULAS(, T)
 SKATEPROOF_FOR_EACH_SCALAR(SKATEPROOF_X)
 #undef SKATEPROOF_X
 
-}  // namespace skateproof
+}  // namespace skateproof::transverse

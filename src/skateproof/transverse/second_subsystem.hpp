@@ -4,7 +4,7 @@
 #include "skateproof/lie/chained.hpp"
 #include "skateproof/transverse/transverse.hpp"
 
-namespace skateproof {
+namespace skateproof::transverse {
 
 /// Eq. (27): ξ = x*⁻¹ ⋆ x with x = (x4, x5, x6), x* = (x4*, x5*, x6*).
 template <typename T>
@@ -79,4 +79,4 @@ Vec3<T> q_xi(const Vec3<T>& pxi, const Vec3<T>& h) {
 SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(SKATEPROOF_X)
 #undef SKATEPROOF_X
 
-}  // namespace skateproof
+}  // namespace skateproof::transverse

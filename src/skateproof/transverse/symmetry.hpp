@@ -28,7 +28,7 @@
 #include <array>
 #include <numbers>
 
-namespace skateproof {
+namespace skateproof::transverse {
 
 /// S and M above, on (α1, α2, η̄) in double (for tests and for mapping points).
 inline std::array<double, 3> sign_mirror(const std::array<double, 3>& x) {
@@ -41,4 +41,4 @@ inline std::array<double, 3> mu0_mirror(const std::array<double, 3>& x) {
 /// Whether S and M map the η̄ range [lo, hi] onto itself.
 inline bool eta_range_symmetric(double lo, double hi) { return lo == -hi; }
 
-}  // namespace skateproof
+}  // namespace skateproof::transverse

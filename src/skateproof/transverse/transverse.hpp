@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "skateproof/scalar/autodiff.hpp"
+#include "skateproof/scalar/matrix.hpp"
 #include "skateproof/scalar/interval.hpp"  // sqr for double and Interval
 #include "skateproof/scalar/scalars.hpp"
 
@@ -20,16 +21,7 @@
   X(::skateproof::Interval)                       \
   X(::skateproof::ADi3)
 
-namespace skateproof {
-
-template <typename T>
-using Vec4 = Eigen::Matrix<T, 4, 1>;
-template <typename T>
-using Mat4 = Eigen::Matrix<T, 4, 4>;
-template <typename T>
-using Mat42 = Eigen::Matrix<T, 4, 2>;
-template <typename T>
-using Mat32 = Eigen::Matrix<T, 3, 2>;
+namespace skateproof::transverse {
 
 /// Parameters of f_c (37): ε1..ε4 and μ ∈ {0, 1}.
 template <typename T>
@@ -282,4 +274,4 @@ T det3(const Mat3<T>& m) {
 SKATEPROOF_FOR_EACH_OUT_OF_LINE_SCALAR(SKATEPROOF_X)
 #undef SKATEPROOF_X
 
-}  // namespace skateproof
+}  // namespace skateproof::transverse
