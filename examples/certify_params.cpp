@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   }
   using namespace skateproof;
   try {
-    const Params params = load_params(argv[1]);
+    const model::Params params = model::load_params(argv[1]);
     certify::CertifyOptions options;
     options.constants = false;  // the Appendix suprema are not needed for the verdict
     const certify::CertifyResult r = certify::certify(params, options);

@@ -39,7 +39,7 @@ static int run(int argc, char** argv) {
   const std::string params_file = argc > 1 ? argv[1] : src + "/data/params/paper-section5.toml";
   const std::string bounds_file = argc > 2 ? argv[2] : src + "/data/bounds/paper-section5.toml";
   const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
-  const Params p = load_params(params_file);
+  const model::Params p = model::load_params(params_file);
   const bounds::BoundsInput in = bounds::load_bounds_input(bounds_file);
 
   certify::CertifyOptions with;

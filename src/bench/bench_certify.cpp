@@ -16,7 +16,7 @@ static int run(int argc, char** argv) {
                                                   : SKATEPROOF_SOURCE_DIR
                                "/data/params/paper-section5.toml";
   const std::uint64_t budget = argc > 2 ? std::stoull(argv[2]) : 200000;
-  const Params p = load_params(file);
+  const model::Params p = model::load_params(file);
   const std::pair<const char*, bnb::Form> forms[] = {{"natural", bnb::Form::kNatural},
                                                      {"mean-value", bnb::Form::kMeanValue},
                                                      {"best", bnb::Form::kBest},

@@ -61,12 +61,13 @@ static int run(int argc, char** argv) {
   co.constants = false;
   co.max_boxes = 20000;
   co.max_seconds = 1e9;
-  std::vector<Params> ps(k);
+  std::vector<model::Params> ps(k);
   for (std::size_t i = 0; i < k; ++i) {
     const double x = s.x.lo + (s.x.hi - s.x.lo) * (double(i / g) + 0.5) / double(g);
     const double y = s.y.lo + (s.y.hi - s.y.lo) * (double(i % g) + 0.5) / double(g);
     const auto e = certify::slice_eps(s, x, y);
-    ps[i].transverse = TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
+    ps[i].transverse =
+        model::TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
     ps[i].domain = s.domain;
   }
   const auto t1 = clock::now();

@@ -25,8 +25,8 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-Params paper(double eps5, double eps6) {
-  Params p;
+model::Params paper(double eps5, double eps6) {
+  model::Params p;
   p.source = "test";
   p.plant = {50.0, 0.3, 0.1, 3.0};
   p.transverse = {0.15, 2.0, 0.8, 0.64, eps5, eps6, {0, 1}, true};
@@ -80,7 +80,7 @@ TEST_CASE("X5 = sup |(e5 e6/4) sin 2b + X e6 cos b| over beta and |x| <= X", "[a
 }
 
 TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima", "[appendix]") {
-  const Params p = paper(0.04, 0.6);
+  const model::Params p = paper(0.04, 0.6);
   certify::CertifyOptions co;
   co.constants = false;
   const certify::CertifyResult cr = certify::certify(p, co);
@@ -127,7 +127,7 @@ TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima",
 // two enclosures of each supremum overlap, and the reduced search uses fewer boxes.
 TEST_CASE("suprema: the eta_bar-end reduction agrees with the (alpha, eta_bar) search",
           "[appendix]") {
-  const Params p = paper(0.04, 0.6);
+  const model::Params p = paper(0.04, 0.6);
   certify::CertifyOptions co;
   co.constants = false;
   const certify::CertifyResult cr = certify::certify(p, co);
@@ -181,7 +181,7 @@ TEST_CASE("bounds: regime verdicts, Sec. V outside, eps5 = 0.04 proven", "[appen
   co.constants = false;
   const BoundsInput in = sec5_class();
   for (double e5 : {0.6, 0.04}) {
-    const Params p = paper(e5, 0.6);
+    const model::Params p = paper(e5, 0.6);
     const certify::CertifyResult cr = certify::certify(p, co);
     REQUIRE(cr.verdict == certify::Verdict::kCertified);
     const BoundsResult r = compute(p, cr, in);
@@ -246,7 +246,7 @@ TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[appendix]")
   wide.reference.eta_bar_max = 2.0;
   certify::CertifyOptions co;
   co.constants = false;
-  const Params pp = paper(0.04, 0.6);
+  const model::Params pp = paper(0.04, 0.6);
   CHECK_THROWS_AS(compute(pp, certify::certify(pp, co), wide), InputError);
   BoundsInput k22 = sec5_class();
   k22.gains.step1 = 22;

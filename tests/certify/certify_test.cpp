@@ -51,8 +51,8 @@ double sampled_min(const transverse::FcParams<double>& p, double lo, double hi, 
   return m;
 }
 
-Params make_params(double e1, double e2, double e3, double e4, double lo, double hi) {
-  Params p;
+model::Params make_params(double e1, double e2, double e3, double e4, double lo, double hi) {
+  model::Params p;
   p.source = "test";
   p.plant = {50, 0.3, 0.1, 3};
   p.transverse = {e1, e2, e3, e4, 0.6, 0.6, {0, 1}, true};
@@ -105,8 +105,8 @@ TEST_CASE("L is never above a dense-sampled minimum (random sets, every form)", 
 
 TEST_CASE("verdicts: (38) holds and transverse", "[certify]") {
   // η̄_r ≡ 0 (a flat range) keeps the test fast: sampled min of det = 0.025 for all cases.
-  const Params p = make_params(0.5, 1.0, 1.0, 0.6, 0.0, 0.0);
-  REQUIRE(condition_38(0.5, 1.0, 1.0, 0.6));
+  const model::Params p = make_params(0.5, 1.0, 1.0, 0.6, 0.0, 0.0);
+  REQUIRE(model::condition_38(0.5, 1.0, 1.0, 0.6));
   const CertifyResult r = certify::certify(p, small_budget());
   CHECK(r.verdict == Verdict::kCertified);
   for (const auto& c : r.cases) {
@@ -121,8 +121,8 @@ TEST_CASE("verdicts: (38) holds and transverse", "[certify]") {
 TEST_CASE("verdicts: (38) fails but the set is still transverse", "[certify]") {
   // |ε4| = 0.1 < |ε2| / (2(3/|ε1| − 4/|ε3|)) = 0.15, yet det H̄_g > 0 everywhere: (38) is
   // sufficient, not necessary (sampled min ≈ 4e-4 over η̄ ∈ [−1, 1]; here η̄_r ≡ 0).
-  REQUIRE_FALSE(condition_38(0.15, 2.0, 0.3, 0.1));
-  const Params p = make_params(0.15, 2.0, 0.3, 0.1, 0.0, 0.0);
+  REQUIRE_FALSE(model::condition_38(0.15, 2.0, 0.3, 0.1));
+  const model::Params p = make_params(0.15, 2.0, 0.3, 0.1, 0.0, 0.0);
   const CertifyResult r = certify::certify(p, small_budget());
   CHECK(r.verdict == Verdict::kCertified);
   CHECK_FALSE(r.condition_38);
@@ -130,7 +130,7 @@ TEST_CASE("verdicts: (38) fails but the set is still transverse", "[certify]") {
 
 TEST_CASE("verdicts: a violated set yields a verified witness", "[certify]") {
   // ε3 = ε1 violates (38) and det H̄_g changes sign (sampled range ≈ [−0.0024, 0.0168]).
-  const Params p = make_params(0.15, 2.0, 0.15, 0.64, -1.0, 1.0);
+  const model::Params p = make_params(0.15, 2.0, 0.15, 0.64, -1.0, 1.0);
   const CertifyResult r = certify::certify(p, small_budget());
   CHECK(r.verdict == Verdict::kViolated);
   CHECK(exit_code(r.verdict) == 1);
@@ -156,7 +156,7 @@ TEST_CASE("a sign change too small for a coarse grid is still found", "[certify]
         coarse =
             std::min(coarse, det_H_g_bar(fp, 2 * kPi * (i + 0.5) / 8, 2 * kPi * (j + 0.5) / 8, e));
   REQUIRE(coarse > 0);
-  Params p = make_params(0.15, 2.0, 0.8, 0.05, -1.0, 1.0);
+  model::Params p = make_params(0.15, 2.0, 0.8, 0.05, -1.0, 1.0);
   p.transverse.mu = {0};
   p.transverse.sign_switch = false;
   const CertifyResult r = certify::certify(p, small_budget());
@@ -168,7 +168,7 @@ TEST_CASE("the margin depends on the eta_bar range", "[certify]") {
   // 0.0057 for [−0.6, 0.6]. Both certify; each L lies below its own sampled minimum, and the
   // wide range's proven point value U lies below the narrow range's sampled minimum.
   auto run = [](double lo, double hi) {
-    Params p = make_params(0.5, 1.0, 1.0, 0.6, lo, hi);
+    model::Params p = make_params(0.5, 1.0, 1.0, 0.6, lo, hi);
     p.transverse.mu = {1};
     p.transverse.sign_switch = false;
     return certify::certify(p, small_budget());
@@ -185,7 +185,7 @@ TEST_CASE("the margin depends on the eta_bar range", "[certify]") {
 }
 
 TEST_CASE("results do not depend on the thread count", "[certify]") {
-  const Params p = make_params(0.5, 1.0, 1.0, 0.6, -0.2, 0.2);
+  const model::Params p = make_params(0.5, 1.0, 1.0, 0.6, -0.2, 0.2);
   CertifyOptions o1 = small_budget(), o2 = small_budget();
   o1.threads = 1;
   o2.threads = 2;
@@ -235,7 +235,7 @@ namespace {
 
 // |det H̄_g| at a point by the 3×3 determinant (not the closed form the certifier uses), in
 // interval arithmetic: the lower end of |enclosure| is below the true |det|.
-double abs_det_lower(const Params& p, int mu, int eps_sign, const std::array<double, 3>& q) {
+double abs_det_lower(const model::Params& p, int mu, int eps_sign, const std::array<double, 3>& q) {
   const auto& t = p.transverse;
   const transverse::FcParams<Interval> fp{Interval(eps_sign * t.eps1), Interval(t.eps2),
                                           Interval(eps_sign * t.eps3), Interval(t.eps4),
@@ -253,7 +253,7 @@ TEST_CASE("undecided results: U is an upper bound of |det| at its point, the rea
     // (at 1e-81 it is ~1e-322, a few hundred subnormal ulps: certified, rightly): no enclosure
     // separates det from 0. ε4 < 0 makes det < 0, so the sign guess + is wrong; its signed
     // point values used to give U <= 0 < |det|.
-    const Params p = make_params(0.15e-82, 2e-82, 0.8e-82, -0.64e-82, -1.0, 1.0);
+    const model::Params p = make_params(0.15e-82, 2e-82, 0.8e-82, -0.64e-82, -1.0, 1.0);
     CertifyOptions o = small_budget();
     o.max_boxes = 20'000;
     const CertifyResult r = certify::certify(p, o);
@@ -272,7 +272,7 @@ TEST_CASE("undecided results: U is an upper bound of |det| at its point, the rea
     }
   }
   SECTION("a budget that is reached is named") {
-    const Params p = make_params(0.15, 2.0, 0.8, 0.64, -1.0, 1.0);
+    const model::Params p = make_params(0.15, 2.0, 0.8, 0.64, -1.0, 1.0);
     CertifyOptions o = small_budget();
     o.tolerance = 1e-9;
     o.max_boxes = 64;
@@ -297,7 +297,7 @@ TEST_CASE("a thin region: U stays above |det| at its point", "[certify]") {
   for (int k = 0; k < 3; ++k) e3 = std::nextafter(e3, 0.0);
   int undecided = 0;
   for (int k = 0; k < 7; ++k, e3 = std::nextafter(e3, 1.0)) {
-    Params p = make_params(e1, 2.0, e3, 0.64, -1.0, 1.0);
+    model::Params p = make_params(e1, 2.0, e3, 0.64, -1.0, 1.0);
     p.transverse.mu = {1};
     p.transverse.sign_switch = false;
     CertifyOptions o = small_budget();
@@ -329,7 +329,7 @@ TEST_CASE("eps ~ 1e100: scaled by homogeneity, the transverse set is certified",
   // ε1, ε3, ε4 of the paper times 2^332 ≈ 8.7e99: the same x = ε3/ε1 and z = ε4/(ε1ε2), so
   // transverse; unscaled, N(α) and w² overflow binary64.
   const double k = std::ldexp(1.0, 332);
-  const Params p = make_params(0.15 * k, 2.0, 0.8 * k, 0.64 * k, -1.0, 1.0);
+  const model::Params p = make_params(0.15 * k, 2.0, 0.8 * k, 0.64 * k, -1.0, 1.0);
   const CertifyResult r = certify::certify(p, small_budget());
   CHECK(r.verdict == Verdict::kCertified);
   for (const auto& c : r.cases) {
@@ -373,7 +373,7 @@ TEST_CASE("Appendix suprema: above sampled maxima of every case, the same with s
   // (μ, +)'s suprema and μ = 0 is searched on α1 ∈ [0, π]; every case's bounds must still lie
   // above that case's own maxima sampled over the whole torus, and agree with full searches
   // of every case to the search's 1 % tolerance (both are within 1 % of a value attained).
-  Params prm = make_params(0.15, 2.0, 0.8, 0.64, -1.0, 1.0);
+  model::Params prm = make_params(0.15, 2.0, 0.8, 0.64, -1.0, 1.0);
   CertifyOptions o;
   const CertifyResult with = certify::certify(prm, o);
   o.use_symmetry = false;
@@ -403,7 +403,7 @@ TEST_CASE("Appendix suprema: above sampled maxima of every case, the same with s
 
 TEST_CASE("Appendix suprema: no symmetry is used on an asymmetric eta_bar range", "[certify]") {
   // S and M map η̄ to −η̄: on [−0.5, 1] every case is searched on the whole torus.
-  const Params prm = make_params(0.15, 2.0, 0.8, 0.64, -0.5, 1.0);
+  const model::Params prm = make_params(0.15, 2.0, 0.8, 0.64, -0.5, 1.0);
   CertifyOptions o;
   const CertifyResult with = certify::certify(prm, o);
   o.use_symmetry = false;

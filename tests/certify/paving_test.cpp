@@ -144,8 +144,8 @@ TEST_CASE("map: agrees with the 3-D certifier at cell centres", "[io][map]") {
     if (checked[k] >= 6) continue;
     ++checked[k];
     const auto e = certify::slice_eps(s, 0.5 * (c.x_lo + c.x_hi), 0.5 * (c.y_lo + c.y_hi));
-    Params p;
-    p.transverse = TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
+    model::Params p;
+    p.transverse = model::TransverseConfig{e[0], e[1], e[2], e[3], 0.6, 0.6, s.mu, s.sign_switch};
     p.domain = s.domain;
     const auto r = certify::certify(p, co);
     INFO("cell x [" << c.x_lo << ", " << c.x_hi << "] y [" << c.y_lo << ", " << c.y_hi << "]");

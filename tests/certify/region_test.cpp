@@ -78,7 +78,7 @@ TEST_CASE("region: special points", "[region]") {
   CHECK(certify::region_verdict(-0.15, 2, -0.8, 0.64) == RegionVerdict::kTransverse);
   // cond38_not_necessary's set: x = 16/3, z = 1/5, transverse although (38) fails.
   CHECK(certify::region_verdict(0.15, 2, 0.8, 0.06) == RegionVerdict::kTransverse);
-  CHECK_FALSE(condition_38(0.15, 2, 0.8, 0.06));
+  CHECK_FALSE(model::condition_38(0.15, 2, 0.8, 0.06));
   // |x| = 4/3 exactly (ε1 = 3, ε3 = 4): on the boundary, so not transverse (strict inequality).
   CHECK(certify::region_verdict(3, 1, 4, 100) == RegionVerdict::kNotTransverse);
   // x = 5/3, z = 5/24 (ε = 3, 1, 5, 5/8, all exact): 16z² + x² = 6x²|z| and x² > 16z², a

@@ -18,11 +18,11 @@ const char* kRest = "eps5 = 0.6\neps6 = 0.6\nmu = [0, 1]\neta_bar = [-1.0, 1.0]\
 }  // namespace
 
 TEST_CASE("grid: product in fixed order, ranges include both ends", "[io][grid]") {
-  const auto sets =
-      parse_grid(grid("eps1 = [0.1, 0.2]\neps2 = {start = 1.0, stop = 2.0, count = 3}\neps3 = 0.8\n"
-                      "eps4 = 0.64\n" +
-                      std::string(kRest)),
-                 "g.toml");
+  const auto sets = model::parse_grid(
+      grid("eps1 = [0.1, 0.2]\neps2 = {start = 1.0, stop = 2.0, count = 3}\neps3 = 0.8\n"
+           "eps4 = 0.64\n" +
+           std::string(kRest)),
+      "g.toml");
   REQUIRE(sets.size() == 2 * 3 * 2);
   // eps1 outermost, mu innermost here (single eta range).
   CHECK(sets[0].transverse.eps1 == 0.1);
@@ -40,7 +40,7 @@ TEST_CASE("grid: product in fixed order, ranges include both ends", "[io][grid]"
 }
 
 TEST_CASE("grid: list of eta_bar ranges is the innermost axis", "[io][grid]") {
-  const auto sets = parse_grid(
+  const auto sets = model::parse_grid(
       grid("eps1 = 0.15\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\nmu = 1\n"
            "sign_switch = true\neta_bar = [[-1, 1], [-0.5, 0.25]]\n"),
       "g.toml");
@@ -53,7 +53,7 @@ TEST_CASE("grid: list of eta_bar ranges is the innermost axis", "[io][grid]") {
 TEST_CASE("grid: bad input is one line FILE: KEY: problem", "[io][grid]") {
   auto msg = [](const std::string& text) {
     try {
-      parse_grid(text, "g.toml");
+      model::parse_grid(text, "g.toml");
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -109,7 +109,7 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, no wall time"
 }
 
 TEST_CASE("table: a row survives its MPI wire format field for field", "[io][table][wire]") {
-  Params p;
+  model::Params p;
   p.source = "g.toml#3";
   p.transverse.eps1 = 0.15;
   // Positional aggregate initialisation: with -Wextra (missing-field-initializers) and -Werror,

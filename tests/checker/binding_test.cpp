@@ -155,7 +155,7 @@ TEST_CASE("binding: the shipped certificate against its own file", "[checker][bi
 
 TEST_CASE("binding: forged certificates are rejected with their reason", "[checker][binding]") {
   const std::string cert = test::slurp(kCert), params = test::slurp(kParams);
-  const Params paper = load_params(kParams);
+  const model::Params paper = model::load_params(kParams);
   const auto cases = shipped_cases();
   // The writer reproduces it, constant records included.
   REQUIRE(!shipped_constants().empty());
@@ -178,14 +178,14 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
     gate_fails(w, f, "transverse.eps1");
   }
   SECTION("swapped values: (eps2, eps4) exchanged in the certificate, genuine file hash") {
-    Params q = paper;
+    model::Params q = paper;
     std::swap(q.transverse.eps2, q.transverse.eps4);
     const std::string forged = certificate_text(q, params, cases);
     rejected(verify(forged, kParams), "params: transverse.eps2");
     gate_fails(w, w.set("paper-section5", params, forged), "transverse.eps2");
   }
   SECTION("other-set certificate: another parameter set's values under the paper's hash") {
-    const Params one = load_params(kRoot + "/tests/checker/data/one-case.toml");
+    const model::Params one = model::load_params(kRoot + "/tests/checker/data/one-case.toml");
     const std::string forged =
         certificate_text(one, params, test::scaffold_cases(one, 4, 0, 1e-9, 0.5));
     REQUIRE(verify(forged, "").exit_code == 0);  // a valid certificate, for its own values
@@ -193,7 +193,7 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
     gate_fails(w, w.set("paper-section5", params, forged), "a certificate for other values");
   }
   SECTION("the mu = 1 cases deleted") {
-    Params q = paper;
+    model::Params q = paper;
     q.transverse.mu = {0};
     std::vector<CaseCertificate> kept;
     for (const auto& c : cases)
@@ -209,7 +209,7 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
     gate_fails(w, w.set("paper-section5", params, forged), "transverse.mu");
   }
   SECTION("a certificate on eta_bar in [-0.5, 0.5] relabelled with the paper's hash") {
-    Params q = paper;
+    model::Params q = paper;
     q.domain.eta_lo = -0.5;
     q.domain.eta_hi = 0.5;
     const std::string forged = certificate_text(q, params, cases);
@@ -225,7 +225,7 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
     gate_fails(w, f, "gate.min_margin");
     // An honest certificate of the margin file: valid, but its L is below the file's margin,
     // which the gate takes from the file.
-    Params q = paper;
+    model::Params q = paper;
     q.min_margin = 0.005;
     const std::string honest = certificate_text(q, margin, cases);
     const auto rep = verify(honest, f);
@@ -245,7 +245,7 @@ TEST_CASE("binding: certify and check agree when eps5 eps6 < 0", "[checker][bind
       w.set("negative", replaced(test::slurp(kParams), "eps6 = 0.6", "eps6 = -0.6"), "");
   certify::CertifyOptions co;
   co.constants = false;
-  const auto r = certify::certify(load_params(f), co);
+  const auto r = certify::certify(model::load_params(f), co);
   CHECK(r.verdict == certify::Verdict::kCertified);
   CHECK(r.det_Hxi_upper < 0);
   const gate::Outcome g = gate::check_one(f, w.dir.string(), true);

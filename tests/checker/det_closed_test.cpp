@@ -332,7 +332,7 @@ TEST_CASE("det_closed: coarse certificates with near-exact bounds are accepted",
   // (to 1e-9) weakened by a relative slack; a uniform α grid of 2^l × 2^l cells per case.
   using namespace skateproof;
   const std::string file = std::string(SKATEPROOF_SOURCE_DIR) + "/data/params/paper-section5.toml";
-  const Params prm = load_params(file);
+  const model::Params prm = model::load_params(file);
   for (int level : {0, 2, 4}) {
     std::vector<CaseCertificate> exact;
     for (int mu : prm.transverse.mu)

@@ -31,7 +31,7 @@ fs::path temp_dir() {
 // A tiny but genuine certificate (test scaffolding, see scaffold.hpp) for format tests.
 const std::string& tiny_text() {
   static const std::string text = [] {
-    const Params p = load_params(kSmall);
+    const model::Params p = model::load_params(kSmall);
     return certificate_text(p, test::slurp(kSmall), test::scaffold_cases(p, 3, 0, 1e-9, 0.3));
   }();
   return text;
@@ -52,7 +52,7 @@ std::string replace_line(std::string text, const std::string& prefix, const std:
 }  // namespace
 
 TEST_CASE("format: the writer's output is read back exactly and is valid", "[checker]") {
-  const Params p = load_params(kSmall);
+  const model::Params p = model::load_params(kSmall);
   const auto cases = test::scaffold_cases(p, 3, 0, 1e-9, 0.3);
   const fs::path file = temp_dir() / "tiny.cert";
   write_certificate(file.string(), p, test::slurp(kSmall), cases);
@@ -135,7 +135,7 @@ TEST_CASE("format: not a certificate, unreadable, stale parameters", "[checker]"
 }
 
 TEST_CASE("format: atomic write", "[checker]") {
-  const Params p = load_params(kSmall);
+  const model::Params p = model::load_params(kSmall);
   CHECK_THROWS_AS(write_certificate("/nonexistent-dir/x.cert", p, "", {}), InputError);
   CHECK_FALSE(fs::exists("/nonexistent-dir/x.cert.tmp"));
   CaseCertificate bad{0, 1, 1, 1, 1, {CertBox{{33, 0, 0}, {0, 0, 0}, 1.0}}};

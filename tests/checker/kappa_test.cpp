@@ -32,7 +32,7 @@ const std::string kSrc = SKATEPROOF_SOURCE_DIR;
 // What `bounds data/params/proven-regime.toml --reference data/bounds/proven-regime.toml
 // --certificate FILE` writes, through the library.
 struct Genuine {
-  Params p;
+  model::Params p;
   std::string params_text;
   std::vector<CaseCertificate> cases;
   std::vector<ConstantCertificate> ks;
@@ -43,7 +43,7 @@ struct Genuine {
 const Genuine& genuine() {
   static const Genuine g = [] {
     Genuine out;
-    out.p = load_params(kSrc + "/data/params/proven-regime.toml");
+    out.p = model::load_params(kSrc + "/data/params/proven-regime.toml");
     out.params_text = test::slurp(out.p.source);
     const bounds::BoundsInput in =
         bounds::load_bounds_input(kSrc + "/data/bounds/proven-regime.toml");
@@ -121,7 +121,7 @@ TEST_CASE("constant records: the genuine records are accepted, quickly", "[check
 }
 
 TEST_CASE("kappa24: the checker's transcription agrees with the certifier's", "[checker]") {
-  const Params p = load_params(kSrc + "/data/params/proven-regime.toml");
+  const model::Params p = model::load_params(kSrc + "/data/params/proven-regime.toml");
   const auto& t = p.transverse;
   const checker::SymMat3 W{1.0, 0.05, -0.03, 0.02, 0.004, 0.015};
   Mat3<double> Wm;
@@ -158,7 +158,7 @@ TEST_CASE("inv_hg: the checker's transcription agrees with the certifier's", "[c
   // in double (Eigen's LU), at random points of both η̄ signs; the matrices' conditioning
   // (≲ 1e4) bounds the double error, so 1e-9 relative is ample and a wrong entry (an O(1)
   // change of the norm) fails.
-  const Params p = load_params(kSrc + "/data/params/proven-regime.toml");
+  const model::Params p = model::load_params(kSrc + "/data/params/proven-regime.toml");
   const auto& t = p.transverse;
   std::mt19937_64 gen(20261222);
   double worst = 0;
@@ -189,7 +189,7 @@ TEST_CASE("f_g, x4_star, dfg_deta: the checker's transcriptions agree with the c
   // in double, at random points of both η̄ signs. The double values are O(1) sums of a few
   // dozen rounded terms, so their error is below 1e-14 (1 + |value|); 1e-12 is ample, and a
   // wrong term (an O(ε) change) fails.
-  const Params p = load_params(kSrc + "/data/params/proven-regime.toml");
+  const model::Params p = model::load_params(kSrc + "/data/params/proven-regime.toml");
   const auto& t = p.transverse;
   std::mt19937_64 gen(20261223);
   using NK = checker::NormKind;

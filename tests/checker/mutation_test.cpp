@@ -22,7 +22,7 @@ const std::string kData = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/d
 
 // What `skateproof certify --certificate` writes (src/skateproof/cli/cmd_certify.cpp), via the
 // library.
-std::vector<CaseCertificate> certified_cases(const Params& p, double tolerance) {
+std::vector<CaseCertificate> certified_cases(const model::Params& p, double tolerance) {
   certify::CertifyOptions co;
   co.tolerance = tolerance;
   co.constants = false;
@@ -65,7 +65,7 @@ class Mutator {
  public:
   // Bounds are altered only in the first `early` boxes of a case: the checker reports the
   // first failure in file order, so a late one costs a full re-check (seconds).
-  Mutator(const Params& p, std::vector<CaseCertificate> cases, std::uint64_t seed,
+  Mutator(const model::Params& p, std::vector<CaseCertificate> cases, std::uint64_t seed,
           std::size_t early)
       : p_(p),
         text_file_(test::slurp(p.source)),
@@ -231,7 +231,7 @@ class Mutator {
             "reorder"};
   }
 
-  Params p_;
+  model::Params p_;
   std::string text_file_;
   std::vector<CaseCertificate> cases_;
   std::mt19937_64 rng_;
@@ -245,10 +245,10 @@ TEST_CASE("mutation: genuine certificates are accepted, corruptions rejected",
           "[checker][mutation]") {
   // Genuine: the branch and bound on one case (many mutations) and on four cases
   // (fewer: each re-check costs more), and the test scaffolding.
-  const Params one = load_params(kData + "one-case.toml");
-  const Params four = load_params(kData + "small-domain.toml");
+  const model::Params one = model::load_params(kData + "one-case.toml");
+  const model::Params four = model::load_params(kData + "small-domain.toml");
   struct Source {
-    const Params* p;
+    const model::Params* p;
     std::vector<CaseCertificate> cases;
     int mutations;
   };

@@ -38,7 +38,7 @@ inline checker::UnitBox unit_of(const CertBox& b) {
 /// One case: start from a uniform grid (levels la, la, le), split a cell along its widest
 /// mean-value term until its lower bound reaches `fraction` of the smallest det sampled on
 /// a 65×65×9 grid; bound = lower · (1 − margin).
-inline CaseCertificate scaffold_case(const Params& p, int mu, int eps_sign, int la, int le,
+inline CaseCertificate scaffold_case(const model::Params& p, int mu, int eps_sign, int la, int le,
                                      double margin, double fraction) {
   const auto& t = p.transverse;
   checker::DetHg det(
@@ -83,8 +83,8 @@ inline CaseCertificate scaffold_case(const Params& p, int mu, int eps_sign, int 
 }
 
 /// All cases the parameter set calls for, in the format's order.
-inline std::vector<CaseCertificate> scaffold_cases(const Params& p, int la, int le, double margin,
-                                                   double fraction) {
+inline std::vector<CaseCertificate> scaffold_cases(const model::Params& p, int la, int le,
+                                                   double margin, double fraction) {
   std::vector<CaseCertificate> cases;
   for (int mu : p.transverse.mu) {
     cases.push_back(scaffold_case(p, mu, 1, la, le, margin, fraction));

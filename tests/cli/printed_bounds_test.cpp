@@ -74,10 +74,10 @@ TEST_CASE("exact decimal comparison", "[print]") {
 
 TEST_CASE("table CSV and Markdown: L rounded down, U and max |det| up, parameters exact",
           "[print][table]") {
-  const Params p = load_params(kPaper);
-  std::vector<Params> sets;
+  const model::Params p = model::load_params(kPaper);
+  std::vector<model::Params> sets;
   for (int mu : {0, 1}) {
-    Params q = p;
+    model::Params q = p;
     q.transverse.mu = {mu};
     sets.push_back(q);
   }

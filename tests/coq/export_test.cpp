@@ -42,7 +42,7 @@ TEST_CASE("coq_round_down keeps 3 digits and never rounds up", "[coq]") {
 }
 
 TEST_CASE("sampled cases of the paper's set", "[coq]") {
-  const auto p = skateproof::load_params(kParams);
+  const auto p = skateproof::model::load_params(kParams);
   const auto cases = skateproof::coq_cases_sampled(p, 2, 0.995);
   REQUIRE(cases.size() == 4);  // μ ∈ {0, 1} × both signs
   for (const auto& c : cases) {
@@ -55,7 +55,7 @@ TEST_CASE("sampled cases of the paper's set", "[coq]") {
 }
 
 TEST_CASE("the development states the file's doubles exactly and covers the square", "[coq]") {
-  const auto p = skateproof::load_params(kParams);
+  const auto p = skateproof::model::load_params(kParams);
   const std::string text = read(kParams);
   const auto cases = skateproof::coq_cases_sampled(p, 2, 0.995);
   const auto f = skateproof::coq_development(p, text, "paper-section5", cases);
@@ -82,7 +82,7 @@ TEST_CASE("the development states the file's doubles exactly and covers the squa
 }
 
 TEST_CASE("every theorem is stated for the file's decimals too, exactly as written", "[coq]") {
-  const auto p = skateproof::load_params(kParams);
+  const auto p = skateproof::model::load_params(kParams);
   const std::string text = read(kParams);
   const auto f = skateproof::coq_development(p, text, "paper-section5",
                                              skateproof::coq_cases_sampled(p, 2, 0.995));
@@ -125,7 +125,7 @@ TEST_CASE("decimal literals: TOML's spellings, each the exact rational it denote
                               ("skateproof-coq-literal-" + std::to_string(::getpid()) + ".toml"))
                                  .string();
     std::ofstream(path, std::ios::binary) << t;
-    const auto p = skateproof::load_params(path);
+    const auto p = skateproof::model::load_params(path);
     std::filesystem::remove(path);
     return skateproof::coq_development(p, t, "lit", skateproof::coq_cases_sampled(p, 1, 0.99))
         .at("ParamsDecimal.v");
@@ -139,14 +139,14 @@ TEST_CASE("decimal literals: TOML's spellings, each the exact rational it denote
   CHECK(count(decimals(with("eta_bar = [-1.0, 1.0]", "eta_bar = [-0.89, 0.5]")),
               "eta_lo := (- (89 / 100)).") == 1);
   // A text that is not the one the values were loaded from is refused, not stated.
-  const auto p = skateproof::load_params(kParams);
+  const auto p = skateproof::model::load_params(kParams);
   CHECK_THROWS_WITH(skateproof::coq_development(p, with("eps1 = 0.15", "eps1 = 0.16"), "x",
                                                 skateproof::coq_cases_sampled(p, 1, 0.99)),
                     Catch::Contains("transverse.eps1: literal 0.16 does not read as the loaded"));
 }
 
 TEST_CASE("the committed development of the paper's set is the generator's output", "[coq]") {
-  const auto p = skateproof::load_params(kParams);
+  const auto p = skateproof::model::load_params(kParams);
   const auto f = skateproof::coq_development(p, read(kParams), "paper-section5",
                                              skateproof::coq_cases_sampled(p, 2, 0.995));
   for (const auto& [name, v] : f)
@@ -154,7 +154,7 @@ TEST_CASE("the committed development of the paper's set is the generator's outpu
 }
 
 TEST_CASE("a certificate is taken only for the parameter values it was made for", "[coq]") {
-  const auto p = skateproof::load_params(kParams);
+  const auto p = skateproof::model::load_params(kParams);
   const std::string cert =
       std::string(SKATEPROOF_SOURCE_DIR) + "/proofs/certificates/paper-section5.cert";
   // The genuine certificate gives the set's four cases (mu, sign of (eps1, eps3)).

@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = skateproof::fuzz::write_input("grid.toml", data, size);
-  skateproof::fuzz::input_errors_only([&] { (void)skateproof::load_grid(path); });
+  skateproof::fuzz::input_errors_only([&] { (void)skateproof::model::load_grid(path); });
   return 0;
 }

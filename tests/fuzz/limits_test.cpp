@@ -53,7 +53,7 @@ TEST_CASE("a TOML file over 1 MiB is an InputError", "[fuzz]") {
   std::string text = slurp(SKATEPROOF_SOURCE_DIR "/data/params/paper-section5.toml");
   text.append(std::size_t{1} << 20, '#');
   const std::string path = write("big.toml", text);
-  CHECK_THROWS_WITH(skateproof::load_params(path), Catch::Contains("file too large"));
+  CHECK_THROWS_WITH(skateproof::model::load_params(path), Catch::Contains("file too large"));
 }
 
 TEST_CASE("a state file over 64 KiB is an InputError", "[fuzz]") {

@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = skateproof::fuzz::write_input("params.toml", data, size);
-  skateproof::fuzz::input_errors_only([&] { (void)skateproof::load_params(path); });
+  skateproof::fuzz::input_errors_only([&] { (void)skateproof::model::load_params(path); });
   return 0;
 }

@@ -53,7 +53,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 std::string error_of(const std::string& text) {
   const std::string path = write_tmp(text);
   try {
-    load_params(path);
+    model::load_params(path);
   } catch (const InputError& e) {
     const std::string msg = e.what();
     CHECK(msg.compare(0, path.size(), path) == 0);  // starts with the file,
@@ -68,7 +68,8 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST_CASE("the shipped paper set loads with the paper's values", "[params]") {
-  const Params p = load_params(SKATEPROOF_SOURCE_DIR "/data/params/paper-section5.toml");
+  const model::Params p =
+      model::load_params(SKATEPROOF_SOURCE_DIR "/data/params/paper-section5.toml");
   CHECK(p.plant.m == 50.0);
   CHECK(p.plant.l == 0.3);
   CHECK(p.plant.J == 0.1);
@@ -83,7 +84,7 @@ TEST_CASE("the shipped paper set loads with the paper's values", "[params]") {
   CHECK(p.transverse.sign_switch);
   CHECK(p.domain.eta_lo == -1.0);
   CHECK(p.domain.eta_hi == 1.0);
-  CHECK(condition_38(0.15, 2.0, 0.8, 0.64));
+  CHECK(model::condition_38(0.15, 2.0, 0.8, 0.64));
 }
 
 TEST_CASE("bad parameter files name the key and the problem", "[params]") {
@@ -114,14 +115,14 @@ TEST_CASE("bad parameter files name the key and the problem", "[params]") {
 }
 
 TEST_CASE("a missing file is bad input", "[params]") {
-  CHECK_THROWS_AS(load_params("/nonexistent/p.toml"), InputError);
+  CHECK_THROWS_AS(model::load_params("/nonexistent/p.toml"), InputError);
 }
 
 TEST_CASE("condition (38)", "[params]") {
-  CHECK(condition_38(0.15, 2.0, 0.8, 0.64));
-  CHECK(condition_38(-0.15, 2.0, -0.8, 0.64));      // only |ε_i| matter
-  CHECK_FALSE(condition_38(0.15, 2.0, 0.2, 0.64));  // |ε3| ≤ (4/3)|ε1|
+  CHECK(model::condition_38(0.15, 2.0, 0.8, 0.64));
+  CHECK(model::condition_38(-0.15, 2.0, -0.8, 0.64));      // only |ε_i| matter
+  CHECK_FALSE(model::condition_38(0.15, 2.0, 0.2, 0.64));  // |ε3| ≤ (4/3)|ε1|
   // |ε4| at the threshold |ε2| / (2(3/|ε1| − 4/|ε3|)) = 2 / (2 (20 − 5)) = 1/15.
-  CHECK_FALSE(condition_38(0.15, 2.0, 0.8, 1.0 / 15.0 * 0.999));
-  CHECK(condition_38(0.15, 2.0, 0.8, 1.0 / 15.0 * 1.001));
+  CHECK_FALSE(model::condition_38(0.15, 2.0, 0.8, 1.0 / 15.0 * 0.999));
+  CHECK(model::condition_38(0.15, 2.0, 0.8, 1.0 / 15.0 * 1.001));
 }

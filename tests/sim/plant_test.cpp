@@ -15,7 +15,7 @@ using namespace skateproof;
 // the size of the derivative (floor 1e-10) is ~10⁵ ulps, far below any modelling slip.
 constexpr double kModelRel = 1e-10;
 
-const PlantParams kPaper{50.0, 0.3, 0.1, 3.0};
+const model::PlantParams kPaper{50.0, 0.3, 0.1, 3.0};
 
 Vec7 random_physical(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -27,7 +27,7 @@ Vec7 random_physical(std::mt19937& rng) {
 
 // d/dt of the map (8)–(9) along the physical flow, by forward-mode autodiff of to_model10's
 // formulas (written again here on AD so the map is differentiated, not re-derived).
-Vec7 mapped_derivative(const PlantParams& p, const Vec7& s, const Vec7& ds) {
+Vec7 mapped_derivative(const model::PlantParams& p, const Vec7& s, const Vec7& ds) {
   using A = AD<1, double>;
   auto v = [&](int i) { return A(s(i), Eigen::Matrix<double, 1, 1>(ds(i))); };
   const A eta = tan(v(pidx::phi)) / p.l;

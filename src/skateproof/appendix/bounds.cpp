@@ -61,8 +61,8 @@ double BoundsResult::x5_zxi_gain() const {
   return sqrt(Interval(1.0) + eps6 * eps6 + X * X).upper();
 }
 
-BoundsResult compute(const Params& prm, const certify::CertifyResult& cr, const BoundsInput& in,
-                     const Options& o) {
+BoundsResult compute(const model::Params& prm, const certify::CertifyResult& cr,
+                     const BoundsInput& in, const Options& o) {
   namespace bn = boost::numeric;
   const std::string& file = in.source;
   const ReferenceClass& rc = in.reference;

@@ -92,8 +92,8 @@ struct BoundsResult {
 /// Requires hypothesis 1 certified (`cr` from certify, constants not needed); throws
 /// InputError (reference_class.eta_bar_max) when the class leaves the certified domain, and
 /// (control.K_g / control.W_g) when the gains are not usable.
-BoundsResult compute(const Params& p, const certify::CertifyResult& cr, const BoundsInput& in,
-                     const Options& o = {});
+BoundsResult compute(const model::Params& p, const certify::CertifyResult& cr,
+                     const BoundsInput& in, const Options& o = {});
 
 /// The certificate's kappa24 records (docs/certificate.md), one per case of `cr`: κ's α
 /// partition (from compute with Options::keep_record_leaves), every box claiming the case's

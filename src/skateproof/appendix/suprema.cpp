@@ -180,7 +180,7 @@ std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr) {
   return out;
 }
 
-Supremum supremum(Quantity q, const Params& prm, const std::vector<CaseSpec>& cases,
+Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSpec>& cases,
                   const SupOptions& o) {
   Supremum s;
   s.upper = -kInf;

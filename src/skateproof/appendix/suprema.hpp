@@ -76,7 +76,7 @@ struct Supremum {
 bool eta_end_reducible(Quantity q, const Mat3<double>& W);
 
 /// The supremum of one quantity over every case.
-Supremum supremum(Quantity q, const Params& p, const std::vector<CaseSpec>& cases,
+Supremum supremum(Quantity q, const model::Params& p, const std::vector<CaseSpec>& cases,
                   const SupOptions& o);
 
 /// X5 of (49'): sup over β of |(ε5ε6/4) sin 2β| + X|ε6 cos β| (1-D branch and bound).

@@ -175,7 +175,7 @@ Campaign load_campaign(const std::string& path) {
          "pieces * piece_duration[1] must not exceed t_end - 2 tail (the final piece must "
          "cover a settling tail and the measured tail)");
 
-  c.params = load_params(c.params_path);
+  c.params = model::load_params(c.params_path);
   apply_params(c.params, c.control);
   // λ_ξ of (34): Gershgorin lower bound of λ_min of the symmetric part of K_ξ.
   c.lambda_xi = std::numeric_limits<double>::infinity();

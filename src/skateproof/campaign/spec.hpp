@@ -64,7 +64,7 @@ struct Campaign {
   std::string source, description;
   std::string params_path, bounds_path;  // bounds_path empty: no bound predicted
   std::string controller_path;           // empty: [control], ... inline
-  Params params;
+  model::Params params;
   ControlConfig control;
   double friction_k = 0;
   std::uint64_t seed = 0;

@@ -24,7 +24,7 @@ std::string hex(double x) {
 using io::hex64;
 
 // The `param` lines in their fixed order; their bytes are what params_values_fnv1a64 hashes.
-std::string param_lines(const Params& p) {
+std::string param_lines(const model::Params& p) {
   std::string s;
   auto put = [&](const char* key, const std::string& value) {
     s += "param ";
@@ -103,7 +103,7 @@ const char* kind_name(ConstantCertificate::Kind k) {
 
 }  // namespace
 
-std::string certificate_text(const Params& params, const std::string& params_file_text,
+std::string certificate_text(const model::Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases,
                              const std::vector<ConstantCertificate>& constants) {
   const std::string plines = param_lines(params);
@@ -159,7 +159,7 @@ std::string certificate_text(const Params& params, const std::string& params_fil
   return s;
 }
 
-void write_certificate(const std::string& path, const Params& params,
+void write_certificate(const std::string& path, const model::Params& params,
                        const std::string& params_file_text,
                        const std::vector<CaseCertificate>& cases,
                        const std::vector<ConstantCertificate>& constants) {

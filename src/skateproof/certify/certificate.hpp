@@ -37,9 +37,11 @@ struct ConstantCertificate {
   std::array<double, 6> W{};
   std::vector<CertBox> boxes;
 };
+namespace model {
 struct Params;  // from "model/params.hpp"
+}
 /// Writes the certificate atomically (temp file + rename); throws InputError on I/O failure.
-void write_certificate(const std::string& path, const Params& params,
+void write_certificate(const std::string& path, const model::Params& params,
                        const std::string& params_file_text,
                        const std::vector<CaseCertificate>& cases,
                        const std::vector<ConstantCertificate>& constants = {});
@@ -48,7 +50,7 @@ void write_certificate(const std::string& path, const Params& params,
 /// std::invalid_argument for a cell the format cannot hold (level > 32, index ≥ 2^level,
 /// non-finite bound), a case with mu ∉ {0,1} or a sign ∉ {−1,+1}, or a constant record
 /// naming no case, with a negative bound or a cell not over the whole η̄ range.
-std::string certificate_text(const Params& params, const std::string& params_file_text,
+std::string certificate_text(const model::Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases,
                              const std::vector<ConstantCertificate>& constants = {});
 

@@ -185,7 +185,7 @@ double sqrt_up(double x) {
   return sqrt(Interval(std::max(0.0, x))).upper();
 }
 
-BoxDomain<3> torus_domain(const Params& prm) {
+BoxDomain<3> torus_domain(const model::Params& prm) {
   BoxDomain<3> d;
   d.axis[0] = Axis{Interval(0.0), interval_two_pi()};
   d.axis[1] = d.axis[0];
@@ -193,7 +193,7 @@ BoxDomain<3> torus_domain(const Params& prm) {
   return d;
 }
 
-EngineOptions engine_options(const CertifyOptions& o, const Params& prm, double tol) {
+EngineOptions engine_options(const CertifyOptions& o, const model::Params& prm, double tol) {
   EngineOptions e;
   e.tolerance = tol;
   e.max_boxes = o.max_boxes;
@@ -207,7 +207,7 @@ EngineOptions engine_options(const CertifyOptions& o, const Params& prm, double 
 // Upper bound of sup G over the domain from minimising −G (tolerance only affects tightness).
 template <typename Fn>
 double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o,
-                  const Params& prm) {
+                  const model::Params& prm) {
   EngineOptions e = engine_options(o, prm, 0.01);
   // A box budget only: the constants go into compared outputs (tables), which must not
   // depend on the machine's speed.
@@ -217,7 +217,7 @@ double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o
   return -r.L;
 }
 
-transverse::FcParams<double> case_params(const Params& prm, int mu, int eps_sign) {
+transverse::FcParams<double> case_params(const model::Params& prm, int mu, int eps_sign) {
   const auto& tr = prm.transverse;
   return transverse::Case{mu, eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
 }
@@ -226,7 +226,7 @@ transverse::FcParams<double> case_params(const Params& prm, int mu, int eps_sign
 // parts, sup ‖H̄_g⁻¹‖ (with the case's sign and L) and sup ‖∂f_g/∂η̄‖. For μ = 0 and a
 // symmetric η̄ range, symmetry M (transverse/symmetry.hpp) maps α1 ∈ [π, 2π] onto [0, π]
 // and leaves every one of these quantities unchanged, so α1 ∈ [0, π] attains the suprema.
-void case_constants(CaseResult& c, const transverse::FcParams<double>& p, const Params& prm,
+void case_constants(CaseResult& c, const transverse::FcParams<double>& p, const model::Params& prm,
                     const CertifyOptions& o) {
   BoxDomain<3> dom = torus_domain(prm);
   if (o.use_symmetry && p.mu == 0 &&
@@ -241,7 +241,7 @@ void case_constants(CaseResult& c, const transverse::FcParams<double>& p, const 
 }
 
 // Hypothesis 1 for case (μ, eps_sign), and its Appendix suprema when `constants` is set.
-CaseResult run_case(const Params& prm, int mu, int eps_sign, const CertifyOptions& o,
+CaseResult run_case(const model::Params& prm, int mu, int eps_sign, const CertifyOptions& o,
                     bool constants) {
   const auto t0 = std::chrono::steady_clock::now();
   CaseResult c;
@@ -399,7 +399,7 @@ int exit_code(Verdict v) {
   }
 }
 
-CertifyResult certify(const Params& prm, const CertifyOptions& o) {
+CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
   if (!rounding_self_test())
     throw std::runtime_error(
         "directed rounding does not work on this machine or build: refusing to certify");
@@ -479,8 +479,8 @@ CertifyResult certify(const Params& prm, const CertifyOptions& o) {
   res.verdict = any_viol ? Verdict::kViolated
                          : (all_cert && hxi_ok ? Verdict::kCertified : Verdict::kUndecided);
   res.constants = o.constants && res.verdict == Verdict::kCertified;
-  res.condition_38 = condition_38(prm.transverse.eps1, prm.transverse.eps2, prm.transverse.eps3,
-                                  prm.transverse.eps4);
+  res.condition_38 = model::condition_38(prm.transverse.eps1, prm.transverse.eps2,
+                                         prm.transverse.eps3, prm.transverse.eps4);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -97,7 +97,7 @@ struct CertifyResult {
 /// Runs every case of the parameter set (in parallel; the result does not depend on the
 /// thread count unless a seconds budget stops a case). Refuses (throws std::runtime_error)
 /// when directed rounding does not work on this machine.
-CertifyResult certify(const Params& params, const CertifyOptions& options);
+CertifyResult certify(const model::Params& params, const CertifyOptions& options);
 
 /// What a caller calls the per-case budgets (CertifyOptions::max_boxes, max_seconds), e.g.
 /// the command line's flags, for undecided_reason.

@@ -127,7 +127,7 @@ Interval numerator_on_cell(const Slice& s, const std::array<double, 2>& a, const
 
 // Proven upper bound of |w|, w = f_c3 + η̄ f_c1 (the w of (36) and of det_H_g_bar_closed),
 // over T² × [η_lo, η_hi] × the cell, for one μ and sign of (ε1, ε3): 8 × 8 α boxes.
-double w_sup(const std::array<Interval, 4>& e, int mu, int sg, const Domain& d) {
+double w_sup(const std::array<Interval, 4>& e, int mu, int sg, const model::Domain& d) {
   const transverse::FcParams<Interval> p{Interval(double(sg)) * e[0], e[1],
                                          Interval(double(sg)) * e[2], e[3], Interval(double(mu))};
   const Interval eta(d.eta_lo, d.eta_hi);
@@ -288,7 +288,7 @@ MapResult build_map(const Slice& s, const ClassifyLevel& classify, const MapHook
 std::vector<std::array<double, 4>> condition_38_boundary(const Slice& s, int n) {
   auto at = [&](double x, double y) {
     const auto e = slice_eps(s, x, y);
-    return condition_38(e[0], e[1], e[2], e[3]);
+    return model::condition_38(e[0], e[1], e[2], e[3]);
   };
   auto px = [&](int i) { return i == n ? s.x.hi : s.x.lo + (s.x.hi - s.x.lo) * i / n; };
   auto py = [&](int j) { return j == n ? s.y.hi : s.y.lo + (s.y.hi - s.y.lo) * j / n; };

@@ -26,7 +26,7 @@ struct Slice {
   std::array<double, 4> eps{};  ///< ε1..ε4; the entries the axes set are unused (0)
   std::vector<int> mu;          ///< for det_lower only (N does not depend on μ)
   bool sign_switch = false;     ///< for det_lower only (N(−ε1, −ε3; α) = N(ε1, ε3; −α))
-  Domain domain;                ///< η̄_r range, for det_lower only
+  model::Domain domain;         ///< η̄_r range, for det_lower only
   std::optional<std::array<double, 2>> mark;  ///< a point to mark on the plot
   std::string mark_label = "marked point";
   int initial_depth = 3;            ///< the slice starts as 2^d × 2^d cells

@@ -78,7 +78,7 @@ void write_markdown(std::ostream& os, const std::vector<TableRow>& rows,
   }
 }
 
-TableRow table_row(const Params& p, const CertifyOptions& co) {
+TableRow table_row(const model::Params& p, const CertifyOptions& co) {
   const CertifyResult r = certify(p, co);
   TableRow row;
   row.params = p;
@@ -109,7 +109,7 @@ TableRow table_row(const Params& p, const CertifyOptions& co) {
   return row;
 }
 
-std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co,
+std::vector<TableRow> build_table(const std::vector<model::Params>& sets, const CertifyOptions& co,
                                   const TableHooks& hooks) {
   std::vector<TableRow> rows(sets.size());
   std::atomic<std::size_t> done{0};
@@ -118,7 +118,7 @@ std::vector<TableRow> build_table(const std::vector<Params>& sets, const Certify
     if (hooks.cancel && hooks.cancel->load()) {
       const auto& t = sets[i].transverse;
       rows[i].params = sets[i];
-      rows[i].condition_38 = condition_38(t.eps1, t.eps2, t.eps3, t.eps4);
+      rows[i].condition_38 = model::condition_38(t.eps1, t.eps2, t.eps3, t.eps4);
       rows[i].verdict = "interrupted";
       return;
     }
@@ -138,7 +138,7 @@ std::string to_wire(const TableRow& r) {
          ' ' + io::wire_bits(r.seconds);
 }
 
-TableRow table_row_from_wire(const std::string& s, const Params& p) {
+TableRow table_row_from_wire(const std::string& s, const model::Params& p) {
   io::WireReader f(s);
   TableRow r;
   r.params = p;

@@ -13,7 +13,7 @@
 namespace skateproof::certify {
 
 struct TableRow {
-  Params params;  // one μ value (grid axis)
+  model::Params params;  // one μ value (grid axis)
   bool condition_38 = false;
   std::string verdict;      // "certified", "violated", "undecided"; "interrupted": not certified
   std::optional<double> L;  // proven min |det H̄_g| ≥ L (certified only)
@@ -25,12 +25,12 @@ struct TableRow {
 };
 
 /// One row: certify p with co; L, U and max |det| over its cases.
-TableRow table_row(const Params& p, const CertifyOptions& co);
+TableRow table_row(const model::Params& p, const CertifyOptions& co);
 
 /// A row as a result message between MPI ranks (io/wire.hpp): every field but the parameters,
 /// which both ends know (the unit is the set's index). from_wire(to_wire(r), r.params) == r.
 std::string to_wire(const TableRow& r);
-TableRow table_row_from_wire(const std::string& s, const Params& p);
+TableRow table_row_from_wire(const std::string& s, const model::Params& p);
 
 /// What a caller of build_table can watch and stop.
 struct TableHooks {
@@ -41,7 +41,7 @@ struct TableHooks {
 /// The rows of every set, certified in parallel (oneTBB) into a vector indexed by set: with a
 /// box budget (no seconds budget) the table does not depend on the thread count. Rows skipped
 /// after a cancel keep their parameters with verdict "interrupted" and nothing else.
-std::vector<TableRow> build_table(const std::vector<Params>& sets, const CertifyOptions& co,
+std::vector<TableRow> build_table(const std::vector<model::Params>& sets, const CertifyOptions& co,
                                   const TableHooks& hooks = {});
 
 /// CSV: one `# ` line per header line, the column names, then one line per row.

@@ -59,7 +59,7 @@ nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants
 
 }  // namespace
 
-nlohmann::json to_json(const CertifyResult& r, const Params& prm) {
+nlohmann::json to_json(const CertifyResult& r, const model::Params& prm) {
   std::vector<const CaseResult*> all;
   for (const auto& c : r.cases) all.push_back(&c);
   nlohmann::json j;

@@ -13,6 +13,6 @@ inline const BudgetNames kBudgetFlags{"--max-boxes", "--max-seconds"};
 
 /// The verdict, det H̄_g and det H_ξ, the Appendix constants (null when not computed) and each
 /// case, as `skateproof certify --json` prints them.
-nlohmann::json to_json(const CertifyResult& r, const Params& params);
+nlohmann::json to_json(const CertifyResult& r, const model::Params& params);
 
 }  // namespace skateproof::certify

@@ -26,8 +26,8 @@ std::string sup_text(const appendix::Supremum& s) {
   return "<= " + io::upper(s.upper) + "  (>= " + io::lower(s.attained) + " attained)";
 }
 
-void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in, const Params& p,
-                 std::ostream& os) {
+void print_human(const bounds::BoundsResult& r, const bounds::BoundsInput& in,
+                 const model::Params& p, std::ostream& os) {
   const auto& rc = in.reference;
   os << "Appendix bounds for " << p.source << " with class " << in.source << "\n";
   if (!in.description.empty()) os << "  " << in.description << "\n";
@@ -120,7 +120,7 @@ void register_bounds(CLI::App& app) {
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   cli::on_run(sub, [o]() {
-    const Params p = load_params(o->params);
+    const model::Params p = model::load_params(o->params);
     const bounds::BoundsInput in = bounds::load_bounds_input(o->reference);
     certify::CertifyOptions co;
     co.constants = false;  // the suprema below are over the class's η̄ range, box by box

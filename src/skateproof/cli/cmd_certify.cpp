@@ -22,7 +22,7 @@ using io::outward;
 using io::upper;
 std::string secs(double s, int digits = 3) { return io::nearest(s, digits); }
 
-void print_human(const CertifyResult& r, const Params& p, bool constants, std::ostream& os) {
+void print_human(const CertifyResult& r, const model::Params& p, bool constants, std::ostream& os) {
   const auto& t = p.transverse;
   // Values (parameters, witness points) are shown as the shortest decimal of the exact double,
   // so a printed witness is still a witness.
@@ -112,7 +112,7 @@ void register_certify(CLI::App& app) {
                   "independent checker (a looser enclosure) can confirm them")
       ->check(skateproof::cli::real_in(0.0, 0.5));
   cli::on_run(sub, [o]() {
-    const Params p = load_params(o->file);
+    const model::Params p = model::load_params(o->file);
     CertifyOptions co;
     co.tolerance = o->tolerance;
     co.max_boxes = o->max_boxes;

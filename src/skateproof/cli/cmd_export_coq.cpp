@@ -32,7 +32,7 @@ void register_export_coq(CLI::App& app) {
                   "L = margin x (certificate's L or sampled min |det|), rounded down to 3 digits")
       ->check(skateproof::cli::real_in(0.5, 1.0));
   skateproof::cli::on_run(sub, [o]() -> int {
-    const skateproof::Params p = skateproof::load_params(o->params);
+    const skateproof::model::Params p = skateproof::model::load_params(o->params);
     const std::string text = skateproof::io::read_file(o->params);
     const std::string stem = std::filesystem::path(o->params).stem().string();
     const std::string dir = o->out.empty() ? "proofs/coq/" + stem : o->out;

@@ -47,7 +47,7 @@ void register_table(CLI::App& app) {
                 "also prove max |det H_g_bar| (about 2 s per set instead of ~0.1 s)");
   cli::on_run(sub, [o]() -> int {
     const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
-    const std::vector<Params> sets = load_grid(o->grid);
+    const std::vector<model::Params> sets = model::load_grid(o->grid);
     io::prepare_output_dir(o->out);  // before any work
     certify::CertifyOptions co;
     co.constants = o->constants;

@@ -75,7 +75,7 @@ std::optional<campaign::ExecResult> run_campaign(const dist::Session& s,
 }
 
 std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
-                                                        const std::vector<Params>& sets,
+                                                        const std::vector<model::Params>& sets,
                                                         const certify::CertifyOptions& co,
                                                         int threads,
                                                         const certify::TableHooks& hooks) {

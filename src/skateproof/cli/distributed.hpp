@@ -28,7 +28,7 @@ std::optional<campaign::ExecResult> run_campaign(const dist::Session& s,
 /// certify::build_table, or its rows dispatched (then hooks.progress is called on rank 0 as rows
 /// arrive, and hooks.cancel is not read: mpirun's own signal handling stops the job).
 std::optional<std::vector<certify::TableRow>> run_table(const dist::Session& s,
-                                                        const std::vector<Params>& sets,
+                                                        const std::vector<model::Params>& sets,
                                                         const certify::CertifyOptions& co,
                                                         int threads,
                                                         const certify::TableHooks& hooks = {});

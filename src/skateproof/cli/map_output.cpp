@@ -90,7 +90,7 @@ std::string map_gnuplot(const certify::Slice& s, const certify::MapResult& m,
       const double x = s.x.lo + (s.x.hi - s.x.lo) * (i + 0.5) / kDots;
       const double y = s.y.lo + (s.y.hi - s.y.lo) * (j + 0.5) / kDots;
       const auto e = slice_eps(s, x, y);
-      if (condition_38(e[0], e[1], e[2], e[3]))
+      if (model::condition_38(e[0], e[1], e[2], e[3]))
         g << num(x, "%.9g") << ' ' << num(y, "%.9g") << '\n';
     }
   g << "EOD\n";

@@ -115,7 +115,7 @@ certify::Slice parse_slice(const std::string& text, const std::string& name) {
   }
   const auto eb = pair(name, "slice.eta_bar", need("eta_bar"), "[lo, hi]");
   if (!(eb[0] <= eb[1])) fail(name, "slice.eta_bar", "needs lo <= hi");
-  s.domain = Domain{eb[0], eb[1]};
+  s.domain = model::Domain{eb[0], eb[1]};
   if (const auto* m = sl->get("mark")) s.mark = pair(name, "slice.mark", *m, "[x, y]");
   if (const auto* ml = sl->get("mark_label")) {
     if (!ml->as_string()) fail(name, "slice.mark_label", "expected a string");

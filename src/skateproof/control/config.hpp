@@ -10,10 +10,10 @@
 namespace skateproof {
 
 struct ControlConfig {
-  PlantParams plant;  // m, l, J, J_b (Sec. II)
+  model::PlantParams plant;  // m, l, J, J_b (Sec. II)
   // ε1..ε6 of (37), (39): the scenario's parameter set, with the μ values and sign switch it
   // certifies (which the switching rule below should stay within).
-  TransverseConfig transverse;
+  model::TransverseConfig transverse;
   int step1 = 24;  // (22) or (24): x5*, α̇
   int step2 = 33;  // (32) or (33): u1, u2, β̇
   Eigen::Matrix3d K_g = Eigen::Matrix3d::Identity(), W_g = Eigen::Matrix3d::Identity();
@@ -42,7 +42,7 @@ struct Mode {
 
 /// The mode for a given u_r1: low when |u_r1| < threshold.
 inline Mode mode_for(const ControlConfig& c, double u_r1) {
-  const TransverseConfig& e = c.transverse;
+  const model::TransverseConfig& e = c.transverse;
   if (u_r1 < c.threshold && u_r1 > -c.threshold) return {e.eps1, e.eps3, double(c.mu_low)};
   const double s = (c.sign_switch && u_r1 < 0) ? -1.0 : 1.0;
   return {s * e.eps1, s * e.eps3, double(c.mu_high)};

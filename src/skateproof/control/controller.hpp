@@ -214,7 +214,8 @@ ControlEval evaluate_controller(const ControlConfig& c, const Mode& mode, const 
                                 Saturation sat = Saturation::kAuto);
 
 /// τ_ψ = −m(1 + (J/m)η²) u2 − J u1 v_x (from (7)–(8)).
-inline double tau_from_u(const PlantParams& p, double eta, double v_x, double u1, double u2) {
+inline double tau_from_u(const model::PlantParams& p, double eta, double v_x, double u1,
+                         double u2) {
   return -p.m * (1 + (p.J / p.m) * eta * eta) * u2 - p.J * u1 * v_x;
 }
 

@@ -259,7 +259,7 @@ CoqBound coq_round_down(double x, int digits) {
   return b;
 }
 
-std::vector<CoqCase> coq_cases_sampled(const Params& p, int level, double margin) {
+std::vector<CoqCase> coq_cases_sampled(const model::Params& p, int level, double margin) {
   constexpr int kGrid = 256;
   const double two_pi = 2 * std::acos(-1.0);
   std::vector<CoqCase> out;
@@ -291,7 +291,8 @@ std::vector<CoqCase> coq_cases_sampled(const Params& p, int level, double margin
   return out;
 }
 
-std::vector<CoqCase> coq_cases_from_certificate(const Params& p, const std::string& params_text,
+std::vector<CoqCase> coq_cases_from_certificate(const model::Params& p,
+                                                const std::string& params_text,
                                                 const std::string& cert_path, int max_level,
                                                 double margin) {
   (void)params_text;
@@ -336,7 +337,8 @@ std::vector<CoqCase> coq_cases_from_certificate(const Params& p, const std::stri
   return out;
 }
 
-std::map<std::string, std::string> coq_development(const Params& p, const std::string& params_text,
+std::map<std::string, std::string> coq_development(const model::Params& p,
+                                                   const std::string& params_text,
                                                    const std::string& set_name,
                                                    const std::vector<CoqCase>& cases) {
   std::map<std::string, std::string> f;

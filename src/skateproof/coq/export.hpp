@@ -34,18 +34,20 @@ CoqBound coq_round_down(double x, int digits);
 /// Cases from sampling det H̄_g (double, a 256² grid at both ends of η̄, never a proof: Coq
 /// decides): L = margin × sampled min |det|, rounded down to 3 digits. Throws InputError when
 /// det H̄_g changes sign on the samples (then no transversality theorem exists to export).
-std::vector<CoqCase> coq_cases_sampled(const Params& p, int level, double margin);
+std::vector<CoqCase> coq_cases_sampled(const model::Params& p, int level, double margin);
 
 /// Cases from a certificate (proofs/FORMAT.md): its det_sign and L (× margin, rounded down to
 /// 3 digits), its partition projected on α and coarsened to a uniform grid of level
 /// ≤ max_level. Throws InputError when unreadable or made for another parameter file.
-std::vector<CoqCase> coq_cases_from_certificate(const Params& p, const std::string& params_text,
+std::vector<CoqCase> coq_cases_from_certificate(const model::Params& p,
+                                                const std::string& params_text,
                                                 const std::string& cert_path, int max_level,
                                                 double margin);
 
 /// The development: file name → content (Skateproof.v, Params.v, Hxi.v, one .v per case,
 /// All.v, _CoqProject, README.md). `set_name` is the parameter file's stem.
-std::map<std::string, std::string> coq_development(const Params& p, const std::string& params_text,
+std::map<std::string, std::string> coq_development(const model::Params& p,
+                                                   const std::string& params_text,
                                                    const std::string& set_name,
                                                    const std::vector<CoqCase>& cases);
 

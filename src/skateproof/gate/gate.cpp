@@ -85,9 +85,9 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
-  Params p;
+  model::Params p;
   try {
-    p = load_params(file);
+    p = model::load_params(file);
   } catch (const InputError& e) {
     return done(2, e.what());
   }

@@ -6,7 +6,7 @@
 
 #include "skateproof/io/toml_check.hpp"
 
-namespace skateproof {
+namespace skateproof::model {
 namespace {
 
 constexpr std::size_t kMaxSets = 1'000'000;
@@ -148,4 +148,4 @@ std::vector<Params> load_grid(const std::string& path) {
   return parse_grid(tomlcheck::read_text(path), path);
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::model

@@ -7,7 +7,7 @@
 
 #include "skateproof/model/params.hpp"
 
-namespace skateproof {
+namespace skateproof::model {
 
 /// Reads GRID.toml and expands it; throws InputError (`FILE: KEY: problem`) on any problem.
 /// Each set has one μ value (μ is an axis) and source "GRID.toml#k".
@@ -16,4 +16,4 @@ std::vector<Params> load_grid(const std::string& path);
 /// The same, from TOML text (`name` is used in messages and sources).
 std::vector<Params> parse_grid(const std::string& text, const std::string& name);
 
-}  // namespace skateproof
+}  // namespace skateproof::model

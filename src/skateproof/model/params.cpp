@@ -6,7 +6,7 @@
 
 #include "skateproof/io/toml_check.hpp"
 
-namespace skateproof {
+namespace skateproof::model {
 namespace {
 
 using tomlcheck::fail;
@@ -113,4 +113,4 @@ bool condition_38(double eps1, double eps2, double eps3, double eps4) {
   return a4 > a2 / den;
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::model

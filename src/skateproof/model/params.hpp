@@ -6,7 +6,7 @@
 
 #include "skateproof/io/error.hpp"
 
-namespace skateproof {
+namespace skateproof::model {
 
 /// Sec. II: m, l, J, J_b in SI units.
 struct PlantParams {
@@ -44,4 +44,4 @@ Params load_params(const std::string& path);
 /// Condition (38): |ε3| > (4/3)|ε1| and |ε4| > |ε2| / (2(3/|ε1| − 4/|ε3|)) > 0.
 bool condition_38(double eps1, double eps2, double eps3, double eps4);
 
-}  // namespace skateproof
+}  // namespace skateproof::model

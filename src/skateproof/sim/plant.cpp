@@ -5,8 +5,8 @@
 
 namespace skateproof {
 
-Vec7 physical_rhs(const PlantParams& p, double k, const Vec7& s, double phi_dot, double tau_psi,
-                  double* lambda1) {
+Vec7 physical_rhs(const model::PlantParams& p, double k, const Vec7& s, double phi_dot,
+                  double tau_psi, double* lambda1) {
   using namespace pidx;
   const double th = s(theta), ph = s(phi), v = s(v_x);
   const double c = std::cos(ph), sn = std::sin(ph), l = p.l;
@@ -32,7 +32,7 @@ Vec7 physical_rhs(const PlantParams& p, double k, const Vec7& s, double phi_dot,
   return d;
 }
 
-Vec7 to_model10(const PlantParams& p, const Vec7& s) {
+Vec7 to_model10(const model::PlantParams& p, const Vec7& s) {
   using namespace pidx;
   Vec7 out;  // not x: that would shadow pidx::x (clang -Wshadow)
   const double eta = std::tan(s(phi)) / p.l;
@@ -47,7 +47,7 @@ Vec7 to_model10(const PlantParams& p, const Vec7& s) {
   return out;
 }
 
-Vec7 from_model10(const PlantParams& p, const Vec7& x) {
+Vec7 from_model10(const model::PlantParams& p, const Vec7& x) {
   using namespace pidx;
   Vec7 s;
   s(pidx::x) = x(0);
@@ -60,7 +60,7 @@ Vec7 from_model10(const PlantParams& p, const Vec7& x) {
   return s;
 }
 
-Vec7 model10_rhs(const PlantParams& p, double k, const Vec7& x, double u1, double u2) {
+Vec7 model10_rhs(const model::PlantParams& p, double k, const Vec7& x, double u1, double u2) {
   const double cos_phi = 1 / std::sqrt(1 + p.l * p.l * x(3) * x(3));
   const double F = friction_force(k, cos_phi, x(4));
   const double den = p.m + p.J * x(3) * x(3);
@@ -75,7 +75,7 @@ Vec7 model10_rhs(const PlantParams& p, double k, const Vec7& x, double u1, doubl
   return d;
 }
 
-double kinetic_energy(const PlantParams& p, const Vec7& s) {
+double kinetic_energy(const model::PlantParams& p, const Vec7& s) {
   using namespace pidx;
   const double theta_dot = std::tan(s(phi)) / p.l * s(v_x);
   const double w = theta_dot + s(psi_dot);

@@ -26,18 +26,18 @@ inline constexpr int x = 0, y = 1, theta = 2, phi = 3, v_x = 4, psi = 5, psi_dot
 inline double friction_force(double k, double cos_phi, double v_x) { return -k * cos_phi * v_x; }
 
 /// Physical plant derivative; lambda1 (if non-null) receives the constraint multiplier.
-Vec7 physical_rhs(const PlantParams& p, double k, const Vec7& s, double phi_dot, double tau_psi,
-                  double* lambda1 = nullptr);
+Vec7 physical_rhs(const model::PlantParams& p, double k, const Vec7& s, double phi_dot,
+                  double tau_psi, double* lambda1 = nullptr);
 
 /// (8)–(9): physical state → model-(10) coordinates (x, y, θ, η, v_x, ψ̄̇, ψ̄).
-Vec7 to_model10(const PlantParams& p, const Vec7& s);
+Vec7 to_model10(const model::PlantParams& p, const Vec7& s);
 /// The inverse map (|φ| < π/2).
-Vec7 from_model10(const PlantParams& p, const Vec7& x);
+Vec7 from_model10(const model::PlantParams& p, const Vec7& x);
 
 /// Model (10) with the friction term; F computed from cos φ = 1/√(1 + (l x4)²).
-Vec7 model10_rhs(const PlantParams& p, double k, const Vec7& x, double u1, double u2);
+Vec7 model10_rhs(const model::PlantParams& p, double k, const Vec7& x, double u1, double u2);
 
 /// Kinetic energy (2) of a physical state (v_y = 0).
-double kinetic_energy(const PlantParams& p, const Vec7& s);
+double kinetic_energy(const model::PlantParams& p, const Vec7& s);
 
 }  // namespace skateproof

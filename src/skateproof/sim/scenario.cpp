@@ -20,7 +20,7 @@ std::string resolve_path(const std::string& file, const std::string& rel) {
   return tomlcheck::resolve_path(file, rel);
 }
 
-void apply_params(const Params& p, ControlConfig& c) {
+void apply_params(const model::Params& p, ControlConfig& c) {
   c.plant = p.plant;
   c.transverse = p.transverse;
 }
@@ -97,7 +97,7 @@ Scenario load_scenario(const std::string& path) {
   sc.initial_physical << g[0], g[1], g[2], phi, num("v_x"), num("psi"), num("psi_dot");
 
   // Parameter file and chart (after our own keys, so our errors come first).
-  sc.params = load_params(sc.params_path);
+  sc.params = model::load_params(sc.params_path);
   sc.reference = load_reference(sc.reference_path);
   apply_params(sc.params, c);
   sc.t_start = sc.reference.t_begin();

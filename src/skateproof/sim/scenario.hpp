@@ -19,7 +19,7 @@ struct Scenario {
   std::string source, description;          // description: "" when the file has none
   std::string params_path, reference_path;  // resolved against the scenario's folder
   std::string controller_path;              // "" when the controller tables are inline
-  Params params;
+  model::Params params;
   Reference reference;
   ControlConfig control;
   PlantKind plant = PlantKind::kPhysical;

@@ -20,6 +20,6 @@ std::string resolve_path(const std::string& file, const std::string& rel);
 std::string parse_controller(const std::string& path, const toml::table& root, ControlConfig& c);
 
 /// Copies the plant constants and ε1..ε6 of a parameter set into the controller's config.
-void apply_params(const Params& p, ControlConfig& c);
+void apply_params(const model::Params& p, ControlConfig& c);
 
 }  // namespace skateproof
