@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   using namespace skateproof;
   using io::nearest;
   try {
-    const Scenario sc = load_scenario(argv[1]);
+    const sim::Scenario sc = sim::load_scenario(argv[1]);
     const double t = argc == 3 ? parse_time(argv[2]) : sc.t_start;
     if (t < sc.reference.t_begin() || t > sc.reference.t_end())
       throw InputError(std::string(argv[1]) + ": t: outside the chart's time range");

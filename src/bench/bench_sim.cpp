@@ -18,19 +18,19 @@ int main(int argc, char** argv) {
     files = {"data/scenarios/paper-section5.toml", "data/scenarios/paper-section5-saturated.toml"};
   try {
     for (const std::string& f : files) {
-      const Scenario sc = load_scenario(f);
-      SimOptions o;
+      const sim::Scenario sc = sim::load_scenario(f);
+      sim::SimOptions o;
       o.record = false;
       double best = 1e300, best_cpu = 1e300;
-      SimResult r;
+      sim::SimResult r;
       for (int rep = 0; rep < 3; ++rep) {  // best of 3 wall and CPU times
         const std::clock_t c0 = std::clock();
-        r = simulate(sc, o);
+        r = sim::simulate(sc, o);
         best_cpu = std::min(best_cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
         best = std::min(best, r.stats.seconds);
       }
       o.tol_scale = 0.01;
-      const SimResult t = simulate(sc, o);
+      const sim::SimResult t = simulate(sc, o);
       const double dpos = std::hypot(r.final_s(idx::x1) - t.final_s(idx::x1),
                                      r.final_s(idx::x2) - t.final_s(idx::x2));
       const double dth = std::fabs(r.final_s(idx::x3) - t.final_s(idx::x3));

@@ -76,7 +76,7 @@ TEST_CASE("the shipped scenarios, campaigns and bounds references name one contr
   load_controller_file(kController, c);
   for (const char* f : {"/scenarios/paper-section5.toml", "/scenarios/paper-section5-nominal.toml",
                         "/scenarios/paper-section5-saturated.toml"}) {
-    const Scenario sc = load_scenario(kData + f);
+    const sim::Scenario sc = sim::load_scenario(kData + f);
     INFO(f);
     CHECK(fs::equivalent(sc.controller_path, kController));
     CHECK(sc.control.K_g == c.K_g);
@@ -110,7 +110,7 @@ TEST_CASE("a controller path resolves against the file that names it, not the wo
       t.put("scenarios/mine.toml", scenario_text("controller = \"../controllers/mine.toml\"\n"));
   const fs::path cwd = fs::current_path();
   fs::current_path(fs::temp_directory_path());  // the path must not depend on the cwd
-  const Scenario s = load_scenario(sc);
+  const sim::Scenario s = sim::load_scenario(sc);
   fs::current_path(cwd);
   CHECK(fs::equivalent(s.controller_path, t.root / "controllers/mine.toml"));
 
@@ -119,7 +119,7 @@ TEST_CASE("a controller path resolves against the file that names it, not the wo
   const auto at = text.find("k7 = 10.0");
   REQUIRE(at != std::string::npos);
   t.put("controllers/mine.toml", text.replace(at, 9, "k7 = 7.5"));
-  CHECK(load_scenario(sc).control.k7 == 7.5);
+  CHECK(sim::load_scenario(sc).control.k7 == 7.5);
 }
 
 TEST_CASE("controller file errors are one line naming the file and the key", "[control]") {
@@ -128,14 +128,14 @@ TEST_CASE("controller file errors are one line naming the file and the key", "[c
       t.put("scenarios/mine.toml", scenario_text("controller = \"../controllers/mine.toml\"\n"));
   const std::string ctl = (t.root / "controllers/mine.toml").string();
   // Missing file: the controller file's own path, as the reader reports any unreadable file.
-  CHECK_THAT(error_of([&] { load_scenario(sc); }), Catch::StartsWith(ctl + ": (file)"));
+  CHECK_THAT(error_of([&] { sim::load_scenario(sc); }), Catch::StartsWith(ctl + ": (file)"));
 
   auto with = [&](const std::string& from, const std::string& to) {
     std::string text = controller_text();
     const auto at = text.find(from);
     REQUIRE(at != std::string::npos);
     t.put("controllers/mine.toml", text.replace(at, from.size(), to));
-    return error_of([&] { load_scenario(sc); });
+    return error_of([&] { sim::load_scenario(sc); });
   };
   CHECK(with("k7 = 10.0", "k7 = 10.0\nk8 = 1.0") == ctl + ": control.k8: unknown key");
   CHECK(with("K_g = [1.0, 1.0, 1.0]", "K_g = [1.0, -1.0, 1.0]") ==
@@ -150,10 +150,10 @@ TEST_CASE("controller file errors are one line naming the file and the key", "[c
   const std::string both =
       t.put("scenarios/both.toml", scenario_text("controller = \"../controllers/mine.toml\"\n") +
                                        "\n" + controller_text());
-  CHECK_THAT(error_of([&] { load_scenario(both); }),
+  CHECK_THAT(error_of([&] { sim::load_scenario(both); }),
              Catch::StartsWith(both + ": control: not allowed with controller = FILE"));
   CHECK(error_of([&] {
-          load_scenario(t.put("scenarios/num.toml", scenario_text("controller = 3\n")));
+          sim::load_scenario(t.put("scenarios/num.toml", scenario_text("controller = 3\n")));
         }) == (t.root / "scenarios/num.toml").string() + ": controller: expected a string");
 }
 
@@ -163,7 +163,8 @@ TEST_CASE("inline controller tables still give the same controller", "[control]"
   std::string ctl = controller_text();
   ctl = ctl.substr(ctl.find("[control]"));
   const std::string sc = t.put("scenarios/inline.toml", scenario_text("") + "\n" + ctl);
-  const Scenario a = load_scenario(sc), b = load_scenario(kData + "/scenarios/paper-section5.toml");
+  const sim::Scenario a = sim::load_scenario(sc),
+                      b = sim::load_scenario(kData + "/scenarios/paper-section5.toml");
   CHECK(a.controller_path.empty());
   CHECK(a.control.K_xi == b.control.K_xi);
   CHECK(a.control.eps_g == b.control.eps_g);

@@ -21,8 +21,8 @@ using A1 = AD<1, double>;
 constexpr double kIdentityRel = 1e-9;
 constexpr double kIdentityAbs = 1e-9;
 
-Scenario section5() {
-  return load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-nominal.toml");
+sim::Scenario section5() {
+  return sim::load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-nominal.toml");
 }
 
 ClState<double> random_state(std::mt19937& rng) {
@@ -71,7 +71,7 @@ struct LoopPoint {
   ClState<double> ds;
 };
 
-LoopPoint loop_point(const Scenario& sc, const ControlConfig& c, const ClState<double>& s,
+LoopPoint loop_point(const sim::Scenario& sc, const ControlConfig& c, const ClState<double>& s,
                      double t) {
   LoopPoint p;
   const int piece = sc.reference.piece_index(t);
@@ -79,17 +79,17 @@ LoopPoint loop_point(const Scenario& sc, const ControlConfig& c, const ClState<d
   p.urd = sc.reference.u_r_dot_piece(piece, t);
   p.m = mode_for(c, p.ur(0));
   p.e = evaluate_controller(c, p.m, p.ur, p.urd, s, Saturation::kOff);
-  Scenario s2 = sc;
+  sim::Scenario s2 = sc;
   s2.control = c;
   s2.friction_k = 0;
-  p.ds = closed_loop_state_dot(s2, p.e, s);
+  p.ds = sim::closed_loop_state_dot(s2, p.e, s);
   return p;
 }
 
 }  // namespace
 
 TEST_CASE("(23): d/dt|z_g|^2 = -2 z_g' K_g z_g along (11), for (22) and (24)", "[control]") {
-  const Scenario sc = section5();
+  const sim::Scenario sc = section5();
   std::mt19937 rng(23);
   for (int law : {22, 24}) {
     ControlConfig c = sc.control;
@@ -122,7 +122,7 @@ TEST_CASE("(23): d/dt|z_g|^2 = -2 z_g' K_g z_g along (11), for (22) and (24)", "
 }
 
 TEST_CASE("(34): d/dt|z_xi|^2 = -2 z_xi' K_xi z_xi along (10), for (32) and (33)", "[control]") {
-  const Scenario sc = section5();
+  const sim::Scenario sc = section5();
   std::mt19937 rng(34);
   for (int law : {32, 33}) {
     for (int law1 : {22, 24}) {
@@ -148,7 +148,7 @@ TEST_CASE("(34): d/dt|z_xi|^2 = -2 z_xi' K_xi z_xi along (10), for (32) and (33)
 
 TEST_CASE("x* does not depend on the u-driven states x4, x5, x6, beta", "[control]") {
   // The paper: ẋ5* "does not involve the control inputs u1 and u2". Full gradient by AD<16>.
-  const Scenario sc = section5();
+  const sim::Scenario sc = section5();
   std::mt19937 rng(5);
   using A16 = AD<kStateDim, double>;
   for (int k = 0; k < 50; ++k) {
@@ -188,7 +188,7 @@ TEST_CASE("(42) along the full closed loop (10): the printed factor 1 must be 2"
   // Derivation: ż_g = B_g v_g + q_g + R̄(z_g3) A_g Δ with Δ = H_g(x4)(x5, α̇) − H_g(x4*)(x5*, α̇),
   // so d/dt|z_g|² = 2 z_g'ż_g = −2 z_g'K_g z_g + 2 z_g' R̄(z_g3) A_g Δ. The paper prints the
   // last term without the 2.
-  const Scenario sc = section5();
+  const sim::Scenario sc = section5();
   std::mt19937 rng(42);
   int paper_fails = 0;
   for (int law : {22, 24}) {
@@ -222,7 +222,7 @@ TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}
   // chart piece [5, 9) (one mode, μ = 1) by dopri5 at 1e-12: the relative error of |z_g| is
   // integration error, measured below 1e-11; 1e-8 leaves margin.
   namespace ode = boost::numeric::odeint;
-  const Scenario sc = section5();
+  const sim::Scenario sc = section5();
   for (int law : {22, 24}) {
     ControlConfig c = sc.control;
     c.step1 = law;
@@ -259,7 +259,7 @@ TEST_CASE("(23) integrated: the first step alone on (11) gives |z_g(t)| = e^{-t}
 TEST_CASE("autodiff x6*-dot equals the closed form of Sec. IV.C", "[control]") {
   // ẋ6* = −(Jb/m)(1 + J/Jb) θ̄̈ + k7 (Jb/m) ψ̇, with θ̄̈ = A B (1 − tanh²(B(θ − θ̄)))(θ̇ − θ̄̇),
   // θ̇ = x4 x5 and ψ̇ = −(m/Jb) x6 − (1 + J/Jb) θ̇ from (9). Rounding only: 1e-12 relative.
-  const Scenario sc = section5();
+  const sim::Scenario sc = section5();
   const ControlConfig& c = sc.control;
   const double m = c.plant.m, J = c.plant.J, Jb = c.plant.Jb;
   std::mt19937 rng(26);

@@ -9,12 +9,13 @@
 #include "skateproof/sim/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const skateproof::Scenario scenario =
-      skateproof::load_scenario(skateproof::fuzz::data_dir() + "/scenarios/paper-section5.toml");
+  static const skateproof::sim::Scenario scenario = skateproof::sim::load_scenario(
+      skateproof::fuzz::data_dir() + "/scenarios/paper-section5.toml");
   const std::string text(reinterpret_cast<const char*>(data), size);
   skateproof::fuzz::input_errors_only([&] {
-    const skateproof::ControlQuery q = skateproof::parse_control_query("state.json", text);
-    (void)skateproof::control_report(scenario, q).dump();
+    const skateproof::sim::ControlQuery q =
+        skateproof::sim::parse_control_query("state.json", text);
+    (void)skateproof::sim::control_report(scenario, q).dump();
   });
   return 0;
 }

@@ -57,8 +57,8 @@ TEST_CASE("a TOML file over 1 MiB is an InputError", "[fuzz]") {
 }
 
 TEST_CASE("a state file over 64 KiB is an InputError", "[fuzz]") {
-  const std::string text(skateproof::kMaxStateBytes + 1, ' ');
-  CHECK_THROWS_AS(skateproof::parse_control_query("state.json", text), skateproof::InputError);
+  const std::string text(skateproof::sim::kMaxStateBytes + 1, ' ');
+  CHECK_THROWS_AS(skateproof::sim::parse_control_query("state.json", text), skateproof::InputError);
 }
 
 TEST_CASE("a campaign of more than 10^8 runs is an InputError", "[fuzz]") {

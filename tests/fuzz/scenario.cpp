@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = skateproof::fuzz::write_input("scenario.toml", data, size);
-  skateproof::fuzz::input_errors_only([&] { (void)skateproof::load_scenario(path); });
+  skateproof::fuzz::input_errors_only([&] { (void)skateproof::sim::load_scenario(path); });
   return 0;
 }

@@ -21,20 +21,20 @@ const std::string kScenario = SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-secti
 // still fails for a row taken at another time (the state moves ~1e-2 per sample).
 constexpr double kSameState = 1e-9;
 
-SimResult run(const Scenario& sc, double t_end, bool rows) {
-  SimOptions o;
+sim::SimResult run(const sim::Scenario& sc, double t_end, bool rows) {
+  sim::SimOptions o;
   o.t_end = t_end;
   o.breakpoint_rows = rows;
-  return simulate(sc, o);
+  return sim::simulate(sc, o);
 }
 
 }  // namespace
 
 TEST_CASE("simulate: both one-sided rows at each jump, the right one as `control` reports",
           "[sim]") {
-  const Scenario sc = load_scenario(kScenario);
+  const sim::Scenario sc = sim::load_scenario(kScenario);
   const double t_end = 17.0;  // the jumps at 5, 9, 13, 16 (breakpoints of the Sec. V chart)
-  const SimResult r = run(sc, t_end, true);
+  const sim::SimResult r = run(sc, t_end, true);
   std::vector<double> jumps;
   for (double b : sc.reference.breakpoints())
     if (b > sc.t_start && b < t_end) jumps.push_back(b);
@@ -43,27 +43,27 @@ TEST_CASE("simulate: both one-sided rows at each jump, the right one as `control
   REQUIRE(jumps.size() >= 4);
   for (double b : jumps) {
     INFO("jump at t = " << b);
-    std::vector<const Sample*> at;
-    for (const Sample& s : r.samples)
+    std::vector<const sim::Sample*> at;
+    for (const sim::Sample& s : r.samples)
       if (s.t == b) at.push_back(&s);
     REQUIRE(at.size() == 2);  // the grid sample at b is replaced, not repeated
-    const Sample &left = *at[0], &right = *at[1];
+    const sim::Sample &left = *at[0], &right = *at[1];
     CHECK(left.side == -1);
     CHECK(right.side == 1);
     CHECK((left.s - right.s).cwiseAbs().maxCoeff() <= kSameState * (1 + left.s.norm()));
     // The right row is what `skateproof control` reports at (t, state): same formulas, same
     // inputs, so equal to rounding (a wrong piece or mode differs at O(1)).
-    const ControlQuery q{b, right.s};
-    const auto j = control_report(sc, q);
+    const sim::ControlQuery q{b, right.s};
+    const auto j = sim::control_report(sc, q);
     CHECK(j["tau_psi"].get<double>() == Approx(right.tau_psi).epsilon(1e-12).margin(1e-9));
     CHECK(j["u"][0].get<double>() == Approx(right.u1).epsilon(1e-12).margin(1e-9));
     CHECK(j["u"][1].get<double>() == Approx(right.u2).epsilon(1e-12).margin(1e-9));
     CHECK(j["mode"]["mu"].get<double>() == right.mu);
   }
   // At t = 5 the reference starts moving (u_r1: 0 -> 1.2 m/s, mu: 0 -> 1): the controls jump.
-  const Sample* l5 = nullptr;
-  const Sample* r5 = nullptr;
-  for (const Sample& s : r.samples)
+  const sim::Sample* l5 = nullptr;
+  const sim::Sample* r5 = nullptr;
+  for (const sim::Sample& s : r.samples)
     if (s.t == 5.0) (s.side < 0 ? l5 : r5) = &s;
   REQUIRE(l5);
   REQUIRE(r5);
@@ -72,18 +72,18 @@ TEST_CASE("simulate: both one-sided rows at each jump, the right one as `control
   CHECK(std::fabs(l5->tau_psi - r5->tau_psi) > 1.0);
 
   // Without the rows the run is the plain sample grid, one row per instant.
-  const SimResult plain = run(sc, t_end, false);
-  for (const Sample& s : plain.samples) CHECK(s.side == 0);
+  const sim::SimResult plain = run(sc, t_end, false);
+  for (const sim::Sample& s : plain.samples) CHECK(s.side == 0);
   CHECK(r.samples.size() == plain.samples.size() + jumps.size());
   CHECK(r.final_y == plain.final_y);  // the rows change what is written, not the integration
 }
 
 TEST_CASE("simulate CSV: one named column with its unit per value, rows as wide as the header",
           "[sim]") {
-  const Scenario sc = load_scenario(kScenario);
-  const SimResult r = run(sc, 5.5, true);
+  const sim::Scenario sc = sim::load_scenario(kScenario);
+  const sim::SimResult r = run(sc, 5.5, true);
   std::ostringstream os;
-  write_csv(os, r);
+  sim::write_csv(os, r);
   std::istringstream in(os.str());
   std::string header, line;
   std::getline(in, header);
@@ -107,9 +107,9 @@ TEST_CASE("simulate CSV: one named column with its unit per value, rows as wide 
 
 TEST_CASE("simulate plots: gnuplot told noenhanced after the terminal, titles say what is shown",
           "[sim]") {
-  const Scenario sat =
-      load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-saturated.toml");
-  const std::string gp = plot_script(sat, run(sat, 6.0, true));
+  const sim::Scenario sat =
+      sim::load_scenario(SKATEPROOF_SOURCE_DIR "/data/scenarios/paper-section5-saturated.toml");
+  const std::string gp = sim::plot_script(sat, run(sat, 6.0, true));
   // `set terminal` resets the text mode, so noenhanced must follow every terminal line.
   std::size_t pos = 0, terminals = 0;
   while ((pos = gp.find("set terminal", pos)) != std::string::npos) {

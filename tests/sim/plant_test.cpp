@@ -17,26 +17,26 @@ constexpr double kModelRel = 1e-10;
 
 const model::PlantParams kPaper{50.0, 0.3, 0.1, 3.0};
 
-Vec7 random_physical(std::mt19937& rng) {
+sim::Vec7 random_physical(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Vec7 s;
+  sim::Vec7 s;
   for (int i = 0; i < 7; ++i) s(i) = 2 * u(rng);
-  s(pidx::phi) = 1.2 * u(rng);  // |φ| < π/2
+  s(sim::pidx::phi) = 1.2 * u(rng);  // |φ| < π/2
   return s;
 }
 
 // d/dt of the map (8)–(9) along the physical flow, by forward-mode autodiff of to_model10's
 // formulas (written again here on AD so the map is differentiated, not re-derived).
-Vec7 mapped_derivative(const model::PlantParams& p, const Vec7& s, const Vec7& ds) {
+sim::Vec7 mapped_derivative(const model::PlantParams& p, const sim::Vec7& s, const sim::Vec7& ds) {
   using A = AD<1, double>;
   auto v = [&](int i) { return A(s(i), Eigen::Matrix<double, 1, 1>(ds(i))); };
-  const A eta = tan(v(pidx::phi)) / p.l;
-  const A th_dot = eta * v(pidx::v_x);
-  const A x6 = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * th_dot + v(pidx::psi_dot));
-  const A x7 = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * v(pidx::theta) + v(pidx::psi));
-  Vec7 d;
-  d << ds(pidx::x), ds(pidx::y), ds(pidx::theta), eta.derivatives()(0), ds(pidx::v_x),
-      x6.derivatives()(0), x7.derivatives()(0);
+  const A eta = tan(v(sim::pidx::phi)) / p.l;
+  const A th_dot = eta * v(sim::pidx::v_x);
+  const A x6 = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * th_dot + v(sim::pidx::psi_dot));
+  const A x7 = -(p.Jb / p.m) * ((1 + p.J / p.Jb) * v(sim::pidx::theta) + v(sim::pidx::psi));
+  sim::Vec7 d;
+  d << ds(sim::pidx::x), ds(sim::pidx::y), ds(sim::pidx::theta), eta.derivatives()(0),
+      ds(sim::pidx::v_x), x6.derivatives()(0), x7.derivatives()(0);
   return d;
 }
 
@@ -45,8 +45,9 @@ Vec7 mapped_derivative(const model::PlantParams& p, const Vec7& s, const Vec7& d
 TEST_CASE("maps (8)-(9) round-trip", "[sim][plant]") {
   std::mt19937 rng(89);
   for (int k = 0; k < 100; ++k) {
-    const Vec7 s = random_physical(rng);
-    REQUIRE((from_model10(kPaper, to_model10(kPaper, s)) - s).norm() < 1e-12 * (1 + s.norm()));
+    const sim::Vec7 s = random_physical(rng);
+    REQUIRE((sim::from_model10(kPaper, sim::to_model10(kPaper, s)) - s).norm() <
+            1e-12 * (1 + s.norm()));
   }
 }
 
@@ -55,16 +56,16 @@ TEST_CASE("physical plant mapped by (8)-(9) gives (10) with u1 (8), u2 (7)", "[s
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (double k : {0.0, 25.0}) {
     for (int n = 0; n < 200; ++n) {
-      const Vec7 s = random_physical(rng);
+      const sim::Vec7 s = random_physical(rng);
       const double phi_dot = 5 * u(rng), tau = 300 * u(rng);
-      const Vec7 ds = physical_rhs(kPaper, k, s, phi_dot, tau);
-      const Vec7 lhs = mapped_derivative(kPaper, s, ds);
-      const double c = std::cos(s(pidx::phi));
-      const double eta = std::tan(s(pidx::phi)) / kPaper.l;
+      const sim::Vec7 ds = sim::physical_rhs(kPaper, k, s, phi_dot, tau);
+      const sim::Vec7 lhs = mapped_derivative(kPaper, s, ds);
+      const double c = std::cos(s(sim::pidx::phi));
+      const double eta = std::tan(s(sim::pidx::phi)) / kPaper.l;
       const double u1 = phi_dot / (kPaper.l * c * c);  // (8)
       const double u2 = -1 / kPaper.m / (1 + kPaper.J / kPaper.m * eta * eta) *
-                        (tau + kPaper.J * phi_dot / (kPaper.l * c * c) * s(pidx::v_x));  // (7)
-      const Vec7 rhs = model10_rhs(kPaper, k, to_model10(kPaper, s), u1, u2);
+                        (tau + kPaper.J * phi_dot / (kPaper.l * c * c) * s(sim::pidx::v_x));  // (7)
+      const sim::Vec7 rhs = sim::model10_rhs(kPaper, k, sim::to_model10(kPaper, s), u1, u2);
       INFO("k = " << k);
       REQUIRE((lhs - rhs).norm() <= kModelRel * (1 + rhs.norm()));
     }
@@ -73,14 +74,15 @@ TEST_CASE("physical plant mapped by (8)-(9) gives (10) with u1 (8), u2 (7)", "[s
 
 namespace {
 // dE/dt along the physical flow with friction k, by autodiff of (2); also returns E.
-std::pair<double, double> energy_and_rate(double k, const Vec7& s, double phi_dot, double tau) {
+std::pair<double, double> energy_and_rate(double k, const sim::Vec7& s, double phi_dot,
+                                          double tau) {
   using A = AD<1, double>;
-  const Vec7 ds = physical_rhs(kPaper, k, s, phi_dot, tau);
+  const sim::Vec7 ds = sim::physical_rhs(kPaper, k, s, phi_dot, tau);
   auto v = [&](int i) { return A(s(i), Eigen::Matrix<double, 1, 1>(ds(i))); };
-  const A th_dot = tan(v(pidx::phi)) / kPaper.l * v(pidx::v_x);
-  const A w = th_dot + v(pidx::psi_dot);
-  const A E = 0.5 * kPaper.m * v(pidx::v_x) * v(pidx::v_x) + 0.5 * kPaper.J * th_dot * th_dot +
-              0.5 * kPaper.Jb * w * w;
+  const A th_dot = tan(v(sim::pidx::phi)) / kPaper.l * v(sim::pidx::v_x);
+  const A w = th_dot + v(sim::pidx::psi_dot);
+  const A E = 0.5 * kPaper.m * v(sim::pidx::v_x) * v(sim::pidx::v_x) +
+              0.5 * kPaper.J * th_dot * th_dot + 0.5 * kPaper.Jb * w * w;
   return {E.value(), E.derivatives()(0)};
 }
 }  // namespace
@@ -90,12 +92,12 @@ TEST_CASE("energy (2): dE/dt = tau_psi psi_dot + F v_x; constraints do no work",
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (double k : {0.0, 25.0}) {
     for (int n = 0; n < 200; ++n) {
-      const Vec7 s = random_physical(rng);
+      const sim::Vec7 s = random_physical(rng);
       const double phi_dot = 5 * u(rng), tau = 300 * u(rng);
       const auto [E, rate] = energy_and_rate(k, s, phi_dot, tau);
-      REQUIRE(std::fabs(E - kinetic_energy(kPaper, s)) < 1e-12 * (1 + E));
-      const double F = friction_force(k, std::cos(s(pidx::phi)), s(pidx::v_x));
-      const double power = tau * s(pidx::psi_dot) + F * s(pidx::v_x);
+      REQUIRE(std::fabs(E - sim::kinetic_energy(kPaper, s)) < 1e-12 * (1 + E));
+      const double F = sim::friction_force(k, std::cos(s(sim::pidx::phi)), s(sim::pidx::v_x));
+      const double power = tau * s(sim::pidx::psi_dot) + F * s(sim::pidx::v_x);
       INFO("k = " << k);
       REQUIRE(std::fabs(rate - power) <= kModelRel * (1 + std::fabs(power) + E));
     }

@@ -39,7 +39,7 @@ std::string scenario_error(const std::string& from, const std::string& to) {
   std::ofstream(path) << text;
   std::string msg;
   try {
-    load_scenario(path);
+    sim::load_scenario(path);
   } catch (const InputError& e) {
     msg = e.what();
   }
@@ -50,9 +50,9 @@ std::string scenario_error(const std::string& from, const std::string& to) {
 }  // namespace
 
 TEST_CASE("control report: keys, and state_dot in the input's order", "[sim][report]") {
-  const Scenario sc = load_scenario(kScenario);
-  const ControlQuery q = parse_control_query("state.json", kState);
-  const auto j = control_report(sc, q);
+  const sim::Scenario sc = sim::load_scenario(kScenario);
+  const sim::ControlQuery q = sim::parse_control_query("state.json", kState);
+  const auto j = sim::control_report(sc, q);
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   REQUIRE(keys == std::vector<std::string>{
@@ -78,18 +78,18 @@ TEST_CASE("control report: keys, and state_dot in the input's order", "[sim][rep
   REQUIRE(sd[13].get<double>() == 0.01);          // η̄ filter
   REQUIRE(j["mode"]["mu"].get<double>() == 1.0);  // |u_r1| = 1.2
   // Agrees with the integrator's right-hand side mapped to (10) (nominal plant, same friction).
-  Scenario nom = sc;
-  nom.plant = PlantKind::kNominal;
-  const Regime reg = regime_between(nom, 7.25, 7.26, Saturation::kAuto);
-  SimVector y = from_closed_loop(nom, q.s), dy;
-  closed_loop_rhs(nom, reg, y, dy, 7.25);
+  sim::Scenario nom = sc;
+  nom.plant = sim::PlantKind::kNominal;
+  const sim::Regime reg = regime_between(nom, 7.25, 7.26, Saturation::kAuto);
+  sim::SimVector y = from_closed_loop(nom, q.s), dy;
+  sim::closed_loop_rhs(nom, reg, y, dy, 7.25);
   for (int i = 0; i < kStateDim; ++i) REQUIRE(sd[i].get<double>() == dy[i]);
 }
 
 TEST_CASE("control state JSON: one-line errors", "[sim][report]") {
   auto err = [](const std::string& text) {
     try {
-      parse_control_query("s.json", text);
+      sim::parse_control_query("s.json", text);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

@@ -72,18 +72,18 @@ RunSpec draw_run(const Campaign& c, long index) {
   return r;
 }
 
-Scenario make_scenario(const Campaign& c, const RunSpec& r) {
-  Scenario sc;
+sim::Scenario make_scenario(const Campaign& c, const RunSpec& r) {
+  sim::Scenario sc;
   sc.source = c.source + "#" + std::to_string(r.index);
   sc.params_path = c.params_path;
   sc.params = c.params;
   sc.reference.source = sc.source;
   sc.reference.pieces = r.pieces;
   sc.control = c.control;
-  sc.plant = PlantKind::kNominal;
+  sc.plant = sim::PlantKind::kNominal;
   sc.friction_k = c.friction_k;
   for (int i = 0; i < 7; ++i) sc.initial_physical(i) = r.initial[std::size_t(i)];
-  const Vec7 x10 = to_model10(c.control.plant, sc.initial_physical);
+  const sim::Vec7 x10 = sim::to_model10(c.control.plant, sc.initial_physical);
   sc.initial.setZero();
   for (int i = 0; i < 7; ++i) sc.initial(i) = x10(i);
   sc.initial(idx::a1) = r.initial[7];

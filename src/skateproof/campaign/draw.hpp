@@ -23,6 +23,6 @@ struct RunSpec {
 RunSpec draw_run(const Campaign& c, long index);
 
 /// The simulation scenario of a drawn run (nominal plant).
-Scenario make_scenario(const Campaign& c, const RunSpec& r);
+sim::Scenario make_scenario(const Campaign& c, const RunSpec& r);
 
 }  // namespace skateproof::campaign

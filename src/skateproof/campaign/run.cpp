@@ -53,7 +53,7 @@ std::array<double, kQuantities> WindowBound::at(double tau) const {
 std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& hooks,
                                  const std::atomic<bool>* cancel, const MakeWindow& window) {
   const RunSpec spec = draw_run(c, index);
-  Scenario sc = make_scenario(c, spec);
+  sim::Scenario sc = make_scenario(c, spec);
   if (hooks.mutate_control) hooks.mutate_control(sc.control);
   RunRecord r;
   r.index = index;
@@ -66,11 +66,11 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
   std::optional<WindowBound> wb;
   double t1 = 0;
   bool finite = true;
-  SimOptions o;
+  sim::SimOptions o;
   o.max_steps = c.max_steps;
   o.cancel = cancel;
   o.record_from = t_tail;
-  o.observe = [&](const Regime& reg, const SimVector& y, double t, int /*side*/) {
+  o.observe = [&](const sim::Regime& reg, const sim::SimVector& y, double t, int /*side*/) {
     if (t < t_tail) return;
     const ClState<double> s = to_closed_loop(sc, y);
     const Step1Result<double> s1 = step1_at(sc, reg, y, t);
@@ -93,7 +93,7 @@ std::optional<RunRecord> run_one(const Campaign& c, long index, const RunHooks& 
       }
     }
   };
-  const SimResult res = simulate(sc, o);
+  const sim::SimResult res = simulate(sc, o);
   if (res.stats.stopped && cancel && cancel->load()) return std::nullopt;
   r.steps = res.stats.steps;
   r.t_reached = res.t_final;

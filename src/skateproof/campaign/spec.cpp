@@ -110,9 +110,9 @@ Campaign load_campaign(const std::string& path) {
     if (!d->as_string()) fail(path, "description", "expected a string");
     c.description = d->as_string()->get();
   }
-  c.params_path = resolve_path(path, tomlcheck::require_string(path, root, "", "params"));
+  c.params_path = sim::resolve_path(path, tomlcheck::require_string(path, root, "", "params"));
   if (root.get("bounds"))
-    c.bounds_path = resolve_path(path, tomlcheck::require_string(path, root, "", "bounds"));
+    c.bounds_path = sim::resolve_path(path, tomlcheck::require_string(path, root, "", "bounds"));
   c.seed = static_cast<std::uint64_t>(count(path, root, "", "seed", 0));
   c.runs = static_cast<long>(count(path, root, "", "runs", 1));
   if (c.runs > kMaxRuns) fail(path, "runs", "must be at most " + std::to_string(kMaxRuns));
@@ -124,7 +124,7 @@ Campaign load_campaign(const std::string& path) {
   tomlcheck::reject_unknown(path, pl, "plant", {"friction_k", "tau_max"});
   c.friction_k = nonneg(path, pl, "plant", "friction_k");
   if (pl.get("tau_max")) c.control.tau_max = positive(path, pl, "plant", "tau_max");
-  c.controller_path = parse_controller(path, root, c.control);
+  c.controller_path = sim::parse_controller(path, root, c.control);
 
   const toml::table& in = tomlcheck::require_table(path, root, "", "integrator");
   tomlcheck::reject_unknown(path, in, "integrator",
@@ -176,7 +176,7 @@ Campaign load_campaign(const std::string& path) {
          "cover a settling tail and the measured tail)");
 
   c.params = model::load_params(c.params_path);
-  apply_params(c.params, c.control);
+  sim::apply_params(c.params, c.control);
   // λ_ξ of (34): Gershgorin lower bound of λ_min of the symmetric part of K_ξ.
   c.lambda_xi = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {

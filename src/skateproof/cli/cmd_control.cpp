@@ -17,9 +17,10 @@ void register_control(CLI::App& app) {
   sub->add_option("--state", *state, "closed-loop state JSON file")->required();
   skateproof::cli::on_run(sub, [scenario, state]() -> int {
     using namespace skateproof;
-    const Scenario sc = load_scenario(*scenario);
-    const ControlQuery q = parse_control_query(*state, io::read_file(*state, kMaxStateBytes));
-    const nlohmann::ordered_json report = control_report(sc, q);
+    const sim::Scenario sc = sim::load_scenario(*scenario);
+    const sim::ControlQuery q =
+        sim::parse_control_query(*state, io::read_file(*state, sim::kMaxStateBytes));
+    const nlohmann::ordered_json report = sim::control_report(sc, q);
     std::cout << report.dump(2) << "\n";  // non-finite numbers print as null
     // A non-finite quantity is never a success (DESIGN.md exit 3: no result): the state is
     // outside where the controller's formulas evaluate in doubles (e.g. a huge eta_bar).

@@ -34,13 +34,14 @@ constexpr const char* kComponent[skateproof::kStateDim][2] = {
 // A component has converged when the run and the 100x tighter rerun differ by less than
 // kPixel times its range over the run (floor: the scenario's abs_tol): one pixel of the
 // 650-pixel-high figures. Returns false when some component has not.
-bool check_convergence(std::ostream& os, const skateproof::Scenario& sc,
-                       const skateproof::SimResult& r, const skateproof::SimOptions& base) {
+bool check_convergence(std::ostream& os, const skateproof::sim::Scenario& sc,
+                       const skateproof::sim::SimResult& r,
+                       const skateproof::sim::SimOptions& base) {
   using namespace skateproof;
   constexpr double kPixel = 1e-3;
-  SimOptions o = base;
+  sim::SimOptions o = base;
   o.tol_scale = 0.01;
-  const SimResult t = simulate(sc, o);
+  const sim::SimResult t = simulate(sc, o);
   if (t.samples.size() != r.samples.size())
     throw std::logic_error("--convergence: the reruns have different sample counts");
   double worst = -1, worst_d = 0, worst_t = 0, worst_thr = 0;
@@ -95,7 +96,7 @@ void register_simulate(CLI::App& app) {
                 "threshold (0.1 % of its range); exit 3 if it is not converged");
   skateproof::cli::on_run(sub, [scenario, out, convergence, no_plots, t_end]() -> int {
     using namespace skateproof;
-    Scenario sc = load_scenario(*scenario);  // validates everything before any output
+    sim::Scenario sc = sim::load_scenario(*scenario);  // validates everything before any output
     if (!std::isnan(*t_end)) {
       if (!(*t_end > sc.t_start && *t_end <= sc.reference.t_end()))
         throw InputError("--t-end: must be > " + std::to_string(sc.t_start) +
@@ -104,13 +105,13 @@ void register_simulate(CLI::App& app) {
       sc.t_end = *t_end;
     }
     io::prepare_output_dir(*out);  // and the output folder before any work
-    SimOptions opt;
+    sim::SimOptions opt;
     opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)
-    const SimResult r = simulate(sc, opt);
+    const sim::SimResult r = simulate(sc, opt);
     // A non-finite trajectory is no result (exit 3), however it came about (absurd tolerances,
     // an overflow): the first sample where a shown quantity is not finite is named.
     std::string nonfinite;
-    for (const Sample& q : r.samples) {
+    for (const sim::Sample& q : r.samples) {
       const double shown[] = {q.phi,        q.psi,       q.psi_dot,   q.u1,         q.u2,
                               q.tau_psi,    q.phi_dot,   q.beta_dot,  q.g_tilde[0], q.g_tilde[1],
                               q.g_tilde[2], q.z_g[0],    q.z_g[1],    q.z_g[2],     q.z_xi[0],
@@ -128,15 +129,15 @@ void register_simulate(CLI::App& app) {
     std::filesystem::create_directories(*out);
     {
       std::ostringstream csv;
-      write_csv(csv, r);
+      sim::write_csv(csv, r);
       io::write_file_atomic(*out + "/timeseries.csv", csv.str());
     }
     std::ostringstream summary;
-    write_summary(summary, sc, r);
+    sim::write_summary(summary, sc, r);
     const bool converged = !*convergence || check_convergence(summary, sc, r, opt);
     io::write_file_atomic(*out + "/summary.txt", summary.str());
     std::cout << summary.str();
-    if (!*no_plots && !write_plots(*out, sc, r))
+    if (!*no_plots && !sim::write_plots(*out, sc, r))
       std::cerr << "skateproof simulate: gnuplot failed; the script is " << *out << "/plots.gp\n";
     if (!nonfinite.empty()) {
       std::cerr << *scenario << ": (result): " << nonfinite

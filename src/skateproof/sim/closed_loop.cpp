@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace skateproof {
+namespace skateproof::sim {
 
 Regime regime_between(const Scenario& sc, double t, double t_next, Saturation sat) {
   const double mid = 0.5 * (t + t_next);
@@ -276,4 +276,4 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
   return res;
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

@@ -12,7 +12,7 @@
 #include "skateproof/control/controller.hpp"
 #include "skateproof/sim/scenario.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 
 /// The integrated vector: for the physical plant the first 7 entries are
 /// (x, y, θ, φ, v_x, ψ, ψ̇); for the nominal plant they are x1..x7 of (10). The remaining 9 are
@@ -100,4 +100,4 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt = {});
 /// The sample of (y, t) in regime r.
 Sample make_sample(const Scenario& sc, const Regime& r, const SimVector& y, double t);
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

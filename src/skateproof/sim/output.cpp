@@ -11,7 +11,7 @@
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/process.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 namespace {
 
 // One CSV column: its header (name and unit) and its value in a sample. The order is the
@@ -306,4 +306,4 @@ bool write_plots(const std::string& dir, const Scenario& sc, const SimResult& r)
   return io::run_gnuplot(dir, "plots.gp");
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

@@ -6,7 +6,7 @@
 
 #include "skateproof/sim/closed_loop.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 
 /// The CSV header: one `name [unit]` per column (docs/simulate-csv.md).
 std::string csv_header();
@@ -27,4 +27,4 @@ std::string plot_script(const Scenario& sc, const SimResult& r);
 /// false (and leaves the script) if gnuplot is unavailable or fails.
 bool write_plots(const std::string& dir, const Scenario& sc, const SimResult& r);
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

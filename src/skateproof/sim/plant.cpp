@@ -3,7 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-namespace skateproof {
+namespace skateproof::sim {
 
 Vec7 physical_rhs(const model::PlantParams& p, double k, const Vec7& s, double phi_dot,
                   double tau_psi, double* lambda1) {
@@ -82,4 +82,4 @@ double kinetic_energy(const model::PlantParams& p, const Vec7& s) {
   return 0.5 * p.m * s(v_x) * s(v_x) + 0.5 * p.J * theta_dot * theta_dot + 0.5 * p.Jb * w * w;
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

@@ -14,7 +14,7 @@
 
 #include "skateproof/model/params.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 
 using Vec7 = Eigen::Matrix<double, 7, 1>;
 
@@ -40,4 +40,4 @@ Vec7 model10_rhs(const model::PlantParams& p, double k, const Vec7& x, double u1
 /// Kinetic energy (2) of a physical state (v_y = 0).
 double kinetic_energy(const model::PlantParams& p, const Vec7& s);
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

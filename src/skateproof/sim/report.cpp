@@ -6,7 +6,7 @@
 #include "skateproof/control/controller.hpp"
 #include "skateproof/sim/closed_loop.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
@@ -111,4 +111,4 @@ nlohmann::ordered_json control_report(const Scenario& sc, const ControlQuery& q)
   return o;
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

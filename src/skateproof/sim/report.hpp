@@ -7,7 +7,7 @@
 
 #include "skateproof/sim/scenario.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 
 struct ControlQuery {
   double t = 0;
@@ -25,4 +25,4 @@ ControlQuery parse_control_query(const std::string& file, const std::string& tex
 /// The JSON report at (t, s): mode is the right limit at a breakpoint, saturation min(1, ·).
 nlohmann::ordered_json control_report(const Scenario& sc, const ControlQuery& q);
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

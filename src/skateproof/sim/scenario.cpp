@@ -4,7 +4,7 @@
 #include "skateproof/io/toml_check.hpp"
 #include "skateproof/sim/scenario_toml.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 namespace {
 
 using tomlcheck::fail;
@@ -121,4 +121,4 @@ Scenario load_scenario(const std::string& path) {
   return sc;
 }
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

@@ -11,7 +11,7 @@
 #include "skateproof/reference/reference.hpp"
 #include "skateproof/sim/plant.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 
 enum class PlantKind { kPhysical, kNominal };
 
@@ -33,4 +33,4 @@ struct Scenario {
 
 Scenario load_scenario(const std::string& path);
 
-}  // namespace skateproof
+}  // namespace skateproof::sim

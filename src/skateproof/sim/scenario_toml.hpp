@@ -8,7 +8,7 @@
 #include "skateproof/control/config.hpp"
 #include "skateproof/model/params.hpp"
 
-namespace skateproof {
+namespace skateproof::sim {
 
 /// `rel` resolved against the folder of `file` (absolute paths unchanged).
 std::string resolve_path(const std::string& file, const std::string& rel);
@@ -22,4 +22,4 @@ std::string parse_controller(const std::string& path, const toml::table& root, C
 /// Copies the plant constants and ε1..ε6 of a parameter set into the controller's config.
 void apply_params(const model::Params& p, ControlConfig& c);
 
-}  // namespace skateproof
+}  // namespace skateproof::sim
