@@ -5,12 +5,14 @@
 # include, and the checker including the formulas) must be refused, so the check can fail.
 add_test(NAME layers:include-graph
          COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src/skateproof
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/architecture.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
 add_test(NAME layers:must-fail
          COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/layers-bad
+                 -DDOC=${CMAKE_CURRENT_SOURCE_DIR}/layers-bad/architecture.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
 set_tests_properties(layers:must-fail PROPERTIES PASS_REGULAR_EXPRESSION
-  "certify/upward.hpp \\(certify\\) includes sim/closed_loop.hpp.*checker/shared.hpp includes transverse")
+  "certify/upward.hpp \\(certify\\) includes sim/closed_loop.hpp.*checker/shared.hpp includes transverse.*architecture.md: certify/ uses 'model', the code includes 'sim'.*no row for the layer checker/")
 set_tests_properties(layers:include-graph layers:must-fail PROPERTIES LABELS layers TIMEOUT 60)
 
 if(NOT TARGET skateproof)
