@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
                 << ": " << certify::to_string(c.verdict);
       if (c.verdict == certify::Verdict::kCertified) {
         // L is proven below the minimum, U is |det| proven at one point: [L, U] encloses it.
-        std::cout << ", min |det H_g_bar| in " << io::outward(c.L, c.U);
-        margin = std::min(margin, c.L);
+        std::cout << ", min |det H_g_bar| in " << io::outward(c.min_abs_lower, c.min_abs_upper);
+        margin = std::min(margin, c.min_abs_lower);
       }
       std::cout << "\n";
     }

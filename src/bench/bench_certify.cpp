@@ -39,10 +39,11 @@ static int run(int argc, char** argv) {
     std::printf("%-10s %-9s total %.3f s (cases %.3f s), %llu boxes, %.0f boxes/s\n", name,
                 to_string(r.verdict), s, cs, static_cast<unsigned long long>(boxes), boxes / cs);
     for (const auto& c : r.cases)
-      std::printf("    mu=%d sign=%+d %-9s L=%.6g U=%.6g gap=%.2f%% boxes=%llu %.3f s\n", c.mu,
-                  c.eps_sign, to_string(c.verdict), c.L, c.U,
-                  c.L > 0 ? 100 * (c.U - c.L) / c.U : 100.0,
-                  static_cast<unsigned long long>(c.boxes), c.seconds);
+      std::printf(
+          "    mu=%d sign=%+d %-9s L=%.6g U=%.6g gap=%.2f%% boxes=%llu %.3f s\n", c.mu, c.eps_sign,
+          to_string(c.verdict), c.min_abs_lower, c.min_abs_upper,
+          c.min_abs_lower > 0 ? 100 * (c.min_abs_upper - c.min_abs_lower) / c.min_abs_upper : 100.0,
+          static_cast<unsigned long long>(c.boxes), c.seconds);
   }
   return 0;
 }

@@ -53,18 +53,18 @@ void check_converges(double tol_natural, double tol, bool taylor2 = true) {
     const double t = f == Form::kNatural ? tol_natural : tol;
     const auto r = minimize<2>(fn, F::domain(), options(f, t));
     CHECK(r.stop == Stop::kConverged);
-    CHECK(r.L <= F::kMin);
-    CHECK(r.U >= F::kMin);
-    CHECK(r.U - r.L <= t * std::fabs(r.U));
+    CHECK(r.min_lower <= F::kMin);
+    CHECK(r.min_upper >= F::kMin);
+    CHECK(r.min_upper - r.min_lower <= t * std::fabs(r.min_upper));
     CHECK(r.boxes < 400'000);
     // U was proven at u_point: the exact F(u_point) is at most U.
     toys::Mp v;
     F::mp(v.v, r.u_point);
-    CHECK(mpfr_cmp_d(v.v, r.U) <= 0);
+    CHECK(mpfr_cmp_d(v.v, r.min_upper) <= 0);
     // The leaves' bounds: none below L, and L is one of them.
     double lmin = INFINITY;
     for (const auto& l : r.leaves) lmin = std::min(lmin, l.lower);
-    CHECK(lmin == r.L);
+    CHECK(lmin == r.min_lower);
   }
 }
 
@@ -94,9 +94,9 @@ TEST_CASE("bnb: a tighter tolerance gives a tighter, still proven, enclosure", "
   const auto b = minimize<2>(toys::Cosines{}, toys::Cosines::domain(), options(Form::kBest, 1e-8));
   CHECK(a.stop == Stop::kConverged);
   CHECK(b.stop == Stop::kConverged);
-  CHECK(b.U - b.L < a.U - a.L);
-  CHECK(b.U - b.L <= 1e-8 * 1.5);
-  CHECK(b.L <= -1.5);
+  CHECK(b.min_upper - b.min_lower < a.min_upper - a.min_lower);
+  CHECK(b.min_upper - b.min_lower <= 1e-8 * 1.5);
+  CHECK(b.min_lower <= -1.5);
   CHECK(b.boxes > a.boxes);
 }
 
@@ -106,8 +106,8 @@ TEST_CASE("bnb: a budget stops the search with L still proven", "[bnb]") {
   const auto r = minimize<2>(toys::Cosines{}, toys::Cosines::domain(), o);
   CHECK(r.stop == Stop::kBoxBudget);
   CHECK(r.boxes >= 200);
-  CHECK(r.L <= -1.5);
-  CHECK(r.U >= -1.5);
+  CHECK(r.min_lower <= -1.5);
+  CHECK(r.min_upper >= -1.5);
 }
 
 TEST_CASE("bnb: stop_when_negative stops at the first proven negative point", "[bnb]") {
@@ -115,7 +115,7 @@ TEST_CASE("bnb: stop_when_negative stops at the first proven negative point", "[
   o.stop_when_negative = true;
   const auto r = minimize<2>(toys::Cosines{}, toys::Cosines::domain(), o);
   CHECK(r.stop == Stop::kNegative);
-  CHECK(r.U < 0);
+  CHECK(r.min_upper < 0);
   const auto full =
       minimize<2>(toys::Cosines{}, toys::Cosines::domain(), options(Form::kBest, 1e-6));
   CHECK(r.boxes < full.boxes);
@@ -144,12 +144,12 @@ TEST_CASE("bnb: a minimum that cannot be separated reaches the depth limit", "[b
     CHECK(r.stop == Stop::kDepthLimit);
     CHECK(r.boxes < o.max_boxes);
     CHECK(r.depth_limited >= 1);
-    CHECK(r.L <= 0.0);
-    CHECK(r.U > 0.0);
+    CHECK(r.min_lower <= 0.0);
+    CHECK(r.min_upper > 0.0);
     // The depth-limited leaves: at kMaxLevel in both dimensions, below the target U.
     std::uint64_t deep = 0;
     for (const auto& l : r.leaves)
-      deep += l.cell.level[0] == kMaxLevel && l.cell.level[1] == kMaxLevel && l.lower < r.U;
+      deep += l.cell.level[0] == kMaxLevel && l.cell.level[1] == kMaxLevel && l.lower < r.min_upper;
     CHECK(deep == r.depth_limited);
   }
 }
@@ -162,8 +162,8 @@ TEST_CASE("bnb: the same result with 1 and 2 threads", "[bnb]") {
       return minimize<2>(toys::Cosines{}, toys::Cosines::domain(), options(f, 1e-9));
     };
     const auto a = run(1), b = run(2);
-    CHECK(a.L == b.L);
-    CHECK(a.U == b.U);
+    CHECK(a.min_lower == b.min_lower);
+    CHECK(a.min_upper == b.min_upper);
     CHECK(a.u_point == b.u_point);
     CHECK(a.max_point_lower == b.max_point_lower);
     CHECK(a.boxes == b.boxes);

@@ -87,11 +87,11 @@ TEST_CASE("L is never above a dense-sampled minimum (random sets, every form)", 
       e.form = f;
       e.init_levels = {3, 3, 1};
       const auto r = minimize<3>(Det{p}, domain(lo, hi), e);
-      INFO("set " << t << " form " << int(f) << " L=" << r.L << " sampled min=" << smin);
-      CHECK(r.L <= smin);
+      INFO("set " << t << " form " << int(f) << " L=" << r.min_lower << " sampled min=" << smin);
+      CHECK(r.min_lower <= smin);
       // U is a proven value at u_point: the double evaluation there lies below it (up to
       // the few ulps the double evaluation itself may be off, 1e-15 relative to O(1) terms).
-      CHECK(det_H_g_bar(p, r.u_point[0], r.u_point[1], r.u_point[2]) <= r.U + 1e-15);
+      CHECK(det_H_g_bar(p, r.u_point[0], r.u_point[1], r.u_point[2]) <= r.min_upper + 1e-15);
       // Every leaf bound is below the sampled values inside the leaf: check at leaf centres.
       const BoxDomain<3> dom = domain(lo, hi);
       for (size_t i = 0; i < r.leaves.size(); i += 7) {
@@ -112,8 +112,8 @@ TEST_CASE("verdicts: (38) holds and transverse", "[certify]") {
   for (const auto& c : r.cases) {
     CHECK(c.verdict == Verdict::kCertified);
     CHECK(c.sign == 1);
-    CHECK(c.L > 0);
-    CHECK(c.L <= c.U);
+    CHECK(c.min_abs_lower > 0);
+    CHECK(c.min_abs_lower <= c.min_abs_upper);
   }
   CHECK(r.det_Hxi_contains_half_eps5_eps6);
 }
@@ -179,9 +179,9 @@ TEST_CASE("the margin depends on the eta_bar range", "[certify]") {
   const double smin_narrow = sampled_min({0.5, 1.0, 1.0, 0.6, 1.0}, -0.05, 0.05, 60);
   const double smin_wide = sampled_min({0.5, 1.0, 1.0, 0.6, 1.0}, -0.6, 0.6, 60);
   REQUIRE(smin_wide < 0.5 * smin_narrow);
-  CHECK(rn.cases[0].L <= smin_narrow);
-  CHECK(rw.cases[0].L <= smin_wide);
-  CHECK(rw.cases[0].U < smin_narrow);
+  CHECK(rn.cases[0].min_abs_lower <= smin_narrow);
+  CHECK(rw.cases[0].min_abs_lower <= smin_wide);
+  CHECK(rw.cases[0].min_abs_upper < smin_narrow);
 }
 
 TEST_CASE("results do not depend on the thread count", "[certify]") {
@@ -193,8 +193,8 @@ TEST_CASE("results do not depend on the thread count", "[certify]") {
   const auto r2 = certify::certify(p, o2);
   REQUIRE(r1.cases.size() == r2.cases.size());
   for (size_t i = 0; i < r1.cases.size(); ++i) {
-    CHECK(r1.cases[i].L == r2.cases[i].L);
-    CHECK(r1.cases[i].U == r2.cases[i].U);
+    CHECK(r1.cases[i].min_abs_lower == r2.cases[i].min_abs_lower);
+    CHECK(r1.cases[i].min_abs_upper == r2.cases[i].min_abs_upper);
     CHECK(r1.cases[i].boxes == r2.cases[i].boxes);
     CHECK(r1.cases[i].leaves.size() == r2.cases[i].leaves.size());
   }
@@ -224,8 +224,8 @@ TEST_CASE("a box at the depth limit does not end the search and is reported as s
   CHECK(r.depth_limited >= 1);
   CHECK(r.depth_limited <= 2);
   CHECK(r.boxes < o.max_boxes);
-  CHECK(r.L <= 0.0);  // the true minimum is 0
-  CHECK(r.U > 0.0);
+  CHECK(r.min_lower <= 0.0);  // the true minimum is 0
+  CHECK(r.min_upper > 0.0);
   int deep = 0;
   for (const auto& l : r.leaves) deep += l.cell.level[0] == kMaxLevel;
   CHECK(deep >= 1);
@@ -262,8 +262,8 @@ TEST_CASE("undecided results: U is an upper bound of |det| at its point, the rea
     for (const auto& c : r.cases) {
       INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << reason(c));
       CHECK(c.verdict == Verdict::kUndecided);
-      CHECK(c.U > 0.0);
-      CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+      CHECK(c.min_abs_upper > 0.0);
+      CHECK(c.min_abs_upper >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
       CHECK(reason(c).find("underflow") != std::string::npos);
       CHECK((c.undecided.margin_underflows || c.undecided.det_underflows));
       CHECK(c.undecided.region == RegionVerdict::kTransverse);
@@ -283,7 +283,7 @@ TEST_CASE("undecided results: U is an upper bound of |det| at its point, the rea
       CHECK(c.undecided.cause == UndecidedCause::kBoxBudget);
       CHECK(c.undecided.max_boxes == 64);
       CHECK(reason(c).find("box budget reached (64 boxes per case") == 0);
-      CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+      CHECK(c.min_abs_upper >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
     }
   }
 }
@@ -304,12 +304,13 @@ TEST_CASE("a thin region: U stays above |det| at its point", "[certify]") {
     o.max_boxes = 20'000;
     const CertifyResult r = certify::certify(p, o);
     const CaseResult& c = r.cases.at(0);
-    INFO("eps3 " << e3 << " verdict " << to_string(c.verdict) << " U " << c.U << ": " << reason(c));
+    INFO("eps3 " << e3 << " verdict " << to_string(c.verdict) << " U " << c.min_abs_upper << ": "
+                 << reason(c));
     if (c.verdict == Verdict::kViolated) {
       CHECK(c.witness);
-      CHECK(c.U == 0.0);
+      CHECK(c.min_abs_upper == 0.0);
     } else {
-      CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+      CHECK(c.min_abs_upper >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
       if (c.verdict == Verdict::kUndecided) {
         // The sliver's boxes reach the depth limit long before the box budget: the search goes
         // on elsewhere and says so (it used to stop at the first such box, "budget").
@@ -335,9 +336,9 @@ TEST_CASE("eps ~ 1e100: scaled by homogeneity, the transverse set is certified",
   for (const auto& c : r.cases) {
     INFO("mu " << c.mu << " sign " << c.eps_sign << ": " << reason(c));
     CHECK(c.verdict == Verdict::kCertified);
-    CHECK(c.L > 0);
-    CHECK(c.L <= c.U);
-    CHECK(c.U >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
+    CHECK(c.min_abs_lower > 0);
+    CHECK(c.min_abs_lower <= c.min_abs_upper);
+    CHECK(c.min_abs_upper >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
   }
 }
 

@@ -153,7 +153,7 @@ TEST_CASE("map: agrees with the 3-D certifier at cell centres", "[io][map]") {
     if (k == 0)
       // U is |det H̄_g| proven at a point of the centre's domain, so at least the cell's
       // proven lower bound: two independent proofs must agree on this.
-      for (const auto& cs : r.cases) CHECK(cs.U >= c.det_lower);
+      for (const auto& cs : r.cases) CHECK(cs.min_abs_upper >= c.det_lower);
   }
   CHECK(checked[0] == 6);
   CHECK(checked[1] == 6);

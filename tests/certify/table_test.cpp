@@ -81,15 +81,15 @@ TEST_CASE("table: CSV columns, empty cells for what is not proven, no wall time"
   a.params.domain = {-1, 1};
   a.condition_38 = true;
   a.verdict = "certified";
-  a.L = 0.00325;
-  a.U = 0.0032912;
+  a.min_abs_lower = 0.00325;
+  a.min_abs_upper = 0.0032912;
   a.boxes = 1234;
   a.seconds = 0.05;
   certify::TableRow b = a;
   b.verdict = "violated";
   b.condition_38 = false;
-  b.L.reset();
-  b.U = 0.0;
+  b.min_abs_lower.reset();
+  b.min_abs_upper = 0.0;
   std::ostringstream os;
   certify::write_csv(os, {a, b}, {"hello"});
   // Bounds are rounded outward at the shown digits (9 in CSV, 6 in Markdown): the double 0.00325
@@ -120,7 +120,7 @@ TEST_CASE("table: a row survives its MPI wire format field for field", "[io][tab
   const std::string w = certify::to_wire(r);
   CHECK(certify::table_row_from_wire(w, p) == r);
   TableRow absent = r;
-  absent.L.reset();
+  absent.min_abs_lower.reset();
   absent.max_abs_upper.reset();
   CHECK(certify::table_row_from_wire(certify::to_wire(absent), p) == absent);
   CHECK_THROWS_AS(certify::table_row_from_wire(w + " 1", p), std::logic_error);       // left over

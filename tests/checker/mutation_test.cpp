@@ -31,7 +31,7 @@ std::vector<CaseCertificate> certified_cases(const model::Params& p, double tole
   REQUIRE(r.verdict == certify::Verdict::kCertified);
   std::vector<CaseCertificate> cc;
   for (const auto& c : r.cases) {
-    CaseCertificate k{c.mu, c.eps_sign, c.sign, c.L, c.U, {}};
+    CaseCertificate k{c.mu, c.eps_sign, c.sign, c.min_abs_lower, c.min_abs_upper, {}};
     for (const auto& l : c.leaves) k.boxes.push_back(CertBox{l.cell.level, l.cell.index, l.lower});
     cc.push_back(std::move(k));
   }

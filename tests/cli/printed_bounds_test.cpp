@@ -103,13 +103,13 @@ TEST_CASE("table CSV and Markdown: L rounded down, U and max |det| up, parameter
     CHECK(exact(c[0], row.params.transverse.eps1));
     CHECK(exact(c[3], row.params.transverse.eps4));
     CHECK(exact(c[8], row.params.domain.eta_lo));
-    REQUIRE(row.L);
-    REQUIRE(row.U);
+    REQUIRE(row.min_abs_lower);
+    REQUIRE(row.min_abs_upper);
     REQUIRE(row.max_abs_upper);
-    CHECK(is_lower_bound(c[12], *row.L));
-    CHECK(tight(c[12], *row.L, 9));
-    CHECK(is_upper_bound(c[13], *row.U));
-    CHECK(tight(c[13], *row.U, 9));
+    CHECK(is_lower_bound(c[12], *row.min_abs_lower));
+    CHECK(tight(c[12], *row.min_abs_lower, 9));
+    CHECK(is_upper_bound(c[13], *row.min_abs_upper));
+    CHECK(tight(c[13], *row.min_abs_upper, 9));
     CHECK(is_upper_bound(c[14], *row.max_abs_upper));
     CHECK(tight(c[14], *row.max_abs_upper, 9));
   }
@@ -123,9 +123,9 @@ TEST_CASE("table CSV and Markdown: L rounded down, U and max |det| up, parameter
     REQUIRE(c.size() == 18);
     const auto& row = rows[r++];
     CHECK(exact(trim(c[1]), row.params.transverse.eps1));
-    CHECK(is_lower_bound(trim(c[13]), *row.L));
-    CHECK(tight(trim(c[13]), *row.L, 6));
-    CHECK(is_upper_bound(trim(c[14]), *row.U));
+    CHECK(is_lower_bound(trim(c[13]), *row.min_abs_lower));
+    CHECK(tight(trim(c[13]), *row.min_abs_lower, 6));
+    CHECK(is_upper_bound(trim(c[14]), *row.min_abs_upper));
     CHECK(is_upper_bound(trim(c[15]), *row.max_abs_upper));
   }
   CHECK(r == rows.size());

@@ -149,7 +149,7 @@ double inv_norm2_lower(const transverse::FcParams<double>& p, const CaseSpec& c,
   const transverse::FcParams<Interval> pi{Interval(p.eps1), Interval(p.eps2), Interval(p.eps3),
                                           Interval(p.eps4), Interval(p.mu)};
   const HgPoint<Interval> hi =
-      hg_point(pi, Interval(q[0]), Interval(q[1]), Interval(q[2]), double(c.sign), c.L);
+      hg_point(pi, Interval(q[0]), Interval(q[1]), Interval(q[2]), double(c.sign), c.min_abs_lower);
   Vec3<Interval> w;
   for (int i = 0; i < 3; ++i) {
     w(i) = Interval(0.0);
@@ -175,7 +175,7 @@ std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr) {
   for (const auto& c : cr.cases) {
     if (c.verdict != certify::Verdict::kCertified)
       throw std::invalid_argument("appendix suprema need every case certified");
-    out.push_back({c.mu, c.eps_sign, c.sign, c.L});
+    out.push_back({c.mu, c.eps_sign, c.sign, c.min_abs_lower});
   }
   return out;
 }
@@ -208,12 +208,13 @@ Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSp
   for (const CaseSpec& c : cases) {
     const transverse::FcParams<double> p =
         transverse::Case{c.mu, c.eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
-    const NegPointwise fn{q, p, double(c.sign), c.L, W, w11_inverse(o.W_g), kd, o.k, kDelta};
+    const NegPointwise fn{q,  p,   double(c.sign), c.min_abs_lower, W, w11_inverse(o.W_g),
+                          kd, o.k, kDelta};
     double L = 0;
     std::array<double, 3> best{};
     if (ends) {
       const auto r = minimize<2>(NegPointwiseEnds{fn, -o.eta_max, o.eta_max}, dom2, e2);
-      L = r.L;
+      L = r.min_lower;
       best = {r.u_point[0], r.u_point[1], -o.eta_max};
       s.boxes += r.boxes;
       s.converged = s.converged && r.stop == bnb::Stop::kConverged;
@@ -229,7 +230,7 @@ Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSp
       }
     } else {
       const auto r = minimize<3>(fn, dom, e);
-      L = r.L;
+      L = r.min_lower;
       best = r.u_point;
       s.boxes += r.boxes;
       s.converged = s.converged && r.stop == bnb::Stop::kConverged;
@@ -296,8 +297,8 @@ Supremum x5_limsup(double eps5, double eps6, double X, std::uint64_t max_boxes) 
   const Interval C = Interval(X) * abs(Interval(eps6));
   const auto r = minimize<1>(NegX5{A, C}, dom, e);
   Supremum s;
-  s.upper = -r.L;
-  s.attained = -r.U;
+  s.upper = -r.min_lower;
+  s.attained = -r.min_upper;
   s.at = {r.u_point[0], 0, 0};
   s.boxes = r.boxes;
   s.converged = r.stop == bnb::Stop::kConverged;

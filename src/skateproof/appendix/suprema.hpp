@@ -28,10 +28,10 @@ enum class Quantity {
   kRho22,    // §7
 };
 
-/// One case of the parameter set, with its certified sign of N(α) and lower bound L.
+/// One case of the parameter set, with its certified sign of N(α) and min|det H̄_g| ≥ min_abs_lower.
 struct CaseSpec {
   int mu = 0, eps_sign = 1, sign = 1;
-  double L = 0;
+  double min_abs_lower = 0;
 };
 
 /// Cases from a certified result (throws std::invalid_argument if not certified).

@@ -82,9 +82,9 @@ struct Leaf {
 /// What a search proved: min F ∈ [L, U], and the partition that shows L.
 template <int D>
 struct EngineResult {
-  double L = -std::numeric_limits<double>::infinity();  ///< proven lower bound of min F
-  double U = std::numeric_limits<double>::infinity();   ///< F(u_point) ≤ U, proven
-  std::array<double, D> u_point{};                      ///< where U was found
+  double min_lower = -std::numeric_limits<double>::infinity();  ///< proven: min F ≥ min_lower
+  double min_upper = std::numeric_limits<double>::infinity();  ///< proven: F(u_point) ≤ min_upper
+  std::array<double, D> u_point{};                             ///< where U was found
   double max_point_lower = -std::numeric_limits<double>::infinity();  ///< F(p) ≥ this at p
   std::array<double, D> max_point{};
   Stop stop = Stop::kBoxBudget;

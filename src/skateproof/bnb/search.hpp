@@ -106,7 +106,7 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       const PointValue<D>& r = out.log.pts[i];
       if (std::isnan(r.lo) || std::isnan(r.up))
         throw std::logic_error("branch and bound: a NaN point value from the interval layer");
-      if (r.up < res.U) res.U = r.up, res.u_point = r.q;
+      if (r.up < res.min_upper) res.min_upper = r.up, res.u_point = r.q;
       if (r.lo > res.max_point_lower) res.max_point_lower = r.lo, res.max_point = r.q;
     }
     ++res.boxes;
@@ -144,11 +144,11 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
   std::vector<Node> stuck;
   double target = -std::numeric_limits<double>::infinity();
   for (;;) {
-    if (opt.stop_when_negative && res.U < 0) {
+    if (opt.stop_when_negative && res.min_upper < 0) {
       res.stop = Stop::kNegative;
       break;
     }
-    target = res.U - opt.tolerance * std::fabs(res.U);
+    target = res.min_upper - opt.tolerance * std::fabs(res.min_upper);
     if (heap.empty() || heap.top().lower >= target) {
       res.stop = Stop::kConverged;
       for (const Node& n : stuck)
@@ -194,10 +194,10 @@ EngineResult<D> minimize(const F& fn, const BoxDomain<D>& dom, const EngineOptio
       heap.push(child);
     }
   }
-  res.L = heap.empty() ? std::numeric_limits<double>::infinity() : heap.top().lower;
+  res.min_lower = heap.empty() ? std::numeric_limits<double>::infinity() : heap.top().lower;
   res.leaves.reserve(heap.size() + stuck.size());
   for (const Node& n : stuck) {
-    res.L = std::min(res.L, n.lower);
+    res.min_lower = std::min(res.min_lower, n.lower);
     if (n.lower < target) ++res.depth_limited;
     res.leaves.push_back(Leaf<D>{n.cell, n.lower});
   }

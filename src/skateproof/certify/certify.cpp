@@ -214,7 +214,7 @@ double sup_of_neg(const Fn& fn, const BoxDomain<3>& dom, const CertifyOptions& o
   e.max_boxes = std::min<std::uint64_t>(o.max_boxes, 200'000);
   e.max_seconds = std::numeric_limits<double>::infinity();
   const auto r = minimize<3>(fn, dom, e);
-  return -r.L;
+  return -r.min_lower;
 }
 
 transverse::FcParams<double> case_params(const model::Params& prm, int mu, int eps_sign) {
@@ -236,7 +236,7 @@ void case_constants(CaseResult& c, const transverse::FcParams<double>& p, const 
   c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
   c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
   c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
-  c.inv_Hg_norm_upper = sqrt_up(sup_of_neg(NegInvSq{p, s, c.L}, dom, o, prm));
+  c.inv_Hg_norm_upper = sqrt_up(sup_of_neg(NegInvSq{p, s, c.min_abs_lower}, dom, o, prm));
   c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
 }
 
@@ -296,23 +296,24 @@ CaseResult run_case(const model::Params& prm, int mu, int eps_sign, const Certif
   c.stop = r.stop;
   // U: the smallest |det H̄_g| proven at a point, the upper end of |enclosure| (never the
   // signed upper end, which is below |det| where the sign is not the one searched for).
-  c.U = std::numeric_limits<double>::infinity();
+  c.min_abs_upper = std::numeric_limits<double>::infinity();
   for (const auto& q : pts) {
     const auto v = at_ends(q);
     for (int k = 0; k < 2; ++k) {
       const double u = scaled_up(mag(v[k]), sc);
-      if (u < c.U) c.U = u, c.U_point = {q[0], q[1], k == 0 ? eta_lo : eta_hi};
+      if (u < c.min_abs_upper)
+        c.min_abs_upper = u, c.U_point = {q[0], q[1], k == 0 ? eta_lo : eta_hi};
     }
   }
-  const double L = scaled_down(r.L, sc);
+  const double L = scaled_down(r.min_lower, sc);
   if (pos && neg) {
     c.verdict = Verdict::kViolated;
     c.witness = Witness{*pos, *neg};
-    c.U = 0;  // det changes sign, so it vanishes in between: min |det H̄_g| = 0
-  } else if (r.stop != Stop::kNegative && r.L > 0 && L > 0) {
+    c.min_abs_upper = 0;  // det changes sign, so it vanishes in between: min |det H̄_g| = 0
+  } else if (r.stop != Stop::kNegative && r.min_lower > 0 && L > 0) {
     c.verdict = Verdict::kCertified;
     c.sign = int(s);
-    c.L = L;
+    c.min_abs_lower = L;
     // Each α cell with the whole η̄ range (level 0): the bound holds on cell × [η_lo, η_hi].
     c.leaves.reserve(r.leaves.size());
     for (const auto& l : r.leaves) {
@@ -346,9 +347,9 @@ CaseResult run_case(const model::Params& prm, int mu, int eps_sign, const Certif
       default:
         u.cause = UndecidedCause::kTolerance;
     }
-    u.margin_underflows = r.L > 0 && !(L > 0);
-    u.det_underflows = !u.margin_underflows && c.U < DBL_MIN;
-    u.det_overflows = !std::isfinite(r.L) && !(r.L > 0);
+    u.margin_underflows = r.min_lower > 0 && !(L > 0);
+    u.det_underflows = !u.margin_underflows && c.min_abs_upper < DBL_MIN;
+    u.det_overflows = !std::isfinite(r.min_lower) && !(r.min_lower > 0);
     u.region = region_verdict(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
   }
   if (constants && c.verdict == Verdict::kCertified) case_constants(c, p, prm, o);
@@ -374,7 +375,7 @@ std::vector<skateproof::CaseCertificate> certificate_cases(const CertifyResult& 
   const Interval keep = Interval(1.0) - Interval(slack);
   for (const auto& c : r.cases) {
     if (c.verdict != Verdict::kCertified) continue;
-    skateproof::CaseCertificate k{c.mu, c.eps_sign, c.sign, 0, c.U, {}};
+    skateproof::CaseCertificate k{c.mu, c.eps_sign, c.sign, 0, c.min_abs_upper, {}};
     k.boxes.reserve(c.leaves.size());
     double L = std::numeric_limits<double>::infinity();
     for (const auto& l : c.leaves) {
@@ -455,14 +456,14 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
   e1.form = o.form;
   const auto lo = minimize<1>(DetHxi{hp, 1.0}, bd, e1);
   const auto hi = minimize<1>(DetHxi{hp, -1.0}, bd, e1);
-  res.det_Hxi_lower = lo.L;
-  res.det_Hxi_upper = -hi.L;
+  res.det_Hxi_lower = lo.min_lower;
+  res.det_Hxi_upper = -hi.min_lower;
   const Interval half = Interval(hp.eps5) * Interval(hp.eps6) / Interval(2.0);
   res.det_Hxi_contains_half_eps5_eps6 =
       res.det_Hxi_lower <= half.lower() && half.upper() <= res.det_Hxi_upper;
   EngineOptions e2 = e1;
   e2.tolerance = 0.01;
-  res.eps_h_upper = sqrt_up(-minimize<1>(NegHSq{hp}, bd, e2).L);
+  res.eps_h_upper = sqrt_up(-minimize<1>(NegHSq{hp}, bd, e2).min_lower);
   res.boxes = lo.boxes + hi.boxes;
 
   bool all_cert = true, any_viol = false;
@@ -514,7 +515,7 @@ std::string undecided_reason(const CaseResult& c, const BudgetNames& names) {
         "; sign*det H_g_bar > 0 is proven on every box (scaled), but the margin L "
         "underflows binary64, so no positive margin can be stated";
   else if (u.det_underflows)
-    why += "; |det H_g_bar| <= " + io::upper(c.U) +
+    why += "; |det H_g_bar| <= " + io::upper(c.min_abs_upper) +
            " at a point, below binary64's normal range (2.2e-308): enclosures cannot "
            "separate det from 0 there (underflow)";
   if (u.det_overflows) why += "; the enclosures of det H_g_bar overflow binary64 at these eps";

@@ -58,10 +58,10 @@ struct CaseResult {
   int mu = 0;
   int eps_sign = 1;  // +1: (ε1, ε3) of the file; −1: (−ε1, −ε3)
   Verdict verdict = Verdict::kUndecided;
-  int sign = 0;  // proven sign of det H̄_g when certified, else 0
-  double L = 0;  // proven: |det H̄_g| ≥ L on the domain (certified only)
-  double U = 0;  // smallest |det H̄_g| proven at a point: upper end of |enclosure| there
-                 // (0 when violated: det changes sign, so it vanishes)
+  int sign = 0;              // proven sign of det H̄_g when certified, else 0
+  double min_abs_lower = 0;  // proven: |det H̄_g| ≥ this on the domain (certified only)
+  double min_abs_upper = 0;  // smallest |det H̄_g| proven at a point: upper end of |enclosure| there
+                             // (0 when violated: det changes sign, so it vanishes)
   std::array<double, 3> U_point{};
   double max_abs_upper = 0;  // proven: |det H̄_g| ≤ this (certified, with constants)
   std::optional<Witness> witness;

@@ -204,10 +204,10 @@ MapCell classify_cell_bnb(const Slice& s, int depth, std::uint32_t ix, std::uint
   eo.stop_when_negative = true;
   const bnb::EngineResult<4> r = bnb::minimize<4>(SignedN{&s, sign}, dom, eo);
   c.boxes = r.boxes;
-  if (r.stop == bnb::Stop::kNegative || !(r.L > 0)) return c;
+  if (r.stop == bnb::Stop::kNegative || !(r.min_lower > 0)) return c;
   c.status = CellStatus::kTransverse;
   c.sign = int(sign);
-  c.margin = r.L;
+  c.margin = r.min_lower;
   // |det H̄_g| = |N|/(1 + w²)^{3/2} ≥ margin/(1 + W²)^{3/2}, W ≥ |w| for every μ and sign.
   double W = 0;
   for (const transverse::Case& k : transverse::cases(s.mu, s.sign_switch))

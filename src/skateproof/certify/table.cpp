@@ -38,8 +38,8 @@ std::vector<std::string> cells(const TableRow& r, bool md) {
           v(r.params.domain.eta_hi),
           r.condition_38 ? "yes" : "no",
           r.verdict,
-          lo(r.L),
-          up(r.U),
+          lo(r.min_abs_lower),
+          up(r.min_abs_upper),
           up(r.max_abs_upper),
           std::to_string(r.boxes)};
 }
@@ -89,22 +89,22 @@ TableRow table_row(const model::Params& p, const CertifyOptions& co) {
   if (r.verdict == Verdict::kCertified) {
     double L = 1e300, U = 1e300, M = 0;
     for (const auto& c : r.cases) {
-      L = std::min(L, c.L);
-      U = std::min(U, c.U);
+      L = std::min(L, c.min_abs_lower);
+      U = std::min(U, c.min_abs_upper);
       M = std::max(M, c.max_abs_upper);
     }
-    row.L = L;
-    row.U = U;
+    row.min_abs_lower = L;
+    row.min_abs_upper = U;
     if (co.constants) row.max_abs_upper = M;
   } else {
     // U: the smallest |det| proven at a point (0 for a proven sign change).
     std::optional<double> U;
     for (const auto& c : r.cases) {
-      const double u = c.verdict == Verdict::kViolated ? 0.0 : c.U;
+      const double u = c.verdict == Verdict::kViolated ? 0.0 : c.min_abs_upper;
       if (std::isfinite(u) && (u > 0 || c.verdict == Verdict::kViolated))
         U = U ? std::min(*U, u) : u;
     }
-    row.U = U;
+    row.min_abs_upper = U;
   }
   return row;
 }
@@ -133,9 +133,10 @@ std::vector<TableRow> build_table(const std::vector<model::Params>& sets, const 
 }
 
 std::string to_wire(const TableRow& r) {
-  return std::to_string(int(r.condition_38)) + ' ' + r.verdict + ' ' + io::wire_bits(r.L) + ' ' +
-         io::wire_bits(r.U) + ' ' + io::wire_bits(r.max_abs_upper) + ' ' + std::to_string(r.boxes) +
-         ' ' + io::wire_bits(r.seconds);
+  return std::to_string(int(r.condition_38)) + ' ' + r.verdict + ' ' +
+         io::wire_bits(r.min_abs_lower) + ' ' + io::wire_bits(r.min_abs_upper) + ' ' +
+         io::wire_bits(r.max_abs_upper) + ' ' + std::to_string(r.boxes) + ' ' +
+         io::wire_bits(r.seconds);
 }
 
 TableRow table_row_from_wire(const std::string& s, const model::Params& p) {
@@ -144,8 +145,8 @@ TableRow table_row_from_wire(const std::string& s, const model::Params& p) {
   r.params = p;
   r.condition_38 = f.whole() != 0;
   r.verdict = f.word();
-  r.L = f.maybe();
-  r.U = f.maybe();
+  r.min_abs_lower = f.maybe();
+  r.min_abs_upper = f.maybe();
   r.max_abs_upper = f.maybe();
   r.boxes = f.whole();
   r.seconds = f.real();

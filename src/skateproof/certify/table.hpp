@@ -15,9 +15,9 @@ namespace skateproof::certify {
 struct TableRow {
   model::Params params;  // one μ value (grid axis)
   bool condition_38 = false;
-  std::string verdict;      // "certified", "violated", "undecided"; "interrupted": not certified
-  std::optional<double> L;  // proven min |det H̄_g| ≥ L (certified only)
-  std::optional<double> U;  // smallest |det H̄_g| proven at a point
+  std::string verdict;  // "certified", "violated", "undecided"; "interrupted": not certified
+  std::optional<double> min_abs_lower;  // proven min |det H̄_g| ≥ this (certified only)
+  std::optional<double> min_abs_upper;  // smallest |det H̄_g| proven at a point
   std::optional<double> max_abs_upper;  // proven max |det H̄_g| ≤ this (with constants)
   unsigned long long boxes = 0;
   double seconds = 0;

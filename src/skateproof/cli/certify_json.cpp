@@ -37,10 +37,10 @@ nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants
   bool first = true, certified = true;
   nlohmann::json witness = nullptr;
   for (const CaseResult* c : cs) {
-    U = std::min(U, c->U);
+    U = std::min(U, c->min_abs_upper);
     maxu = std::max(maxu, c->max_abs_upper);
     if (c->verdict != Verdict::kCertified) certified = false;
-    L = std::min(L, c->verdict == Verdict::kCertified ? c->L : 0.0);
+    L = std::min(L, c->verdict == Verdict::kCertified ? c->min_abs_lower : 0.0);
     if (first)
       sign = c->sign, first = false;
     else if (sign != c->sign)

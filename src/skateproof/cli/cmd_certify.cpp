@@ -45,7 +45,8 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
     switch (c.verdict) {
       case Verdict::kCertified:
         os << "certified, det " << (c.sign > 0 ? "> 0" : "< 0") << ", min |det| in "
-           << outward(c.L, c.U) << ", gap " << upper(100 * (c.U - c.L) / c.U, 2) << " %";
+           << outward(c.min_abs_lower, c.min_abs_upper) << ", gap "
+           << upper(100 * (c.min_abs_upper - c.min_abs_lower) / c.min_abs_upper, 2) << " %";
         break;
       case Verdict::kViolated:
         os << "VIOLATED: det > 0 at (" << v(c.witness->positive[0]) << ", "
@@ -55,7 +56,8 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
         break;
       default:
         os << "undecided: " << undecided_reason(c, kBudgetFlags) << " (" << c.remaining_boxes
-           << " boxes unresolved; smallest |det| proven at a point <= " << upper(c.U) << ")";
+           << " boxes unresolved; smallest |det| proven at a point <= " << upper(c.min_abs_upper)
+           << ")";
     }
     os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s";
     // Symmetry S (transverse/symmetry.hpp): this case's suprema were not searched again.
@@ -72,7 +74,7 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
        << "   sup ||d f_g / d eta_bar|| <= " << upper(r.dfg_deta_norm_upper) << "\n";
   }
   double L = 1e300;
-  for (const auto& c : r.cases) L = std::min(L, c.L);
+  for (const auto& c : r.cases) L = std::min(L, c.min_abs_lower);
   os << "\nVerdict: " << to_string(r.verdict);
   if (r.verdict == Verdict::kCertified) os << " (margin: |det H_g_bar| >= " << lower(L) << ")";
   os << "  [" << r.boxes << " boxes, " << secs(r.seconds) << " s]\n";

@@ -147,11 +147,12 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
       return done(3, file + ": UNDECIDED: " + by_theorem + cs +
                          " not decided: " + certify::undecided_reason(c, kCertifyFlags) + " (" +
                          std::to_string(c.remaining_boxes) + " boxes unresolved)");
-    if (c.L < L) L = c.L;
-    if (c.L < p.min_margin)
-      return done(1, file + ": FAIL: " + cs + ": certified margin |det H_g_bar| >= " + lo(c.L) +
+    if (c.min_abs_lower < L) L = c.min_abs_lower;
+    if (c.min_abs_lower < p.min_margin)
+      return done(1, file + ": FAIL: " + cs +
+                         ": certified margin |det H_g_bar| >= " + lo(c.min_abs_lower) +
                          " is below min_margin " + g(p.min_margin) + " (smallest |det| found " +
-                         up(c.U) + " at " + point(c.U_point) + ")");
+                         up(c.min_abs_upper) + " at " + point(c.U_point) + ")");
   }
   // Hypothesis 2 of Proposition 4.1 asks det H_xi != 0, of either sign (det H_xi = eps5 eps6 / 2,
   // negative when eps5 eps6 < 0): the same test as certify's verdict.
