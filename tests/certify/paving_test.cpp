@@ -18,6 +18,7 @@
 #include "skateproof/cli/map_output.hpp"
 #include "skateproof/cli/slice_file.hpp"
 #include "skateproof/transverse/first_subsystem.hpp"
+#include "support/slice_text.hpp"
 
 using namespace skateproof;
 
@@ -26,21 +27,7 @@ namespace {
 const std::string kSlices = std::string(SKATEPROOF_SOURCE_DIR) + "/data/slices/";
 const std::string kMaps = std::string(SKATEPROOF_SOURCE_DIR) + "/data/maps/";
 
-const char* kSlice = R"([slice]
-x = "eps3/eps1"
-x_range = [1.0, 3.0]
-y = "eps4/eps2"
-y_range = [0.0, 0.25]
-eps1 = 0.15
-eps2 = 2.0
-mu = [0, 1]
-sign_switch = true
-eta_bar = [-1.0, 1.0]
-[refine]
-initial_depth = 2
-max_depth = 4
-max_boxes = 5000
-)";
+using test::kSlice;
 
 double N(const std::array<double, 4>& e, double a1, double a2) {
   return det_H_g_bar_numerator(transverse::FcParams<double>{e[0], e[1], e[2], e[3], 0.0}, a1, a2);

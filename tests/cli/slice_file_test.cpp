@@ -9,6 +9,7 @@
 
 #include "skateproof/certify/paving.hpp"
 #include "skateproof/io/error.hpp"
+#include "support/slice_text.hpp"
 
 using namespace skateproof;
 
@@ -16,21 +17,7 @@ namespace {
 
 const std::string kSlices = std::string(SKATEPROOF_SOURCE_DIR) + "/data/slices/";
 
-const char* kSlice = R"([slice]
-x = "eps3/eps1"
-x_range = [1.0, 3.0]
-y = "eps4/eps2"
-y_range = [0.0, 0.25]
-eps1 = 0.15
-eps2 = 2.0
-mu = [0, 1]
-sign_switch = true
-eta_bar = [-1.0, 1.0]
-[refine]
-initial_depth = 2
-max_depth = 4
-max_boxes = 5000
-)";
+using test::kSlice;
 
 std::string msg(const std::string& text) {
   try {
