@@ -15,8 +15,8 @@ namespace skateproof::campaign {
 struct Predicted {
   std::array<double, kQuantities> upper{};  // the limsups (asymptotic form)
   std::array<bool, kQuantities> claimed{};  // a violation of a claimed bound is exit 1
-  std::optional<bounds::Regime> regime;  // nullopt: none predicted (no bounds file)
-  std::string reason;           // the verdict's reason, e.g. "proven: kappa |eps5| <= 0.41 < 1"
+  std::optional<bounds::Regime> regime;     // nullopt: none predicted (no bounds file)
+  std::string reason;  // the verdict's reason, e.g. "proven: kappa |eps5| <= 0.41 < 1"
   double kappa_upper = 0, kappa_attained = 0, kappa_eps5_upper = 0;
   double lambda_xi = 0;  // the campaign's λ_ξ (lower bound)
   /// The rigorous result the finite-window bounds are computed from (absent without a bounds
