@@ -53,6 +53,22 @@ std::vector<CaseCertificate> shipped_cases() {
 }
 
 // The shipped certificate's Appendix constants, as the writer takes them.
+// The shipped certificate's question (the reader's Question as the writer's AppendixQuestion).
+AppendixQuestion shipped_question() {
+  const checker::Question q = checker::parse_certificate(test::slurp(kCert)).question;
+  AppendixQuestion a;
+  a.step1 = q.step1;
+  a.eta_lo = q.eta_lo;
+  a.eta_hi = q.eta_hi;
+  a.u_r_max = q.u_r_max;
+  a.u_r3_max = q.u_r3_max;
+  a.eta_bar_dot_max = q.eta_bar_dot_max;
+  a.K_g = q.K;
+  a.W_g = q.W;
+  a.eps_g = q.eps_g;
+  return a;
+}
+
 std::vector<ConstantCertificate> shipped_constants() {
   const checker::Certificate c = checker::parse_certificate(test::slurp(kCert));
   std::vector<ConstantCertificate> out;
@@ -159,7 +175,7 @@ TEST_CASE("binding: forged certificates are rejected with their reason", "[check
   const auto cases = shipped_cases();
   // The writer reproduces it, constant records included.
   REQUIRE(!shipped_constants().empty());
-  REQUIRE(certificate_text(paper, params, cases, shipped_constants()) == cert);
+  REQUIRE(certificate_text(paper, params, cases, shipped_constants(), shipped_question()) == cert);
   Work w;
 
   SECTION("forged hash: the paper certificate for a set whose det H_g_bar changes sign") {

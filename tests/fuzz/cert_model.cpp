@@ -123,8 +123,36 @@ void mutate_constant(CertConstant& k, std::mt19937_64& rng) {
   }
 }
 
+// The question: its range, a class constant, a gain.
+void mutate_question(CertQuestion& q, std::mt19937_64& rng) {
+  switch (pick(rng, 5)) {
+    case 0:
+      q.eta_hi = nudge(q.eta_hi, rng);
+      break;
+    case 1:
+      q.u_r_max = nudge(q.u_r_max, rng);
+      break;
+    case 2:
+      q.eta_bar_dot_max = nudge(q.eta_bar_dot_max, rng);
+      break;
+    case 3: {
+      double& w = q.W[pick(rng, std::size_t{6})];
+      w = nudge(w, rng);
+      break;
+    }
+    default: {
+      double& k = q.K[pick(rng, std::size_t{9})];
+      k = nudge(k, rng);
+    }
+  }
+}
+
 void mutate_once(CertModel& c, std::mt19937_64& rng) {
   if (c.cases.empty()) return;
+  if (!c.constants.empty() && pick(rng, 12) == 0) {
+    mutate_question(c.question, rng);
+    return;
+  }
   if (!c.constants.empty() && pick(rng, 3) == 0) {
     mutate_constant(c.constants[pick(rng, c.constants.size())], rng);
     return;
@@ -390,12 +418,27 @@ std::optional<CertModel> parse_model(std::string_view text) {
   long long nk = 0;
   if (!t || t->size() != 2 || (*t)[0] != "constants" || !integer((*t)[1], nk) || nk < 0 || nk > 64)
     return c;  // no constants section (or one the oracle need not read: the checker rejects it)
+  {
+    // question step1 S eta_bar LO HI u_r_max X u_r3_max X eta_bar_dot_max X K_g 9× W_g 6× eps_g X
+    t = line();
+    CertQuestion& q = c.question;
+    if (!t || t->size() != 31 || (*t)[0] != "question" || !integer((*t)[2], q.step1) ||
+        !real((*t)[4], q.eta_lo) || !real((*t)[5], q.eta_hi) || !real((*t)[7], q.u_r_max) ||
+        !real((*t)[9], q.u_r3_max) || !real((*t)[11], q.eta_bar_dot_max) ||
+        !real((*t)[30], q.eps_g))
+      return std::nullopt;
+    for (std::size_t j = 0; j < 9; ++j)
+      if (!real((*t)[13 + j], q.K[j])) return std::nullopt;
+    for (std::size_t j = 0; j < 6; ++j)
+      if (!real((*t)[23 + j], q.W[j])) return std::nullopt;
+  }
   for (long long k = 0; k < nk; ++k) {
     t = line();
     CertConstant kc;
     long long ci = 0, nb = 0;
     if (!t || t->size() < 3) return std::nullopt;
-    for (const char* kind : {"inv_hg", "f_g", "x4_star", "dfg_deta"})
+    for (const char* kind :
+         {"inv_hg", "f_g", "x4_star", "dfg_deta", "f12", "sigma1", "q0", "beta1", "beta0"})
       if ((*t)[2] == kind) kc.kind = kind;
     const bool kappa = kc.kind == "kappa24";
     const std::size_t at = kappa ? 15 : 8;  // the index of `upper`
@@ -460,7 +503,17 @@ std::string serialise(CertModel c, bool repair) {
       s += hex(b.bound) + "\n";
     }
   }
-  if (!c.constants.empty()) s += "constants " + std::to_string(c.constants.size()) + "\n";
+  if (!c.constants.empty()) {
+    const CertQuestion& q = c.question;
+    s += "constants " + std::to_string(c.constants.size()) + "\n";
+    s += "question step1 " + std::to_string(q.step1) + " eta_bar " + hex(q.eta_lo) + " " +
+         hex(q.eta_hi) + " u_r_max " + hex(q.u_r_max) + " u_r3_max " + hex(q.u_r3_max) +
+         " eta_bar_dot_max " + hex(q.eta_bar_dot_max) + " K_g";
+    for (double x : q.K) s += " " + hex(x);
+    s += " W_g";
+    for (double x : q.W) s += " " + hex(x);
+    s += " eps_g " + hex(q.eps_g) + "\n";
+  }
   for (std::size_t i = 0; i < c.constants.size(); ++i) {
     const CertConstant& k = c.constants[i];
     s += "constant " + std::to_string(i) + " " + k.kind + " case " + std::to_string(k.case_index) +

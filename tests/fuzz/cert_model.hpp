@@ -26,14 +26,24 @@ struct CertCase {
 };
 
 /// A constant record (docs/certificate.md): kappa24 (with W_g), κ ≤ bound on each α cell
-/// (l3 = 0), or a 3-D record (inv_hg, f_g, x4_star, dfg_deta) on cells of α × η̄.
+/// (l3 = 0), or a 3-D record (inv_hg, f_g, x4_star, dfg_deta, f12, sigma1, q0, beta1, beta0)
+/// on cells of α × η̄.
 struct CertConstant {
-  std::string kind = "kappa24";  // one of those five (the model re-spells others as kappa24)
+  std::string kind = "kappa24";  // one of those ten (the model re-spells others as kappa24)
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;
   std::array<double, 6> W{};  // w11 w12 w13 w22 w23 w33
   double upper = 0;
   std::vector<CertBox> boxes;
+};
+
+/// The constants section's `question` line: the class, range and step-1 gains.
+struct CertQuestion {
+  long long step1 = 24;
+  double eta_lo = 0, eta_hi = 0, u_r_max = 0, u_r3_max = 0, eta_bar_dot_max = 0;
+  std::array<double, 9> K{};
+  std::array<double, 6> W{};
+  double eps_g = 0;
 };
 
 struct CertModel {
@@ -48,6 +58,7 @@ struct CertModel {
   double result_L = 0;
   std::vector<CertCase> cases;
   std::vector<CertConstant> constants;  // the optional constants section
+  CertQuestion question;                // its question line
 };
 
 /// FNV-1a 64 (the format's hash), a third implementation (certify and checker have theirs).

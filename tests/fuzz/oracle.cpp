@@ -12,7 +12,10 @@ namespace skateproof::fuzz {
 namespace {
 
 namespace mp = boost::multiprecision;
-using Fast = mp::number<mp::mpfr_float_backend<80>>;     // ≈ 266 bits
+// The screen: a point passes on Fast only with a margin of 2^-100 relative to the bound, far
+// above Fast's rounding error on these expressions (each a few dozen correctly rounded
+// operations at 166 bits); anything closer is decided by Exact.
+using Fast = mp::number<mp::mpfr_float_backend<50>>;     // ≈ 166 bits
 using Exact = mp::number<mp::mpfr_float_backend<1200>>;  // ≈ 4000 bits: the confirmation
 
 /// Parameters of one case, ε1 and ε3 carrying its sign (Sec. V's sgn(u_r1) switch).
@@ -175,10 +178,68 @@ R transverse_norm_at(const std::string& kind, const CaseData& k, const UnitPoint
   return sqrt(d2 * d2 + d3 * d3);
 }
 
-/// The quantity of a 3-D record (inv_hg, f_g, x4_star, dfg_deta) at a point.
+/// f12, sigma1, q0, beta1, beta0 at (α, η̄) (docs/certificate.md), from the definitions: the
+/// raw H̄_g (its inverse by cofactors), f_g and x4* of (35)–(36), A_g = I + (f2, −f1, 0) e3ᵀ
+/// (17), the class (M = u_r_max, M3 = u_r3_max, η̇ = eta_bar_dot_max) and K = sqrt(‖K_g‖₁
+/// ‖K_g‖∞), the documented bound of ‖K_g‖₂:
+///   σ1 = |A_g H̄_g e1|, ‖A_g‖ = (|f_12| + √(|f_12|² + 4))/2, ff = |∂f_g/∂η̄| η̇ + M + M3|f_12|,
+///   q0 = ‖A_g‖ ff, β1 = |W^{1/2}H̄⁻¹e3| |e1ᵀH̄⁻¹| (‖A_g‖K + M3), β0 = the same with ff.
 template <class R>
-R norm_at(const std::string& kind, const CaseData& k, const UnitPoint& p) {
-  return kind == "inv_hg" ? inv_frob_at<R>(k, p) : transverse_norm_at<R>(kind, k, p);
+R lower_order_at(const std::string& kind, const CaseData& k, const CertQuestion& q,
+                 const UnitPoint& p) {
+  using std::atan;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const At<R> v = at<R>(k, p);
+  const R fc1 = v.e1 * (v.s1 + v.mu) + v.e3 * (v.s2 + v.mu), fc2 = v.e2 * v.c1;
+  const R fc3 = v.e1 * v.e2 / 4 * sin(2 * v.a1) - v.e4 * v.c2;
+  const R fc4 = v.e1 * v.e1 * v.e2 / 6 * v.s1 * v.s1 * v.c1 - v.e3 * v.e4 / 4 * sin(2 * v.a2) -
+                v.e1 * v.e4 * v.s1 * v.c2;
+  const R w = fc3 + v.eta * fc1, qd = 1 + w * w;
+  const R f1 = fc1, f2 = fc4 + v.eta * fc1 * fc1 / 2, f3 = atan(w);
+  const R x4 = (fc2 + v.eta) / (qd * sqrt(qd));
+  const R f12 = sqrt(f1 * f1 + f2 * f2);
+  if (kind == "f12") return f12;
+  if (kind == "sigma1") {
+    const R a = cos(f3) + f2 * x4, b = sin(f3) - f1 * x4;
+    return sqrt(a * a + b * b + x4 * x4);
+  }
+  const R d2 = fc1 * fc1 / 2, d3 = fc1 / qd;
+  const R a_norm = (f12 + sqrt(f12 * f12 + 4)) / 2;
+  const R ff = sqrt(d2 * d2 + d3 * d3) * R(q.eta_bar_dot_max) + R(q.u_r_max) + R(q.u_r3_max) * f12;
+  if (kind == "q0") return a_norm * ff;
+  const RawHg<R> r = raw_hg<R>(k, p);
+  const auto& h = r.h;
+  R inv[3][3];  // H̄⁻¹ = adj/det, adj(i, j) = cofactor(j, i)
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int r0 = (j + 1) % 3, r1 = (j + 2) % 3, c0 = (i + 1) % 3, c1 = (i + 2) % 3;
+      inv[i][j] = (h[r0][c0] * h[r1][c1] - h[r0][c1] * h[r1][c0]) / r.det;
+    }
+  const R W11(q.W[0]), W12(q.W[1]), W13(q.W[2]), W22(q.W[3]), W23(q.W[4]), W33(q.W[5]);
+  const R c0 = inv[0][2], c1 = inv[1][2], c2 = inv[2][2];
+  const R bw = sqrt(W11 * c0 * c0 + W22 * c1 * c1 + W33 * c2 * c2 +
+                    2 * (W12 * c0 * c1 + W13 * c0 * c2 + W23 * c1 * c2));
+  const R row1 = sqrt(inv[0][0] * inv[0][0] + inv[0][1] * inv[0][1] + inv[0][2] * inv[0][2]);
+  if (kind == "beta0") return bw * row1 * ff;
+  R n1 = 0, ninf = 0;
+  for (int i = 0; i < 3; ++i) {
+    R row = 0, col = 0;
+    for (int j = 0; j < 3; ++j) row += abs(R(q.K[3 * i + j])), col += abs(R(q.K[3 * j + i]));
+    if (row > ninf) ninf = row;
+    if (col > n1) n1 = col;
+  }
+  return bw * row1 * (a_norm * sqrt(n1 * ninf) + R(q.u_r3_max));  // beta1
+}
+
+/// The quantity of a 3-D record at a point.
+template <class R>
+R norm_at(const std::string& kind, const CaseData& k, const CertQuestion& q, const UnitPoint& p) {
+  if (kind == "inv_hg") return inv_frob_at<R>(k, p);
+  if (kind == "f_g" || kind == "x4_star" || kind == "dfg_deta")
+    return transverse_norm_at<R>(kind, k, p);
+  return lower_order_at<R>(kind, k, q, p);
 }
 
 std::string point_text(const UnitPoint& p) {
@@ -286,7 +347,11 @@ std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) 
   if (k.case_index >= c.cases.size()) return name + ": accepted for a case that does not exist";
   if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < c.eta_lo || k.eta_hi > c.eta_hi)
     return name + ": accepted with an eta_bar range outside the domain";
+  const CertQuestion& q = c.question;
+  if (k.eta_lo != q.eta_lo || k.eta_hi != q.eta_hi)
+    return name + ": accepted over another eta_bar range than the question's";
   const bool kappa = k.kind == "kappa24";
+  if (kappa && k.W != q.W) return name + ": accepted with another W_g than the question's";
   if (kappa) {
     using R = Fast;
     const R W11(k.W[0]), W12(k.W[1]), W13(k.W[2]), W22(k.W[3]), W23(k.W[4]), W33(k.W[5]);
@@ -311,8 +376,9 @@ std::optional<std::string> constant_failure(const CertModel& c, std::size_t ki) 
   for (std::size_t bi = 0; bi < k.boxes.size(); ++bi) {
     const CertBox& b = k.boxes[bi];
     for (const UnitPoint& p : samples(b, 7777777 + ki * 1000003 + bi)) {
-      if ((kappa ? kappa_at<Fast>(d, k.W, p) : norm_at<Fast>(k.kind, d, p)) <= b.bound) continue;
-      const Exact v = kappa ? kappa_at<Exact>(d, k.W, p) : norm_at<Exact>(k.kind, d, p);
+      const Fast fast = kappa ? kappa_at<Fast>(d, k.W, p) : norm_at<Fast>(k.kind, d, q, p);
+      if (fast <= Fast(b.bound) * (1 - std::ldexp(1.0, -100))) continue;
+      const Exact v = kappa ? kappa_at<Exact>(d, k.W, p) : norm_at<Exact>(k.kind, d, q, p);
       if (v <= b.bound) continue;
       return name + " box " + std::to_string(bi) + ": " + k.kind + " = " + v.str(20) +
              " above the bound at unit point " + point_text(p);
@@ -350,7 +416,8 @@ std::optional<std::string> oracle_failure(const CertModel& c) {
       if (!(cs.L <= b.bound) || !(b.bound > 0))
         return box_text(ci, bi, b) + ": bound below the case's L, or not positive";
       for (const UnitPoint& p : samples(b, ci * 1000003 + bi)) {
-        if (cs.det_sign * det_at<Fast>(k, p) >= b.bound) continue;
+        if (cs.det_sign * det_at<Fast>(k, p) >= Fast(b.bound) * (1 + std::ldexp(1.0, -100)))
+          continue;
         const Exact v = cs.det_sign * det_at<Exact>(k, p);
         if (v >= b.bound) continue;
         return box_text(ci, bi, b) + ": det_sign*det(H_g_bar) = " + v.str(20) +
@@ -360,6 +427,26 @@ std::optional<std::string> oracle_failure(const CertModel& c) {
   }
   for (std::size_t ki = 0; ki < c.constants.size(); ++ki)
     if (auto e = constant_failure(c, ki)) return e;
+  if (!c.constants.empty()) {
+    // The question: controller (24), |η̄| ≤ E inside the domain, class constants ≥ 0, and of
+    // each of the ten kinds exactly one record per case.
+    const CertQuestion& q = c.question;
+    if (q.step1 != 24) return "question: accepted for a controller other than (24)";
+    if (!(q.eta_hi >= 0) || q.eta_lo != -q.eta_hi || q.eta_lo < c.eta_lo || q.eta_hi > c.eta_hi)
+      return "question: accepted with a range that is not |eta_bar| <= E inside the domain";
+    if (!(q.u_r_max >= 0 && q.u_r3_max >= 0 && q.eta_bar_dot_max >= 0 && q.eps_g >= 0))
+      return "question: accepted with a negative class constant";
+    const char* kinds[] = {"kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta",
+                           "f12",     "sigma1", "q0",  "beta1",   "beta0"};
+    for (std::size_t ci = 0; ci < c.cases.size(); ++ci)
+      for (const char* kind : kinds) {
+        std::size_t n = 0;
+        for (const auto& k : c.constants) n += k.case_index == ci && k.kind == kind;
+        if (n != 1)
+          return "constants: accepted with " + std::to_string(n) + " " + kind +
+                 " records for case " + std::to_string(ci);
+      }
+  }
   return std::nullopt;
 }
 

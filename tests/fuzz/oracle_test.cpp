@@ -27,7 +27,11 @@ CertModel one_case() {
   c.cases.resize(1);
   c.mu = {0};
   c.sign_switch = false;
-  c.constants.resize(std::min<std::size_t>(c.constants.size(), 1));  // case 0's kappa24 record
+  // Case 0's record of each of the ten kinds.
+  std::vector<skateproof::fuzz::CertConstant> keep;
+  for (const auto& k : c.constants)
+    if (k.case_index == 0) keep.push_back(k);
+  c.constants = keep;
   return c;
 }
 
@@ -70,22 +74,25 @@ TEST_CASE("the oracle refutes a false bound, a gap, an overlap and a missing cas
     CHECK(failure(c));
   }
   {
-    // Case 0's record of each 3-D kind: genuine, it passes; halved, the quantity exceeds it
-    // somewhere.
-    const CertModel full = *skateproof::fuzz::parse_model(shipped());
-    REQUIRE(full.constants.size() == 20);
-    const char* kinds[] = {"inv_hg", "f_g", "x4_star", "dfg_deta"};
-    for (std::size_t n = 0; n < 4; ++n) {
-      const auto& record = full.constants[4 + 4 * n];
+    // Case 0's record of each 3-D kind alone (the genuine ten pass: above), halved: the
+    // quantity exceeds it somewhere, found before the missing kinds are.
+    REQUIRE(good.constants.size() == 10);
+    const char* kinds[] = {"inv_hg", "f_g", "x4_star", "dfg_deta", "f12",
+                           "sigma1", "q0",  "beta1",   "beta0"};
+    for (std::size_t n = 0; n < 9; ++n) {
+      const auto& record = good.constants[1 + n];
       REQUIRE(record.kind == kinds[n]);
       REQUIRE(record.case_index == 0);
       CertModel c = good;
-      c.constants.push_back(record);
-      CHECK_FALSE(failure(c));
-      for (auto& b : c.constants[1].boxes) b.bound *= 0.5;
+      c.constants = {record};
+      for (auto& b : c.constants[0].boxes) b.bound *= 0.5;
       const auto e = failure(c);
       REQUIRE(e);
       CHECK(e->find(std::string(kinds[n]) + " = ") != std::string::npos);
+      c.constants = {record};  // genuine, alone: true, but not every kind of the case
+      const auto missing = failure(c);
+      REQUIRE(missing);
+      CHECK(missing->find("accepted with 0 kappa24 records for case 0") != std::string::npos);
     }
   }
   {

@@ -140,13 +140,13 @@ BoundsResult compute(const model::Params& prm, const certify::CertifyResult& cr,
   };
   const bool s24 = in.gains.step1 == 24;
   so.keep_leaves = o.keep_record_leaves;
+  // Every supremum the limsups use keeps its partition for the certificate's records
+  // (certificate_records).
   r.kappa = sup(s24 ? Quantity::kKappa24 : Quantity::kKappa22);
-  // The norms of the certificate's 3-D records (norm_records) keep their partitions too.
   r.inv_Hg = sup(Quantity::kInvHg);
   r.dfg_deta = sup(Quantity::kDfDeta);
   r.x4_star = sup(Quantity::kX4);
   r.f_g = sup(Quantity::kFg);
-  so.keep_leaves = false;
   r.sigma1 = sup(Quantity::kSigma1);
   r.f12 = sup(Quantity::kF12);
   if (s24) {
@@ -214,36 +214,35 @@ std::vector<CertBox> record_boxes(const std::vector<appendix::SupLeaf>& leaves, 
 
 }  // namespace
 
-std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
-                                               double slack) {
-  if (r.step1 != 24) throw std::invalid_argument("kappa records exist for controller (24) only");
+AppendixRecords certificate_records(const BoundsResult& r, const BoundsInput& in, double slack) {
+  if (r.step1 != 24)
+    throw std::invalid_argument("certificate records exist for controller (24) only");
   if (r.kappa.leaves.empty())
     throw std::invalid_argument("kappa was not bounded with the eta_bar-end reduction");
-  if (!r.kappa.converged) throw std::invalid_argument("kappa's search stopped at its box budget");
-  std::vector<ConstantCertificate> ks;
-  for (std::size_t i = 0; i < r.kappa.leaves.size(); ++i) {
-    ConstantCertificate k;
-    k.case_index = i;
-    k.eta_lo = -r.eta_max;
-    k.eta_hi = r.eta_max;
-    const Mat3& W = in.gains.W_g;
-    k.W = {W[0][0], W[0][1], W[0][2], W[1][1], W[1][2], W[2][2]};
-    k.boxes = record_boxes(r.kappa.leaves[i], slack, "kappa");
-    ks.push_back(std::move(k));
-  }
-  return ks;
-}
-
-std::vector<ConstantCertificate> norm_records(const BoundsResult& r, double slack) {
+  AppendixRecords out;
+  AppendixQuestion& q = out.question;
+  q.step1 = r.step1;
+  q.eta_lo = -r.eta_max;
+  q.eta_hi = r.eta_max;
+  q.u_r_max = in.reference.u_r_max;
+  q.u_r3_max = in.reference.u_r3_max;
+  q.eta_bar_dot_max = in.reference.eta_bar_dot_max;
+  const Mat3& K = in.gains.K_g;
+  const Mat3& W = in.gains.W_g;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) q.K_g[3 * i + j] = K[i][j];
+  q.W_g = {W[0][0], W[0][1], W[0][2], W[1][1], W[1][2], W[2][2]};
+  q.eps_g = in.gains.eps_g;
   using Kind = ConstantCertificate::Kind;
-  const std::pair<Kind, const appendix::Supremum*> norms[] = {{Kind::kInvHg, &r.inv_Hg},
-                                                              {Kind::kFg, &r.f_g},
-                                                              {Kind::kX4, &r.x4_star},
-                                                              {Kind::kDfDeta, &r.dfg_deta}};
-  const char* names[] = {"||H_g_bar^-1||", "|f_g|", "|x4*|", "|d f_g/d eta_bar|"};
-  std::vector<ConstantCertificate> ks;
-  for (std::size_t n = 0; n < 4; ++n) {
-    const appendix::Supremum& s = *norms[n].second;
+  const std::pair<Kind, const appendix::Supremum*> sups[] = {
+      {Kind::kKappa24, &r.kappa}, {Kind::kInvHg, &r.inv_Hg},    {Kind::kFg, &r.f_g},
+      {Kind::kX4, &r.x4_star},    {Kind::kDfDeta, &r.dfg_deta}, {Kind::kF12, &r.f12},
+      {Kind::kSigma1, &r.sigma1}, {Kind::kQ0, &r.q0},           {Kind::kBeta1, &r.beta1},
+      {Kind::kBeta0, &r.beta0}};
+  const char* names[] = {"kappa",  "||H_g_bar^-1||", "|f_g|", "|x4*|", "|d f_g/d eta_bar|",
+                         "|f_12|", "sigma1",         "q0",    "beta1", "beta0"};
+  for (std::size_t n = 0; n < std::size(sups); ++n) {
+    const appendix::Supremum& s = *sups[n].second;
     const std::string what = names[n];
     if (s.leaves.empty())
       throw std::invalid_argument("the partitions of " + what + " were not kept");
@@ -251,15 +250,16 @@ std::vector<ConstantCertificate> norm_records(const BoundsResult& r, double slac
       throw std::invalid_argument("the search for " + what + " stopped at its box budget");
     for (std::size_t i = 0; i < s.leaves.size(); ++i) {
       ConstantCertificate k;
-      k.kind = norms[n].first;
+      k.kind = sups[n].first;
       k.case_index = i;
-      k.eta_lo = -r.eta_max;
-      k.eta_hi = r.eta_max;
+      k.eta_lo = q.eta_lo;
+      k.eta_hi = q.eta_hi;
+      if (k.kind == Kind::kKappa24) k.W = q.W_g;
       k.boxes = record_boxes(s.leaves[i], slack, what.c_str());
-      ks.push_back(std::move(k));
+      out.records.push_back(std::move(k));
     }
   }
-  return ks;
+  return out;
 }
 
 }  // namespace skateproof::bounds

@@ -95,20 +95,19 @@ struct BoundsResult {
 BoundsResult compute(const model::Params& p, const certify::CertifyResult& cr,
                      const BoundsInput& in, const Options& o = {});
 
-/// The certificate's kappa24 records (docs/certificate.md), one per case of `cr`: κ's α
-/// partition (from compute with Options::keep_record_leaves), every box claiming the case's
-/// largest proven box bound raised by the relative `slack`, rounded up (still proven on every
-/// box; room for the independent checker).
+/// The certificate's Appendix section (docs/certificate.md): the question (the class and
+/// gains of `in`, the range |η̄| ≤ E of `r`) and, per kind and then per case, one record of
+/// each supremum the limsups use: kappa24 (κ's α partition, the η̄-end reduction), then the
+/// 3-D partitions of α × [−E, E] of inv_hg (‖H̄_g⁻¹‖_F), f_g, x4_star, dfg_deta, f12,
+/// sigma1, q0, beta1 and beta0 (from compute with Options::keep_record_leaves). Every box
+/// claims its record's largest proven box bound raised by the relative `slack`, rounded up
+/// (still proven on every box; room for the independent checker).
 /// Throws std::invalid_argument (why none can be written) for controller (22), a κ found
-/// without the η̄-end reduction, or a search stopped by its box budget.
-std::vector<ConstantCertificate> kappa_records(const BoundsResult& r, const BoundsInput& in,
-                                               double slack);
-
-/// The certificate's 3-D records, per case: inv_hg (‖H̄_g⁻¹‖_F), then f_g, x4_star and
-/// dfg_deta (|f_g|, |x4*|, |∂f_g/∂η̄|: ε_f and D), each the quantity's partition of
-/// α × [−E, E] (from compute with Options::keep_record_leaves), bounds raised as above.
-/// Throws std::invalid_argument when the partitions were not kept or a search stopped by its
-/// box budget.
-std::vector<ConstantCertificate> norm_records(const BoundsResult& r, double slack);
+/// without the η̄-end reduction, partitions not kept, or a search stopped by its box budget.
+struct AppendixRecords {
+  AppendixQuestion question;
+  std::vector<ConstantCertificate> records;
+};
+AppendixRecords certificate_records(const BoundsResult& r, const BoundsInput& in, double slack);
 
 }  // namespace skateproof::bounds

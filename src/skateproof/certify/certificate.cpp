@@ -97,6 +97,16 @@ const char* kind_name(ConstantCertificate::Kind k) {
       return "x4_star";
     case ConstantCertificate::Kind::kDfDeta:
       return "dfg_deta";
+    case ConstantCertificate::Kind::kF12:
+      return "f12";
+    case ConstantCertificate::Kind::kSigma1:
+      return "sigma1";
+    case ConstantCertificate::Kind::kQ0:
+      return "q0";
+    case ConstantCertificate::Kind::kBeta1:
+      return "beta1";
+    case ConstantCertificate::Kind::kBeta0:
+      return "beta0";
   }
   throw std::invalid_argument("certificate: unknown constant kind");
 }
@@ -105,7 +115,8 @@ const char* kind_name(ConstantCertificate::Kind k) {
 
 std::string certificate_text(const model::Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases,
-                             const std::vector<ConstantCertificate>& constants) {
+                             const std::vector<ConstantCertificate>& constants,
+                             const AppendixQuestion& q) {
   const std::string plines = param_lines(params);
   std::string s;
   s.reserve(64 * 1024);
@@ -132,10 +143,21 @@ std::string certificate_text(const model::Params& params, const std::string& par
   }
   if (!constants.empty()) {
     s += "constants " + std::to_string(constants.size()) + "\n";
+    if (q.step1 != 22 && q.step1 != 24)
+      throw std::invalid_argument("certificate: the question's step1 must be 22 or 24");
+    s += "question step1 " + std::to_string(q.step1) + " eta_bar " + hex(q.eta_lo) + " " +
+         hex(q.eta_hi) + " u_r_max " + hex(q.u_r_max) + " u_r3_max " + hex(q.u_r3_max) +
+         " eta_bar_dot_max " + hex(q.eta_bar_dot_max) + " K_g";
+    for (double k : q.K_g) s += " " + hex(k);
+    s += " W_g";
+    for (double w : q.W_g) s += " " + hex(w);
+    s += " eps_g " + hex(q.eps_g) + "\n";
     for (std::size_t i = 0; i < constants.size(); ++i) {
       const ConstantCertificate& k = constants[i];
       if (k.case_index >= cases.size())
         throw std::invalid_argument("certificate: constant record names no case");
+      if (k.eta_lo != q.eta_lo || k.eta_hi != q.eta_hi)
+        throw std::invalid_argument("certificate: constant record over another eta_bar range");
       double upper = 0;
       for (const auto& b : k.boxes) {
         if (!(b.bound >= 0)) throw std::invalid_argument("certificate: negative constant bound");
@@ -162,8 +184,9 @@ std::string certificate_text(const model::Params& params, const std::string& par
 void write_certificate(const std::string& path, const model::Params& params,
                        const std::string& params_file_text,
                        const std::vector<CaseCertificate>& cases,
-                       const std::vector<ConstantCertificate>& constants) {
-  const std::string text = certificate_text(params, params_file_text, cases, constants);
+                       const std::vector<ConstantCertificate>& constants,
+                       const AppendixQuestion& question) {
+  const std::string text = certificate_text(params, params_file_text, cases, constants, question);
   io::write_file_atomic(path, text);
 }
 

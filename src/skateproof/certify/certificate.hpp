@@ -24,14 +24,39 @@ struct CaseCertificate {
   double U;      // smallest |det| found at a point (informative)
   std::vector<CertBox> boxes;
 };
-/// An Appendix constant (docs/certificate.md) on case `case_index` and η̄ ∈ [eta_lo, eta_hi]:
-/// κ of controller (24) for W_g (upper triangle w11 w12 w13 w22 w23 w33), each box an α cell
-/// with level 0 and index 0 in η̄ (the whole range) claiming κ ≤ bound on it; or a norm, each
-/// box a cell of α × η̄ claiming the norm ≤ bound on it.
+/// The question the Appendix constant records answer (docs/certificate.md, the `question`
+/// line): the bounds reference's class |η̄| ≤ E (eta_lo = −E, eta_hi = E), class constants and
+/// step-1 gains, as the bounds file's reader holds them (control/bounds_file.hpp: the class
+/// constants and ε_g one ulp above their decimal text). Every record is about exactly this.
+struct AppendixQuestion {
+  int step1 = 24;
+  double eta_lo = 0, eta_hi = 0;
+  double u_r_max = 0, u_r3_max = 0, eta_bar_dot_max = 0;
+  std::array<double, 9> K_g{};  // row-major
+  std::array<double, 6> W_g{};  // upper triangle w11 w12 w13 w22 w23 w33
+  double eps_g = 0;
+};
+/// An Appendix constant (docs/certificate.md) on case `case_index` and η̄ ∈ [eta_lo, eta_hi]
+/// (the question's range): κ of controller (24) for W_g (upper triangle w11 w12 w13 w22 w23
+/// w33), each box an α cell with level 0 and index 0 in η̄ (the whole range) claiming κ ≤ bound
+/// on it; or a pointwise quantity, each box a cell of α × η̄ claiming the quantity ≤ bound on it.
 struct ConstantCertificate {
   /// kappa24: κ of (24) for W_g, cells over the whole η̄ range. Cells of α × η̄ (W unused):
-  /// inv_hg ‖H̄_g⁻¹‖_F, f_g |f_g|, x4_star |x4*|, dfg_deta |∂f_g/∂η̄|.
-  enum class Kind { kKappa24, kInvHg, kFg, kX4, kDfDeta } kind = Kind::kKappa24;
+  /// inv_hg ‖H̄_g⁻¹‖_F, f_g |f_g|, x4_star |x4*|, dfg_deta |∂f_g/∂η̄|, f12 |f_12|, sigma1
+  /// |A_g H̄_g e1|, and the lower-order terms of §6 with the question's class and gains: q0,
+  /// beta1, beta0.
+  enum class Kind {
+    kKappa24,
+    kInvHg,
+    kFg,
+    kX4,
+    kDfDeta,
+    kF12,
+    kSigma1,
+    kQ0,
+    kBeta1,
+    kBeta0
+  } kind = Kind::kKappa24;
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;
   std::array<double, 6> W{};
@@ -44,14 +69,17 @@ struct Params;  // from "model/params.hpp"
 void write_certificate(const std::string& path, const model::Params& params,
                        const std::string& params_file_text,
                        const std::vector<CaseCertificate>& cases,
-                       const std::vector<ConstantCertificate>& constants = {});
+                       const std::vector<ConstantCertificate>& constants = {},
+                       const AppendixQuestion& question = {});
 
 /// The certificate text write_certificate writes (boxes sorted canonically). Throws
 /// std::invalid_argument for a cell the format cannot hold (level > 32, index ≥ 2^level,
 /// non-finite bound), a case with mu ∉ {0,1} or a sign ∉ {−1,+1}, or a constant record
-/// naming no case, with a negative bound or a cell not over the whole η̄ range.
+/// naming no case, with a negative bound, a cell not over the whole η̄ range, or an η̄ range
+/// other than the question's.
 std::string certificate_text(const model::Params& params, const std::string& params_file_text,
                              const std::vector<CaseCertificate>& cases,
-                             const std::vector<ConstantCertificate>& constants = {});
+                             const std::vector<ConstantCertificate>& constants = {},
+                             const AppendixQuestion& question = {});
 
 }  // namespace skateproof

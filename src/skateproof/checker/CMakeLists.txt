@@ -15,5 +15,6 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Arb REQUIRED)
 
 skateproof_layer(checker
-  SOURCES reader.cpp coverage.cpp det_hg.cpp det_closed.cpp kappa.cpp param_values.cpp verify.cpp
+  SOURCES reader.cpp coverage.cpp det_hg.cpp det_closed.cpp kappa.cpp limsups.cpp param_values.cpp
+          reference_values.cpp verify.cpp
   DEPS skateproof::io tomlplusplus::tomlplusplus CGAL::CGAL Arb::arb PkgConfig::MPFR PkgConfig::GMP TBB::tbb)

@@ -16,6 +16,27 @@ using KConsts = CaseConsts;
 
 struct WConsts {
   Ball w11, w12, w13, w22, w23, w33, w11_inv;  // w11_inv = (W⁻¹)₁₁
+  bool positive_definite = false;              // leading minors > 0, proven
+};
+
+WConsts w_consts(const SymMat3& W) {
+  WConsts w;
+  w.w11 = Ball(W[0]), w.w12 = Ball(W[1]), w.w13 = Ball(W[2]);
+  w.w22 = Ball(W[3]), w.w23 = Ball(W[4]), w.w33 = Ball(W[5]);
+  const Ball cof11 = w.w22 * w.w33 - w.w23 * w.w23;
+  const Ball m2 = w.w11 * w.w22 - w.w12 * w.w12;
+  const Ball det = w.w11 * cof11 - w.w12 * (w.w12 * w.w33 - w.w23 * w.w13) +
+                   w.w13 * (w.w12 * w.w23 - w.w22 * w.w13);
+  w.positive_definite =
+      arb_is_positive(w.w11.get()) && arb_is_positive(m2.get()) && arb_is_positive(det.get());
+  if (w.positive_definite) w.w11_inv = cof11 / det;
+  return w;
+}
+
+/// The question's class constants and gains as balls (lower_order_sq).
+struct ClassBalls {
+  WConsts w;
+  Ball M, M3, eta_dot, K;
 };
 
 /// sign·N intersected with [L, ∞) (L ≤ |det H̄_g| ≤ |N|, the case's verified bound): the
@@ -39,23 +60,52 @@ struct KParts {
   S x0, q;
 };
 
+/// The cofactors of (19) at (α, η̄), shared by κ, ‖H̄_g⁻¹‖_F and β1, β0 (kappa.hpp): f_c(α)
+/// (37), its α-derivatives a, g, b of f_c1, f_c3, f_c4, A = a1 b2 − a2 b1, B = b2 − a2 f_c3,
+/// C = a1 f_c3 − b1, G = a1 g2 − a2 g1, P = b1 g2 − b2 g1, d = 1 + w² (w = f_c3 + η̄ f_c1), and
+/// n = sign·N(α) floored at L. E is the type of η̄ (a Ball at an end face, or S).
+template <class S, class E>
+struct Cof {
+  S n, F1, F2, F3, a0, a1, g0, g1, b0, b1, A, B, C, G, P, d;
+  Cof(const S& s1, const S& c1, const S& s2, const S& c2, const E& eta, const KConsts& k, int sign,
+      double L)
+      : n(floor_at(
+            Ball(static_cast<double>(sign)) * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))),
+            L)),
+        F1(k.mu_term + (k.e1 * s1 + k.e3 * s2)),
+        F2(k.e2 * c1),
+        F3(k.k3 * (s1 * c1) - k.e4 * c2),
+        a0(k.e1 * c1),
+        a1(k.e3 * c2),
+        g0(k.k3 * (sqr(c1) - sqr(s1))),  // ∂f_c3/∂α: (ε1ε2/2) cos 2α1, ε4 s2
+        g1(k.e4 * s2),
+        b0(k.p1 * (s1 * (Ball(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2)),
+        b1(k.p3 * (s1 * s2) - k.p2 * (sqr(c2) - sqr(s2))),
+        A(a0 * b1 - a1 * b0),
+        B(b1 - a1 * F3),
+        C(a0 * F3 - b0),
+        G(a0 * g1 - a1 * g0),
+        P(b0 * g1 - b1 * g0),
+        d(at_least_one(Ball(1.0) + sqr(F3 + eta * F1))) {}
+
+  /// c = H̄_g⁻¹ e3 = (A d^{3/2}, B d, C d)/n and cᵀ W c.
+  KParts<S> kappa_parts(const WConsts& w) const {
+    const S x0 = A * d * sqrt(d) / n, x1 = B * d / n, x2 = C * d / n;
+    const S q = w.w11 * sqr(x0) + w.w22 * sqr(x1) + w.w33 * sqr(x2) +
+                Ball(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2));
+    return {x0, q};
+  }
+  /// n² |e1ᵀH̄_g⁻¹|² (row 1 of N H̄_g⁻¹, kappa.hpp), the √d and d^{3/2} entries squared as
+  /// d (·)² and d³ (·)².
+  S row1_sq_n2(const E& eta) const {
+    return d * (sqr(P + eta * (F1 * G - A)) + sqr(G)) + sqr(d) * d * sqr(A);
+  }
+};
+
 template <class S>
 KParts<S> kparts(const S& s1, const S& c1, const S& s2, const S& c2, const Ball& eta,
                  const KConsts& k, const WConsts& w, int sign, double L) {
-  const Ball sg(static_cast<double>(sign));
-  const S n = floor_at(sg * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))), L);
-  const S fc1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
-  const S fc3 = k.k3 * (s1 * c1) - k.e4 * c2;
-  const S a0 = k.e1 * c1, a1 = k.e3 * c2;
-  const S b0 = k.p1 * (s1 * (Ball(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2);
-  const S b1 = k.p3 * (s1 * s2) - k.p2 * (sqr(c2) - sqr(s2));
-  const S A = a0 * b1 - a1 * b0, B = b1 - a1 * fc3, C = a0 * fc3 - b0;
-  const S wv = fc3 + eta * fc1;
-  const S d = at_least_one(Ball(1.0) + sqr(wv));
-  const S x0 = A * d * sqrt(d) / n, x1 = B * d / n, x2 = C * d / n;
-  const S q = w.w11 * sqr(x0) + w.w22 * sqr(x1) + w.w33 * sqr(x2) +
-              Ball(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2));
-  return {x0, q};
+  return Cof<S, Ball>(s1, c1, s2, c2, eta, k, sign, L).kappa_parts(w);
 }
 
 void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.get(), kPrec); }
@@ -65,25 +115,68 @@ void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.
 template <class S>
 S inv_frob_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta, const KConsts& k,
               int sign, double L) {
-  const Ball sg(static_cast<double>(sign));
-  const S n = floor_at(sg * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))), L);
+  const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
+  const S &F1 = f.F1, &F2 = f.F2, &F3 = f.F3, &a0 = f.a0, &a1 = f.a1, &g0 = f.g0, &g1 = f.g1,
+          &b0 = f.b0, &b1 = f.b1;
+  const S d2 = sqr(f.d);
+  const S m10 = (F3 * g1 - F2 * b1) + eta * (F3 * a1 + F1 * g1 - F1 * (F2 * a1) - b1);
+  const S m20 = (F2 * b0 - F3 * g0) + eta * (F1 * (F2 * a0) + b0 - F3 * a0 - F1 * g0);
+  const S row2 = sqr(m10) + sqr(a1 * F2 - g1) + d2 * sqr(f.B);
+  const S row3 = sqr(m20) + sqr(g0 - a0 * F2) + d2 * sqr(f.C);
+  return (f.row1_sq_n2(eta) + row2 + row3) / sqr(f.n);
+}
+
+/// √x for x ≥ 0 known (a sum of squares whose ball may dip below 0 by rounding): the root of
+/// x's non-negative part. Where x's ball reaches 0 the derivative is unbounded, so the
+/// mean-value form fails there and the natural extension decides.
+Ball nn_sqrt(const Ball& x) {
+  Ball y = x;
+  arb_nonnegative_part(y.get(), y.get());
+  return sqrt(y);
+}
+template <std::size_t n>
+DualN<n> nn_sqrt(const DualN<n>& x) {
+  DualN<n> y = x;
+  arb_nonnegative_part(y.v.get(), y.v.get());
+  return sqrt(y);
+}
+
+/// The lower-order terms of §6 and |f_12|, σ1, squared (kappa.hpp), with f = Ψ(f_c(α), η̄)
+/// (35)–(36): f1 = F1, f2 = F4 + η̄ F1²/2, f3 = atan w, x4* = (F2 + η̄)/d^{3/2},
+/// cos f3 = 1/√d, sin f3 = w/√d, and
+///   |f_12|² = f1² + f2²,  |∂f_g/∂η̄| = |(0, F1²/2, F1/d)|,  ‖A_g‖ = (|f_12| + √(|f_12|² + 4))/2,
+///   σ1² = |A_g H̄_g e1|² = (cos f3 + f2 x4*)² + (sin f3 − f1 x4*)² + x4*²  (A_g = I + n e3ᵀ,
+///         n = (f2, −f1, 0), H̄_g e1 = (cos f3, sin f3, x4*)),
+///   ff = |∂f_g/∂η̄| η̇ + M + M3 |f_12|,  q0 = ‖A_g‖ ff,
+///   β1 = |b| |e1ᵀH̄_g⁻¹| (‖A_g‖ K + M3),  β0 = |b| |e1ᵀH̄_g⁻¹| ff,  |b|² = cᵀ W c (c = H̄_g⁻¹e3).
+template <class S>
+S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2, const S& eta,
+                 const KConsts& k, const ClassBalls& cb, int sign, double L) {
   const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
   const S F2 = k.e2 * c1;
   const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
-  const S a0 = k.e1 * c1, a1 = k.e3 * c2;
-  const S g0 = k.k3 * (sqr(c1) - sqr(s1)), g1 = k.e4 * s2;  // ∂f_c3/∂α: (ε1ε2/2) cos 2α1, ε4 s2
-  const S b0 = k.p1 * (s1 * (Ball(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2);
-  const S b1 = k.p3 * (s1 * s2) - k.p2 * (sqr(c2) - sqr(s2));
-  const S A = a0 * b1 - a1 * b0, B = b1 - a1 * F3, C = a0 * F3 - b0;
-  const S G = a0 * g1 - a1 * g0, P = b0 * g1 - b1 * g0;
-  const S d = at_least_one(Ball(1.0) + sqr(F3 + eta * F1));
-  const S d2 = d * d;
-  const S m10 = (F3 * g1 - F2 * b1) + eta * (F3 * a1 + F1 * g1 - F1 * (F2 * a1) - b1);
-  const S m20 = (F2 * b0 - F3 * g0) + eta * (F1 * (F2 * a0) + b0 - F3 * a0 - F1 * g0);
-  const S row1 = d * (sqr(P + eta * (F1 * G - A)) + sqr(G)) + d2 * d * sqr(A);
-  const S row2 = sqr(m10) + sqr(a1 * F2 - g1) + d2 * sqr(B);
-  const S row3 = sqr(m20) + sqr(g0 - a0 * F2) + d2 * sqr(C);
-  return (row1 + row2 + row3) / sqr(n);
+  const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
+  const S w = F3 + eta * F1;
+  const S d = at_least_one(Ball(1.0) + sqr(w));
+  const S f2 = F4 + Ball(0.5) * (eta * sqr(F1));
+  const S f12sq = sqr(F1) + sqr(f2);
+  if (kind == NormKind::kF12) return f12sq;
+  if (kind == NormKind::kSigma1) {
+    // Expanded with cos² f3 + sin² f3 = 1 and x4* = y d^{−3/2}, y = F2 + η̄:
+    // σ1² = (1 + w²)/d + 2 x4* (f2 − w f1)/√d + x4*² (1 + |f_12|²)
+    //     = 1 + 2 y (f2 − w F1)/d² + y² (1 + |f_12|²)/d³.
+    const S y = F2 + eta;
+    return Ball(1.0) + (Ball(2.0) * (y * (f2 - w * F1)) / at_least_one(sqr(d)) +
+                        sqr(y * rpow32(d)) * (Ball(1.0) + f12sq));
+  }
+  const S f12 = nn_sqrt(f12sq);
+  const S a_norm = Ball(0.5) * (f12 + sqrt(Ball(4.0) + f12sq));
+  const S ff = cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
+  if (kind == NormKind::kQ0) return sqr(a_norm * ff);
+  const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
+  const S b_r1_sq = f.kappa_parts(cb.w).q * (f.row1_sq_n2(eta) / sqr(f.n));  // |b|² |e1ᵀH̄⁻¹|²
+  if (kind == NormKind::kBeta1) return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
+  return b_r1_sq * sqr(ff);  // kBeta0
 }
 
 /// The three Appendix norms of the transverse values (35)–(37) alone, squared (det_hg.cpp's
@@ -234,19 +327,8 @@ struct Kappa::Impl {
 
 Kappa::Kappa(const CaseParams& p, const SymMat3& W, int det_sign, double L) : impl_(new Impl) {
   impl_->k = case_consts(p);
-  WConsts& w = impl_->w;
-  w.w11 = Ball(W[0]), w.w12 = Ball(W[1]), w.w13 = Ball(W[2]);
-  w.w22 = Ball(W[3]), w.w23 = Ball(W[4]), w.w33 = Ball(W[5]);
-  const Ball cof11 = w.w22 * w.w33 - w.w23 * w.w23;
-  const Ball m2 = w.w11 * w.w22 - w.w12 * w.w12;
-  const Ball det = w.w11 * cof11 - w.w12 * (w.w12 * w.w33 - w.w23 * w.w13) +
-                   w.w13 * (w.w12 * w.w23 - w.w22 * w.w13);
-  const bool pd =
-      arb_is_positive(w.w11.get()) && arb_is_positive(m2.get()) && arb_is_positive(det.get());
-  if (pd) {
-    w.w11_inv = cof11 / det;
-    impl_->valid = upper_of(w.w11 * w.w11_inv, 1) <= 25.0;
-  }
+  const WConsts& w = impl_->w = w_consts(W);
+  if (w.positive_definite) impl_->valid = upper_of(w.w11 * w.w11_inv, 1) <= 25.0;
   impl_->sign = det_sign > 0 ? 1 : -1;
   impl_->L = L;
   arb_const_pi(impl_->two_pi.get(), kPrec);
@@ -283,6 +365,7 @@ struct NormClaim::Impl {
   using D3 = DualN<3>;
   NormKind kind = NormKind::kInvHg;
   KConsts k;
+  ClassBalls cb;
   int sign = 1;
   double L = 0;
   Ball two_pi, eta_lo, eta_span;  // η̄ = eta_lo + eta_span · u3
@@ -292,8 +375,16 @@ struct NormClaim::Impl {
   // The square of the norm (the engine below bounds it: no square root in the enclosures).
   template <class S>
   S norm_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta) const {
-    if (kind == NormKind::kInvHg) return inv_frob_sq<S>(s1, c1, s2, c2, eta, k, sign, L);
-    return transverse_norm_sq<S>(kind, s1, c1, s2, c2, eta, k);
+    switch (kind) {
+      case NormKind::kInvHg:
+        return inv_frob_sq<S>(s1, c1, s2, c2, eta, k, sign, L);
+      case NormKind::kFg:
+      case NormKind::kX4:
+      case NormKind::kDfDeta:
+        return transverse_norm_sq<S>(kind, s1, c1, s2, c2, eta, k);
+      default:
+        return lower_order_sq<S>(kind, s1, c1, s2, c2, eta, k, cb, sign, L);
+    }
   }
 
   Ball at_point(const std::array<double, 3>& u) const {
@@ -381,9 +472,16 @@ struct NormClaim::Impl {
   }
 };
 
-NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L) : impl_(new Impl) {
+NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L,
+                     const ClassConsts& q)
+    : impl_(new Impl) {
   impl_->kind = kind;
   impl_->k = case_consts(p);
+  impl_->cb.w = w_consts(q.W);
+  impl_->cb.M = Ball(q.u_r_max);
+  impl_->cb.M3 = Ball(q.u_r3_max);
+  impl_->cb.eta_dot = Ball(q.eta_bar_dot_max);
+  impl_->cb.K = Ball(q.K_norm);
   impl_->sign = det_sign > 0 ? 1 : -1;
   impl_->L = L;
   arb_const_pi(impl_->two_pi.get(), kPrec);
@@ -410,6 +508,32 @@ Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
   if (!c.confirmed && !c.refuted && std::isfinite(c.best))
     c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // report the norm, not its square
   return c;
+}
+
+double k_norm_upper(const std::array<double, 9>& K) {
+  Ball n1, ninf;  // ‖K‖₁ (max column sum), ‖K‖∞ (max row sum), of |entries|
+  for (std::size_t i = 0; i < 3; ++i) {
+    Ball row, col;
+    for (std::size_t j = 0; j < 3; ++j) {
+      row = row + abs_upper(Ball(K[3 * i + j]));
+      col = col + abs_upper(Ball(K[3 * j + i]));
+    }
+    if (upper_of(row, 1) > upper_of(ninf, 1)) ninf = row;
+    if (upper_of(col, 1) > upper_of(n1, 1)) n1 = col;
+  }
+  return upper_of(sqrt(n1 * ninf), 1);  // ‖K‖₂ ≤ sqrt(‖K‖₁‖K‖∞)
+}
+
+double lambda_min_lower(const std::array<double, 9>& K) {
+  double lam = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < 3; ++i) {
+    // Gershgorin on S = (K + Kᵀ)/2: λ_min ≥ min_i (S_ii − Σ_{j≠i} |S_ij|).
+    Ball g = Ball(K[4 * i]);
+    for (std::size_t j = 0; j < 3; ++j)
+      if (j != i) g = g - abs_upper((Ball(K[3 * i + j]) + Ball(K[3 * j + i])) / Ball(2.0));
+    lam = std::min(lam, lower_of(g, 1));
+  }
+  return lam;
 }
 
 }  // namespace skateproof::checker

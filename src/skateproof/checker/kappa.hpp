@@ -72,11 +72,30 @@ class Kappa final : public ConstantClaim {
 /// - kDfDeta: |∂f_g/∂η̄| = |(0, f_c1²/2, f_c1/(1 + w²))|.
 /// ε_f of the Appendix is max(sup|f_g|, sup|x4*|), and D is sup|∂f_g/∂η̄|. det_sign and L
 /// are used by kInvHg only.
-enum class NormKind { kInvHg, kFg, kX4, kDfDeta };
+/// - kF12: |f_12| = |(f1, f2)|;
+/// - kSigma1: σ1 = |A_g H̄_g e1| = |(cos f3 + f2 x4*, sin f3 − f1 x4*, x4*)|, cos f3 = 1/√d,
+///   sin f3 = w/√d (f3 = atan w);
+/// - kQ0, kBeta1, kBeta0: the lower-order terms of proofs/appendix-bounds.md §6 for the class
+///   constants and gains of ClassConsts: q0 = ‖A_g‖ ff, β1 = |b| |e1ᵀH̄_g⁻¹| (‖A_g‖ K + M3),
+///   β0 = |b| |e1ᵀH̄_g⁻¹| ff, with ‖A_g‖ = (|f_12| + √(|f_12|² + 4))/2,
+///   ff = |∂f_g/∂η̄| η̇ + M + M3 |f_12| and |b|² = cᵀ W_g c, c = H̄_g⁻¹ e3.
+enum class NormKind { kInvHg, kFg, kX4, kDfDeta, kF12, kSigma1, kQ0, kBeta1, kBeta0 };
+
+/// The class constants and gains the lower-order terms use (the certificate's `question`):
+/// M = u_r_max, M3 = u_r3_max, η̇ = eta_bar_dot_max, K ≥ ‖K_g‖₂ (k_norm_upper), W_g.
+struct ClassConsts {
+  SymMat3 W{1, 0, 0, 1, 0, 1};
+  double u_r_max = 0, u_r3_max = 0, eta_bar_dot_max = 0, K_norm = 0;
+};
+
+/// ‖K‖₂ ≤ sqrt(‖K‖₁ ‖K‖∞), rounded up (K row-major).
+double k_norm_upper(const std::array<double, 9>& K);
+/// λ_min((K + Kᵀ)/2) ≥ min_i (S_ii − Σ_{j≠i} |S_ij|) (Gershgorin), rounded down.
+double lambda_min_lower(const std::array<double, 9>& K);
 
 class NormClaim final : public ConstantClaim {
  public:
-  NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L);
+  NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L, const ClassConsts& q = {});
   ~NormClaim() override;
   NormClaim(const NormClaim&) = delete;
   NormClaim& operator=(const NormClaim&) = delete;

@@ -5,15 +5,15 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "skateproof/checker/toml_values.hpp"
 #include "skateproof/io/error.hpp"
 #include "skateproof/io/toml_check.hpp"
 
 namespace skateproof::checker {
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
-  throw ParamsFileError(file + ": " + key + ": " + what);
-}
+using values::fail;
+using values::real;
 
 void only(const std::string& file, const toml::table& t, const std::string& prefix,
           std::initializer_list<const char*> keys) {
@@ -32,19 +32,6 @@ const toml::table& table(const std::string& file, const toml::table& root, const
   const toml::table* t = n->as_table();
   if (!t) fail(file, name, "expected a table");
   return *t;
-}
-
-double real(const std::string& file, const std::string& key, const toml::node* n) {
-  if (!n) fail(file, key, "missing key");
-  double x = 0;
-  if (const auto* f = n->as_floating_point())
-    x = f->get();
-  else if (const auto* i = n->as_integer())
-    x = static_cast<double>(i->get());
-  else
-    fail(file, key, "expected a number");
-  if (!std::isfinite(x)) fail(file, key, "must be finite");
-  return x;
 }
 
 }  // namespace

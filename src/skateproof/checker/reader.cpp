@@ -18,6 +18,16 @@ const char* constant_kind_name(ConstantKind k) {
       return "x4_star";
     case ConstantKind::kDfDeta:
       return "dfg_deta";
+    case ConstantKind::kF12:
+      return "f12";
+    case ConstantKind::kSigma1:
+      return "sigma1";
+    case ConstantKind::kQ0:
+      return "q0";
+    case ConstantKind::kBeta1:
+      return "beta1";
+    case ConstantKind::kBeta0:
+      return "beta0";
   }
   return "?";
 }
@@ -299,6 +309,37 @@ Certificate parse_certificate(std::string_view text) {
     expect_count(in, t, 2, "constants");
     const std::uint64_t n = parse_uint(in, t[1], 64, "constants");
     if (n == 0) in.fail("constants: 0 records (leave the section out instead)");
+    {
+      // question step1 S eta_bar LO HI u_r_max X u_r3_max X eta_bar_dot_max X K_g 9× W_g 6×
+      // eps_g X: 31 tokens.
+      Question& q = c.question;
+      const auto u = split(in, in.next("question"));
+      q.line = in.line();
+      expect_count(in, u, 31, "question");
+      expect_word(in, u[0], "question");
+      expect_word(in, u[1], "step1");
+      if (u[2] == "24")
+        q.step1 = 24;
+      else if (u[2] == "22")
+        q.step1 = 22;
+      else
+        in.fail("question: step1 must be 22 or 24");
+      expect_word(in, u[3], "eta_bar");
+      q.eta_lo = parse_hex(in, u[4], "question eta_bar");
+      q.eta_hi = parse_hex(in, u[5], "question eta_bar");
+      expect_word(in, u[6], "u_r_max");
+      q.u_r_max = parse_hex(in, u[7], "question u_r_max");
+      expect_word(in, u[8], "u_r3_max");
+      q.u_r3_max = parse_hex(in, u[9], "question u_r3_max");
+      expect_word(in, u[10], "eta_bar_dot_max");
+      q.eta_bar_dot_max = parse_hex(in, u[11], "question eta_bar_dot_max");
+      expect_word(in, u[12], "K_g");
+      for (std::size_t j = 0; j < 9; ++j) q.K[j] = parse_hex(in, u[13 + j], "question K_g");
+      expect_word(in, u[22], "W_g");
+      for (std::size_t j = 0; j < 6; ++j) q.W[j] = parse_hex(in, u[23 + j], "question W_g");
+      expect_word(in, u[29], "eps_g");
+      q.eps_g = parse_hex(in, u[30], "question eps_g");
+    }
     for (std::uint64_t i = 0; i < n; ++i) {
       ConstantRecord k;
       const auto u = split(in, in.next("constant"));
@@ -311,7 +352,9 @@ Certificate parse_certificate(std::string_view text) {
       while (kind < kConstantKinds && u[2] != constant_kind_name(static_cast<ConstantKind>(kind)))
         ++kind;
       if (kind == kConstantKinds)
-        in.fail("constant: unknown kind (expected kappa24, inv_hg, f_g, x4_star or dfg_deta)");
+        in.fail(
+            "constant: unknown kind (expected kappa24, inv_hg, f_g, x4_star, dfg_deta, f12, "
+            "sigma1, q0, beta1 or beta0)");
       k.kind = static_cast<ConstantKind>(kind);
       // The index of `upper`: kappa24 carries W_g (7 tokens) before it.
       const std::size_t at = k.kind == ConstantKind::kKappa24 ? 15 : 8;

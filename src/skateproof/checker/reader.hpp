@@ -33,10 +33,12 @@ struct CaseRecord {
 /// kKappa24: κ of controller (24) for W_g (upper triangle), every cell with l3 = 0 (the
 /// whole η̄ range). The others are cells of α × η̄ (η̄ unit coordinates over [eta_lo,
 /// eta_hi]), W unused: kInvHg ‖H̄_g⁻¹‖_F (≥ ‖H̄_g⁻¹‖₂), kFg |f_g|, kX4 |x4*|, kDfDeta
-/// |∂f_g/∂η̄| (kappa.hpp). Their names in the file are constant_kind_name's.
-enum class ConstantKind { kKappa24, kInvHg, kFg, kX4, kDfDeta };
-inline constexpr std::size_t kConstantKinds = 5;
-/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta".
+/// |∂f_g/∂η̄|, kF12 |f_12|, kSigma1 |A_g H̄_g e1|, and the lower-order terms of §6 for the
+/// question's class and gains, kQ0, kBeta1, kBeta0 (kappa.hpp). Their names in the file are
+/// constant_kind_name's.
+enum class ConstantKind { kKappa24, kInvHg, kFg, kX4, kDfDeta, kF12, kSigma1, kQ0, kBeta1, kBeta0 };
+inline constexpr std::size_t kConstantKinds = 10;
+/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta", "f12", "sigma1", "q0", "beta1", "beta0".
 const char* constant_kind_name(ConstantKind k);
 struct ConstantRecord {
   ConstantKind kind = ConstantKind::kKappa24;
@@ -45,6 +47,18 @@ struct ConstantRecord {
   std::array<double, 6> W{};
   double upper = 0;
   std::vector<Cell> cells;
+  std::size_t line = 0;
+};
+
+/// The `question` line of the constants section: what every record is about (the bounds
+/// reference's class |η̄| ≤ E and its step-1 gains, as docs/certificate.md gives them).
+struct Question {
+  int step1 = 24;
+  double eta_lo = 0, eta_hi = 0;
+  double u_r_max = 0, u_r3_max = 0, eta_bar_dot_max = 0;
+  std::array<double, 9> K{};  // row-major
+  std::array<double, 6> W{};  // upper triangle
+  double eps_g = 0;
   std::size_t line = 0;
 };
 
@@ -61,6 +75,7 @@ struct Certificate {
   double result_L = 0;
   std::vector<CaseRecord> cases;
   std::vector<ConstantRecord> constants;  // optional section
+  Question question;                      // of the constants section (when it exists)
 };
 
 /// Malformed content: the certificate is invalid (exit 1). what() is "line N: format: ...".

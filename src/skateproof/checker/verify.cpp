@@ -21,6 +21,7 @@
 #include "skateproof/checker/kappa.hpp"
 #include "skateproof/checker/param_values.hpp"
 #include "skateproof/checker/reader.hpp"
+#include "skateproof/checker/reference_values.hpp"
 
 namespace skateproof::checker {
 namespace {
@@ -206,6 +207,16 @@ NormKind norm_kind(ConstantKind k) {
       return NormKind::kX4;
     case ConstantKind::kDfDeta:
       return NormKind::kDfDeta;
+    case ConstantKind::kF12:
+      return NormKind::kF12;
+    case ConstantKind::kSigma1:
+      return NormKind::kSigma1;
+    case ConstantKind::kQ0:
+      return NormKind::kQ0;
+    case ConstantKind::kBeta1:
+      return NormKind::kBeta1;
+    case ConstantKind::kBeta0:
+      return NormKind::kBeta0;
     default:
       return NormKind::kInvHg;
   }
@@ -220,6 +231,16 @@ const char* norm_label(ConstantKind k) {
       return "|x4*|";
     case ConstantKind::kDfDeta:
       return "|d f_g/d eta_bar|";
+    case ConstantKind::kF12:
+      return "|f_12|";
+    case ConstantKind::kSigma1:
+      return "|A_g H_g_bar e1|";
+    case ConstantKind::kQ0:
+      return "q0";
+    case ConstantKind::kBeta1:
+      return "beta1";
+    case ConstantKind::kBeta0:
+      return "beta0";
     default:
       return "||H_g_bar^-1||_F";
   }
@@ -234,14 +255,41 @@ std::string constant_name(const ConstantRecord& k, std::size_t i) {
 // domain, cells over the whole η̄ range covering T² exactly, in order, finite bounds ≥ 0,
 // `upper` their maximum.
 std::optional<std::string> constants_structure_failure(const Certificate& c, const ParamValues& v) {
+  if (c.constants.empty()) return std::nullopt;
+  // The question: one class |η̄| ≤ E inside the domain, controller (24) (the records of
+  // (22) are not in the format), every record about exactly it, and of each kind exactly one
+  // record per case, so that every supremum of the limsups is bounded over every case.
+  const Question& q = c.question;
+  const std::string qname = "question (line " + std::to_string(q.line) + "): ";
+  if (q.step1 != 24)
+    return qname + "step1: only controller (24) has Appendix records in this format";
+  if (!(q.eta_hi >= 0) || q.eta_lo != -q.eta_hi || q.eta_lo < v.eta_lo || q.eta_hi > v.eta_hi)
+    return qname + "eta_bar: [" + hex_double(q.eta_lo) + ", " + hex_double(q.eta_hi) +
+           "] is not a range |eta_bar| <= E inside domain.eta_bar";
+  const std::pair<const char*, double> nonneg[] = {{"u_r_max", q.u_r_max},
+                                                   {"u_r3_max", q.u_r3_max},
+                                                   {"eta_bar_dot_max", q.eta_bar_dot_max},
+                                                   {"eps_g", q.eps_g}};
+  for (const auto& [key, x] : nonneg)
+    if (!(x >= 0)) return qname + key + ": " + hex_double(x) + " is negative";
+  if (q.u_r3_max > q.u_r_max) return qname + "u_r3_max: exceeds u_r_max";
+  std::vector<std::array<std::size_t, kConstantKinds>> seen(
+      c.cases.size(), std::array<std::size_t, kConstantKinds>{});
   for (std::size_t i = 0; i < c.constants.size(); ++i) {
     const ConstantRecord& k = c.constants[i];
     const std::string name = constant_name(k, i) + ": ";
     if (k.case_index >= c.cases.size())
       return name + "case: " + std::to_string(k.case_index) + " is not a case of the certificate";
-    if (!(k.eta_lo <= k.eta_hi) || k.eta_lo < v.eta_lo || k.eta_hi > v.eta_hi)
+    if (k.eta_lo != q.eta_lo || k.eta_hi != q.eta_hi)
       return name + "eta_bar: [" + hex_double(k.eta_lo) + ", " + hex_double(k.eta_hi) +
-             "] is not a range inside domain.eta_bar";
+             "] is not the question's range [" + hex_double(q.eta_lo) + ", " +
+             hex_double(q.eta_hi) + "]";
+    if (k.kind == ConstantKind::kKappa24 && k.W != q.W)
+      return name + "W_g: differs from the question's W_g";
+    std::size_t& n = seen[k.case_index][static_cast<std::size_t>(k.kind)];
+    if (n++ > 0)
+      return name + "case: a second " + constant_kind_name(k.kind) + " record for case " +
+             std::to_string(k.case_index);
     for (std::size_t b = 0; k.kind == ConstantKind::kKappa24 && b < k.cells.size(); ++b)
       if (k.cells[b].level[2] != 0 || k.cells[b].index[2] != 0)
         return name + describe(k.cells[b], b) +
@@ -259,6 +307,44 @@ std::optional<std::string> constants_structure_failure(const Certificate& c, con
       return name + "upper: claimed " + hex_double(k.upper) + " but the largest box bound is " +
              hex_double(max_bound);
   }
+  for (std::size_t i = 0; i < c.cases.size(); ++i)
+    for (std::size_t kind = 0; kind < kConstantKinds; ++kind)
+      if (seen[i][kind] == 0)
+        return "constants: case " + std::to_string(i) + " has no " +
+               constant_kind_name(static_cast<ConstantKind>(kind)) +
+               " record (every case needs one of each kind)";
+  return std::nullopt;
+}
+
+// The first value of the question that differs from the bounds reference's, or none.
+std::optional<std::string> question_differs(const Question& q, const Question& f,
+                                            const std::string& file) {
+  auto differ = [&](const std::string& key, double in_cert,
+                    double in_file) -> std::optional<std::string> {
+    if (same(in_cert, in_file)) return std::nullopt;
+    return "question (line " + std::to_string(q.line) + "): " + key + ": the records are about " +
+           hex_double(in_cert) + " but " + file + " gives " + hex_double(in_file) +
+           " (records for another question)";
+  };
+  if (q.step1 != f.step1)
+    return "question (line " + std::to_string(q.line) +
+           "): control.step1: the records are about (" + std::to_string(q.step1) + ") but " + file +
+           " gives (" + std::to_string(f.step1) + ")";
+  std::vector<std::pair<std::string, std::pair<double, double>>> vals = {
+      {"reference_class.eta_bar_max (-lo)", {q.eta_lo, f.eta_lo}},
+      {"reference_class.eta_bar_max", {q.eta_hi, f.eta_hi}},
+      {"reference_class.u_r_max", {q.u_r_max, f.u_r_max}},
+      {"reference_class.u_r3_max", {q.u_r3_max, f.u_r3_max}},
+      {"reference_class.eta_bar_dot_max", {q.eta_bar_dot_max, f.eta_bar_dot_max}},
+      {"control.eps_g", {q.eps_g, f.eps_g}}};
+  for (std::size_t j = 0; j < 9; ++j)
+    vals.push_back({"control.K_g[" + std::to_string(j / 3) + "][" + std::to_string(j % 3) + "]",
+                    {q.K[j], f.K[j]}});
+  const char* wn[6] = {"[0][0]", "[0][1]", "[0][2]", "[1][1]", "[1][2]", "[2][2]"};
+  for (std::size_t j = 0; j < 6; ++j)
+    vals.push_back({std::string("control.W_g") + wn[j], {q.W[j], f.W[j]}});
+  for (const auto& [key, ab] : vals)
+    if (auto e = differ(key, ab.first, ab.second)) return e;
   return std::nullopt;
 }
 
@@ -324,6 +410,47 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     return rep;
   }
 
+  // The Appendix records' structure and question, before any costly box (cheap), and the
+  // question bound to the bounds reference when one is given.
+  if (auto e = constants_structure_failure(c, values)) {
+    rep.reason = *e;
+    return rep;
+  }
+  if (!o.reference_file.empty()) {
+    Question f;
+    try {
+      f = read_reference_values(o.reference_file);
+    } catch (const ParamsFileError& e) {
+      rep.exit_code = 2;
+      rep.reason = e.what();
+      return rep;
+    }
+    if (c.constants.empty()) {
+      rep.reason =
+          "constants: the certificate has no Appendix records, so nothing in it is about " +
+          o.reference_file;
+      return rep;
+    }
+    if (auto e = question_differs(c.question, f, o.reference_file)) {
+      rep.reason = *e;
+      return rep;
+    }
+    rep.reference_bound = true;
+  }
+  std::atomic<std::size_t> total{0};  // evaluations in all, against max_total_evaluations
+  std::atomic<bool> over_budget{false};
+  auto budget_left = [&] {
+    if (total.load(std::memory_order_relaxed) < o.max_total_evaluations) return true;
+    over_budget = true;
+    return false;
+  };
+  auto budget_report = [&] {
+    rep.exit_code = 3;
+    rep.reason = "budget: more than " + std::to_string(o.max_total_evaluations) +
+                 " evaluations in all (raise it with --max-evaluations); nothing is decided";
+    return rep;
+  };
+
   // Every box's bound, from the checker's own transcription of the closed form of det H̄_g
   // (Coq det_Hg_bar_Nd, Nd_Nc) in Arb (det_closed.hpp).
   std::vector<std::unique_ptr<DetClosed>> dets;
@@ -341,9 +468,11 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const CaseRecord& r = c.cases[i];
     const Cell& cell = r.cells[b];
     const UnitBox box = unit_box(cell);
+    if (!budget_left()) return std::nullopt;
     const Confirmation k =
         dets[i]->confirm(box, r.det_sign, cell.bound, o.max_depth, o.max_evaluations);
     evaluations += k.evaluations;
+    total += k.evaluations;
     if (k.splits > 0) ++bisected;
     if (k.confirmed) return std::nullopt;
     std::string why =
@@ -366,6 +495,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
   const std::optional<std::string> det_failure = first_failure(work.size(), o.threads, check);
   rep.evaluations = evaluations;
   rep.bisected_boxes = bisected;
+  if (over_budget) return budget_report();
   if (det_failure) {
     rep.reason = *det_failure;
     return rep;
@@ -373,10 +503,13 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
 
   // The Appendix constants, once every case's det bound is proven (κ's transcription floors
   // sign·N(α) at the case's L: |N| = |det H̄_g|(1 + w²)^{3/2} ≥ L).
-  if (auto e = constants_structure_failure(c, values)) {
-    rep.reason = *e;
-    return rep;
-  }
+  const Question& q = c.question;
+  ClassConsts cls;
+  cls.W = q.W;
+  cls.u_r_max = q.u_r_max;
+  cls.u_r3_max = q.u_r3_max;
+  cls.eta_bar_dot_max = q.eta_bar_dot_max;
+  cls.K_norm = k_norm_upper(q.K);
   std::vector<std::unique_ptr<ConstantClaim>> claims;
   std::vector<std::pair<std::size_t, std::size_t>> kwork;  // (record, box) in file order
   for (std::size_t i = 0; i < c.constants.size(); ++i) {
@@ -385,7 +518,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const CaseParams cp{values.eps[0], values.eps[1], values.eps[2], values.eps[3],
                         r.mu,          r.eps_sign,    k.eta_lo,      k.eta_hi};
     if (k.kind != ConstantKind::kKappa24) {
-      claims.push_back(std::make_unique<NormClaim>(norm_kind(k.kind), cp, r.det_sign, r.L));
+      claims.push_back(std::make_unique<NormClaim>(norm_kind(k.kind), cp, r.det_sign, r.L, cls));
     } else {
       auto kappa = std::make_unique<Kappa>(cp, k.W, r.det_sign, r.L);
       if (!kappa->end_reduction_valid()) {
@@ -403,9 +536,11 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const auto [i, b] = kwork[w];
     const ConstantRecord& k = c.constants[i];
     const Cell& cell = k.cells[b];
+    if (!budget_left()) return std::nullopt;
     const Confirmation r =
         claims[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
     kevaluations += r.evaluations;
+    total += r.evaluations;
     if (r.splits > 0) ++kbisected;
     if (r.confirmed) return std::nullopt;
     std::string why = constant_name(k, i) + ": " + describe(cell, b) + ": bound: claimed " +
@@ -427,6 +562,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
   rep.constant_boxes = kwork.size();
   rep.constant_evaluations = kevaluations;
   rep.constant_bisected = kbisected;
+  if (over_budget) return budget_report();
   if (kappa_failure) {
     rep.reason = *kappa_failure;
     return rep;
@@ -436,6 +572,20 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     VerifyReport::KindSummary& s = rep.kinds[static_cast<std::size_t>(k.kind)];
     s.upper = std::max(s.upper, k.upper);
     ++s.records;
+  }
+  if (!c.constants.empty()) {
+    rep.question = q;
+    auto up = [&](ConstantKind k) { return rep.of(k).upper; };
+    SupremaUpper su;
+    su.kappa = up(ConstantKind::kKappa24);
+    su.sigma1 = up(ConstantKind::kSigma1);
+    su.f12 = up(ConstantKind::kF12);
+    su.x4_star = up(ConstantKind::kX4);
+    su.f_g = up(ConstantKind::kFg);
+    su.q0 = up(ConstantKind::kQ0);
+    su.beta1 = up(ConstantKind::kBeta1);
+    su.beta0 = up(ConstantKind::kBeta0);
+    rep.limsups = appendix_limsups(su, values.eps[4], values.eps[5], q.eps_g, q.K);
   }
   rep.exit_code = 0;
   rep.L = c.result_L;

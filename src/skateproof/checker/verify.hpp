@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 
+#include "skateproof/checker/limsups.hpp"
 #include "skateproof/checker/reader.hpp"
 
 namespace skateproof::checker {
@@ -13,13 +14,20 @@ struct VerifyOptions {
   // checker itself) must equal the certificate's bit for bit, and give the cases and the η̄
   // domain the boxes must cover; its FNV-1a 64 is only a staleness note.
   std::string params_file;
+  // Optional: the bounds reference (and the controller it names) the Appendix records must be
+  // about. Read by the checker itself (reference_values.hpp): the `question` line must equal
+  // its class, range and gains bit for bit.
+  std::string reference_file;
   int max_depth = 40;                  // bisections in α allowed inside one box
   std::size_t max_evaluations = 4096;  // face evaluations (α box, η̄ end) per certificate box
   unsigned threads = 0;                // 0: oneTBB default; 1: serial
+  /// Evaluations in all, det and constant boxes together: past it the check stops, exit 3
+  /// ("budget"). The paper's certificate takes about 1.6e5.
+  std::size_t max_total_evaluations = std::size_t{1} << 24;
 };
 
 struct VerifyReport {
-  int exit_code = 2;   // 0 valid, 1 invalid, 2 unreadable / bad input
+  int exit_code = 2;   // 0 valid, 1 invalid, 2 unreadable / bad input, 3 budget reached
   std::string reason;  // first failure, one line (empty when valid)
   std::size_t cases = 0, boxes = 0, evaluations = 0, bisected_boxes = 0;
   double L = 0;  // the certified min |det H̄_g| over all cases (when valid)
@@ -36,6 +44,12 @@ struct VerifyReport {
   const KindSummary& of(ConstantKind k) const { return kinds[static_cast<std::size_t>(k)]; }
   // The same counts as boxes, evaluations and bisected_boxes, for the constant records' boxes.
   std::size_t constant_boxes = 0, constant_evaluations = 0, constant_bisected = 0;
+  /// With constant records: the question they answer, whether it was bound to a bounds
+  /// reference (VerifyOptions::reference_file), and the regime and limsups the checker
+  /// recomputes from the re-verified suprema (limsups.hpp).
+  Question question;
+  bool reference_bound = false;
+  Limsups limsups;
 };
 
 /// Checks a certificate given as text, in the order: syntax, parameter hashes, cases,

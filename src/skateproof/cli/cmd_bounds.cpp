@@ -109,8 +109,8 @@ void register_bounds(CLI::App& app) {
   sub->add_flag("--require-proven", o->require_proven, "exit 1 when the regime is not proven");
   sub->add_option("--certificate", o->certificate,
                   "write a proof certificate (docs/certificate.md): det H_g_bar's cases, "
-                  "the records of kappa, ||H_g_bar^-1||, |f_g|, |x4*| and |d f_g/d eta_bar| (eps_f "
-                  "and D), for verify-certificate");
+                  "the question (class and gains) and a record of every supremum the limsups use, "
+                  "for verify-certificate");
   sub->add_option("--certificate-slack", o->certificate_slack,
                   "relative amount by which kappa's box bounds are raised, so that the "
                   "independent checker confirms them (det's bounds: 1e-9, as certify)")
@@ -138,19 +138,18 @@ void register_bounds(CLI::App& app) {
     bo.keep_record_leaves = !o->certificate.empty();
     const bounds::BoundsResult r = bounds::compute(p, cr, in, bo);
     if (!o->certificate.empty()) {
-      // Hypothesis 1's cases as certify writes them (slack 1e-9), then κ's records and the
-      // 3-D ones (‖H̄_g⁻¹‖, |f_g|, |x4*|, |∂f_g/∂η̄|).
-      std::vector<ConstantCertificate> ks;
+      // Hypothesis 1's cases as certify writes them (slack 1e-9), then the question and a
+      // record of every supremum the limsups use.
+      bounds::AppendixRecords ks;
       try {
-        ks = bounds::kappa_records(r, in, o->certificate_slack);
-        for (auto& k : bounds::norm_records(r, o->certificate_slack)) ks.push_back(std::move(k));
+        ks = bounds::certificate_records(r, in, o->certificate_slack);
       } catch (const std::invalid_argument& e) {
         std::cerr << "bounds: " << e.what() << ", so no certificate was written to "
                   << o->certificate << "\n";
         return 3;
       }
       write_certificate(o->certificate, p, io::read_file(o->params),
-                        certify::certificate_cases(cr, 1e-9), ks);
+                        certify::certificate_cases(cr, 1e-9), ks.records, ks.question);
     }
     if (o->json) {
       nlohmann::json j = bounds::to_json(r, in);
