@@ -47,6 +47,26 @@ gate_must_fail(margin-too-high ${_data}/params/invalid/margin-too-high.toml 1
 gate_must_fail(malformed ${_data}/params/invalid/malformed.toml 2
                "malformed.toml: transverse.eps4: expected a number")
 
+# The Appendix regime gate ([gate] appendix = "proven"): the Sec. V set with it is transverse
+# but outside (κ|ε5| ≥ 6 at a verified point): exit 1; the proven-regime set passes with its
+# κ|ε5| in the JUnit case; and a current certificate with records for that question decides
+# from the re-verified records, with no bounds computed.
+gate_must_fail(outside-regime ${_data}/params/invalid/outside-regime.toml 1
+               "outside-regime.toml: FAIL: outside the proven Appendix regime for .*paper-section5.toml: outside: kappa [|]eps5[|] >= 6.0[0-9]* >= 1 at a verified point")
+add_test(NAME gate:appendix-proven
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=0
+                 "-DCMD=$<TARGET_FILE:skateproof>|check|--certify|${_data}/params/proven-regime.toml|--junit|${CMAKE_CURRENT_BINARY_DIR}/gate-regime.xml"
+                 "-DMATCH=proven-regime.toml: ok: .*Appendix regime for .*proven-regime.toml: proven: kappa [|]eps5[|] <= 0.40[0-9]* < 1 .*[(]computed now[)]"
+                 -DFILE=${CMAKE_CURRENT_BINARY_DIR}/gate-regime.xml
+                 "-DFILE_MATCH=<property name=\"kappa_eps5_upper\" value=\"0.40[0-9]*\"/>"
+                 -P ${_expect})
+set_tests_properties(gate:appendix-proven PROPERTIES LABELS gate TIMEOUT 120)
+add_test(NAME gate:appendix-records
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/regime-work -DEXPECT_SCRIPT=${_expect}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/regime_records.cmake)
+set_tests_properties(gate:appendix-records PROPERTIES LABELS "gate;certificate" TIMEOUT 300)
+
 # JUnit: a good and a bad set together give exit 1 and one <failure> in the XML.
 add_test(NAME gate:junit
          COMMAND ${CMAKE_COMMAND} -DEXPECT=1

@@ -44,9 +44,8 @@ static int run(int argc, char** argv) {
 
   certify::CertifyOptions with;
   with.threads = 1;
-  with.max_seconds = 1e9;  // box budgets only, as the commands use
-  certify::CertifyOptions without = with;
-  without.constants = false;
+  with.max_seconds = 1e9;                        // box budgets only, as the commands use
+  const certify::CertifyOptions without = with;  // certify_then_compute skips certify's suprema
 
   std::vector<double> c_cpu, c_wall, b_cpu, b_wall;
   bounds::BoundsResult last;
@@ -59,8 +58,7 @@ static int run(int argc, char** argv) {
                 certify::to_string(cr.verdict), c_cpu.back(), c_wall.back());
 
     t0 = cpu_now(), w0 = wall_now();
-    const certify::CertifyResult cb = certify::certify(p, without);
-    last = bounds::compute(p, cb, in);
+    last = *bounds::certify_then_compute(p, in, without).bounds;
     b_cpu.push_back(cpu_now() - t0);
     b_wall.push_back(wall_now() - w0);
     std::printf("run %d: bounds: %s, kappa in [%.6g, %.6g], %llu boxes, %.4f s CPU, %.4f s wall\n",
@@ -69,8 +67,8 @@ static int run(int argc, char** argv) {
   }
 
   // Each supremum on its own (one run), to see where the time goes.
-  const certify::CertifyResult cb = certify::certify(p, without);
-  const std::vector<appendix::CaseSpec> cases = appendix::certified_cases(cb);
+  const std::vector<appendix::CaseSpec> cases =
+      appendix::certified_cases(bounds::certify_then_compute(p, in, without).certified);
   appendix::SupOptions so;
   so.eta_max = in.reference.eta_bar_max;
   const bounds::Options bo;

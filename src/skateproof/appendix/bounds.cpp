@@ -194,6 +194,16 @@ BoundsResult compute(const model::Params& prm, const certify::CertifyResult& cr,
   return r;
 }
 
+CertifiedBounds certify_then_compute(const model::Params& p, const BoundsInput& in,
+                                     certify::CertifyOptions co, const Options& o) {
+  CertifiedBounds out;
+  co.constants = false;  // certify's suprema are over its domain; compute() has the class's
+  out.certified = certify::certify(p, co);
+  if (out.certified.verdict == certify::Verdict::kCertified)
+    out.bounds = compute(p, out.certified, in, o);
+  return out;
+}
+
 namespace {
 
 // One record's boxes: the case's partition, every box claiming the case's largest proven box

@@ -95,6 +95,17 @@ struct BoundsResult {
 BoundsResult compute(const model::Params& p, const certify::CertifyResult& cr,
                      const BoundsInput& in, const Options& o = {});
 
+/// "Certify, then compute the bounds", the one route of `bounds`, `check`'s regime gate, the
+/// campaign prediction and bench_bounds: hypothesis 1 by certify (its own suprema skipped:
+/// the Appendix's are over the class's η̄ range, computed here), then compute() when every
+/// case is certified. `co` gives the threads and budgets (its `constants` is ignored).
+struct CertifiedBounds {
+  certify::CertifyResult certified;
+  std::optional<BoundsResult> bounds;  // when certified.verdict is kCertified
+};
+CertifiedBounds certify_then_compute(const model::Params& p, const BoundsInput& in,
+                                     certify::CertifyOptions co, const Options& o = {});
+
 /// The certificate's Appendix section (docs/certificate.md): the question (the class and
 /// gains of `in`, the range |η̄| ≤ E of `r`) and, per kind and then per case, one record of
 /// each supremum the limsups use: kappa24 (κ's α partition, the η̄-end reduction), then the

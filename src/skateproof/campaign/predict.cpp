@@ -42,16 +42,15 @@ Predicted predict(const Campaign& c, int threads, double kappa_scale) {
   if (c.bounds_path.empty()) return none;
   const bounds::BoundsInput in = bounds::load_bounds_input(c.bounds_path);
   certify::CertifyOptions co;
-  co.constants = false;  // the Appendix's suprema are computed by bounds::compute
   co.threads = threads;
-  const certify::CertifyResult cr = certify::certify(c.params, co);
-  if (cr.verdict != certify::Verdict::kCertified)
-    fail(c.source, "params",
-         std::string("hypothesis 1 of Prop. 4.1 is ") + certify::to_string(cr.verdict) + " for " +
-             c.params_path + ": no Appendix bounds");
   bounds::Options bo;
   bo.kappa_scale = kappa_scale;
-  return predicted_from(bounds::compute(c.params, cr, in, bo), c.nominal(), c.lambda_xi);
+  const bounds::CertifiedBounds cb = bounds::certify_then_compute(c.params, in, co, bo);
+  if (!cb.bounds)
+    fail(c.source, "params",
+         std::string("hypothesis 1 of Prop. 4.1 is ") + certify::to_string(cb.certified.verdict) +
+             " for " + c.params_path + ": no Appendix bounds");
+  return predicted_from(*cb.bounds, c.nominal(), c.lambda_xi);
 }
 
 WindowBound window_bound(const Predicted& p, double delta, double z_g_t1) {

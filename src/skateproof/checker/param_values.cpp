@@ -82,7 +82,9 @@ ParamValues read_param_values(const std::string& path) {
   if (const toml::node* g = root.get("gate")) {
     const toml::table* gt = g->as_table();
     if (!gt) fail(path, "gate", "expected a table");
-    only(path, *gt, "gate", {"min_margin"});
+    // appendix and reference name what `check` also requires (the certificate's values do
+    // not include them): allowed, not read.
+    only(path, *gt, "gate", {"min_margin", "appendix", "reference"});
     if (gt->get("min_margin")) v.min_margin = real(path, "gate.min_margin", gt->get("min_margin"));
   }
   return v;

@@ -317,8 +317,8 @@ std::optional<std::string> constants_structure_failure(const Certificate& c, con
 }
 
 // The first value of the question that differs from the bounds reference's, or none.
-std::optional<std::string> question_differs(const Question& q, const Question& f,
-                                            const std::string& file) {
+std::optional<std::string> question_differs_in(const Question& q, const Question& f,
+                                               const std::string& file) {
   auto differ = [&](const std::string& key, double in_cert,
                     double in_file) -> std::optional<std::string> {
     if (same(in_cert, in_file)) return std::nullopt;
@@ -431,7 +431,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
           o.reference_file;
       return rep;
     }
-    if (auto e = question_differs(c.question, f, o.reference_file)) {
+    if (auto e = question_differs_in(c.question, f, o.reference_file)) {
       rep.reason = *e;
       return rep;
     }
@@ -590,6 +590,11 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
   rep.exit_code = 0;
   rep.L = c.result_L;
   return rep;
+}
+
+std::optional<std::string> question_differs(const Question& q, const Question& f,
+                                            const std::string& file) {
+  return question_differs_in(q, f, file);
 }
 
 VerifyReport verify_certificate_file(const std::string& path, const VerifyOptions& o) {

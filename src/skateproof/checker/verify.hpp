@@ -2,6 +2,7 @@
 /// The independent certificate checker: `skateproof verify-certificate FILE`.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "skateproof/checker/limsups.hpp"
@@ -58,6 +59,11 @@ struct VerifyReport {
 /// the reported failure is the first in file order regardless of threads), then the Appendix
 /// constant records, box by box (kappa.hpp).
 VerifyReport verify_certificate_text(const std::string& text, const VerifyOptions& options);
+
+/// The first value of the question `q` (a certificate's) that differs, bit for bit, from the
+/// bounds reference's `f` (read_reference_values), as one line naming the key; or none.
+std::optional<std::string> question_differs(const Question& q, const Question& f,
+                                            const std::string& file);
 
 /// Reads FILE (exit 2 when unreadable) and checks it.
 VerifyReport verify_certificate_file(const std::string& path, const VerifyOptions& options);

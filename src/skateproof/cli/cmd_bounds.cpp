@@ -123,20 +123,20 @@ void register_bounds(CLI::App& app) {
     const model::Params p = model::load_params(o->params);
     const bounds::BoundsInput in = bounds::load_bounds_input(o->reference);
     certify::CertifyOptions co;
-    co.constants = false;  // the suprema below are over the class's η̄ range, box by box
     co.threads = o->threads;
     std::optional<tbb::global_control> gc;
     if (o->threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o->threads);
-    const certify::CertifyResult cr = certify::certify(p, co);
-    if (cr.verdict != certify::Verdict::kCertified) {
+    bounds::Options bo;
+    bo.max_boxes = o->max_boxes;
+    bo.keep_record_leaves = !o->certificate.empty();
+    const bounds::CertifiedBounds cb = bounds::certify_then_compute(p, in, co, bo);
+    const certify::CertifyResult& cr = cb.certified;
+    if (!cb.bounds) {
       std::cerr << "bounds: hypothesis 1 of Prop. 4.1 is " << certify::to_string(cr.verdict)
                 << " for " << p.source << " (run `skateproof certify`): no Appendix constants\n";
       return certify::exit_code(cr.verdict);
     }
-    bounds::Options bo;
-    bo.max_boxes = o->max_boxes;
-    bo.keep_record_leaves = !o->certificate.empty();
-    const bounds::BoundsResult r = bounds::compute(p, cr, in, bo);
+    const bounds::BoundsResult& r = *cb.bounds;
     if (!o->certificate.empty()) {
       // Hypothesis 1's cases as certify writes them (slack 1e-9), then the question and a
       // record of every supremum the limsups use.

@@ -6,9 +6,13 @@
 #include <filesystem>
 #include <sstream>
 
+#include "skateproof/appendix/bounds.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/certify/region.hpp"
+#include "skateproof/checker/param_values.hpp"
+#include "skateproof/checker/reference_values.hpp"
 #include "skateproof/checker/verify.hpp"
+#include "skateproof/control/bounds_file.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
@@ -76,8 +80,9 @@ std::uint64_t recorded_file_hash(const std::string& cert_text) {
 
 }  // namespace
 
-Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only) {
-  Outcome out{file, 0, {}, 0};
+Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only,
+                  const std::string& reference) {
+  Outcome out{file, 0, {}, 0, std::nullopt};
   const auto t0 = std::chrono::steady_clock::now();
   auto done = [&](int code, std::string msg) {
     out.code = code;
@@ -93,6 +98,33 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
   }
   const std::string margin =
       p.min_margin > 0 ? " (min_margin " + g(p.min_margin) + ")" : std::string();
+  // The regime gate's bounds reference, read before any work (bad input is exit 2 at once).
+  const std::string ref = reference.empty() ? p.gate_reference : reference;
+  std::optional<bounds::BoundsInput> gate_in;
+  if (p.gate_appendix_proven) {
+    if (ref.empty())
+      return done(2, file +
+                         ": gate.appendix: \"proven\" needs a bounds reference ([gate] "
+                         "reference, or check --reference)");
+    try {
+      gate_in = bounds::load_bounds_input(ref);
+    } catch (const InputError& e) {
+      return done(2, e.what());
+    }
+  }
+  // The regime verdict of computed bounds: pass, or FAIL (outside) / UNDECIDED, with κ|ε5|.
+  auto regime_of = [&](const bounds::BoundsResult& b, const std::string& ok_line) {
+    out.kappa_eps5_upper = b.kappa_eps5_upper;
+    const std::string what = "Appendix regime for " + ref + ": " + b.reason;
+    switch (b.regime) {
+      case bounds::Regime::kProven:
+        return done(0, ok_line + "; " + what + " (computed now)");
+      case bounds::Regime::kOutside:
+        return done(1, file + ": FAIL: outside the proven " + what);
+      default:
+        return done(3, file + ": UNDECIDED: " + what);
+    }
+  };
   // Transversality for every η̄, μ and sign of (ε1, ε3) by the exact region when its interval
   // evaluation is decisive; the margin L still comes from the certificate or the branch and
   // bound, and a not-transverse set still gets the branch and bound's witness when it finds one.
@@ -119,14 +151,54 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     if (rep.L < p.min_margin)
       return done(1, file + ": FAIL: certified margin |det H_g_bar| >= " + lo(rep.L) +
                          " is below min_margin " + g(p.min_margin) + " (certificate " + cert + ")");
-    return done(0, file + ": ok: " + by_theorem + "certificate " + cert + " verified, " +
-                       std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) +
-                       margin + (rep.note.empty() ? std::string() : "; " + rep.note));
+    const std::string ok = file + ": ok: " + by_theorem + "certificate " + cert + " verified, " +
+                           std::to_string(rep.cases) + " cases, |det H_g_bar| >= " + lo(rep.L) +
+                           margin + (rep.note.empty() ? std::string() : "; " + rep.note);
+    if (!gate_in) return done(0, ok);
+    // The certificate's re-verified records decide when they answer this reference's question
+    // and prove the regime; otherwise the bounds are computed (they may say outside).
+    if (rep.constants > 0) {
+      bool same = false;
+      try {
+        same = !checker::question_differs(rep.question, checker::read_reference_values(ref), ref);
+      } catch (const checker::ParamsFileError& e) {
+        return done(2, e.what());
+      }
+      if (same && rep.limsups.proven) {
+        out.kappa_eps5_upper = rep.limsups.kappa_eps5_upper;
+        return done(0, ok + "; Appendix regime for " + ref + ": proven: kappa |eps5| <= " +
+                           io::upper(rep.limsups.kappa_eps5_upper, 4) +
+                           " < 1 (the certificate's records, re-verified)");
+      }
+    }
+    bounds::CertifiedBounds cb;
+    try {
+      cb = bounds::certify_then_compute(p, *gate_in, {});
+    } catch (const InputError& e) {
+      return done(2, e.what());
+    }
+    if (!cb.bounds)
+      return done(3, file + ": UNDECIDED: hypothesis 1 is " +
+                         certify::to_string(cb.certified.verdict) +
+                         " when certified now, so no Appendix bounds for " + ref);
+    return regime_of(*cb.bounds, ok);
   }
 
   certify::CertifyOptions co;
-  co.constants = false;
-  const certify::CertifyResult r = certify::certify(p, co);
+  std::optional<bounds::BoundsResult> gate_bounds;
+  certify::CertifyResult r;
+  if (gate_in) {
+    try {
+      bounds::CertifiedBounds cb = bounds::certify_then_compute(p, *gate_in, co);
+      r = std::move(cb.certified);
+      gate_bounds = std::move(cb.bounds);
+    } catch (const InputError& e) {
+      return done(2, e.what());
+    }
+  } else {
+    co.constants = false;  // the margin only
+    r = certify::certify(p, co);
+  }
   const auto& t = p.transverse;
   double L = 1e300;
   for (const auto& c : r.cases) {
@@ -158,8 +230,11 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
   // negative when eps5 eps6 < 0): the same test as certify's verdict.
   if (!r.det_Hxi_contains_half_eps5_eps6 || !(r.det_Hxi_lower > 0 || r.det_Hxi_upper < 0))
     return done(1, file + ": FAIL: det H_xi is not proven equal to eps5 eps6 / 2 != 0");
-  return done(0, file + ": ok: " + by_theorem + "certified now (" + std::to_string(r.cases.size()) +
-                     " cases), |det H_g_bar| >= " + lo(L) + margin + note);
+  const std::string ok = file + ": ok: " + by_theorem + "certified now (" +
+                         std::to_string(r.cases.size()) + " cases), |det H_g_bar| >= " + lo(L) +
+                         margin + note;
+  if (!gate_bounds) return done(0, ok);
+  return regime_of(*gate_bounds, ok);
 }
 
 int exit_code(const std::vector<Outcome>& outs) {

@@ -3,6 +3,7 @@
 /// (proofs/certificates/<stem>.cert for data/params/<stem>.toml) with the independent checker
 /// when it is current, else certify now; then the certified L = min |det H̄_g| (19) must
 /// reach the file's [gate] min_margin.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,18 @@ struct Outcome {
   int code = 0;         // DESIGN.md: 0 pass, 1 fail, 2 bad input, 3 undecided
   std::string message;  // one line
   double seconds = 0;
+  /// With [gate] appendix = "proven": the proven upper bound of κ|ε5| (the small-gain
+  /// condition of the Appendix is κ|ε5| < 1), when one was found.
+  std::optional<double> kappa_eps5_upper;
 };
 
 /// Judges one parameter file; cert_dir (empty: proofs/certificates beside data/params)
-/// holds the certificates; certify_only ignores them.
-Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only);
+/// holds the certificates; certify_only ignores them. With [gate] appendix = "proven" in the
+/// file, the set must also lie in the proven Appendix regime κ|ε5| < 1 for the bounds reference
+/// `reference` (empty: the file's [gate] reference): re-verified from the current
+/// certificate's records when they answer that reference, else computed now (bounds).
+Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only,
+                  const std::string& reference = {});
 
 /// The exit code of a whole run: bad input takes precedence (the gate cannot judge that
 /// file), then a failure, then an undecided set.

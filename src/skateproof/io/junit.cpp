@@ -52,11 +52,20 @@ std::string junit_xml(const std::string& suite, const std::string& classname,
     x << "  <testcase classname=\"" << xml_escape(classname) << "\" name=\"" << xml_escape(c.name)
       << "\" time=\"" << nearest(c.seconds, 6) << "\"";
     const std::string m = xml_escape(c.message);
+    std::string props;
+    if (!c.properties.empty()) {
+      props = "<properties>";
+      for (const auto& [name, value] : c.properties)
+        props +=
+            "<property name=\"" + xml_escape(name) + "\" value=\"" + xml_escape(value) + "\"/>";
+      props += "</properties>";
+    }
     if (c.code == 0) {
-      x << "><system-out>" << m << "</system-out></testcase>\n";
+      x << ">" << props << "<system-out>" << m << "</system-out></testcase>\n";
     } else {
       const char* tag = c.code == 1 ? "failure" : c.code == 2 ? "error" : "skipped";
-      x << ">\n    <" << tag << " message=\"" << m << "\"/>\n  </testcase>\n";
+      x << ">" << (props.empty() ? "" : "\n    " + props) << "\n    <" << tag << " message=\"" << m
+        << "\"/>\n  </testcase>\n";
     }
   }
   x << "</testsuite>\n</testsuites>\n";

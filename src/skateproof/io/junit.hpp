@@ -1,6 +1,7 @@
 #pragma once
 /// JUnit XML, as CI systems read it: one testsuite, one testcase per checked item.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace skateproof::io {
@@ -10,6 +11,8 @@ struct JUnitCase {
   int code = 0;         // DESIGN.md exit codes: 0 pass, 1 failure, 2 error (bad input), 3 skipped
   std::string message;  // one line
   double seconds = 0;
+  /// <properties> of the testcase (name, value), e.g. check's kappa_eps5_upper.
+  std::vector<std::pair<std::string, std::string>> properties;
 };
 
 std::string junit_xml(const std::string& suite, const std::string& classname,

@@ -94,10 +94,22 @@ Params load_params(const std::string& path) {
   if (const toml::node* g = root.get("gate")) {
     const toml::table* gt = g->as_table();
     if (!gt) fail(path, "gate", "expected a table");
-    reject_unknown(path, *gt, "gate", {"min_margin"});
+    reject_unknown(path, *gt, "gate", {"min_margin", "appendix", "reference"});
     if (const toml::node* mm = gt->get("min_margin")) {
       p.min_margin = finite_number(path, "gate.min_margin", *mm);
       if (p.min_margin < 0) fail(path, "gate.min_margin", "must be non-negative");
+    }
+    if (const toml::node* a = gt->get("appendix")) {
+      if (!a->as_string() || a->as_string()->get() != "proven")
+        fail(path, "gate.appendix", "expected \"proven\" (the only regime check can require)");
+      p.gate_appendix_proven = true;
+    }
+    if (const toml::node* r = gt->get("reference")) {
+      if (!p.gate_appendix_proven)
+        fail(path, "gate.reference", "only used with appendix = \"proven\"");
+      if (!r->as_string() || r->as_string()->get().empty())
+        fail(path, "gate.reference", "expected a bounds reference file (data/bounds/*.toml)");
+      p.gate_reference = tomlcheck::resolve_path(path, r->as_string()->get());
     }
   }
   return p;

@@ -35,6 +35,11 @@ struct Params {
   Domain domain;
   /// Optional [gate] min_margin: check fails when the certified L is below it (0 = none).
   double min_margin = 0;
+  /// Optional [gate] appendix = "proven": check also fails when κ|ε5| < 1 (the Appendix's
+  /// small-gain regime) is not proven for the bounds reference [gate] reference (a path
+  /// relative to the file, resolved here; empty: check's --reference must give one).
+  bool gate_appendix_proven = false;
+  std::string gate_reference;
   bool operator==(const Params&) const = default;
 };
 
