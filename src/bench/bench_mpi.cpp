@@ -53,17 +53,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (mpi.rank() != 0) {
-      dist::serve(mpi, 1, [&](const std::vector<std::string>& units) {
-        std::vector<std::string> out;
-        for (const std::string& u : units) {
-          if (u == "e") {
-            out.push_back("e");
-            continue;
-          }
-          const auto r = run_one(c, std::stol(u), {}, nullptr, {});
-          out.push_back(r ? format_record(*r) : std::string());
-        }
-        return out;
+      dist::serve(mpi, 1, [&](const std::string& u, const std::atomic<bool>& cancel) {
+        if (u == "e") return std::string("e");
+        const auto r = run_one(c, std::stol(u), {}, &cancel, {});
+        return r ? format_record(*r) : std::string();
       });
       return 0;
     }

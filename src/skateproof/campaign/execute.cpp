@@ -4,8 +4,14 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -53,12 +59,28 @@ RecordLog::RecordLog(const Campaign& c, const Predicted& p, const ExecOptions& o
   for (long i = lo; i < hi; ++i)
     if (!done[std::size_t(i - lo)]) pending_.push_back(i);
 
-  out_.open(rec, std::ios::binary | std::ios::app);
+  path_ = rec;
+  fd_ = ::open(rec.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0)
+    throw InputError(rec + ": (file): cannot open for appending (" + std::strerror(errno) + ")");
+}
+
+RecordLog::~RecordLog() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void RecordLog::append(const RunRecord& r) {
-  out_ << format_record(r);
-  out_.flush();
+  const std::string line = format_record(r);
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t k = ::write(fd_, line.data() + done, line.size() - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0)
+      throw InputError(path_ + ": (file): cannot append a record (" +
+                       std::string(k < 0 ? std::strerror(errno) : "nothing written") +
+                       "); stopped at once: run the same command with --resume when there is room");
+    done += std::size_t(k);
+  }
   res_.records.push_back(r);
 }
 
@@ -74,14 +96,24 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
   const std::vector<long>& pending = log.pending();
   std::mutex mu;
   std::atomic<bool> stop{false};
+  // What the runs in flight poll: the caller's cancel (a signal), mirrored every 10 ms, or a
+  // failed append, which sets it at once.
+  std::atomic<bool> halt{false};
+  bool failed = false;  // under mu
+  std::jthread mirror([&](std::stop_token st) {
+    while (!st.stop_requested() && !halt.load()) {
+      if (o.cancel && o.cancel->load()) halt = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
   auto body = [&](long i) {
-    if (stop.load() || (o.cancel && o.cancel->load())) {
+    if (stop.load() || halt.load() || (o.cancel && o.cancel->load())) {
       stop = true;
       return;
     }
     const auto t0 = std::chrono::steady_clock::now();
     const std::optional<RunRecord> r =
-        run_one(c, i, o.hooks, o.cancel,
+        run_one(c, i, o.hooks, &halt,
                 [&p](double delta, double z_g_t1) { return window_bound(p, delta, z_g_t1); });
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -90,7 +122,15 @@ ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o) 
       return;
     }
     std::lock_guard<std::mutex> lock(mu);
-    log.append(*r);
+    if (failed) return;  // an append failed: record nothing more
+    try {
+      log.append(*r);
+    } catch (...) {
+      failed = true;
+      stop = true;
+      halt = true;
+      throw;  // tbb cancels the runs not started and rethrows once those in flight return
+    }
     if (o.progress) o.progress(log.finished(), log.slice_runs(), secs);
   };
   {

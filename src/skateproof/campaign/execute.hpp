@@ -38,9 +38,15 @@ struct ExecResult {
 class RecordLog {
  public:
   RecordLog(const Campaign& c, const Predicted& p, const ExecOptions& o);
+  ~RecordLog();
+  RecordLog(const RecordLog&) = delete;
+  RecordLog& operator=(const RecordLog&) = delete;
   /// The runs of the slice not yet recorded, in index order.
   const std::vector<long>& pending() const { return pending_; }
-  /// Appends one finished run and flushes it (not thread-safe: callers serialise).
+  /// Appends one finished run with one write(2), so that it is in the file before the next
+  /// run is recorded (not thread-safe: callers serialise). A failed or short write (a full
+  /// disk, a file-size limit) throws InputError `OUT/runs.rec: (file): cannot append a record
+  /// (reason)`: the caller stops at once, and --resume later drops the torn line.
   void append(const RunRecord& r);
   long finished() const { return long(res_.records.size()); }
   long slice_runs() const { return res_.slice_runs; }
@@ -50,11 +56,13 @@ class RecordLog {
  private:
   ExecResult res_;
   std::vector<long> pending_;
-  std::ofstream out_;
+  std::string path_;
+  int fd_ = -1;
 };
 
 /// Runs the campaign's slice in parallel, appending each finished run to OUT/runs.rec
-/// (RecordLog).
+/// (RecordLog). A failed append ends it at once: no run starts after it, the runs in flight are
+/// cancelled, and the InputError is rethrown.
 ExecResult execute(const Campaign& c, const Predicted& p, const ExecOptions& o);
 
 }  // namespace skateproof::campaign

@@ -6,11 +6,14 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
 
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/hash.hpp"
 #include "skateproof/io/hexfloat.hpp"
 #include "skateproof/io/json.hpp"
+#include "skateproof/io/wire.hpp"
 
 namespace skateproof::campaign {
 
@@ -177,6 +180,129 @@ Predicted predicted_from_meta(const nlohmann::ordered_json& meta) {
     p.upper[q] = e.at("upper").is_null() ? kInf : e.at("upper").get<double>();
     p.claimed[q] = e.at("claimed").get<bool>();
   }
+  return p;
+}
+
+namespace {
+
+// A string as one wire word: its bytes in hex ("-" when empty).
+std::string wire_text(const std::string& t) {
+  if (t.empty()) return "-";
+  static const char* const kHex = "0123456789abcdef";
+  std::string w;
+  for (unsigned char ch : t) {
+    w += kHex[ch >> 4];
+    w += kHex[ch & 15];
+  }
+  return w;
+}
+std::string text_from_wire(const std::string& w) {
+  if (w == "-") return "";
+  if (w.size() % 2) throw std::logic_error("distribute: malformed text in a message");
+  std::string t;
+  for (std::size_t i = 0; i < w.size(); i += 2) t += char(std::stoi(w.substr(i, 2), nullptr, 16));
+  return t;
+}
+
+// The fields of a BoundsResult that are not search leaves, in one order for both directions.
+template <class R, class Sup, class Iv, class Dbl, class Int>
+void each_bounds_field(R& r, Sup&& sup, Iv&& iv, Dbl&& dbl, Int&& whole) {
+  whole(r.step1);
+  dbl(r.eta_max);
+  for (auto* s : {&r.kappa, &r.inv_Hg, &r.sigma1, &r.f12, &r.dfg_deta, &r.x4_star, &r.f_g, &r.beta1,
+                  &r.beta0, &r.q0, &r.rho22, &r.x5})
+    sup(*s);
+  dbl(r.kappa_used);
+  for (auto* i : {&r.lambda_min, &r.K_norm, &r.eps5, &r.eps6, &r.eps_h}) iv(*i);
+  for (auto* d :
+       {&r.kappa_eps5_upper, &r.kappa_eps5_attained, &r.eps5_bar_lower, &r.sqrt_eps_g_half,
+        &r.limsup_x4, &r.limsup_x5, &r.limsup_z_g, &r.limsup_g, &r.relaxation_rate_lower})
+    dbl(*d);
+  whole(r.boxes);
+}
+
+}  // namespace
+
+std::string predicted_to_wire(const Predicted& p) {
+  std::string w;
+  const auto word = [&w](const std::string& x) { w += (w.empty() ? "" : " ") + x; };
+  const auto dbl = [&](double x) { word(io::wire_bits(x)); };
+  const auto whole = [&](auto x) { word(std::to_string(x)); };
+  for (double u : p.upper) dbl(u);
+  for (bool c : p.claimed) whole(int(c));
+  word(p.regime ? bounds::to_string(*p.regime) : "-");
+  word(wire_text(p.reason));
+  for (double x : {p.kappa_upper, p.kappa_attained, p.kappa_eps5_upper, p.lambda_xi}) dbl(x);
+  whole(int(bool(p.sharp)));
+  if (p.sharp) {
+    bounds::BoundsResult r = *p.sharp;
+    word(bounds::to_string(r.regime));
+    word(wire_text(r.reason));
+    each_bounds_field(
+        r,
+        [&](appendix::Supremum& s) {
+          dbl(s.upper);
+          dbl(s.attained);
+          for (double a : s.at) dbl(a);
+          whole(s.mu);
+          whole(s.eps_sign);
+          whole(s.boxes);
+          whole(int(s.converged));
+        },
+        [&](Interval& i) {
+          dbl(i.lower());
+          dbl(i.upper());
+        },
+        dbl, whole);
+  }
+  return w;
+}
+
+Predicted predicted_from_wire(const std::string& s) {
+  io::WireReader in(s);
+  const auto regime = [&in] {
+    const auto r = bounds::regime_from_string(in.word());
+    if (!r) throw std::logic_error("distribute: malformed regime in a message");
+    return *r;
+  };
+  Predicted p;
+  for (double& u : p.upper) u = in.real();
+  for (bool& c : p.claimed) c = in.whole() != 0;
+  if (const std::string r = in.word(); r != "-") {
+    const auto g = bounds::regime_from_string(r);
+    if (!g) throw std::logic_error("distribute: malformed regime in a message");
+    p.regime = *g;
+  }
+  p.reason = text_from_wire(in.word());
+  for (double* x : {&p.kappa_upper, &p.kappa_attained, &p.kappa_eps5_upper, &p.lambda_xi})
+    *x = in.real();
+  if (in.whole() != 0) {
+    bounds::BoundsResult r;
+    r.regime = regime();
+    r.reason = text_from_wire(in.word());
+    const auto dbl = [&](double& x) { x = in.real(); };
+    each_bounds_field(
+        r,
+        [&](appendix::Supremum& sp) {
+          dbl(sp.upper);
+          dbl(sp.attained);
+          for (double& a : sp.at) dbl(a);
+          sp.mu = int(in.whole());
+          sp.eps_sign = int(std::stoll(in.word()));
+          sp.boxes = in.whole();
+          sp.converged = in.whole() != 0;
+        },
+        [&](Interval& i) {
+          const double lo = in.real(), hi = in.real();
+          i = Interval(lo, hi);
+        },
+        dbl,
+        [&](auto& x) {
+          x = static_cast<std::remove_reference_t<decltype(x)>>(std::stoll(in.word()));
+        });
+    p.sharp = std::move(r);
+  }
+  if (!in.done()) throw std::logic_error("distribute: words left over in the bounds message");
   return p;
 }
 

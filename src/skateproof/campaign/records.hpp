@@ -17,6 +17,13 @@ namespace skateproof::campaign {
 nlohmann::ordered_json campaign_meta(const Campaign& c, const Predicted& p);
 Predicted predicted_from_meta(const nlohmann::ordered_json& meta);
 
+/// The predicted bounds as one message from rank 0 to the workers of an MPI job, which then need
+/// not compute them (io/wire.hpp: doubles bit for bit, with the rigorous result window_bound
+/// uses, its record leaves left out); predicted_from_wire throws std::logic_error on a
+/// malformed message (a bug, not bad input).
+std::string predicted_to_wire(const Predicted& p);
+Predicted predicted_from_wire(const std::string& s);
+
 /// What is wrong with a meta line read from a file (a key missing or of the wrong type), or
 /// nullopt: read_record_file rejects such a file with exit 2, so no reader meets it later.
 std::optional<std::string> meta_problem(const nlohmann::ordered_json& meta);

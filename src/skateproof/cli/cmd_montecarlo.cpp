@@ -52,6 +52,7 @@ void register_montecarlo(CLI::App& app) {
     int threads = 0;
     bool resume = false;
     std::vector<std::string> test_hooks;
+    skateproof::dist::Timing timing;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
@@ -63,75 +64,102 @@ void register_montecarlo(CLI::App& app) {
   sub->add_option("--shard", o->shard, "run slice I of N (1 <= I <= N) of the runs; see `merge`");
   sub->add_flag("--resume", o->resume, "continue the runs recorded in OUT/runs.rec");
   sub->add_option("--test-hook", o->test_hooks, "")->group("");  // hidden: see above
+  skateproof::cli::add_timing_options(sub, o->timing);
   skateproof::cli::on_run(sub, [o]() -> int {
     using namespace skateproof;
     const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     using namespace skateproof::campaign;
-    int si = 0, sn = 0;
-    char extra = 0;
-    if (std::sscanf(o->shard.c_str(), "%d/%d%c", &si, &sn, &extra) != 2 || sn < 1 || si < 1 ||
-        si > sn)
-      throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N");
-    const Campaign c = load_campaign(o->campaign);
-    io::prepare_output_dir(o->out);  // before any work
     double kappa_scale = 1.0;
     RunHooks hooks;
-    for (const std::string& h : o->test_hooks) {
-      if (h.rfind("kappa-scale=", 0) == 0) {
-        const std::string v = h.substr(12);
-        const auto r = std::from_chars(v.data(), v.data() + v.size(), kappa_scale);
-        if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(kappa_scale) ||
-            kappa_scale == 0)
-          throw InputError("--test-hook: " + h + ": S must be a finite non-zero number");
-      } else if (h == "negate-K_g") {
-        hooks.mutate_control = [](ControlConfig& cc) { cc.K_g = -cc.K_g; };
-      } else {
-        throw InputError("--test-hook: " + h + ": expected kappa-scale=S or negate-K_g");
+    const auto parse_hooks = [&](bool say) {
+      for (const std::string& h : o->test_hooks) {
+        if (h.rfind("kappa-scale=", 0) == 0) {
+          const std::string v = h.substr(12);
+          const auto r = std::from_chars(v.data(), v.data() + v.size(), kappa_scale);
+          if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(kappa_scale) ||
+              kappa_scale == 0)
+            throw InputError("--test-hook: " + h + ": S must be a finite non-zero number");
+        } else if (h == "negate-K_g") {
+          hooks.mutate_control = [](ControlConfig& cc) { cc.K_g = -cc.K_g; };
+        } else {
+          throw InputError("--test-hook: " + h + ": expected kappa-scale=S or negate-K_g");
+        }
+        if (say) std::cerr << "skateproof montecarlo: TEST HOOK " << h << "\n";
       }
-      std::cerr << "skateproof montecarlo: TEST HOOK " << h << "\n";
-    }
-    const Predicted p = predict(c, o->threads, kappa_scale);
-    ExecOptions eo;
-    eo.hooks = hooks;
-    eo.out = o->out;
-    eo.threads = o->threads;
-    eo.shard_i = si;
-    eo.shard_n = sn;
-    eo.resume = o->resume;
-    std::optional<cli::InterruptGuard> ctrl_c;
-    ctrl_c.emplace();
-    eo.cancel = &cli::InterruptGuard::flag();
-    const auto [lo, hi] = shard_range(c.runs, si, sn);
-    cli::Progress bar(hi - lo, "runs");
-    long already = -1;
-    eo.progress = [&](long done, long, double) {
-      if (already < 0) already = done - 1;  // the runs resumed from runs.rec
-      bar.update(done, already);
     };
-    const std::optional<ExecResult> run = cli::run_campaign(mpi, c, p, eo);
-    ctrl_c.reset();
-    if (!run) return 0;  // an MPI worker: rank 0 writes the outputs
-    const ExecResult& r = *run;
-    bar.finish();
-    const nlohmann::ordered_json meta = campaign_meta(c, p);
-    nlohmann::ordered_json s = summarize(meta, r.records);
-    if (sn > 1) {  // a slice: `merge` gives the campaign's summary
-      s["shard"] = o->shard;
-      s["shard_runs"] = r.slice_runs;
+    // Ctrl-C, or SIGTERM from mpirun or Slurm, on any rank: stop, keep what is recorded.
+    std::optional<cli::InterruptGuard> ctrl_c;
+    ExecOptions eo;
+    eo.threads = o->threads;
+    if (mpi.distributed() && mpi.rank() != 0) {  // a worker: rank 0 checked the inputs
+      const std::optional<std::string> start = cli::worker_start(mpi);
+      if (!start) return 2;
+      const Predicted p = predicted_from_wire(*start);  // rank 0's bounds: not computed again
+      std::optional<Campaign> c;
+      try {
+        c = load_campaign(o->campaign);
+        parse_hooks(false);
+      } catch (const InputError& e) {
+        cli::worker_input_error(mpi, e);
+      }
+      eo.hooks = hooks;
+      ctrl_c.emplace();
+      eo.cancel = &cli::InterruptGuard::flag();
+      cli::run_campaign(mpi, *c, p, eo, o->timing);
+      return 0;
     }
-    const std::string missing = missing_runs(lo, hi, r.records);
-    if (!missing.empty()) s["missing_runs"] = missing;
-    if (!write_outputs(o->out, meta, r.records, s))
-      std::cerr << "skateproof montecarlo: gnuplot failed; the script is " << o->out
-                << "/histograms.gp\n";
-    const int code = print_summary(s, std::cout);
-    if (r.resumed > 0) std::cout << "resumed: " << r.resumed << " runs were already recorded\n";
-    if (r.interrupted) {
-      std::cout << "interrupted: " << r.records.size() << " of " << r.slice_runs
-                << " runs recorded in " << o->out << "/runs.rec (missing: " << missing
-                << "); run the same command with --resume to continue\n";
-      return code == 1 ? 1 : 3;
-    }
-    return code;
+    return mpi.leave([&]() -> int {
+      std::optional<dist::StartGate> gate;  // tells the workers to leave if this fails
+      if (mpi.distributed()) gate.emplace(mpi);
+      int si = 0, sn = 0;
+      char extra = 0;
+      if (std::sscanf(o->shard.c_str(), "%d/%d%c", &si, &sn, &extra) != 2 || sn < 1 || si < 1 ||
+          si > sn)
+        throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N");
+      const Campaign c = load_campaign(o->campaign);
+      io::prepare_output_dir(o->out);  // before any work
+      parse_hooks(true);
+      const Predicted p = predict(c, o->threads, kappa_scale);
+      if (gate) gate->open(predicted_to_wire(p));
+      eo.hooks = hooks;
+      eo.out = o->out;
+      eo.shard_i = si;
+      eo.shard_n = sn;
+      eo.resume = o->resume;
+      ctrl_c.emplace();
+      eo.cancel = &cli::InterruptGuard::flag();
+      const auto [lo, hi] = shard_range(c.runs, si, sn);
+      cli::Progress bar(hi - lo, "runs");
+      long already = -1;
+      eo.progress = [&](long done, long, double) {
+        if (already < 0) already = done - 1;  // the runs resumed from runs.rec
+        bar.update(done, already);
+        cli::test_interrupt_point(done);
+      };
+      const std::optional<ExecResult> run = cli::run_campaign(mpi, c, p, eo, o->timing);
+      ctrl_c.reset();
+      const ExecResult& r = *run;
+      bar.finish();
+      const nlohmann::ordered_json meta = campaign_meta(c, p);
+      nlohmann::ordered_json s = summarize(meta, r.records);
+      if (sn > 1) {  // a slice: `merge` gives the campaign's summary
+        s["shard"] = o->shard;
+        s["shard_runs"] = r.slice_runs;
+      }
+      const std::string missing = missing_runs(lo, hi, r.records);
+      if (!missing.empty()) s["missing_runs"] = missing;
+      if (!write_outputs(o->out, meta, r.records, s))
+        std::cerr << "skateproof montecarlo: gnuplot failed; the script is " << o->out
+                  << "/histograms.gp\n";
+      const int code = print_summary(s, std::cout);
+      if (r.resumed > 0) std::cout << "resumed: " << r.resumed << " runs were already recorded\n";
+      if (r.interrupted) {
+        std::cout << "interrupted: " << r.records.size() << " of " << r.slice_runs
+                  << " runs recorded in " << o->out << "/runs.rec (missing: " << missing
+                  << "); run the same command with --resume to continue\n";
+        return code == 1 ? 1 : 3;
+      }
+      return code;
+    }());
   });
 }

@@ -4,7 +4,8 @@
 # skateproof_ prefix, which the package's pkg-config walk collects).
 if(SKATEPROOF_MPI)
   add_library(dist_transport STATIC transport_mpi.cpp)
-  target_link_libraries(dist_transport PUBLIC MPI::MPI_C)
+  # oneTBB: a worker's task arena (one unit at a time per thread, transport.hpp).
+  target_link_libraries(dist_transport PUBLIC MPI::MPI_C PRIVATE TBB::tbb)
   # The C API only: mpi.h would otherwise pull in OpenMPI's deprecated C++ bindings.
   target_compile_definitions(dist_transport PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 else()
