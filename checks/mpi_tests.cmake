@@ -38,3 +38,14 @@ foreach(mode montecarlo table map)
                          FIXTURES_REQUIRED mpi-${mode} ENVIRONMENT "${_mpi_env}")
   endforeach()
 endforeach()
+
+# Faults (checks/mpi_faults.sh): SIGINT to mpirun for the three commands, SIGTERM to every rank,
+# a file-size limit on runs.rec (one process and rank 0 of three), a worker stopped by SIGSTOP.
+foreach(fault sigint-montecarlo sigint-table sigint-map sigterm-ranks disk-one disk-mpi stall)
+  add_test(NAME mpi:fault:${fault}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_faults.sh ${fault} $<TARGET_FILE:skateproof>
+                   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:limited_run> ${PROJECT_SOURCE_DIR}
+                   ${_mpi_dir}/campaign.toml ${_mpi_dir}/montecarlo-one ${_mpi_dir}/fault-${fault})
+  set_tests_properties(mpi:fault:${fault} PROPERTIES LABELS mpi TIMEOUT 120
+                       FIXTURES_REQUIRED mpi-montecarlo ENVIRONMENT "${_mpi_env}")
+endforeach()

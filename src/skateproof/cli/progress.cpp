@@ -1,5 +1,6 @@
 #include "skateproof/cli/progress.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -37,7 +38,17 @@ void test_interrupt_point(long done) {
     const char* v = std::getenv("SKATEPROOF_TEST_SIGINT_AFTER");
     return v ? std::strtol(v, nullptr, 10) : -1L;
   }();
-  if (after >= 0 && done == after) std::raise(SIGINT);
+  static const pid_t target = [] {
+    const char* v = std::getenv("SKATEPROOF_TEST_SIGINT_PID");
+    return v ? pid_t(std::strtol(v, nullptr, 10)) : pid_t(0);
+  }();
+  static bool fired = false;  // once: mpirun takes a second SIGINT as "kill at once"
+  if (after < 0 || done != after || fired) return;
+  fired = true;
+  if (target > 0)
+    ::kill(target, SIGINT);
+  else
+    std::raise(SIGINT);
 }
 
 Progress::Progress(long total, std::string unit)

@@ -24,6 +24,8 @@ class InterruptGuard {
 /// Test hook (CTest's checks/interrupt_cases.sh): when the environment variable
 /// SKATEPROOF_TEST_SIGINT_AFTER is N, the process sends itself SIGINT when `done` reaches N, so
 /// that a test interrupts at a known point instead of after a guessed delay. Unset: nothing.
+/// With SKATEPROOF_TEST_SIGINT_PID=P as well, the SIGINT goes to process P instead (the MPI
+/// tests, checks/mpi_signal.sh: mpirun, as a Ctrl-C at its terminal would).
 void test_interrupt_point(long done);
 
 /// A progress line on stderr: "[####   ] 12/40 sets, 5 s elapsed, ETA 11 s". Drawn in place

@@ -206,7 +206,14 @@ Session::~Session() {
 }
 
 int Session::leave(int code) const {
-  if (!initialised_ || rank_ != 0 || g_unresponsive == 0) return code;
+  if (!initialised_ || rank_ != 0) return code;
+  // mpirun exits 1 when it was signalled itself, whatever the ranks return (OpenMPI 4.1): say
+  // what rank 0 decided.
+  if (code == 3 && distributed())
+    std::fprintf(stderr,
+                 "skateproof: rank 0 exits 3 (incomplete); under mpirun signalled with "
+                 "Ctrl-C, mpirun itself exits 1 whatever its ranks return\n");
+  if (g_unresponsive == 0) return code;
   std::fprintf(stderr,
                "skateproof: %d worker(s) did not answer within the grace period (stalled); the "
                "outputs are written; ending the job without waiting for them (exit %d)\n",
