@@ -3,6 +3,7 @@
 // one gain of step 2 is caught as a violation, with its seed.
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <filesystem>
 #include <fstream>
 
@@ -67,4 +68,41 @@ TEST_CASE("a wrong sign in K_xi is caught as a violation of (49)", "[campaign][s
   CHECK(print_summary(s, os) == 1);
   CHECK(os.str().find("VIOLATION: run 0 seed ") != std::string::npos);
   fs::remove_all(dir);
+}
+
+// What rank 0 sends the workers of an MPI job instead of their own predict(): the same bounds,
+// bit for bit, in every use a worker makes of them (window_bound) and in the meta line.
+TEST_CASE("the predicted bounds survive their MPI wire format", "[campaign][slow]") {
+  const std::string src = SKATEPROOF_SOURCE_DIR;
+  const Campaign c = load_campaign(src + "/checks/campaigns/short-proven.toml");
+  const Predicted p = predict(c);
+  REQUIRE(p.sharp);
+  REQUIRE(p.regime == bounds::Regime::kProven);
+  const Predicted q = predicted_from_wire(predicted_to_wire(p));
+  CHECK(campaign_meta(c, q) == campaign_meta(c, p));
+  REQUIRE(q.sharp);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (double delta : {0.0, 1e-6, 0.01, 0.3, 2.0})
+    for (double z : {0.0, 0.5, 40.0}) {
+      const WindowBound a = window_bound(p, delta, z), b = window_bound(q, delta, z);
+      CHECK(a.any == b.any);
+      CHECK(a.z_claim == b.z_claim);
+      for (auto [x, y] : {std::pair{a.x4, b.x4},
+                          {a.x5, b.x5},
+                          {a.c5, b.c5},
+                          {a.f_g, b.f_g},
+                          {a.a, b.a},
+                          {a.B, b.B},
+                          {a.lambda_xi, b.lambda_xi}})
+        CHECK(bits(x) == bits(y));
+      for (double tau : {0.0, 1.0, 5.0}) CHECK(a.at(tau) == b.at(tau));
+    }
+  // Without a bounds file nothing is predicted, and nothing else travels.
+  const Predicted none = predict(load_campaign(src + "/data/examples/merge-demo.toml"));
+  REQUIRE_FALSE(none.sharp);
+  const Predicted back = predicted_from_wire(predicted_to_wire(none));
+  CHECK_FALSE(back.sharp);
+  CHECK_FALSE(back.regime);
+  CHECK(back.reason == none.reason);
+  CHECK_THROWS_AS(predicted_from_wire(predicted_to_wire(p) + " extra"), std::logic_error);
 }
