@@ -13,6 +13,9 @@
 #   stall  a worker stops itself (SIGSTOP) after 2 runs: its units go to the other worker after
 #       --stall-timeout 2 s, the outputs are the one-process bytes and the job exits 0 without
 #       waiting for the stopped worker.
+#   rank0-alone  rank 0 alone reads the inputs and makes the output folder: with the workers in
+#       /proc (where no folder can be made, as on a node that cannot reach the output folder)
+#       the table is the one-process one; a malformed grid is reported once, not once per rank.
 # The signals are sent at a known point: the process that counts the units sends them
 # (SKATEPROOF_TEST_SIGINT_AFTER/_PID, cli/progress.hpp), or the script waits for runs.rec to
 # hold K records. The references: REF_MC is the one-process output of CAMPAIGN (the fixture of
@@ -151,6 +154,21 @@ stall)
   grep -q 'did not answer within the grace period' err.txt || fail "the end waited for rank 1"
   same_as_reference
   echo "stall: exit $rc, rank 1 stopped, its units redone elsewhere; same bytes as one process"
+  ;;
+rank0-alone)
+  grid=$src/data/grids/small.toml
+  # Relative --out: the workers, started in /proc, would make /proc/. and /proc/out there.
+  "${mpi[@]}" -np 1 "$exe" table "$grid" --out . --threads 2 : -np 2 -wdir /proc "$exe" table \
+    "$grid" --out . --threads 2 >out.txt 2>err.txt || fail "a node-local output folder failed"
+  for f in small.csv small.md; do
+    cmp -s "$ref/../table-one/$f" "$f" || fail "$f differs from the one-process table"
+  done
+  "${mpi[@]}" -np 3 "$exe" table "$src/checks/bad-grid.toml" --out bad >out.txt 2>err.txt
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "exit $rc on a malformed grid, expected 2"
+  n=$(grep -c '^[^ ]*bad-grid.toml: ' err.txt)
+  [ "$n" -eq 1 ] || fail "the input error is printed $n times, expected once"
+  echo "rank0-alone: workers in /proc fine, same table; a bad grid reported once, exit 2"
   ;;
 *)
   fail "unknown case"

@@ -1,6 +1,7 @@
 # MPI (docs/mpi.md), label mpi: montecarlo, table and map under `mpirun -np 2` and `-np 3`
 # (oversubscribed) give the bytes of one process (checks/mpi.cmake); a worker killed in the
-# middle of a campaign loses only its chunk, and --resume under mpirun reaches the same bytes.
+# middle of a campaign ends the whole job (Open MPI), the records that reached rank 0 are kept,
+# and --resume under mpirun reaches the same bytes.
 # OpenMPI refuses to run as root unless told; CI runs as root, so the two variables are set in
 # these tests' environment only. Included by checks/CMakeLists.txt.
 if(NOT SKATEPROOF_MPI OR NOT MPIEXEC_EXECUTABLE)
@@ -40,12 +41,14 @@ foreach(mode montecarlo table map)
 endforeach()
 
 # Faults (checks/mpi_faults.sh): SIGINT to mpirun for the three commands, SIGTERM to every rank,
-# a file-size limit on runs.rec (one process and rank 0 of three), a worker stopped by SIGSTOP.
-foreach(fault sigint-montecarlo sigint-table sigint-map sigterm-ranks disk-one disk-mpi stall)
+# a file-size limit on runs.rec (one process and rank 0 of three), a worker stopped by SIGSTOP,
+# workers that cannot make the output folder, an input error printed once.
+foreach(fault sigint-montecarlo sigint-table sigint-map sigterm-ranks disk-one disk-mpi stall
+              rank0-alone)
   add_test(NAME mpi:fault:${fault}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_faults.sh ${fault} $<TARGET_FILE:skateproof>
                    ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:limited_run> ${PROJECT_SOURCE_DIR}
                    ${_mpi_dir}/campaign.toml ${_mpi_dir}/montecarlo-one ${_mpi_dir}/fault-${fault})
   set_tests_properties(mpi:fault:${fault} PROPERTIES LABELS mpi TIMEOUT 120
-                       FIXTURES_REQUIRED mpi-montecarlo ENVIRONMENT "${_mpi_env}")
+                       FIXTURES_REQUIRED "mpi-montecarlo;mpi-table" ENVIRONMENT "${_mpi_env}")
 endforeach()

@@ -50,7 +50,7 @@ void register_map(CLI::App& app) {
     // Ctrl-C, or SIGTERM from mpirun or Slurm, on any rank: stop after the cells in hand.
     std::optional<cli::InterruptGuard> ctrl_c;
     if (mpi.distributed() && mpi.rank() != 0) {  // a worker: rank 0 checked the inputs
-      if (!cli::worker_start(mpi)) return 2;
+      if (!cli::worker_start(mpi)) return 0;     // rank 0 failed and says why, with its exit code
       std::optional<certify::Slice> s;
       try {
         s = cli::load_slice(o->slice);

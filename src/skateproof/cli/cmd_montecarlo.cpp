@@ -93,7 +93,7 @@ void register_montecarlo(CLI::App& app) {
     eo.threads = o->threads;
     if (mpi.distributed() && mpi.rank() != 0) {  // a worker: rank 0 checked the inputs
       const std::optional<std::string> start = cli::worker_start(mpi);
-      if (!start) return 2;
+      if (!start) return 0;  // rank 0 failed and says why, with its exit code
       const Predicted p = predicted_from_wire(*start);  // rank 0's bounds: not computed again
       std::optional<Campaign> c;
       try {

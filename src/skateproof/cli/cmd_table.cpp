@@ -61,7 +61,7 @@ void register_table(CLI::App& app) {
     // Ctrl-C, or SIGTERM from mpirun or Slurm, on any rank: stop after the work in hand.
     std::optional<cli::InterruptGuard> ctrl_c;
     if (mpi.distributed() && mpi.rank() != 0) {  // a worker: rank 0 checked the inputs
-      if (!cli::worker_start(mpi)) return 2;
+      if (!cli::worker_start(mpi)) return 0;     // rank 0 failed and says why, with its exit code
       std::vector<model::Params> sets;
       try {
         sets = model::load_grid(o->grid);

@@ -73,7 +73,8 @@ class StartGate {
 };
 
 /// A worker's side of StartGate: the bytes rank 0 sent, or nullopt when rank 0 failed (it has
-/// printed why; the worker leaves with exit 2 and prints nothing).
+/// printed why and exits with its code; the worker prints nothing and exits 0, so that the
+/// launcher reports rank 0).
 std::optional<std::string> await_start(const Session& s);
 
 /// How long rank 0 waits.
