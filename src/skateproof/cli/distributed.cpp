@@ -64,10 +64,10 @@ std::optional<campaign::ExecResult> run_campaign(const dist::Session& s,
         o.cancel);
     return std::nullopt;
   }
-  // The record file first: refused (exit 2), nothing is dispatched; the dispatcher's destructor
-  // sends the workers home in every case.
-  RecordLog log(c, p, o);
+  // The dispatcher first: if the record file is refused (exit 2), or an append fails, its
+  // destructor sends the workers home, and rank 0 can finalise and exit 2 cleanly.
   std::optional<dist::Dispatcher> d(std::in_place, s, t);
+  RecordLog log(c, p, o);
   std::vector<std::string> units;
   for (long i : log.pending()) units.push_back(std::to_string(i));
   const bool complete = d->round(
