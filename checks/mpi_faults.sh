@@ -11,8 +11,8 @@
 #       write fails with EFBIG as a full disk fails with ENOSPC): exit 2 naming runs.rec and the
 #       error at once (no summary written); --resume without the limit gives the reference bytes.
 #   stall  a worker stops itself (SIGSTOP) after 2 runs: its units go to the other worker after
-#       --stall-timeout 2 s, the outputs are the one-process bytes and the job exits 0 without
-#       waiting for the stopped worker.
+#       --stall-timeout 4 s (a run takes up to about 2 s on a loaded machine), the outputs are
+#       the one-process bytes and the job exits 0 without waiting for the stopped worker.
 #   rank0-alone  rank 0 alone reads the inputs and makes the output folder: with the workers in
 #       /proc (where no folder can be made, as on a node that cannot reach the output folder)
 #       the table is the one-process one; a malformed grid is reported once, not once per rank.
@@ -145,7 +145,7 @@ disk-one | disk-mpi)
   ;;
 stall)
   SKATEPROOF_TEST_STOP_RANK=1:2 "${mpi[@]}" -x SKATEPROOF_TEST_STOP_RANK -np 3 "$exe" montecarlo \
-    "$campaign" --out out --threads 1 --stall-timeout 2 >out.txt 2>err.txt
+    "$campaign" --out out --threads 1 --stall-timeout 4 >out.txt 2>err.txt
   rc=$?
   want=$(cat "$ref/exit-code")
   [ "$rc" -eq "$want" ] || fail "exit $rc with a stalled worker, one process $want"

@@ -49,6 +49,6 @@ foreach(fault sigint-montecarlo sigint-table sigint-map sigterm-ranks disk-one d
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_faults.sh ${fault} $<TARGET_FILE:skateproof>
                    ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:limited_run> ${PROJECT_SOURCE_DIR}
                    ${_mpi_dir}/campaign.toml ${_mpi_dir}/montecarlo-one ${_mpi_dir}/fault-${fault})
-  set_tests_properties(mpi:fault:${fault} PROPERTIES LABELS mpi TIMEOUT 120
+  set_tests_properties(mpi:fault:${fault} PROPERTIES LABELS mpi TIMEOUT 300
                        FIXTURES_REQUIRED "mpi-montecarlo;mpi-table" ENVIRONMENT "${_mpi_env}")
 endforeach()

@@ -12,7 +12,8 @@
 /// - a signal (SIGINT, SIGTERM) on rank 0 or on any worker stops the dispatch; rank 0 waits up
 ///   to Timing::grace_seconds for the units in flight and returns what it has;
 /// - a worker that sends nothing for the stall timeout while it holds units loses them to the
-///   others; what it sends later for them is dropped, so each unit is counted once;
+///   others; what it sends later for a unit given to another worker since, or done, is dropped,
+///   so each unit is counted once (a unit not yet given again is taken);
 /// - at the end, a worker that does not answer the stop within the grace period is not waited
 ///   for: Session::leave ends the job with MPI_Abort and rank 0's exit code.
 ///

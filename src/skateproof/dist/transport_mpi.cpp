@@ -274,7 +274,9 @@ Dispatcher::~Dispatcher() {
   std::vector<bool> bye(std::size_t(size_), false);
   int missing = size_ - 1;
   const auto t0 = Clock::now();
-  while (missing > 0 && since(t0) < timing_.grace_seconds) {
+  // At least 0.1 s: a live worker answers in milliseconds, even with --grace 0.
+  const double patience = std::max(0.1, timing_.grace_seconds);
+  while (missing > 0 && since(t0) < patience) {
     MPI_Status st;
     if (!poll(-1, kTagUp, st, std::chrono::milliseconds(20))) continue;
     const Up u = decode_up(receive(st));
@@ -301,6 +303,7 @@ bool Dispatcher::round(const std::vector<std::string>& units,
   next_id_ += n;
   const long workers = size_ - 1;
   std::vector<int> owner(n, -1);
+  std::vector<bool> done(n, false);  // its result was taken
   std::vector<long> held(std::size_t(size_), 0);
   std::vector<Clock::time_point> heard(std::size_t(size_), Clock::now());
   std::deque<std::size_t> pending;
@@ -353,10 +356,12 @@ bool Dispatcher::round(const std::vector<std::string>& units,
         continue;
       suspect_[std::size_t(w)] = true;
       ++stats_.stalls;
-      std::fprintf(stderr,
-                   "skateproof: rank %d sent nothing for %.3g s (stall timeout) while holding %ld "
-                   "units; they go to the other ranks and what it sends for them is dropped\n",
-                   w, since(heard[std::size_t(w)]), held[std::size_t(w)]);
+      std::fprintf(
+          stderr,
+          "skateproof: rank %d sent nothing for %.3g s (stall timeout) while holding %ld "
+          "units; they go to the other ranks (what it sends for them once they are given again is "
+          "dropped)\n",
+          w, since(heard[std::size_t(w)]), held[std::size_t(w)]);
       for (std::size_t k = n; k-- > 0;)  // back to the front of the queue, in order
         if (owner[k] == w) {
           owner[k] = -1;
@@ -381,18 +386,28 @@ bool Dispatcher::round(const std::vector<std::string>& units,
     std::vector<std::pair<std::size_t, std::string>> accepted;
     for (const Item& it : u.items) {
       const std::size_t k = std::size_t(it.id - base);
-      if (it.id < base || k >= n || owner[k] != w) {  // late: another round, or re-dispatched
+      // Late: another round, done already, or given to another worker since. A unit taken back
+      // from this worker and not yet given again is still welcome (a worker wrongly thought
+      // stalled must not lose all its work).
+      if (it.id < base || k >= n || done[k] || (owner[k] != w && owner[k] != -1)) {
         ++stats_.dropped;
         continue;
       }
+      if (owner[k] == w) {
+        --held[std::size_t(w)];
+      } else {  // back in the queue: take it out
+        if (it.bytes.empty()) continue;
+        const auto at = std::find(pending.begin(), pending.end(), k);
+        if (at != pending.end()) pending.erase(at);
+      }
       owner[k] = -1;
-      --held[std::size_t(w)];
       if (it.bytes.empty()) {  // not finished (the worker was interrupted)
         if (!draining) pending.push_front(k);
         continue;
       }
       stats_.unit_seconds_sum += it.seconds;
       stats_.unit_seconds_max = std::max(stats_.unit_seconds_max, it.seconds);
+      done[k] = true;
       accepted.emplace_back(k, it.bytes);
     }
     give(w);  // before recording: the worker computes while rank 0 writes
