@@ -42,8 +42,9 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
     csv << ',' << r.z_g_t1 << ',' << r.z_xi_t1;
     csv << ',' << (violates(r, p) ? 1 : 0) << '\n';
   }
-  io::write_file_atomic(dir + "/runs.csv", csv.str());
+  // The summary first: interrupted under mpirun, rank 0 has about a second before SIGKILL.
   io::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  io::write_file_atomic(dir + "/runs.csv", csv.str());
 
   // Histograms from the summary's bins (ratio observed/predicted where a bound exists).
   std::ostringstream dat, gp;
