@@ -99,7 +99,11 @@ void check_against_bounds(const Campaign& c, const bounds::BoundsInput& b) {
 bool Campaign::nominal() const { return friction_k == 0 && !std::isfinite(control.tau_max); }
 
 Campaign load_campaign(const std::string& path) {
-  const toml::table root = tomlcheck::parse(path);
+  return parse_campaign(tomlcheck::read_text(path), path);
+}
+
+Campaign parse_campaign(const std::string& text, const std::string& path) {
+  const toml::table root = tomlcheck::parse_text(text, path);
   tomlcheck::reject_unknown(
       path, root, "",
       {"description", "params", "bounds", "controller", "seed", "runs", "t_end", "tail", "plant",
@@ -187,7 +191,7 @@ Campaign load_campaign(const std::string& path) {
     c.lambda_xi = std::min(c.lambda_xi, g.lower());
   }
   std::string hashed =
-      std::string(kRecordFormat) + "\n" + io::read_file(path) + "\n" + io::read_file(c.params_path);
+      std::string(kRecordFormat) + "\n" + text + "\n" + io::read_file(c.params_path);
   // The gains are part of what a record was computed with, also when they live in another file.
   if (!c.controller_path.empty()) hashed += "\n" + io::read_file(c.controller_path);
   if (!c.bounds_path.empty()) {

@@ -87,6 +87,9 @@ inline constexpr long kMaxRuns = 100'000'000;
 
 /// Loads and validates a campaign; throws InputError (`FILE: KEY: problem`).
 Campaign load_campaign(const std::string& path);
+/// The same on TOML text, named `path` in messages (the hash covers `text`); the files it names
+/// are resolved against the folder of `path` (the current one when it has none).
+Campaign parse_campaign(const std::string& text, const std::string& path);
 
 /// Slice I of N (1 ≤ I ≤ N) of runs [0, R): [(I−1)R/N, IR/N).
 std::pair<long, long> shard_range(long runs, int shard_i, int shard_n);

@@ -42,7 +42,11 @@ double nonneg(const std::string& file, const toml::table& t, const std::string& 
 }  // namespace
 
 BoundsInput load_bounds_input(const std::string& path) {
-  const toml::table root = tomlcheck::parse(path);
+  return parse_bounds_input(tomlcheck::read_text(path), path);
+}
+
+BoundsInput parse_bounds_input(const std::string& text, const std::string& path) {
+  const toml::table root = tomlcheck::parse_text(text, path);
   tomlcheck::reject_unknown(path, root, "",
                             {"description", "reference_class", "controller", "control"});
   BoundsInput in;

@@ -34,5 +34,7 @@ struct BoundsInput {
 
 /// Loads a bounds file (data/bounds/*.toml); throws InputError (`FILE: KEY: problem`).
 BoundsInput load_bounds_input(const std::string& path);
+/// The same on TOML text, named `path` in messages.
+BoundsInput parse_bounds_input(const std::string& text, const std::string& path);
 
 }  // namespace skateproof::bounds

@@ -35,7 +35,11 @@ double nonzero(const std::string& file, const std::string& key, double x) {
 }  // namespace
 
 Params load_params(const std::string& path) {
-  const toml::table root = tomlcheck::parse(path);
+  return parse_params(tomlcheck::read_text(path), path);
+}
+
+Params parse_params(const std::string& text, const std::string& path) {
+  const toml::table root = tomlcheck::parse_text(text, path);
   reject_unknown(path, root, "", {"plant", "transverse", "domain", "gate"});
   Params p;
   p.source = path;

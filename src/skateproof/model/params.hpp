@@ -40,6 +40,9 @@ struct Params {
 
 /// Loads and validates a parameter file; throws InputError on any problem.
 Params load_params(const std::string& path);
+/// The same on TOML text, named `path` in messages and in Params::source (the Python module's
+/// dicts: src/skateproof/python/).
+Params parse_params(const std::string& text, const std::string& path);
 
 /// Condition (38): |ε3| > (4/3)|ε1| and |ε4| > |ε2| / (2(3/|ε1| − 4/|ε3|)) > 0.
 bool condition_38(double eps1, double eps2, double eps3, double eps4);

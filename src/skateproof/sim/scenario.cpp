@@ -30,7 +30,11 @@ std::string parse_controller(const std::string& path, const toml::table& root, C
 }
 
 Scenario load_scenario(const std::string& path) {
-  const toml::table root = tomlcheck::parse(path);
+  return parse_scenario(tomlcheck::read_text(path), path);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& path) {
+  const toml::table root = tomlcheck::parse_text(text, path);
   tomlcheck::reject_unknown(path, root, "",
                             {"description", "params", "reference", "controller", "t_end", "plant",
                              "control", "switching", "filters", "initial", "integrator", "output"});

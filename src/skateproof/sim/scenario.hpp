@@ -32,5 +32,8 @@ struct Scenario {
 };
 
 Scenario load_scenario(const std::string& path);
+/// The same on TOML text, named `path` in messages; the files it names are resolved against
+/// the folder of `path` (the current one when it has none).
+Scenario parse_scenario(const std::string& text, const std::string& path);
 
 }  // namespace skateproof::sim
