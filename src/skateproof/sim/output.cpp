@@ -161,6 +161,24 @@ void write_csv(std::ostream& os, const SimResult& r) {
   }
 }
 
+std::vector<PhaseSummary> phase_summary(const Scenario& sc, const SimResult& r) {
+  std::vector<PhaseSummary> out;
+  for (const RefPiece& p : sc.reference.pieces) {
+    PhaseSummary ph{p.t0, p.t1};
+    bool any = false;
+    for (const Sample& s : r.samples) {
+      if (!in_phase(s, p.t0, p.t1)) continue;
+      any = true;
+      ph.end_g12 = std::hypot(s.g_tilde(0), s.g_tilde(1));
+      ph.end_g3 = std::fabs(s.g_tilde(2));
+      ph.max_g12 = std::max(ph.max_g12, ph.end_g12);
+      ph.max_g3 = std::max(ph.max_g3, ph.end_g3);
+    }
+    if (any) out.push_back(ph);
+  }
+  return out;
+}
+
 void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r) {
   os << "scenario " << sc.source << ": t in [" << sc.t_start << ", " << r.t_final << "], "
      << (sc.plant == PlantKind::kPhysical ? "physical" : "nominal")
@@ -170,21 +188,10 @@ void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r) {
      << r.stats.mode_switches << ", saturation on/off " << r.stats.sat_on << "/" << r.stats.sat_off
      << "), " << std::setprecision(3) << r.stats.seconds << " s\n";
   os << "phase            max|g~12|  max|g~3|   end|g~12|  end|g~3|\n";
-  for (const RefPiece& p : sc.reference.pieces) {
-    double m12 = 0, m3 = 0, e12 = 0, e3 = 0;
-    bool any = false;
-    for (const Sample& s : r.samples) {
-      if (!in_phase(s, p.t0, p.t1)) continue;
-      any = true;
-      e12 = std::hypot(s.g_tilde(0), s.g_tilde(1));
-      e3 = std::fabs(s.g_tilde(2));
-      m12 = std::max(m12, e12);
-      m3 = std::max(m3, e3);
-    }
-    if (!any) continue;
+  for (const PhaseSummary& p : phase_summary(sc, r)) {
     char line[160];
     std::snprintf(line, sizeof line, "[%5.1f, %5.1f)  %9.4f  %9.4f  %9.4f  %9.4f\n", p.t0, p.t1,
-                  m12, m3, e12, e3);
+                  p.max_g12, p.max_g3, p.end_g12, p.end_g3);
     os << line;
   }
   double mpsi = 0, mphi = 0, mtau = 0, mphid = 0;

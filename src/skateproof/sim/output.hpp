@@ -3,6 +3,7 @@
 /// paper's Fig. 2 and Figs. 3/4 (a)–(e), and a one-screen text summary.
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "skateproof/sim/closed_loop.hpp"
 
@@ -14,6 +15,16 @@ std::string csv_header();
 /// Writes the samples as CSV (header line, then one row per sample; two rows, side −1 and +1,
 /// at each jump when the run kept them).
 void write_csv(std::ostream& os, const SimResult& r);
+
+/// One phase of the summary: a piece [t0, t1) of the reference chart (a left-limit row at t1
+/// and a right-limit row at t0 belong to it), the largest and the last |g~12| = |(g~1, g~2)| (m)
+/// and |g~3| (rad) over its samples.
+struct PhaseSummary {
+  double t0 = 0, t1 = 0, max_g12 = 0, max_g3 = 0, end_g12 = 0, end_g3 = 0;
+};
+
+/// The phases of the chart that hold samples, in order (the table of write_summary).
+std::vector<PhaseSummary> phase_summary(const Scenario& sc, const SimResult& r);
 
 /// Per-phase pose errors and extreme values, for the text summary.
 void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r);
