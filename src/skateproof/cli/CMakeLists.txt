@@ -6,10 +6,18 @@ file(GLOB SKATEPROOF_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c
 add_library(cli_map STATIC slice_file.cpp map_output.cpp)
 target_link_libraries(cli_map PUBLIC skateproof::certify skateproof::io)
 target_include_directories(cli_map PUBLIC ${PROJECT_SOURCE_DIR}/src)
-add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp bounds_json.cpp
-               certify_json.cpp ${SKATEPROOF_CMD_SOURCES})
+# The JSON of `certify --json` and `bounds --json`: a library of its own (like cli_map) so that
+# the Python module (src/skateproof/python) prints the same objects from the same code.
+add_library(cli_json STATIC certify_json.cpp bounds_json.cpp)
+target_link_libraries(cli_json PUBLIC skateproof::certify skateproof::appendix
+                      nlohmann_json::nlohmann_json)
+target_include_directories(cli_json PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# Both are linked into the Python module, a shared object.
+set_target_properties(cli_map cli_json PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp
+               ${SKATEPROOF_CMD_SOURCES})
 target_compile_definitions(skateproof PRIVATE SKATEPROOF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skateproof PRIVATE
   skateproof::certify skateproof::appendix skateproof::checker skateproof::gate skateproof::coq skateproof::sim
-  skateproof::campaign skateproof::io skateproof::dist cli_map TBB::tbb nlohmann_json::nlohmann_json)
+  skateproof::campaign skateproof::io skateproof::dist cli_map cli_json TBB::tbb nlohmann_json::nlohmann_json)
 install(TARGETS skateproof RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
