@@ -69,6 +69,29 @@ if(SKATEPROOF_MPI AND NOT MPI_C_FOUND)
   message(FATAL_ERROR "SKATEPROOF_MPI=ON: MPI not found (Debian: libopenmpi-dev openmpi-bin)")
 endif()
 
+# The Python module (docs/python.md), ON when pybind11 and Python's headers are found. The
+# interpreter is Debian's /usr/bin/python3 (its numpy, pytest and matplotlib) unless
+# -DPython_EXECUTABLE=... names another: a pyenv python3 first on PATH has none of them.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the module and its tests")
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(_skateproof_python_found ON)
+else()
+  set(_skateproof_python_found OFF)
+endif()
+option(SKATEPROOF_PYTHON "Build the Python module skateproof (pybind11, docs/python.md)"
+       ${_skateproof_python_found})
+if(SKATEPROOF_PYTHON AND NOT _skateproof_python_found)
+  message(FATAL_ERROR "SKATEPROOF_PYTHON=ON: pybind11 or Python's headers not found "
+                      "(Debian: pybind11-dev python3-dev)")
+endif()
+
 include(GNUInstallDirs)
 add_subdirectory(src)
 

@@ -6,6 +6,7 @@
 #   certify, appendix, checker, gate, coq, sim                         what is done with them
 #   campaign                                                           runs against the bounds
 #   cli                                                                the `skateproof` program
+#   python                                                             the module (pybind11)
 # skateproof_layer(NAME [SOURCES ...] [DEPS ...]) builds a layer library: INTERFACE when it has
 # no sources. Includes read "skateproof/<layer>/<file>.hpp".
 function(skateproof_layer name)
@@ -33,6 +34,9 @@ foreach(layer io dist scalar lie bnb transverse model reference control certify 
               campaign cli)
   add_subdirectory(skateproof/${layer})
 endforeach()
+if(SKATEPROOF_PYTHON)
+  add_subdirectory(skateproof/python)  # the module, above the program's libraries it links
+endif()
 if(SKATEPROOF_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
