@@ -10,7 +10,8 @@ packages=(build-essential cmake pkg-config libeigen3-dev libboost-dev libcgal-de
           libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev libtbb-dev
           libtomlplusplus-dev libcli11-dev nlohmann-json3-dev gnuplot-nox
           coq libcoq-interval libcoq-coquelicot
-          clang libclang-rt-14-dev clang-format libopenmpi-dev openmpi-bin)
+          clang libclang-rt-14-dev clang-format libopenmpi-dev openmpi-bin
+          pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

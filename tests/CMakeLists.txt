@@ -25,4 +25,7 @@ foreach(layer io dist scalar lie bnb transverse model reference control certify 
   endif()
 endforeach()
 add_subdirectory(fuzz)
+if(SKATEPROOF_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(package)

@@ -300,7 +300,7 @@ py::tuple map_py(const Text& text, const std::string& name, std::optional<int> t
     const bool tr = c.status == certify::CellStatus::kTransverse;
     const bool nt = c.status == certify::CellStatus::kNotTransverse;
     cells.append(py::make_tuple(
-        c.x_lo, c.x_hi, c.y_lo, c.y_hi, certify::to_string(c.status), c.depth, c.sign,
+        c.x_lo, c.x_hi, c.y_lo, c.y_hi, certify::to_string(c.status), c.depth, tr ? c.sign : 0,
         tr && c.bnb_decided ? c.margin : nan, tr && c.bnb_decided ? c.det_lower : nan, c.boxes,
         nt && c.bnb_decided ? c.alpha_pos[0] : nan, nt && c.bnb_decided ? c.alpha_pos[1] : nan,
         nt && c.bnb_decided ? c.alpha_neg[0] : nan, nt && c.bnb_decided ? c.alpha_neg[1] : nan,
@@ -573,4 +573,10 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(tr, interrupted);
   });
   m.attr("sample_size") = sizeof(sim::Sample);
+  // Test hook (tests/python/test_errors.py): a bug-shaped exception, thrown on the caller's
+  // thread or on a long call's worker, must reach Python as RuntimeError.
+  m.def("test_internal_error", [](const std::string& what, bool in_worker) {
+    if (!in_worker) throw std::logic_error(what);
+    run_long<int>([what](Control&) -> int { throw std::logic_error(what); }, py::none(), true);
+  });
 }

@@ -313,7 +313,7 @@ def table(grid, *, tolerance=0.01, max_boxes=200_000, constants=False, threads=N
 
 #: The columns of :func:`map`'s array: those of the map CSV (docs/formats-outputs.md#map), then
 #: how the status was proven. margin_N and det_lower (lower bounds) are the exact doubles the
-#: CSV prints rounded down to 9 digits; NaN where the CSV cell is empty.
+#: CSV prints rounded down to 9 digits; NaN (sign: 0) where the CSV cell is empty.
 MAP_DTYPE = _np.dtype([
     ("x_lo", "f8"), ("x_hi", "f8"), ("y_lo", "f8"), ("y_hi", "f8"), ("status", "U14"),
     ("depth", "i4"), ("sign", "i4"), ("margin_N", "f8"), ("det_lower", "f8"), ("boxes", "u8"),
