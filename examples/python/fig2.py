@@ -4,21 +4,13 @@ Fig. 2 (the reference frame's trajectory (x_r, y_r)), with the skateboard's own 
 pose errors of Fig. 3(b) under it, the chart's breakpoints dotted. Writes OUT/fig2.png.
 Run from the top of the repository: python3 examples/python/fig2.py --out out/python
 """
-import argparse
+from example_setup import parse_args  # first: sets matplotlib's Agg backend
 import os
+import matplotlib.pyplot as plt
+import numpy as np
+import skateproof
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import skateproof  # noqa: E402
-
-ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-ap.add_argument("--out", default="out/python", help="output folder (default out/python)")
-args = ap.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = parse_args(__doc__)
 
 tr = skateproof.simulate("data/scenarios/paper-section5.toml")
 d, u = tr.data, tr.units
@@ -44,7 +36,7 @@ for t in np.unique(d["t"][d["side"] == -1]):
     bx.axvline(t, color="gray", ls=":", lw=1)
 bx.set_xlabel(f"t ({u['t']})")
 bx.set_ylabel("pose error g~ (m, m, rad)")
-bx.set_title("Fig. 3(b): pose error in the reference frame (dotted: chart breakpoints)")
+bx.set_title("Fig. 3(b): pose error in the reference frame (dotted: jumps of the chart or the mode)")
 bx.grid(True, alpha=0.4)
 bx.legend(loc="upper right", ncol=3)
 fig.tight_layout()

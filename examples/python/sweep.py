@@ -5,23 +5,15 @@ parameter file); each certify call proves hypotheses 1-2 of Prop. 4.1 or refutes
 witness. Writes OUT/sweep.png (the proven margin min |det H_g_bar| over (eps3/eps1, eps4)).
 Run from the top of the repository: python3 examples/python/sweep.py --out out/python
 """
-import argparse
+from example_setup import parse_args  # first: sets matplotlib's Agg backend
 import os
 import time
 import tomllib
+import matplotlib.pyplot as plt
+import numpy as np
+import skateproof
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import skateproof  # noqa: E402
-
-ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-ap.add_argument("--out", default="out/python", help="output folder (default out/python)")
-args = ap.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = parse_args(__doc__)
 
 with open("data/params/paper-section5.toml", "rb") as f:
     base = tomllib.load(f)

@@ -6,24 +6,15 @@ The black curve is the boundary of the sufficient condition (38). Writes OUT/<sl
 Run from the top of the repository:
   python3 examples/python/transversality_map.py --out out/python [--slice data/slices/small.toml]
 """
-import argparse
+from example_setup import parse_args  # first: sets matplotlib's Agg backend
 import os
+import matplotlib.pyplot as plt
+from matplotlib.collections import PatchCollection
+from matplotlib.patches import Patch, Rectangle
+import numpy as np
+import skateproof
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.collections import PatchCollection  # noqa: E402
-from matplotlib.patches import Patch, Rectangle  # noqa: E402
-import numpy as np  # noqa: E402
-
-import skateproof  # noqa: E402
-
-ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-ap.add_argument("--out", default="out/python", help="output folder (default out/python)")
-ap.add_argument("--slice", default="data/slices/paper-neighbourhood.toml", help="slice file")
-args = ap.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = parse_args(__doc__, ("--slice", "data/slices/paper-neighbourhood.toml", "slice file"))
 
 m = skateproof.map(args.slice, progress=None)
 info = m.info

@@ -8,7 +8,9 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -28,6 +30,45 @@ struct Control {
   }
 };
 
+/// Runs each task on an idle thread of its own, kept for the next call instead of a fresh
+/// std::thread per call: a fresh thread costs oneTBB's set-up of an external thread (about
+/// 10 ms per certify call, docs/python.md#speed). Never destroyed (a detached thread outliving
+/// the interpreter's exit must find it), so it is allocated once and not freed.
+class Workers {
+ public:
+  static Workers& get() {
+    static Workers* w = new Workers;
+    return *w;
+  }
+  void run(std::function<void()> task) {
+    std::lock_guard<std::mutex> lock(m_);
+    tasks_.push_back(std::move(task));
+    if (idle_ == 0)
+      std::thread([this] { loop(); }).detach();
+    else
+      cv_.notify_one();
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(m_);
+    for (;;) {
+      ++idle_;
+      cv_.wait(lock, [this] { return !tasks_.empty(); });
+      --idle_;
+      std::function<void()> task = std::move(tasks_.front());
+      tasks_.pop_front();
+      lock.unlock();
+      task();
+      lock.lock();
+    }
+  }
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> tasks_;
+  int idle_ = 0;
+};
+
 /// The result of a long call and whether Ctrl-C cut it short (the caller raises
 /// skateproof.Interrupted with what is done).
 template <typename R>
@@ -36,9 +77,9 @@ struct Outcome {
   bool interrupted = false;
 };
 
-/// Runs `work(Control&) -> R` as described above. `cancellable`: the work stops soon after
-/// Control::cancel is set, and its result (what is done) is returned marked interrupted. A work
-/// that cannot stop (certify has no cancel hook) is left to finish on its own thread (it owns
+/// Runs `work(Control&) -> R` (copyable) as described above. `cancellable`: the work stops soon
+/// after Control::cancel is set, and its result (what is done) is returned marked interrupted. A
+/// work that cannot stop (certify has no cancel hook) is left to finish on its own thread (it owns
 /// everything it reads) and KeyboardInterrupt is raised at once. Exceptions of the work are
 /// rethrown here (pybind11 translates them).
 template <typename R, typename Work>
@@ -53,9 +94,11 @@ Outcome<R> run_long(Work work, const pybind11::object& progress, bool cancellabl
     std::exception_ptr error;
   };
   auto sh = std::make_shared<Shared>();
-  std::thread th([sh, work = std::move(work)]() mutable {
+  auto task = std::make_shared<Work>(std::move(work));
+  Workers::get().run([sh, task]() {
+    Work& job = *task;
     try {
-      sh->result.emplace(work(sh->control));
+      sh->result.emplace(job(sh->control));
     } catch (...) {
       sh->error = std::current_exception();
     }
@@ -65,6 +108,11 @@ Outcome<R> run_long(Work work, const pybind11::object& progress, bool cancellabl
     }
     sh->cv.notify_all();
   });
+  // Waits for the task's end (it always ends: the worker then takes the next task).
+  const auto join = [&sh] {
+    std::unique_lock<std::mutex> lock(sh->m);
+    sh->cv.wait(lock, [&] { return sh->finished; });
+  };
   bool interrupted = false;
   long shown = -1;
   for (;;) {
@@ -76,10 +124,7 @@ Outcome<R> run_long(Work work, const pybind11::object& progress, bool cancellabl
     }
     if (!interrupted && PyErr_CheckSignals() != 0) {
       sh->control.cancel.store(true);
-      if (!cancellable) {
-        th.detach();
-        throw py::error_already_set();
-      }
+      if (!cancellable) throw py::error_already_set();  // the task ends on its own
       interrupted = true;
       PyErr_Clear();  // raised again by the caller, with what is done
     }
@@ -92,16 +137,12 @@ Outcome<R> run_long(Work work, const pybind11::object& progress, bool cancellabl
         sh->control.cancel.store(true);
         {
           py::gil_scoped_release nogil;
-          th.join();
+          join();
         }
         throw;
       }
     }
     if (finished) break;
-  }
-  {
-    py::gil_scoped_release nogil;
-    th.join();
   }
   if (sh->error) std::rethrow_exception(sh->error);
   return {std::move(*sh->result), interrupted};
