@@ -22,10 +22,11 @@ install(FILES ${PROJECT_BINARY_DIR}/skateproofConfig.cmake
               ${CMAKE_CURRENT_LIST_DIR}/FindArb.cmake
         DESTINATION ${SKATEPROOF_INSTALL_CMAKEDIR})
 
-# Headers of the library layers. cli/ is the program, not API. Generated headers (the Coq
-# prelude, coq/skateproof_v.inc) live in the build tree and stay private to their .cpp.
+# Headers of the library layers. cli/ is the program and python/ the module, not API. Generated
+# headers (the Coq prelude, coq/skateproof_v.inc) live in the build tree and stay private to
+# their .cpp.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/skateproof DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp" PATTERN cli EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp" PATTERN cli EXCLUDE PATTERN python EXCLUDE)
 
 # --- pkg-config ------------------------------------------------------------------------------
 # The archives in link order, a layer before the layers it uses, read from the targets' own
