@@ -155,3 +155,28 @@ def test_reference_counts_steady_over_ten_thousand_calls():
     assert abs(len(gc.get_objects()) - objects) < 100
     grown = sum(s.size_diff for s in after.compare_to(before, "filename"))
     assert grown < 200_000, grown
+
+
+def test_montecarlo_interrupt_keeps_the_finished_runs_and_resumes(tmp_path):
+    camp, out = "data/campaigns/proven-regime.toml", str(tmp_path / "mc")
+    sent = []
+
+    def progress(done, total):
+        if done >= 2 and not sent:
+            sent.append(time.monotonic())
+            os.kill(os.getpid(), signal.SIGINT)
+    try:
+        skateproof.montecarlo(camp, runs=8, out=out, progress=progress)
+    except skateproof.Interrupted as e:
+        late = time.monotonic() - sent[0]
+        part = e.result
+    else:
+        raise AssertionError("the campaign finished before the interrupt")
+    assert late < 0.5, late
+    assert 2 <= len(part.runs) < 8 and part.exit_code == 3
+    assert os.path.exists(os.path.join(out, "runs.rec"))
+    whole = skateproof.montecarlo(camp, runs=8, out=out, resume=True)
+    fresh = skateproof.montecarlo(camp, runs=8)
+    assert whole.exit_code == fresh.exit_code == 0
+    assert whole.summary == fresh.summary
+    np.testing.assert_array_equal(whole.runs["observed"], fresh.runs["observed"])

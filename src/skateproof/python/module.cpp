@@ -437,13 +437,16 @@ py::tuple montecarlo_py(const Text& text, const std::string& name, std::optional
     c.runs = *runs;
   }
   io::prepare_output_dir(out_dir, "out");  // before any work
+  // The prediction (certify and the Appendix bounds) has no cancel hook: Ctrl-C during it
+  // raises at once. The runs stop within one step of each run in hand.
+  const Predicted p =
+      run_long<Predicted>([c, n](Control&) { return predict(c, n); }, py::none(), false).value;
   struct Out {
     ExecResult exec;
     nlohmann::ordered_json meta, summary;
   };
   auto res = run_long<Out>(
-      [c, n, out_dir, resume](Control& ctl) {
-        const Predicted p = predict(c, n);
+      [c, p, n, out_dir, resume](Control& ctl) {
         ExecOptions eo;
         eo.out = out_dir;
         eo.threads = n;

@@ -113,6 +113,12 @@ Outcome<R> run_long(Work work, const pybind11::object& progress, bool cancellabl
     std::unique_lock<std::mutex> lock(sh->m);
     sh->cv.wait(lock, [&] { return sh->finished; });
   };
+  // The callback raised: the work stops, and the exception goes on once it has.
+  const auto stop = [&] {
+    sh->control.cancel.store(true);
+    py::gil_scoped_release nogil;
+    join();
+  };
   bool interrupted = false;
   long shown = -1;
   for (;;) {
@@ -133,12 +139,21 @@ Outcome<R> run_long(Work work, const pybind11::object& progress, bool cancellabl
       shown = d;
       try {
         progress(d, sh->control.total.load());
-      } catch (...) {
-        sh->control.cancel.store(true);
-        {
-          py::gil_scoped_release nogil;
-          join();
+      } catch (py::error_already_set& e) {
+        // Ctrl-C while the callback ran is Ctrl-C, as above.
+        const bool ctrl_c = e.matches(PyExc_KeyboardInterrupt);
+        if (ctrl_c && !cancellable) {
+          sh->control.cancel.store(true);
+          throw;
         }
+        if (!ctrl_c) {
+          stop();
+          throw;
+        }
+        sh->control.cancel.store(true);
+        interrupted = true;
+      } catch (...) {
+        stop();
         throw;
       }
     }
