@@ -85,8 +85,15 @@ if(Python_FOUND AND pybind11_FOUND)
 else()
   set(_skateproof_python_found OFF)
 endif()
+# Off by default in a sanitizer or fuzz build: an instrumented extension cannot load into an
+# uninstrumented interpreter (the ASan runtime must come first), and those builds test the
+# library itself.
+set(_skateproof_python_default ${_skateproof_python_found})
+if(SKATEPROOF_SANITIZE OR SKATEPROOF_FUZZ)
+  set(_skateproof_python_default OFF)
+endif()
 option(SKATEPROOF_PYTHON "Build the Python module skateproof (pybind11, docs/python.md)"
-       ${_skateproof_python_found})
+       ${_skateproof_python_default})
 if(SKATEPROOF_PYTHON AND NOT _skateproof_python_found)
   message(FATAL_ERROR "SKATEPROOF_PYTHON=ON: pybind11 or Python's headers not found "
                       "(Debian: pybind11-dev python3-dev)")

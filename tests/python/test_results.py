@@ -49,6 +49,18 @@ def test_certify_dict_equals_file():
     assert without_seconds(a) == without_seconds(b)
 
 
+def test_certify_dict_of_numpy_values_equals_file():
+    # a sweep's values are often numpy scalars and arrays: the same TOML, the same result
+    with open(PAPER, "rb") as f:
+        d = tomllib.load(f)
+    t = d["transverse"]
+    d["transverse"] = {**t, "eps3": np.float64(t["eps3"]), "mu": np.array(t["mu"]),
+                       "sign_switch": np.bool_(t["sign_switch"])}
+    a, b = skateproof.certify(d).to_dict(), skateproof.certify(PAPER).to_dict()
+    a.pop("params"), b.pop("params")
+    assert without_seconds(a) == without_seconds(b)
+
+
 def test_done_when_line():
     assert skateproof.certify(PAPER).verdict == "certified"
 

@@ -12,6 +12,9 @@ Errors: bad input raises :class:`InputError` (the program's exit 2, one line
 internal error raises ``RuntimeError``. Long calls release the GIL, take ``progress(done,
 total)`` (called on the calling thread) and stop on Ctrl-C: :class:`Interrupted` (a
 ``KeyboardInterrupt``) then carries what is done in ``.result``, as the program keeps it.
+
+numpy is needed by the functions that return arrays (table, map, simulate, montecarlo) and is
+imported by them: certify, bounds, check, verify_certificate and control work without it.
 """
 
 import collections as _collections
@@ -20,8 +23,6 @@ import math as _math
 import os as _os
 import shutil as _shutil
 import tempfile as _tempfile
-
-import numpy as _np
 
 from . import _core
 from ._core import InputError
@@ -35,6 +36,11 @@ __all__ = [
 #: The program's exit codes (DESIGN.md), as the results' ``exit_code`` gives them.
 EXIT_CODES = {0: "success (certified, verified, ok)", 1: "a checked property is violated",
               2: "bad input or usage", 3: "undecided or incomplete", 4: "internal error"}
+
+
+def _numpy():
+    import numpy
+    return numpy
 
 
 def _input_error_part(i):
@@ -67,19 +73,17 @@ def _toml_key(k):
 
 
 def _toml_value(v, name, key):
-    if isinstance(v, (bool, _np.bool_)):
+    if type(v).__module__ == "numpy" and hasattr(v, "tolist"):
+        v = v.tolist()  # a numpy scalar or array: the Python values
+    if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, float):  # numpy's float64 too; repr is the shortest exact decimal
         return repr(float(v)) if _math.isfinite(v) else ("nan" if v != v else
                                                           ("inf" if v > 0 else "-inf"))
-    if isinstance(v, (int, _np.integer)):
-        return str(int(v))
-    if isinstance(v, _np.floating):
-        return _toml_value(float(v), name, key)
+    if isinstance(v, int):
+        return str(v)
     if isinstance(v, str):
         return _json.dumps(v, ensure_ascii=False)
-    if isinstance(v, _np.ndarray):
-        v = v.tolist()
     if isinstance(v, (list, tuple)):
         return "[" + ", ".join(_toml_value(x, name, f"{key}[{i}]") for i, x in enumerate(v)) + "]"
     if isinstance(v, dict):
@@ -283,7 +287,7 @@ def bounds(params, reference, *, max_boxes=400_000, threads=None, progress=None)
 #: and the set's ``source``. L (lower bound) and U, max_abs_det (upper bounds) of |det H_g_bar|
 #: are the exact proven doubles; the CSV prints them rounded outward to 9 digits; NaN where the
 #: CSV cell is empty.
-TABLE_DTYPE = _np.dtype([
+_TABLE_FIELDS = ([
     ("eps1", "f8"), ("eps2", "f8"), ("eps3", "f8"), ("eps4", "f8"), ("eps5", "f8"),
     ("eps6", "f8"), ("mu", "i4"), ("sign_switch", "?"), ("eta_lo", "f8"), ("eta_hi", "f8"),
     ("condition_38", "?"), ("verdict", "U11"), ("L", "f8"), ("U", "f8"), ("max_abs_det", "f8"),
@@ -305,7 +309,7 @@ def table(grid, *, tolerance=0.01, max_boxes=200_000, constants=False, threads=N
     text, name = _source(grid, "grid")
     rows, interrupted = _core.table(text, name, float(tolerance), int(max_boxes),
                                     bool(constants), threads, progress)
-    a = _np.array(rows, dtype=TABLE_DTYPE)
+    a = _numpy().array(rows, dtype=__getattr__("TABLE_DTYPE"))
     if interrupted:
         raise Interrupted("table: interrupted; the rows not certified are 'interrupted'", a)
     return a
@@ -314,19 +318,37 @@ def table(grid, *, tolerance=0.01, max_boxes=200_000, constants=False, threads=N
 #: The columns of :func:`map`'s array: those of the map CSV (docs/formats-outputs.md#map), then
 #: how the status was proven. margin_N and det_lower (lower bounds) are the exact doubles the
 #: CSV prints rounded down to 9 digits; NaN (sign: 0) where the CSV cell is empty.
-MAP_DTYPE = _np.dtype([
+_MAP_FIELDS = ([
     ("x_lo", "f8"), ("x_hi", "f8"), ("y_lo", "f8"), ("y_hi", "f8"), ("status", "U14"),
     ("depth", "i4"), ("sign", "i4"), ("margin_N", "f8"), ("det_lower", "f8"), ("boxes", "u8"),
     ("a1_pos", "f8"), ("a2_pos", "f8"), ("a1_neg", "f8"), ("a2_neg", "f8"),
     ("by_theorem", "?"), ("bnb_decided", "?")])
 
 
-class MapArray(_np.ndarray):
-    """A structured array of :data:`MAP_DTYPE` with the slice in ``.info`` (axis names and
-    ranges, fixed eps, mu, eta_bar range, depths, counts)."""
+_LAZY = {}
 
-    def __array_finalize__(self, obj):
-        self.info = getattr(obj, "info", None)
+
+def __getattr__(name):
+    """TABLE_DTYPE, MAP_DTYPE, PHASE_DTYPE, RUNS_DTYPE and MapArray, made when first used (they
+    need numpy)."""
+    if name not in _LAZY:
+        fields = {"TABLE_DTYPE": _TABLE_FIELDS, "MAP_DTYPE": _MAP_FIELDS,
+                  "PHASE_DTYPE": _PHASE_FIELDS, "RUNS_DTYPE": _RUNS_FIELDS}
+        np = _numpy()
+        if name in fields:
+            _LAZY[name] = np.dtype(fields[name])
+        elif name == "MapArray":
+            class MapArray(np.ndarray):
+                """A structured array of MAP_DTYPE with the slice in ``.info`` (axis names and
+                ranges, fixed eps, mu, eta_bar range, depths, counts)."""
+
+                def __array_finalize__(self, obj):
+                    self.info = getattr(obj, "info", None)
+            MapArray.__qualname__, MapArray.__module__ = "MapArray", __name__
+            _LAZY[name] = MapArray
+        else:
+            raise AttributeError(f"module 'skateproof' has no attribute {name!r}")
+    return _LAZY[name]
 
 
 def map(slice, *, threads=None, progress=None):  # noqa: A001 (the program's name)
@@ -342,7 +364,7 @@ def map(slice, *, threads=None, progress=None):  # noqa: A001 (the program's nam
     """
     text, name = _source(slice, "slice")
     cells, info, interrupted = _core.map(text, name, threads, progress)
-    a = _np.array(cells, dtype=MAP_DTYPE).view(MapArray)
+    a = _numpy().array(cells, dtype=__getattr__("MAP_DTYPE")).view(__getattr__("MapArray"))
     a.info = info
     if interrupted:
         raise Interrupted("map: interrupted; the cells not classified are undecided", a)
@@ -366,7 +388,7 @@ STATE_COLUMNS = ("x", "y", "theta", "eta", "v_x", "psibar_dot", "psibar", "x_r",
                  "theta_r", "alpha1", "alpha2", "beta", "eta_bar", "eta_bar_dot", "theta_bar")
 CONTROL_COLUMNS = ("alpha1_dot", "alpha2_dot", "u1", "u2", "beta_dot", "tau_psi", "phi_dot",
                    "sat_gain")
-PHASE_DTYPE = _np.dtype([("t0", "f8"), ("t1", "f8"), ("max_g12", "f8"), ("max_g3", "f8"),
+_PHASE_FIELDS = ([("t0", "f8"), ("t1", "f8"), ("max_g12", "f8"), ("max_g3", "f8"),
                          ("end_g12", "f8"), ("end_g3", "f8")])
 
 
@@ -391,11 +413,12 @@ class Trajectory:
         self.side = self.data["side"]
         n = len(self.data)
         off = self.data.dtype.fields["x"][1]
-        self.state = _np.ndarray((n, 16), dtype="f8", buffer=self.data, offset=off,
-                                 strides=(self.data.dtype.itemsize, 8)) if n else \
-            _np.zeros((0, 16))
+        np = _numpy()
+        self.state = np.ndarray((n, 16), dtype="f8", buffer=self.data, offset=off,
+                                strides=(self.data.dtype.itemsize, 8)) if n else \
+            np.zeros((0, 16))
         self.controls = self.data[list(CONTROL_COLUMNS)]
-        self.phases = _np.array(core.phases, dtype=PHASE_DTYPE)
+        self.phases = np.array(core.phases, dtype=__getattr__("PHASE_DTYPE"))
         self.units = UNITS
         self.state_columns = STATE_COLUMNS
         self.control_columns = CONTROL_COLUMNS
@@ -463,7 +486,7 @@ class MonteCarloResult(_collections.namedtuple("MonteCarloResult", "summary runs
     """(summary, runs, exit_code) of :func:`montecarlo`."""
 
 
-RUNS_DTYPE = _np.dtype([
+_RUNS_FIELDS = ([
     ("index", "i8"), ("seed", "u8"), ("status", "U10"), ("observed", "f8", (4,)),
     ("window_ratio", "f8", (4,)), ("window_violations", "u4"), ("z_g_t1", "f8"),
     ("z_xi_t1", "f8"), ("steps", "i8"), ("t_reached", "f8"), ("kinds", "O")])
@@ -495,7 +518,7 @@ def montecarlo(campaign, runs=None, out=None, *, threads=None, resume=False, pro
     finally:
         if tmp is not None:
             _shutil.rmtree(tmp, ignore_errors=True)
-    res = MonteCarloResult(summary, _np.array(recs, dtype=RUNS_DTYPE), code)
+    res = MonteCarloResult(summary, _numpy().array(recs, dtype=__getattr__("RUNS_DTYPE")), code)
     if interrupted:
         raise Interrupted(f"montecarlo: interrupted after {len(res.runs)} runs", res)
     return res
