@@ -162,8 +162,7 @@ double bench_certify_library(const std::string& path, int repeats) {
 
 // --- bounds: cmd_bounds.cpp's sequence (hypothesis 1 without constants, then the Appendix).
 py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rtext,
-                    const std::string& rname, std::uint64_t max_boxes, std::optional<int> threads,
-                    const py::object& progress) {
+                    const std::string& rname, std::uint64_t max_boxes, std::optional<int> threads) {
   if (max_boxes == 0) throw InputError("max_boxes: must be > 0");
   const int n = thread_count(threads);
   const model::Params p = params_of(ptext, pname);
@@ -189,18 +188,17 @@ py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rte
         o.json["params"] = p.source;
         return o;
       },
-      progress, false);
+      py::none(), false);
   return py::make_tuple(out.value.verdict, to_py(out.value.json), out.value.code);
 }
 
 // --- verify_certificate: the independent checker's report.
-py::dict verify_py(const std::string& path, const std::string& params, std::optional<int> threads,
-                   const py::object& progress) {
+py::dict verify_py(const std::string& path, const std::string& params, std::optional<int> threads) {
   checker::VerifyOptions opt;
   opt.params_file = params;
   opt.threads = unsigned(thread_count(threads));
   auto out = run_long<checker::VerifyReport>(
-      [path, opt](Control&) { return checker::verify_certificate_file(path, opt); }, progress,
+      [path, opt](Control&) { return checker::verify_certificate_file(path, opt); }, py::none(),
       false);
   const checker::VerifyReport& r = out.value;
   py::dict d;
@@ -390,8 +388,7 @@ py::dtype sample_dtype() {
 }
 
 std::shared_ptr<Trajectory> simulate_py(const Text& text, const std::string& name,
-                                        std::optional<double> t_end, const py::object& progress,
-                                        bool& interrupted) {
+                                        std::optional<double> t_end, bool& interrupted) {
   sim::Scenario sc = scenario_of(text, name);
   if (t_end) {
     // cmd_simulate.cpp's check of --t-end.
@@ -411,7 +408,7 @@ std::shared_ptr<Trajectory> simulate_py(const Text& text, const std::string& nam
         tr->result = sim::simulate(sc, opt);
         return tr;
       },
-      progress, true);
+      py::none(), true);
   interrupted = out.interrupted;
   return out.value;
 }
@@ -569,10 +566,9 @@ PYBIND11_MODULE(_core, m) {
         io::write_file_atomic(dir + "/timeseries.csv", csv.str());
         return sim::write_plots(dir, tr.scenario, tr.result);
       });
-  m.def("simulate", [](const Text& text, const std::string& name, std::optional<double> t_end,
-                       const py::object& progress) {
+  m.def("simulate", [](const Text& text, const std::string& name, std::optional<double> t_end) {
     bool interrupted = false;
-    auto tr = simulate_py(text, name, t_end, progress, interrupted);
+    auto tr = simulate_py(text, name, t_end, interrupted);
     return py::make_tuple(tr, interrupted);
   });
   m.attr("sample_size") = sizeof(sim::Sample);

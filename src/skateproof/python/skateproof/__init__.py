@@ -10,7 +10,8 @@ written as TOML text and read by the same validator, and its messages name it ``
 Errors: bad input raises :class:`InputError` (the program's exit 2, one line
 ``FILE: KEY: problem``); a violated or undecided verdict is a result, not an exception; an
 internal error raises ``RuntimeError``. Long calls release the GIL, take ``progress(done,
-total)`` (called on the calling thread) and stop on Ctrl-C: :class:`Interrupted` (a
+total)`` where the library reports progress (certify's cases, table's sets, map's cells,
+montecarlo's runs, check's files; called on the calling thread) and stop on Ctrl-C: :class:`Interrupted` (a
 ``KeyboardInterrupt``) then carries what is done in ``.result``, as the program keeps it.
 
 numpy is needed by the functions that return arrays (table, map, simulate, montecarlo) and is
@@ -183,7 +184,7 @@ def certify(params, tolerance=0.01, threads=None, constants=True, *, max_boxes=5
 
 # --- verify-certificate, check, bounds ---------------------------------------------------------
 
-def verify_certificate(path, params=None, threads=None, progress=None):
+def verify_certificate(path, params=None, threads=None):
     """The independent checker (CGAL + Arb, a second transcription), as ``skateproof
     verify-certificate FILE [--params PARAMS]``.
 
@@ -198,7 +199,7 @@ def verify_certificate(path, params=None, threads=None, progress=None):
     if params is not None and not isinstance(params, (str, _os.PathLike)):
         raise TypeError("params: the checker reads a parameter file itself: give its path")
     return _core.verify_certificate(_os.fspath(path), "" if params is None else
-                                    _os.fspath(params), threads, progress)
+                                    _os.fspath(params), threads)
 
 
 def check(paths, certificates=None, certify=False, progress=None):
@@ -263,7 +264,7 @@ class BoundsResult:
         return f"BoundsResult(hypothesis1={self.hypothesis1!r}, regime={reg!r})"
 
 
-def bounds(params, reference, *, max_boxes=400_000, threads=None, progress=None):
+def bounds(params, reference, *, max_boxes=400_000, threads=None):
     """The Appendix's constants with sharp bounds, as ``skateproof bounds PARAMS --reference
     BOUNDS --json``.
 
@@ -277,7 +278,7 @@ def bounds(params, reference, *, max_boxes=400_000, threads=None, progress=None)
     """
     pt, pn = _source(params, "params")
     rt, rn = _source(reference, "bounds")
-    verdict, d, code = _core.bounds(pt, pn, rt, rn, int(max_boxes), threads, progress)
+    verdict, d, code = _core.bounds(pt, pn, rt, rn, int(max_boxes), threads)
     return BoundsResult(verdict, d, code)
 
 
@@ -438,7 +439,7 @@ class Trajectory:
                 f"[{self.t[0] if len(self) else 0}, {self._core.t_final}])")
 
 
-def simulate(scenario, t_end=None, *, progress=None):
+def simulate(scenario, t_end=None):
     """The closed loop of Sec. V, as ``skateproof simulate SCENARIO [--t-end T]``.
 
     scenario: a scenario file (docs/formats.md#scenario; path or dict; the files it names are
@@ -450,8 +451,7 @@ def simulate(scenario, t_end=None, *, progress=None):
     stops the integration: Interrupted.result is the trajectory so far.
     """
     text, name = _source(scenario, "scenario")
-    core, interrupted = _core.simulate(text, name, None if t_end is None else float(t_end),
-                                       progress)
+    core, interrupted = _core.simulate(text, name, None if t_end is None else float(t_end))
     tr = Trajectory(core)
     if interrupted:
         raise Interrupted(f"simulate: interrupted at t = {core.t_final} s", tr)
