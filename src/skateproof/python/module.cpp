@@ -160,6 +160,24 @@ double bench_certify_library(const std::string& path, int repeats) {
   return t.empty() ? 0.0 : t[t.size() / 2];
 }
 
+// What certify_py adds to the library call, timed without the call itself (whose run time on a
+// shared machine varies by more than the addition): the median of `repeats` hand-overs of a
+// finished result through run_long (worker thread, GIL released and taken back) and its
+// conversion to Python, in seconds.
+double bench_certify_overhead(const std::string& path, int repeats) {
+  const model::Params p = model::load_params(path);
+  const nlohmann::json j = certify::to_json(certify::certify(p, {}), p);
+  std::vector<double> t;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto out = run_long<nlohmann::json>([&j](Control&) { return j; }, py::none(), false);
+    const py::object d = to_py(out.value);
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t.empty() ? 0.0 : t[t.size() / 2];
+}
+
 // --- bounds: cmd_bounds.cpp's sequence (hypothesis 1 without constants, then the Appendix).
 py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rtext,
                     const std::string& rname, std::uint64_t max_boxes, std::optional<int> threads) {
@@ -499,6 +517,7 @@ PYBIND11_MODULE(_core, m) {
 
   m.def("certify", &certify_py);
   m.def("bench_certify_library", &bench_certify_library);
+  m.def("bench_certify_overhead", &bench_certify_overhead);
   m.def("bounds", &bounds_py);
   m.def("verify_certificate", &verify_py);
   m.def("check_one", &check_py);
