@@ -178,7 +178,7 @@ double bench_certify_overhead(const std::string& path, int repeats) {
   return t.empty() ? 0.0 : t[t.size() / 2];
 }
 
-// --- bounds: cmd_bounds.cpp's sequence (hypothesis 1 without constants, then the Appendix).
+// --- bounds: cmd_bounds.cpp's route (bounds::certify_then_compute) and JSON.
 py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rtext,
                     const std::string& rname, std::uint64_t max_boxes, std::optional<int> threads) {
   if (max_boxes == 0) throw InputError("max_boxes: must be > 0");
@@ -194,15 +194,15 @@ py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rte
   auto out = run_long<Out>(
       [p, in, n, max_boxes](Control&) {
         certify::CertifyOptions co;
-        co.constants = false;
         co.threads = n;
         const auto gc = parallelism(n);
-        const certify::CertifyResult cr = certify::certify(p, co);
-        Out o{certify::to_string(cr.verdict), nullptr, certify::exit_code(cr.verdict)};
-        if (cr.verdict != certify::Verdict::kCertified) return o;
         bounds::Options bo;
         bo.max_boxes = max_boxes;
-        o.json = bounds::to_json(bounds::compute(p, cr, in, bo), in);
+        const bounds::CertifiedBounds cb = bounds::certify_then_compute(p, in, co, bo);
+        const certify::Verdict v = cb.certified.verdict;
+        Out o{certify::to_string(v), nullptr, certify::exit_code(v)};
+        if (!cb.bounds) return o;
+        o.json = bounds::to_json(*cb.bounds, in);
         o.json["params"] = p.source;
         return o;
       },
@@ -211,9 +211,11 @@ py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rte
 }
 
 // --- verify_certificate: the independent checker's report.
-py::dict verify_py(const std::string& path, const std::string& params, std::optional<int> threads) {
+py::dict verify_py(const std::string& path, const std::string& params, const std::string& reference,
+                   std::optional<int> threads) {
   checker::VerifyOptions opt;
   opt.params_file = params;
+  opt.reference_file = reference;
   opt.threads = unsigned(thread_count(threads));
   auto out = run_long<checker::VerifyReport>(
       [path, opt](Control&) { return checker::verify_certificate_file(path, opt); }, py::none(),
@@ -240,19 +242,38 @@ py::dict verify_py(const std::string& path, const std::string& params, std::opti
   }
   d["constants"] = kinds;
   d["constant_boxes"] = r.constant_boxes;
+  if (r.constants > 0) {
+    // The question the records answer, and what the checker recomputes from them.
+    const checker::Question& q = r.question;
+    d["question"] = py::dict(py::arg("step1") = q.step1,
+                             py::arg("eta_bar") = py::make_tuple(q.eta_lo, q.eta_hi),
+                             py::arg("u_r_max") = q.u_r_max, py::arg("u_r3_max") = q.u_r3_max,
+                             py::arg("eta_bar_dot_max") = q.eta_bar_dot_max, py::arg("K_g") = q.K,
+                             py::arg("W_g") = q.W, py::arg("eps_g") = q.eps_g);
+    d["reference_bound"] = r.reference_bound;
+    const checker::Limsups& l = r.limsups;
+    d["limsups"] = py::dict(
+        py::arg("proven") = l.proven, py::arg("kappa_eps5_upper") = l.kappa_eps5_upper,
+        py::arg("eps5_bar_lower") = l.eps5_bar_lower, py::arg("x4_tilde") = l.x4,
+        py::arg("x5_tilde") = l.x5,
+        py::arg("z_g") = l.proven ? py::object(py::float_(l.z_g)) : py::object(py::none()),
+        py::arg("g_tilde") = l.proven ? py::object(py::float_(l.g)) : py::object(py::none()));
+  }
   return d;
 }
 
 // --- check: the gate on one file.
-py::dict check_py(const std::string& path, const std::string& cert_dir, bool certify_only) {
+py::dict check_py(const std::string& path, const std::string& cert_dir, bool certify_only,
+                  const std::string& reference) {
   auto out = run_long<gate::Outcome>(
-      [path, cert_dir, certify_only](Control&) {
-        return gate::check_one(path, cert_dir, certify_only);
+      [path, cert_dir, certify_only, reference](Control&) {
+        return gate::check_one(path, cert_dir, certify_only, reference);
       },
       py::none(), false);
   const gate::Outcome& o = out.value;
   return py::dict(py::arg("file") = o.file, py::arg("code") = o.code,
-                  py::arg("message") = o.message, py::arg("seconds") = o.seconds);
+                  py::arg("message") = o.message, py::arg("seconds") = o.seconds,
+                  py::arg("kappa_eps5_upper") = o.kappa_eps5_upper);
 }
 
 // --- table: cmd_table.cpp's options on certify::build_table (one process).

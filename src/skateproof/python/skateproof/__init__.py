@@ -184,33 +184,43 @@ def certify(params, tolerance=0.01, threads=None, constants=True, *, max_boxes=5
 
 # --- verify-certificate, check, bounds ---------------------------------------------------------
 
-def verify_certificate(path, params=None, threads=None):
+def verify_certificate(path, params=None, reference=None, threads=None):
     """The independent checker (CGAL + Arb, a second transcription), as ``skateproof
-    verify-certificate FILE [--params PARAMS]``.
+    verify-certificate FILE [--params PARAMS] [--reference BOUNDS]``.
 
     path: the certificate (docs/certificate.md). params: a parameter file whose values must be
-    the certificate's, bit for bit (a path: the checker reads the file itself). threads: None or
-    0 all cores. Returns a dict: ``valid`` (bool), ``exit_code`` (0 valid, 1 invalid, 2
+    the certificate's, bit for bit. reference: a bounds reference (data/bounds/*.toml) that the
+    Appendix records' question must equal, bit for bit. Both are paths: the checker reads the
+    files itself, with its own reader. threads: None or 0 all cores. Returns a dict: ``valid`` (bool), ``exit_code`` (0 valid, 1 invalid, 2
     unreadable), ``reason`` (the first failure, '' when valid), ``cases``, ``boxes``,
     ``evaluations``, ``bisected_boxes``, ``L`` (the re-verified min |det H_g_bar|, a proven lower
-    bound), ``constants`` (per record kind: count and largest proven upper bound), ``note``.
+    bound), ``constants`` (per record kind: count and largest proven upper bound), ``note``;
+    with Appendix records, ``question`` (the class and gains they answer), ``reference_bound``
+    and ``limsups`` (the regime and limsups the checker recomputes: ``proven`` means kappa
+    |eps5| < 1 is proven; the limsups are upper bounds, |z_g| and |g~| only when proven).
     An invalid or unreadable certificate is a result (``valid`` False), not an exception.
     """
-    if params is not None and not isinstance(params, (str, _os.PathLike)):
-        raise TypeError("params: the checker reads a parameter file itself: give its path")
+    for what, v in (("params", params), ("reference", reference)):
+        if v is not None and not isinstance(v, (str, _os.PathLike)):
+            raise TypeError(f"{what}: the checker reads the file itself: give its path")
     return _core.verify_certificate(_os.fspath(path), "" if params is None else
-                                    _os.fspath(params), threads)
+                                    _os.fspath(params), "" if reference is None else
+                                    _os.fspath(reference), threads)
 
 
-def check(paths, certificates=None, certify=False, progress=None):
-    """The CI gate, as ``skateproof check PATHS... [--certificates DIR] [--certify]``.
+def check(paths, certificates=None, certify=False, reference=None, progress=None):
+    """The CI gate, as ``skateproof check PATHS... [--certificates DIR] [--certify]
+    [--reference BOUNDS]``.
 
     paths: parameter files (a path or a list of paths; the gate is about files and their
     committed certificates ``<stem>.cert``). certificates: the folder of the certificates
     (None: proofs/certificates beside data/params). certify: ignore the certificates.
+    reference: the bounds reference of the regime gate of sets with [gate] appendix = "proven"
+    (None: their [gate] reference).
     progress(done, total): files. Returns a dict: ``exit_code`` (the program's: 2 bad input
     first, then 1, then 3) and ``outcomes``, one dict per file: ``file``, ``code`` (0 pass, 1
-    fail, 2 bad input, 3 undecided), ``message`` (the program's line), ``seconds``. Ctrl-C stops
+    fail, 2 bad input, 3 undecided), ``message`` (the program's line), ``seconds``,
+    ``kappa_eps5_upper`` (the regime gate's proven bound of kappa |eps5|, or None). Ctrl-C stops
     after the file in hand: Interrupted.result holds the outcomes so far (exit_code 3 unless
     one says more).
     """
@@ -221,7 +231,8 @@ def check(paths, certificates=None, certify=False, progress=None):
     try:
         for i, p in enumerate(paths):
             outs.append(_core.check_one(p, "" if certificates is None else
-                                        _os.fspath(certificates), bool(certify)))
+                                        _os.fspath(certificates), bool(certify),
+                                        "" if reference is None else _os.fspath(reference)))
             if progress is not None:
                 progress(i + 1, len(paths))
     except KeyboardInterrupt as e:
