@@ -203,6 +203,27 @@ def test_verify_certificate_equals_cli():
     assert not bad["valid"] and bad["exit_code"] == 2 and bad["reason"]
 
 
+def test_verify_certificate_with_reference_equals_cli():
+    cert, ref = "proofs/certificates/paper-section5.cert", "data/bounds/paper-section5.toml"
+    code, out, _ = run_cli("verify-certificate", cert, "--params", PAPER, "--reference", ref)
+    r = skateproof.verify_certificate(cert, params=PAPER, reference=ref)
+    assert code == r["exit_code"] == 0 and r["reference_bound"]
+    lim = r["limsups"]
+    assert not lim["proven"] and lim["z_g"] is None  # Sec. V's eps5 is outside the regime
+    assert f"kappa |eps5| <= {_core.upper(lim['kappa_eps5_upper'], 6)}: not below 1" in out
+    assert f"limsup |x4~| <= {_core.upper(lim['x4_tilde'], 6)}" in out
+    assert "bit for bit" in out
+
+
+def test_check_regime_gate_equals_cli():
+    files = ["data/params/proven-regime.toml", "data/params/invalid/outside-regime.toml"]
+    code, out, _ = run_cli("check", *files)
+    r = skateproof.check(files)
+    assert r["exit_code"] == code == 1
+    assert [o["message"] for o in r["outcomes"]] == out.splitlines()
+    assert all(o["kappa_eps5_upper"] is not None for o in r["outcomes"])
+
+
 def test_check_equals_cli():
     files = [PAPER, "data/params/invalid/sign-change.toml"]
     code, out, _ = run_cli("check", *files, "--certificates", "proofs/certificates")
