@@ -69,6 +69,18 @@ TEST_CASE("grid: bad input is one line FILE: KEY: problem", "[io][grid]") {
                  "mu = [2]\neta_bar = [-1, 1]\n")) == "g.toml: grid.mu: each value must be 0 or 1");
   CHECK(msg(grid("eps1 = 0.1\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\n"
                  "mu = 0\neta_bar = [1, -1]\n")) == "g.toml: grid.eta_bar: needs lo <= hi");
+  // A repeated value of an axis (mu, an eps, an eta_bar range) would repeat its sets.
+  const std::string six = "eps1 = 0.1\neps2 = 2\neps3 = 0.8\neps4 = 0.64\neps5 = 0.6\neps6 = 0.6\n";
+  CHECK(msg(grid(six + "mu = [0, 0]\neta_bar = [-1, 1]\n")) ==
+        "g.toml: grid.mu: duplicate value 0 (each value at most once)");
+  CHECK(msg(grid(six + "mu = [1, 0, 1]\neta_bar = [-1, 1]\n")) ==
+        "g.toml: grid.mu: duplicate value 1 (each value at most once)");
+  CHECK(msg(grid(six + "mu = {start = 1, stop = 1, count = 2}\neta_bar = [-1, 1]\n")) ==
+        "g.toml: grid.mu: duplicate value 1 (each value at most once)");
+  CHECK(msg(grid("eps1 = [0.1, 0.2, 0.1]\n" + e)) ==
+        "g.toml: grid.eps1: duplicate value 0.1 (each value at most once)");
+  CHECK(msg(grid(six + "mu = 0\neta_bar = [[-1, 1], [0, 1], [-1, 1]]\n")) ==
+        "g.toml: grid.eta_bar[2]: the same range as grid.eta_bar[0] (each range at most once)");
   CHECK(msg("[grid]\n") == "g.toml: plant: missing table");
   CHECK(msg(grid("eps1 = {start = 0.1, stop = 1, count = 100000}\n"
                  "eps2 = {start = 1, stop = 2, count = 100000}\neps3 = 0.8\neps4 = 0.64\n" +

@@ -103,6 +103,9 @@ TEST_CASE("bad parameter files name the key and the problem", "[params]") {
   CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = [0, 2]")) ==
         "transverse.mu: values must be 0 or 1");
   CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = []")) == "transverse.mu: must not be empty");
+  CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = [0, 0]")) == "transverse.mu: duplicate value");
+  CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = [1, 0, 1]")) ==
+        "transverse.mu: duplicate value");
   CHECK(error_of(replace(kGood, "mu = [0, 1]", "mu = 1")) ==
         "transverse.mu: expected an array of 0 and/or 1");
   CHECK(error_of(replace(kGood, "sign_switch = true", "sign_switch = 1")) ==

@@ -1,9 +1,12 @@
 #include "skateproof/model/grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 #include <toml++/toml.h>
 
+#include "skateproof/io/decimal.hpp"
 #include "skateproof/io/toml_check.hpp"
 
 namespace skateproof::model {
@@ -43,6 +46,12 @@ std::vector<double> axis(const std::string& file, const std::string& key, const 
     v.push_back(number(file, key, n));
   }
   if (v.empty()) fail(file, key, "empty list");
+  // A repeated value (mu = [0, 0], eps3 = [0.8, 0.8], or {start, stop, count} whose points
+  // coincide) would certify and list the same sets twice.
+  std::vector<double> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto d = std::adjacent_find(sorted.begin(), sorted.end()); d != sorted.end())
+    fail(file, key, "duplicate value " + io::shortest(*d) + " (each value at most once)");
   return v;
 }
 
@@ -115,6 +124,18 @@ std::vector<Params> parse_grid(const std::string& text, const std::string& name)
       if (!r) fail(name, key, "expected [lo, hi]");
       etas.push_back(range(*r, key));
     }
+    // A repeated range would repeat its sets, as a repeated value does (axis above).
+    std::vector<std::size_t> order(etas.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto key = [&](std::size_t i) { return std::pair(etas[i].eta_lo, etas[i].eta_hi); };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return key(a) < key(b) || (key(a) == key(b) && a < b);
+    });
+    for (std::size_t i = 1; i < order.size(); ++i)
+      if (key(order[i]) == key(order[i - 1]))
+        fail(name, "grid.eta_bar[" + std::to_string(order[i]) + "]",
+             "the same range as grid.eta_bar[" + std::to_string(order[i - 1]) +
+                 "] (each range at most once)");
   } else {
     etas.push_back(range(*eb, "grid.eta_bar"));
   }
