@@ -14,6 +14,7 @@
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/cli/command.hpp"
 #include "skateproof/io/decimal.hpp"
+#include "skateproof/model/params.hpp"
 
 namespace {
 // "a", "a and b", "a, b and c".
@@ -50,6 +51,10 @@ void register_verify_certificate(CLI::App& app) {
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   skateproof::cli::on_run(sub, [o]() -> int {
+    // The parameter file is validated as every other command validates it (model::load_params:
+    // plant.J = 0 is bad input, exit 2, the same one line); the checker then reads its values
+    // again with its own reader, independently of this one.
+    if (!o->params.empty()) (void)skateproof::model::load_params(o->params);
     skateproof::checker::VerifyOptions opt;
     opt.params_file = o->params;
     opt.reference_file = o->reference;
