@@ -3,8 +3,12 @@
 // determinism across thread counts.
 #include <catch2/catch.hpp>
 #include <Eigen/LU>
+#include <cfloat>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <tuple>
 
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/bnb/search.hpp"
@@ -116,6 +120,42 @@ TEST_CASE("verdicts: (38) holds and transverse", "[certify]") {
     CHECK(c.min_abs_lower <= c.min_abs_upper);
   }
   CHECK(r.det_Hxi_contains_half_eps5_eps6);
+}
+
+TEST_CASE("hypothesis 2: det H_xi = eps5 eps6 / 2, its sign exact where the product underflows",
+          "[certify]") {
+  // Lemma det_H_xi_const (coq/Skateproof.v): det H_xi = eps5 eps6 / 2 != 0 for every beta. With
+  // eps5 = eps6 = 1e-200 the value 5e-401 underflows binary64; it is still not 0, so hypothesis 2
+  // holds and the verdict is decided by hypothesis 1 (it once was FAIL or undecided, after the
+  // whole time budget of a search that could never separate the values from 0).
+  model::Params p = make_params(0.5, 1.0, 1.0, 0.6, 0.0, 0.0);
+  for (const auto& [e5, e6, sign] : {std::tuple{1e-200, 1e-200, 1}, std::tuple{-1e-200, 1e-200, -1},
+                                     std::tuple{0.6, 0.6, 1}, std::tuple{0.6, -2.5, -1}}) {
+    CAPTURE(e5, e6);
+    p.transverse.eps5 = e5;
+    p.transverse.eps6 = e6;
+    const auto t0 = std::chrono::steady_clock::now();
+    const CertifyResult r = certify::certify(p, small_budget());
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10);
+    CHECK(r.verdict == Verdict::kCertified);
+    CHECK(r.det_Hxi_sign == sign);
+    CHECK(r.det_Hxi_contains_half_eps5_eps6);
+    // Outward: the nearest double of e5 e6 / 2 lies in the enclosure, as the exact value does.
+    const double half = e5 * e6 / 2;  // nearest; may underflow to 0 or a subnormal
+    CHECK(r.det_Hxi_lower <= half);
+    CHECK(half <= r.det_Hxi_upper);
+    if (std::fabs(half) >= DBL_MIN) {  // a normal value: enclosed to within an ulp or two
+      CHECK(r.det_Hxi_lower == Approx(half).epsilon(1e-15));
+      CHECK(r.det_Hxi_upper == Approx(half).epsilon(1e-15));
+      CHECK(r.det_Hxi_lower * sign > 0);
+    } else {  // the sign holds although the enclosure reaches 0
+      CHECK(r.det_Hxi_upper - r.det_Hxi_lower <= 2 * std::numeric_limits<double>::denorm_min());
+      CHECK((sign > 0 ? r.det_Hxi_lower : -r.det_Hxi_upper) == 0);
+    }
+    // The cross-check's search over beta encloses the same value.
+    CHECK(r.det_Hxi_search_lower <= r.det_Hxi_upper);
+    CHECK(r.det_Hxi_lower <= r.det_Hxi_search_upper);
+  }
 }
 
 TEST_CASE("verdicts: (38) fails but the set is still transverse", "[certify]") {

@@ -159,6 +159,10 @@ struct NegDfDetaSq {
   }
 };
 
+// Boxes of each search over β of hypothesis 2's cross-check and of ε_h (certify below): the
+// paper's set needs a few hundred; a set whose values underflow binary64 stops here.
+constexpr std::uint64_t kHxiBoxes = 4096;
+
 // ± det H_ξ(β) (31) and −|h(β)|² (39).
 struct DetHxi {
   transverse::HParams<double> hp;
@@ -444,23 +448,40 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
       }
   }
 
-  // Hypothesis 2: det H_ξ(β) over T (paper: ≡ ε5ε6/2), and ε_h = max |h|.
+  // Hypothesis 2: det H_ξ(β) ≡ ε5ε6/2 for every β, (31) with h of (39): Lemma
+  // det_H_xi_const of src/skateproof/coq/Skateproof.v, kernel-checked for symbolic ε5, ε6
+  // (coq_theorems_check). So det H_ξ is enclosed by ε5ε6/2 in interval arithmetic, and its sign
+  // is sgn ε5 · sgn ε6, exactly, also where the product underflows binary64 (ε5 = ε6 = 1e-200:
+  // det H_ξ = 5e-401 ≠ 0, enclosed in [0, 2^-1074], whose lower end alone proves nothing).
   const transverse::HParams<double> hp{prm.transverse.eps5, prm.transverse.eps6};
+  const Interval half = Interval(hp.eps5) * Interval(hp.eps6) / Interval(2.0);
+  res.det_Hxi_lower = half.lower();
+  res.det_Hxi_upper = half.upper();
+  res.det_Hxi_sign = hp.eps5 == 0 || hp.eps6 == 0 ? 0 : (hp.eps5 > 0) == (hp.eps6 > 0) ? 1 : -1;
+  // Cross-check of the formula code (transverse::H_xi, h and h' of (28)-(30), (39), which the
+  // controller runs) against the identity: its enclosure over T must meet that of ε5ε6/2. A
+  // fixed box budget and no time budget: it decides nothing (the identity does), so it may not
+  // cost the per-case budgets where the values underflow, and its result is reproducible.
   BoxDomain<1> bd;
   bd.axis[0] = Axis{Interval(0.0), interval_two_pi()};
   EngineOptions e1;
   e1.tolerance = o.tolerance;  // the wanted relative gap, as for det H̄_g
   e1.init_level = 4;
-  e1.max_boxes = o.max_boxes;
-  e1.max_seconds = o.max_seconds;
+  e1.max_boxes = kHxiBoxes;
+  e1.max_seconds = std::numeric_limits<double>::infinity();
   e1.form = o.form;
   const auto lo = minimize<1>(DetHxi{hp, 1.0}, bd, e1);
   const auto hi = minimize<1>(DetHxi{hp, -1.0}, bd, e1);
-  res.det_Hxi_lower = lo.min_lower;
-  res.det_Hxi_upper = -hi.min_lower;
-  const Interval half = Interval(hp.eps5) * Interval(hp.eps6) / Interval(2.0);
+  res.det_Hxi_search_lower = lo.min_lower;
+  res.det_Hxi_search_upper = -hi.min_lower;
   res.det_Hxi_contains_half_eps5_eps6 =
-      res.det_Hxi_lower <= half.lower() && half.upper() <= res.det_Hxi_upper;
+      res.det_Hxi_search_lower <= half.upper() && half.lower() <= res.det_Hxi_search_upper;
+  if (!res.det_Hxi_contains_half_eps5_eps6)  // two sound enclosures of one value cannot miss
+    throw std::logic_error(
+        "certify: the enclosure of det H_xi over beta misses eps5 eps6 / 2, against Lemma "
+        "det_H_xi_const: the formula code of H_xi is wrong");
+  // ε_h = max |h| by the same search, within the same fixed budget: an upper bound whenever
+  // it stops (the engine's lower bound covers every box left).
   EngineOptions e2 = e1;
   e2.tolerance = 0.01;
   res.eps_h_upper = sqrt_up(-minimize<1>(NegHSq{hp}, bd, e2).min_lower);
@@ -475,8 +496,8 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
     res.inv_Hg_norm_upper = std::max(res.inv_Hg_norm_upper, c.inv_Hg_norm_upper);
     res.dfg_deta_norm_upper = std::max(res.dfg_deta_norm_upper, c.dfg_deta_norm_upper);
   }
-  // Hypothesis 2 fails when det H_ξ may vanish.
-  const bool hxi_ok = res.det_Hxi_lower > 0 || res.det_Hxi_upper < 0;
+  // Hypothesis 2 holds when ε5ε6 ≠ 0 (the identity above); the parameter file requires it.
+  const bool hxi_ok = res.det_Hxi_sign != 0;
   res.verdict = any_viol ? Verdict::kViolated
                          : (all_cert && hxi_ok ? Verdict::kCertified : Verdict::kUndecided);
   res.constants = o.constants && res.verdict == Verdict::kCertified;

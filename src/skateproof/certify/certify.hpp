@@ -82,7 +82,14 @@ struct CaseResult {
 struct CertifyResult {
   Verdict verdict = Verdict::kUndecided;
   std::vector<CaseResult> cases;
-  double det_Hxi_lower = 0, det_Hxi_upper = 0;  // enclosure of det H_ξ(β) over T
+  /// Hypothesis 2: det H_ξ(β) = ε5ε6/2 for every β (Lemma det_H_xi_const, coq/Skateproof.v):
+  /// its enclosure (outward; [0, 2^-1074] where the product underflows) and its proven sign,
+  /// sgn ε5 · sgn ε6 (0 only when ε5ε6 = 0: then the hypothesis fails).
+  double det_Hxi_lower = 0, det_Hxi_upper = 0;
+  int det_Hxi_sign = 0;
+  /// Cross-check: the enclosure of the formula code's det H_ξ over T (a budgeted search), and
+  /// whether it meets the identity's (always, or certify throws: a bug, never a verdict).
+  double det_Hxi_search_lower = 0, det_Hxi_search_upper = 0;
   bool det_Hxi_contains_half_eps5_eps6 = false;
   double eps_h_upper = 0;  // proven: max_β |h(β)| ≤ this
   double eps_f_upper = 0;  // proven: max(sup |f_g|, sup |x4*|) ≤ this, over all cases

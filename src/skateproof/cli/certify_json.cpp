@@ -1,6 +1,7 @@
 #include "skateproof/cli/certify_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -68,9 +69,17 @@ nlohmann::json to_json(const CertifyResult& r, const model::Params& prm) {
   j["condition_38"] = r.condition_38;
   const bool k = r.constants;
   j["det_Hg"] = det_json(all, k);
+  // eps5 eps6 / 2 as the nearest double, null where it underflows (0 or subnormal: not the
+  // value to within rounding); value_lower, value_upper and sign hold there too.
+  const double half = prm.transverse.eps5 * prm.transverse.eps6 / 2;
   j["det_Hxi"] = {{"value_lower", r.det_Hxi_lower},
                   {"value_upper", r.det_Hxi_upper},
-                  {"half_eps5_eps6", prm.transverse.eps5 * prm.transverse.eps6 / 2},
+                  {"sign", r.det_Hxi_sign},
+                  {"half_eps5_eps6", std::fabs(half) >= std::numeric_limits<double>::min()
+                                         ? nlohmann::json(half)
+                                         : nlohmann::json()},
+                  {"search_lower", r.det_Hxi_search_lower},
+                  {"search_upper", r.det_Hxi_search_upper},
                   {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
   j["eps_f_upper"] = bound(k, r.eps_f_upper);
   j["eps_h_upper"] = r.eps_h_upper;

@@ -64,9 +64,17 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
     if (r.constants && c.constants_by_symmetry) os << "; Appendix suprema by symmetry";
     os << "]\n";
   }
-  os << "\nHypothesis 2: det H_xi(beta) in " << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9)
-     << " for all beta; eps5 eps6 / 2 = " << io::nearest(t.eps5 * t.eps6 / 2, 9)
-     << (r.det_Hxi_contains_half_eps5_eps6 ? " (inside)" : " (NOT inside)") << "\n";
+  // The identity's value and proven sign; the sign stands where the enclosure touches 0
+  // (eps5 eps6 underflows binary64).
+  os << "\nHypothesis 2: det H_xi(beta) = eps5 eps6 / 2 "
+     << (r.det_Hxi_sign > 0   ? "> 0"
+         : r.det_Hxi_sign < 0 ? "< 0"
+                              : "= 0")
+     << " for all beta (Lemma det_H_xi_const), in " << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9);
+  if (r.det_Hxi_sign != 0 && !(r.det_Hxi_lower > 0 || r.det_Hxi_upper < 0))
+    os << " (underflows binary64; the sign is that of eps5 eps6, exactly)";
+  os << "; cross-check over beta: " << outward(r.det_Hxi_search_lower, r.det_Hxi_search_upper, 9)
+     << "\n";
   if (constants && r.verdict == Verdict::kCertified) {
     os << "\nAppendix constants (proven upper bounds):\n"
        << "  eps_f <= " << upper(r.eps_f_upper) << "   eps_h <= " << upper(r.eps_h_upper)
