@@ -114,9 +114,9 @@ void register_bounds(CLI::App& app) {
   sub->add_option("--certificate-slack", o->certificate_slack,
                   "relative amount by which kappa's box bounds are raised, so that the "
                   "independent checker confirms them (det's bounds: 1e-9, as certify)")
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(skateproof::cli::real_in(0.0, 0.5));
   sub->add_option("--max-boxes", o->max_boxes, "box budget per case and supremum")
-      ->check(CLI::PositiveNumber);
+      ->check(skateproof::cli::box_budget());
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   cli::on_run(sub, [o]() {

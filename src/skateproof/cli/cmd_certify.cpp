@@ -107,9 +107,10 @@ void register_certify(CLI::App& app) {
   sub->add_flag("--json", o->json, "print the JSON object of docs/formats-outputs.md");
   sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U")
       ->check(skateproof::cli::real_in(1e-9, 1.0));
-  sub->add_option("--max-boxes", o->max_boxes, "box budget per case");
+  sub->add_option("--max-boxes", o->max_boxes, "box budget per case")
+      ->check(skateproof::cli::box_budget());
   sub->add_option("--max-seconds", o->max_seconds, "time budget per case, in seconds of wall time")
-      ->check(CLI::PositiveNumber);
+      ->check(skateproof::cli::seconds_budget());
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   sub->add_option("--form", o->form, "enclosure: natural, mean-value, best or taylor2")

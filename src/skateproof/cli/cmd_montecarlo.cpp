@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,11 +112,19 @@ void register_montecarlo(CLI::App& app) {
     return mpi.leave([&]() -> int {
       std::optional<dist::StartGate> gate;  // tells the workers to leave if this fails
       if (mpi.distributed()) gate.emplace(mpi);
+      // I/N read digit by digit (std::from_chars): "4294967297/4294967298" is out of range, not
+      // read modulo 2^32 as 1/2.
       int si = 0, sn = 0;
-      char extra = 0;
-      if (std::sscanf(o->shard.c_str(), "%d/%d%c", &si, &sn, &extra) != 2 || sn < 1 || si < 1 ||
-          si > sn)
-        throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N");
+      {
+        const char* b = o->shard.data();
+        const char* e = b + o->shard.size();
+        const auto r1 = std::from_chars(b, e, si);
+        const bool slash = r1.ec == std::errc() && r1.ptr != e && *r1.ptr == '/';
+        const auto r2 = slash ? std::from_chars(r1.ptr + 1, e, sn) : r1;
+        if (!slash || r2.ec != std::errc() || r2.ptr != e || sn < 1 || si < 1 || si > sn)
+          throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N <= " +
+                           std::to_string(std::numeric_limits<int>::max()));
+      }
       const Campaign c = load_campaign(o->campaign);
       io::prepare_output_dir(o->out);  // before any work
       parse_hooks(true);

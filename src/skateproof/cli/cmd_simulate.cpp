@@ -85,22 +85,25 @@ void register_simulate(CLI::App& app) {
   auto out = std::make_shared<std::string>("sim-out");
   auto convergence = std::make_shared<bool>(false);
   auto no_plots = std::make_shared<bool>(false);
-  auto t_end = std::make_shared<double>(std::numeric_limits<double>::quiet_NaN());
+  auto t_end = std::make_shared<double>(0.0);
   sub->add_option("scenario", *scenario, "scenario TOML file")->required();
   sub->add_option("--out", *out, "output folder (default sim-out)");
-  sub->add_option("--t-end", *t_end,
-                  "end time in s (default: the scenario's t_end; at most the chart's last t1)");
+  // Whether --t-end was given is its count, not a sentinel value: `--t-end nan` is a value,
+  // refused below with the range (the range depends on the scenario's chart).
+  CLI::Option* t_end_opt =
+      sub->add_option("--t-end", *t_end,
+                      "end time in s (default: the scenario's t_end; at most the chart's last t1)");
   sub->add_flag("--no-plots", *no_plots, "write the CSV and the summary only (no gnuplot)");
   sub->add_flag("--convergence", *convergence,
                 "rerun at 100x tighter tolerances; name the worst state component and its "
                 "threshold (0.1 % of its range); exit 3 if it is not converged");
-  skateproof::cli::on_run(sub, [scenario, out, convergence, no_plots, t_end]() -> int {
+  skateproof::cli::on_run(sub, [scenario, out, convergence, no_plots, t_end, t_end_opt]() -> int {
     using namespace skateproof;
     sim::Scenario sc = sim::load_scenario(*scenario);  // validates everything before any output
-    if (!std::isnan(*t_end)) {
+    if (t_end_opt->count() > 0) {
       if (!(*t_end > sc.t_start && *t_end <= sc.reference.t_end()))
-        throw InputError("--t-end: must be > " + std::to_string(sc.t_start) +
-                         " and <= " + std::to_string(sc.reference.t_end()) + " s (the chart of " +
+        throw InputError("--t-end: must be > " + io::shortest(sc.t_start) +
+                         " and <= " + io::shortest(sc.reference.t_end()) + " s (the chart of " +
                          sc.reference_path + ")");
       sc.t_end = *t_end;
     }

@@ -43,7 +43,8 @@ void register_table(CLI::App& app) {
       ->check(skateproof::cli::thread_count());
   sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U per case")
       ->check(skateproof::cli::real_in(1e-9, 1.0));
-  sub->add_option("--max-boxes", o->max_boxes, "box budget per case (default 200000)");
+  sub->add_option("--max-boxes", o->max_boxes, "box budget per case (default 200000)")
+      ->check(skateproof::cli::box_budget());
   sub->add_flag("--constants", o->constants,
                 "also prove max |det H_g_bar| (about 2 s per set instead of ~0.1 s)");
   cli::add_timing_options(sub, o->timing);

@@ -66,6 +66,10 @@ CLI::Validator whole_in(long long lo, long long hi) {
 
 CLI::Validator thread_count() { return whole_in(0, 4096); }
 
+CLI::Validator box_budget() { return whole_in(1, 1'000'000'000'000); }
+
+CLI::Validator seconds_budget() { return real_in(0, 1e9, true); }
+
 std::string nearest_name(const std::string& typed, const std::vector<std::string>& names) {
   // Levenshtein distance, one row at a time.
   const auto distance = [](const std::string& a, const std::string& b) {

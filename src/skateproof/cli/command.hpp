@@ -35,6 +35,14 @@ CLI::Validator whole_in(long long lo, long long hi);
 /// The worker-thread option's check: 0 (all cores) to 4096.
 CLI::Validator thread_count();
 
+/// A box budget (--max-boxes): a whole number from 1 to 10^12 (a box costs some 100 bytes, so
+/// no run gets near the top; a wrapped "-5" or 2^64 + 1 is refused, not read modulo 2^64).
+CLI::Validator box_budget();
+
+/// A time budget in seconds of wall time (--max-seconds): > 0 and <= 10^9 (some 30 years), so
+/// NaN, a negative or an infinite budget is refused.
+CLI::Validator seconds_budget();
+
 /// The subcommand nearest to a mistyped one (edit distance at most 3), or "".
 std::string nearest_name(const std::string& typed, const std::vector<std::string>& names);
 
