@@ -9,7 +9,10 @@
 #include <sstream>
 #include <string>
 
+#include "skateproof/certify/certificate.hpp"
 #include "skateproof/coq/export.hpp"
+#include "skateproof/io/error.hpp"
+#include "skateproof/model/params.hpp"
 
 namespace {
 const std::string kParams = std::string(SKATEPROOF_SOURCE_DIR) + "/data/params/paper-section5.toml";
@@ -178,4 +181,60 @@ TEST_CASE("a certificate is taken only for the parameter values it was made for"
   }
   CHECK_THROWS_AS(skateproof::coq_cases_from_certificate(p, read(kParams), junk, 2, 0.995),
                   skateproof::InputError);
+}
+
+TEST_CASE("a certificate's cases must be exactly the parameter file's", "[coq]") {
+  // Only the reader's syntax matters to export-coq (Coq re-proves every claim), so one box per
+  // case will do; what must match is the list of cases: the file's mu in order, each with
+  // eps_sign +1 then -1 (sign_switch), none missing, extra, repeated or reordered.
+  const auto p = skateproof::model::load_params(kParams);
+  const std::string text = read(kParams);
+  const auto one = [](int mu, int eps_sign) {
+    return skateproof::CaseCertificate{mu,    eps_sign, 1,
+                                       0.001, 0.002,    {{{0, 0, 0}, {0, 0, 0}, 0.001}}};
+  };
+  const std::string path = "coq_export_test_cases.cert";
+  const auto from = [&](const skateproof::model::Params& made_for,
+                        const std::vector<skateproof::CaseCertificate>& cases) {
+    std::ofstream(path) << skateproof::certificate_text(made_for, text, cases);
+    return skateproof::coq_cases_from_certificate(p, text, path, 2, 0.995);
+  };
+  const auto refusal = [&](const skateproof::model::Params& made_for,
+                           const std::vector<skateproof::CaseCertificate>& cases) {
+    try {
+      from(made_for, cases);
+    } catch (const skateproof::InputError& e) {
+      const std::string m = e.what();
+      CHECK(m.find('\n') == std::string::npos);  // one line
+      return m;
+    }
+    return std::string("accepted");
+  };
+  CHECK(from(p, {one(0, 1), one(0, -1), one(1, 1), one(1, -1)}).size() == 4);
+  CHECK(refusal(p, {one(0, 1), one(0, -1), one(1, 1)}) ==
+        path + ": cases: the certificate has 3 cases, " + kParams +
+            " asks for 4 (a certificate for another parameter file)");
+  CHECK(refusal(p, {one(0, 1), one(0, -1), one(1, 1), one(1, -1), one(1, -1)}) ==
+        path + ": cases: the certificate has 5 cases, " + kParams +
+            " asks for 4 (a certificate for another parameter file)");
+  CHECK_THAT(refusal(p, {one(0, 1), one(0, 1), one(1, 1), one(1, -1)}),
+             Catch::Matches(".*: case 1: line [0-9]+ is mu 0 eps_sign 1, but case 1 of .* is mu 0 "
+                            "eps_sign -1 \\(a certificate for another parameter file\\)"));
+  CHECK_THAT(refusal(p, {one(1, 1), one(1, -1), one(0, 1), one(0, -1)}),
+             Catch::Contains(": case 0: line 22 is mu 1 eps_sign 1, but case 0 of"));
+  // Made for mu = [0] only (two cases): another question, whatever its cases say.
+  auto mu0 = p;
+  mu0.transverse.mu = {0};
+  CHECK(refusal(mu0, {one(0, 1), one(0, -1)}) ==
+        path + ": param transverse.mu: the certificate is about mu = [0], " + kParams +
+            " has mu = [0, 1] (a certificate for another parameter file)");
+  auto no_switch = p;
+  no_switch.transverse.sign_switch = false;
+  CHECK(refusal(no_switch, {one(0, 1), one(1, 1)}) ==
+        path + ": param transverse.sign_switch: the certificate has sign_switch false, " + kParams +
+            " has true (a certificate for another parameter file)");
+  auto other_eps6 = p;
+  other_eps6.transverse.eps6 = 0.5;
+  CHECK_THAT(refusal(other_eps6, {one(0, 1), one(0, -1), one(1, 1), one(1, -1)}),
+             Catch::Contains("param eps6: made for other parameter values"));
 }

@@ -311,12 +311,41 @@ std::vector<CoqCase> coq_cases_from_certificate(const model::Params& p,
   }
   // Made for these parameter values (bit for bit), not for a file with the same hash.
   const auto& t = p.transverse;
-  const std::array<double, 4> eps{t.eps1, t.eps2, t.eps3, t.eps4};
-  for (int i = 0; i < 4; ++i)
+  const std::array<double, 6> eps{t.eps1, t.eps2, t.eps3, t.eps4, t.eps5, t.eps6};
+  for (int i = 0; i < 6; ++i)
     if (cert.eps[std::size_t(i)] != eps[std::size_t(i)])
       throw bad("param eps" + std::to_string(i + 1), "made for other parameter values");
   if (cert.eta_lo != p.domain.eta_lo || cert.eta_hi != p.domain.eta_hi)
     throw bad("param eta_bar", "made for another eta_bar range");
+  // And about exactly the file's cases: its μ list in order, its sign switch, then the case
+  // records one for one (a missing, extra, duplicated or reordered case is another question).
+  const auto mu_list = [](const std::vector<int>& mu) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < mu.size(); ++i) s += (i ? ", " : "") + std::to_string(mu[i]);
+    return s + "]";
+  };
+  const std::string versus = " (a certificate for another parameter file)";
+  if (cert.mu != t.mu)
+    throw bad("param transverse.mu", "the certificate is about mu = " + mu_list(cert.mu) + ", " +
+                                         p.source + " has mu = " + mu_list(t.mu) + versus);
+  if (cert.sign_switch != t.sign_switch)
+    throw bad("param transverse.sign_switch", std::string("the certificate has sign_switch ") +
+                                                  (cert.sign_switch ? "true" : "false") + ", " +
+                                                  p.source + " has " +
+                                                  (t.sign_switch ? "true" : "false") + versus);
+  const std::vector<transverse::Case> want = transverse::cases(t.mu, t.sign_switch);
+  if (cert.cases.size() != want.size())
+    throw bad("cases", "the certificate has " + std::to_string(cert.cases.size()) + " cases, " +
+                           p.source + " asks for " + std::to_string(want.size()) + versus);
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    const auto& cr = cert.cases[i];
+    if (cr.mu != want[i].mu || cr.eps_sign != want[i].eps_sign)
+      throw bad("case " + std::to_string(i),
+                "line " + std::to_string(cr.line) + " is mu " + std::to_string(cr.mu) +
+                    " eps_sign " + std::to_string(cr.eps_sign) + ", but case " + std::to_string(i) +
+                    " of " + p.source + " is mu " + std::to_string(want[i].mu) + " eps_sign " +
+                    std::to_string(want[i].eps_sign) + versus);
+  }
   std::vector<CoqCase> out;
   for (const auto& cr : cert.cases) {
     CoqCase c;

@@ -38,7 +38,9 @@ std::vector<CoqCase> coq_cases_sampled(const model::Params& p, int level, double
 
 /// Cases from a certificate (proofs/FORMAT.md): its det_sign and L (× margin, rounded down to
 /// 3 digits), its partition projected on α and coarsened to a uniform grid of level
-/// ≤ max_level. Throws InputError when unreadable or made for another parameter file.
+/// ≤ max_level. Throws InputError when unreadable or made for another parameter file: other
+/// ε1..ε6 or η̄ range, another μ list or sign switch, or cases that are not exactly the file's
+/// (transverse::cases, in order: none missing, none extra, none repeated).
 std::vector<CoqCase> coq_cases_from_certificate(const model::Params& p,
                                                 const std::string& params_text,
                                                 const std::string& cert_path, int max_level,
