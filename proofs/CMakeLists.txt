@@ -10,6 +10,22 @@ if(TARGET skateproof)
                      --params ${PROJECT_SOURCE_DIR}/data/params/${_set}.toml)
     set_tests_properties(certificate_${_set} PROPERTIES LABELS certificate TIMEOUT 600)
   endforeach()
+  # The one command that regenerates them whole (scripts/regenerate-certificates.sh, shared with
+  # proofs/README.md and the target below) writes exactly the committed files.
+  find_program(SKATEPROOF_BASH bash)
+  if(SKATEPROOF_BASH)
+    add_test(NAME certificate_regenerate
+             COMMAND ${CMAKE_COMMAND} -DBASH=${SKATEPROOF_BASH} -DEXE=$<TARGET_FILE:skateproof>
+                     -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regenerated
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_check.cmake)
+    set_tests_properties(certificate_regenerate PROPERTIES LABELS certificate TIMEOUT 300)
+    add_custom_target(regenerate-certificates
+                      COMMAND ${SKATEPROOF_BASH} ${PROJECT_SOURCE_DIR}/scripts/regenerate-certificates.sh
+                              --exe $<TARGET_FILE:skateproof>
+                      DEPENDS skateproof
+                      COMMENT "Regenerating proofs/certificates/*.cert (scripts/regenerate-certificates.sh)"
+                      VERBATIM)
+  endif()
 endif()
 
 # The exact transversality region, every epsilon at once (proofs/theorems/, label coq). It
