@@ -177,6 +177,11 @@ add_test(NAME cli:exit-codes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.cmake)
 set_tests_properties(cli:exit-codes PROPERTIES LABELS cli TIMEOUT 300)
 
+# Refusals that once were successes: export-coq on a violated or undecided set or with another
+# file's certificate, verify-certificate --params on an invalid file, det H_xi underflowing,
+# NaN / negative / wrapped option values, a grid with a repeated mu.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals_tests.cmake)
+
 # README.md: every command block runs in a scratch copy of the repository and must print what
 # the README shows, timings masked (checks/readme.cmake); an altered copy must be refused.
 foreach(_mode run must-fail)

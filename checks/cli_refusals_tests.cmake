@@ -1,0 +1,9 @@
+# Refusals that once were successes (issue 25), one CTest test per case of cli_refusals.cmake.
+foreach(_case export-coq-verdict export-coq-cases params-validated det-hxi-underflow numeric-options
+              table-repeated-mu)
+  add_test(NAME cli:${_case}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/refusals/${_case} -DCASE=${_case}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.cmake)
+  set_tests_properties(cli:${_case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()
