@@ -200,6 +200,7 @@ elseif(CASE STREQUAL "numeric-options")
   option(--max-boxes "${_whole} 1 to 1000000000000" export-coq "${_paper}" --out out/coq)
   option(--max-seconds "${_real}0 and <= 1e\\+09" export-coq "${_paper}" --out out/coq)
   option(--threads "${_whole} 0 to 4096" verify-certificate "${_cert}")
+  option(--max-evaluations "[^\n]*1 to 1099511627776" verify-certificate "${_cert}")
   option(--threads "${_whole} 0 to 4096" map "${ROOT}/data/slices/small.toml" --out out/map
          --no-plot)
   option(--threads "${_whole} 0 to 4096" montecarlo "${ROOT}/data/campaigns/paper-section5.toml"
