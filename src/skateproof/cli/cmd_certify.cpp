@@ -64,9 +64,17 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
     if (r.constants && c.constants_by_symmetry) os << "; Appendix suprema by symmetry";
     os << "]\n";
   }
-  os << "\nHypothesis 2: det H_xi(beta) in " << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9)
-     << " for all beta; eps5 eps6 / 2 = " << io::nearest(t.eps5 * t.eps6 / 2, 9)
-     << (r.det_Hxi_contains_half_eps5_eps6 ? " (inside)" : " (NOT inside)") << "\n";
+  // The identity's value and proven sign; the sign stands where the enclosure touches 0
+  // (eps5 eps6 underflows binary64).
+  os << "\nHypothesis 2: det H_xi(beta) = eps5 eps6 / 2 "
+     << (r.det_Hxi_sign > 0   ? "> 0"
+         : r.det_Hxi_sign < 0 ? "< 0"
+                              : "= 0")
+     << " for all beta (Lemma det_H_xi_const), in " << outward(r.det_Hxi_lower, r.det_Hxi_upper, 9);
+  if (r.det_Hxi_sign != 0 && !(r.det_Hxi_lower > 0 || r.det_Hxi_upper < 0))
+    os << " (underflows binary64; the sign is that of eps5 eps6, exactly)";
+  os << "; cross-check over beta: " << outward(r.det_Hxi_search_lower, r.det_Hxi_search_upper, 9)
+     << "\n";
   if (constants && r.verdict == Verdict::kCertified) {
     os << "\nAppendix constants (proven upper bounds):\n"
        << "  eps_f <= " << upper(r.eps_f_upper) << "   eps_h <= " << upper(r.eps_h_upper)
@@ -99,9 +107,10 @@ void register_certify(CLI::App& app) {
   sub->add_flag("--json", o->json, "print the JSON object of docs/formats-outputs.md");
   sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U")
       ->check(skateproof::cli::real_in(1e-9, 1.0));
-  sub->add_option("--max-boxes", o->max_boxes, "box budget per case");
+  sub->add_option("--max-boxes", o->max_boxes, "box budget per case")
+      ->check(skateproof::cli::box_budget());
   sub->add_option("--max-seconds", o->max_seconds, "time budget per case, in seconds of wall time")
-      ->check(CLI::PositiveNumber);
+      ->check(skateproof::cli::seconds_budget());
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   sub->add_option("--form", o->form, "enclosure: natural, mean-value, best or taylor2")
