@@ -158,15 +158,17 @@ elseif(CASE STREQUAL "det-hxi-underflow")
   expect(certify-json 0
          "\"det_Hxi\": {\n *\"contains_half_eps5_eps6\": true,\n *\"half_eps5_eps6\": null,\n *\"search_lower\": [^\n]*\n *\"search_upper\": [^\n]*\n *\"sign\": 1,\n *\"value_lower\": 0.0,\n *\"value_upper\": 5e-324\n"
          certify tiny56.toml --json --no-constants)
+  # The gate says what certify says (it said FAIL: det H_xi is not proven ... != 0, after 90 s).
+  expect(check 0 "^tiny56.toml: ok: [^\n]*certified now \\(4 cases\\)" check --certify tiny56.toml)
   # The paper's set: the identity's enclosure, to the last digit.
   expect(paper 0
          "Hypothesis 2: det H_xi\\(beta\\) = eps5 eps6 / 2 > 0 for all beta \\(Lemma det_H_xi_const\\), in \\[0.179999999, 0.18\\]; cross-check over beta: \\[0.179133425, 0.180866575\\]\n"
          certify "${_paper}" --no-constants)
   string(TIMESTAMP _t1 "%s")
   math(EXPR _secs "${_t1} - ${_t0}")
-  # Five runs of about 0.1 s each (it was 90 s for one); generous for a loaded machine.
+  # Six runs of about 0.1 s each (it was 90 s for one); generous for a loaded machine.
   if(_secs GREATER 20)
-    set(_failures "${_failures}\ntiming: the five runs took ${_secs} s")
+    set(_failures "${_failures}\ntiming: the six runs took ${_secs} s")
   endif()
 
 elseif(CASE STREQUAL "numeric-options")
@@ -205,6 +207,10 @@ elseif(CASE STREQUAL "numeric-options")
          --no-plot)
   option(--threads "${_whole} 0 to 4096" montecarlo "${ROOT}/data/campaigns/paper-section5.toml"
          --out out/mc)
+  option(--grace "${_real}0 and <= 3600" montecarlo "${ROOT}/data/campaigns/paper-section5.toml"
+         --out out/mc)
+  option(--stall-timeout "${_real}0 and <= 1e\\+06" montecarlo
+         "${ROOT}/data/campaigns/paper-section5.toml" --out out/mc)
   option(--t-end "must be > 0 and <= 70 s" simulate "${ROOT}/data/scenarios/paper-section5.toml"
          --out out/sim --no-plots)
   foreach(v nan -5/3 1/-5 ${_wrap}/${_wrap} 4294967297/4294967298 1/2x)

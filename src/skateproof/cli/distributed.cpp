@@ -8,6 +8,7 @@
 #include <string>
 
 #include "skateproof/campaign/records.hpp"
+#include "skateproof/cli/command.hpp"
 #include "skateproof/model/params.hpp"
 #include "skateproof/scalar/interval.hpp"
 
@@ -32,11 +33,11 @@ void add_timing_options(CLI::App* sub, dist::Timing& t) {
   sub->add_option("--grace", t.grace_seconds,
                   "MPI: seconds rank 0 waits for the units in flight after a signal, and for the "
                   "workers' goodbyes at the end (docs/mpi.md)")
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(real_in(0.0, 3600.0));
   sub->add_option("--stall-timeout", t.stall_seconds,
                   "MPI: seconds without a result after which a worker's units go to the others "
                   "(0: 10 times the longest unit seen, at least 30 s; docs/mpi.md)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(real_in(0.0, 1e6));
 }
 
 std::optional<std::string> worker_start(const dist::Session& s) { return dist::await_start(s); }

@@ -226,10 +226,11 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
                          " is below min_margin " + g(p.min_margin) + " (smallest |det| found " +
                          up(c.min_abs_upper) + " at " + point(c.U_point) + ")");
   }
-  // Hypothesis 2 of Proposition 4.1 asks det H_xi != 0, of either sign (det H_xi = eps5 eps6 / 2,
-  // negative when eps5 eps6 < 0): the same test as certify's verdict.
-  if (!r.det_Hxi_contains_half_eps5_eps6 || !(r.det_Hxi_lower > 0 || r.det_Hxi_upper < 0))
-    return done(1, file + ": FAIL: det H_xi is not proven equal to eps5 eps6 / 2 != 0");
+  // Hypothesis 2 of Proposition 4.1 asks det H_xi != 0, of either sign: det H_xi = eps5 eps6 / 2
+  // (Lemma det_H_xi_const), whose sign certify proves from those of eps5 and eps6, also where the
+  // product underflows binary64 and its enclosure reaches 0: the same test as certify's verdict.
+  if (r.det_Hxi_sign == 0)
+    return done(1, file + ": FAIL: det H_xi = eps5 eps6 / 2 = 0 (hypothesis 2 of Prop. 4.1)");
   const std::string ok = file + ": ok: " + by_theorem + "certified now (" +
                          std::to_string(r.cases.size()) + " cases), |det H_g_bar| >= " + lo(L) +
                          margin + note;
