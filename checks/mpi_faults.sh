@@ -72,8 +72,13 @@ sigint-montecarlo)
   echo "sigint-montecarlo: mpirun $rc, rank 0 exit 3, $n of 20 runs kept; --resume: same bytes"
   ;;
 sigint-table)
+  # A tolerance of 1e-4 (about 4 s of work on one core) so that the table outlasts mpirun's 1 s
+  # before it passes the signal on; the reference is the one-process table at the same settings.
+  mkdir -p ref
+  "$exe" table "$src/data/grids/paper-neighbourhood.toml" --out ref --max-boxes 200000 \
+    --tolerance 1e-4 --threads 2 >/dev/null 2>&1 || fail "the one-process reference table failed"
   sigint_run 5 -np 3 "$exe" table "$src/data/grids/paper-neighbourhood.toml" --out . \
-    --max-boxes 20000 --threads 1
+    --max-boxes 200000 --tolerance 1e-4 --threads 1
   rc=$?
   [ "$rc" -ne 0 ] || fail "mpirun exited 0 after SIGINT"
   grep -q 'rank 0 exits 3' err.txt || fail "rank 0 did not exit 3"
@@ -82,24 +87,29 @@ sigint-table)
   grep -q '^# INTERRUPTED: [0-9]* of 162 sets' "$csv" || fail "the CSV is not marked INTERRUPTED"
   skipped=$(grep -c ',interrupted,' "$csv")
   [ "$skipped" -ge 1 ] && [ "$skipped" -le 157 ] || fail "$skipped rows interrupted"
-  grep -v '^#' "$src/data/tables/paper-neighbourhood.csv" | sort >want
+  grep -v '^#' ref/paper-neighbourhood.csv | sort >want
   grep -v '^#' "$csv" | grep -v ',interrupted,' | sort >got
-  [ -z "$(comm -23 got want)" ] || fail "finished rows differ from the committed table"
-  echo "sigint-table: mpirun $rc, rank 0 exit 3, $((162 - skipped)) of 162 rows kept as committed"
+  [ -z "$(comm -23 got want)" ] || fail "finished rows differ from the one-process table"
+  echo "sigint-table: mpirun $rc, rank 0 exit 3, $((162 - skipped)) of 162 rows kept as one process"
   ;;
 sigint-map)
-  sigint_run 50 -np 2 "$exe" map "$src/data/slices/paper-neighbourhood.toml" --out map \
-    --threads 1 --no-plot
+  # One level deeper than the shipped slice (about 4 s of work on one core), so that the map
+  # outlasts mpirun's 1 s before it passes the signal on; the reference is the one-process map.
+  sed 's/^max_depth = 8/max_depth = 10/; s/^max_boxes = 20000/max_boxes = 60000/' \
+    "$src/data/slices/paper-neighbourhood.toml" >deep.toml
+  "$exe" map deep.toml --out ref --threads 2 --no-plot >/dev/null 2>&1 ||
+    fail "the one-process reference map failed"
+  sigint_run 50 -np 2 "$exe" map deep.toml --out map --threads 1 --no-plot
   rc=$?
   [ "$rc" -ne 0 ] || fail "mpirun exited 0 after SIGINT"
   grep -q 'rank 0 exits 3' err.txt || fail "rank 0 did not exit 3"
   grep -q '^# INTERRUPTED: ' map.csv || fail "the CSV is not marked INTERRUPTED"
-  grep -v '^#' "$src/data/maps/paper-neighbourhood.csv" | sort >want
+  grep -v '^#' ref.csv | sort >want
   grep -v '^#' map.csv | grep -v ',undecided,' | sort >got
   decided=$(($(wc -l <got) - 1))
   [ "$decided" -gt 0 ] || fail "no decided cell kept"
-  [ -z "$(comm -23 got want)" ] || fail "decided cells differ from the committed map"
-  echo "sigint-map: mpirun $rc, rank 0 exit 3, $decided decided cells kept as committed"
+  [ -z "$(comm -23 got want)" ] || fail "decided cells differ from the one-process map"
+  echo "sigint-map: mpirun $rc, rank 0 exit 3, $decided decided cells kept as one process"
   ;;
 sigterm-ranks)
   "${mpi[@]}" -np 3 "$exe" montecarlo "$campaign" --out out --threads 1 >out.txt 2>err.txt &
