@@ -1,5 +1,6 @@
 // bench_bounds [PARAMS] [BOUNDS] [REPEATS]: CPU and wall time of
-//   (1) certify PARAMS with the Appendix constants (certify's suprema), on one thread, and
+//   (1) certify PARAMS with its Appendix constants (appendix::certify_with_suprema: the
+//       suprema over the certified domain, as `skateproof certify` prints them), one thread,
 //   (2) `bounds` on PARAMS with BOUNDS (certify without constants, then every supremum of
 //       appendix/suprema.hpp, its cases in parallel on oneTBB's default threads, as the
 //       command runs), with the time and box count of each supremum.
@@ -15,6 +16,7 @@
 
 #include "guard.hpp"
 #include "skateproof/appendix/bounds.hpp"
+#include "skateproof/appendix/domain.hpp"
 #include "skateproof/appendix/suprema.hpp"
 #include "skateproof/model/params.hpp"
 
@@ -42,16 +44,17 @@ static int run(int argc, char** argv) {
   const model::Params p = model::load_params(params_file);
   const bounds::BoundsInput in = bounds::load_bounds_input(bounds_file);
 
-  certify::CertifyOptions with;
-  with.threads = 1;
-  with.max_seconds = 1e9;                        // box budgets only, as the commands use
-  const certify::CertifyOptions without = with;  // certify_then_compute skips certify's suprema
+  certify::CertifyOptions without;
+  without.threads = 1;
+  without.max_seconds = 1e9;  // box budgets only, as the commands use
+  certify::CertifyOptions with = without;
+  with.max_det = true;  // as `skateproof certify`
 
   std::vector<double> c_cpu, c_wall, b_cpu, b_wall;
   bounds::BoundsResult last;
   for (int i = 0; i < repeats; ++i) {
     double t0 = cpu_now(), w0 = wall_now();
-    const certify::CertifyResult cr = certify::certify(p, with);
+    const certify::CertifyResult cr = appendix::certify_with_suprema(p, with, true).certified;
     c_cpu.push_back(cpu_now() - t0);
     c_wall.push_back(wall_now() - w0);
     std::printf("run %d: certify with constants: %s, %.4f s CPU, %.4f s wall\n", i + 1,
@@ -70,7 +73,8 @@ static int run(int argc, char** argv) {
   const std::vector<appendix::CaseSpec> cases =
       appendix::certified_cases(bounds::certify_then_compute(p, in, without).certified);
   appendix::SupOptions so;
-  so.eta_max = in.reference.eta_bar_max;
+  so.eta_lo = -in.reference.eta_bar_max;
+  so.eta_hi = in.reference.eta_bar_max;
   const bounds::Options bo;
   so.max_boxes = bo.max_boxes;
   so.kappa_tolerance = bo.kappa_tolerance;

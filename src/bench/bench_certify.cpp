@@ -26,7 +26,6 @@ static int run(int argc, char** argv) {
   for (const auto& [name, form] : forms) {
     CertifyOptions o;
     o.threads = 1;
-    o.constants = false;
     o.form = form;
     o.max_boxes = budget;
     o.max_seconds = 1e9;

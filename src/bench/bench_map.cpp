@@ -58,7 +58,6 @@ static int run(int argc, char** argv) {
   const std::size_t g = std::max<std::size_t>(1, std::size_t(std::lround(std::sqrt(double(sets)))));
   const std::size_t k = g * g;
   certify::CertifyOptions co;
-  co.constants = false;
   co.max_boxes = 20000;
   co.max_seconds = 1e9;
   std::vector<model::Params> ps(k);

@@ -82,12 +82,12 @@ TEST_CASE("X5 = sup |(e5 e6/4) sin 2b + X e6 cos b| over beta and |x| <= X", "[a
 TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima", "[appendix]") {
   const model::Params p = paper(0.04, 0.6);
   certify::CertifyOptions co;
-  co.constants = false;
   const certify::CertifyResult cr = certify::certify(p, co);
   REQUIRE(cr.verdict == certify::Verdict::kCertified);
   const auto cases = appendix::certified_cases(cr);
   appendix::SupOptions o;
-  o.eta_max = 0.3;  // a short range keeps the test fast; 0.89 is the campaigns'
+  o.eta_lo = -0.3;  // a short range keeps the test fast; 0.89 is the campaigns'
+  o.eta_hi = 0.3;
   o.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
   o.k =
       appendix::ClassConstants{Interval(1.6126), Interval(1.0772), Interval(0.655), Interval(1.0)};
@@ -129,12 +129,12 @@ TEST_CASE("suprema: the eta_bar-end reduction agrees with the (alpha, eta_bar) s
           "[appendix]") {
   const model::Params p = paper(0.04, 0.6);
   certify::CertifyOptions co;
-  co.constants = false;
   const certify::CertifyResult cr = certify::certify(p, co);
   REQUIRE(cr.verdict == certify::Verdict::kCertified);
   const auto cases = appendix::certified_cases(cr);
   appendix::SupOptions o;
-  o.eta_max = 0.3;
+  o.eta_lo = -0.3;
+  o.eta_hi = 0.3;
   o.W_g = Eigen::Vector3d(1.0, 0.01, 0.01).asDiagonal();
   using appendix::Quantity;
   for (Quantity q : {Quantity::kKappa24, Quantity::kF12}) {
@@ -178,7 +178,6 @@ TEST_CASE("relax: the small-gain coefficients of section 8 by hand", "[appendix]
 
 TEST_CASE("bounds: regime verdicts, Sec. V outside, eps5 = 0.04 proven", "[appendix]") {
   certify::CertifyOptions co;
-  co.constants = false;
   const BoundsInput in = sec5_class();
   for (double e5 : {0.6, 0.04}) {
     const model::Params p = paper(e5, 0.6);
@@ -245,7 +244,6 @@ TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[appendix]")
   BoundsInput wide = sec5_class();
   wide.reference.eta_bar_max = 2.0;
   certify::CertifyOptions co;
-  co.constants = false;
   const model::Params pp = paper(0.04, 0.6);
   CHECK_THROWS_AS(compute(pp, certify::certify(pp, co), wide), InputError);
   BoundsInput k22 = sec5_class();

@@ -69,7 +69,6 @@ CertifyOptions small_budget() {
   o.tolerance = 0.5;
   o.max_boxes = 60'000;
   o.max_seconds = 1e9;  // boxes decide, so the test is deterministic
-  o.constants = false;
   return o;
 }
 
@@ -379,79 +378,5 @@ TEST_CASE("eps ~ 1e100: scaled by homogeneity, the transverse set is certified",
     CHECK(c.min_abs_lower > 0);
     CHECK(c.min_abs_lower <= c.min_abs_upper);
     CHECK(c.min_abs_upper >= abs_det_lower(p, c.mu, c.eps_sign, c.U_point));
-  }
-}
-
-namespace {
-
-// Largest values over a grid of the whole torus × η̄ range, in double, for one case: |det H̄_g|,
-// |f_g|, |x4*|, ‖H̄_g⁻¹‖_F and ‖∂f_g/∂η̄‖ (lower bounds of the suprema, up to rounding).
-std::array<double, 5> sampled_max(const transverse::FcParams<double>& p, double lo, double hi,
-                                  int n) {
-  std::array<double, 5> m{};
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k <= 8; ++k) {
-        const auto tv =
-            transverse_value(p, 2 * kPi * i / n, 2 * kPi * j / n, lo + (hi - lo) * k / 8);
-        const Mat3<double> h = H_g_bar(tv);
-        const double v[5] = {std::fabs(h.determinant()), tv.f_g.norm(), std::fabs(tv.x4_star),
-                             h.inverse().norm(), tv.df_g_deta.norm()};
-        for (int q = 0; q < 5; ++q) m[q] = std::max(m[q], v[q]);
-      }
-  return m;
-}
-
-std::array<double, 5> case_uppers(const CaseResult& c) {
-  return {c.max_abs_upper, c.f_g_sup, c.x4_star_sup, c.inv_Hg_norm_upper, c.dfg_deta_norm_upper};
-}
-
-}  // namespace
-
-TEST_CASE("Appendix suprema: above sampled maxima of every case, the same with symmetry or not",
-          "[certify]") {
-  // The paper's set: with symmetries S and M (transverse/symmetry.hpp) the (μ, −) cases take
-  // (μ, +)'s suprema and μ = 0 is searched on α1 ∈ [0, π]; every case's bounds must still lie
-  // above that case's own maxima sampled over the whole torus, and agree with full searches
-  // of every case to the search's 1 % tolerance (both are within 1 % of a value attained).
-  model::Params prm = make_params(0.15, 2.0, 0.8, 0.64, -1.0, 1.0);
-  CertifyOptions o;
-  const CertifyResult with = certify::certify(prm, o);
-  o.use_symmetry = false;
-  const CertifyResult without = certify::certify(prm, o);
-  REQUIRE(with.verdict == Verdict::kCertified);
-  REQUIRE(without.verdict == Verdict::kCertified);
-  REQUIRE(with.cases.size() == 4);
-  for (std::size_t i = 0; i < 4; ++i) {
-    const CaseResult& c = with.cases[i];
-    CHECK(c.constants_by_symmetry == (c.eps_sign < 0));
-    CHECK_FALSE(without.cases[i].constants_by_symmetry);
-    const auto up = case_uppers(c), full = case_uppers(without.cases[i]);
-    const auto smax = sampled_max(
-        transverse::FcParams<double>{c.eps_sign * 0.15, 2.0, c.eps_sign * 0.8, 0.64, double(c.mu)},
-        -1, 1, 96);
-    for (int q = 0; q < 5; ++q) {
-      INFO("case " << i << " quantity " << q << ": " << up[q] << " (full search " << full[q]
-                   << "), sampled " << smax[q]);
-      CHECK(std::isfinite(up[q]));
-      CHECK(smax[q] <= up[q] * (1 + 1e-12));
-      CHECK(std::fabs(up[q] - full[q]) <= 0.0101 * std::max(up[q], full[q]));
-    }
-  }
-  CHECK(with.eps_f_upper == Approx(without.eps_f_upper).epsilon(0.0101));
-  CHECK(with.inv_Hg_norm_upper == Approx(without.inv_Hg_norm_upper).epsilon(0.0101));
-}
-
-TEST_CASE("Appendix suprema: no symmetry is used on an asymmetric eta_bar range", "[certify]") {
-  // S and M map η̄ to −η̄: on [−0.5, 1] every case is searched on the whole torus.
-  const model::Params prm = make_params(0.15, 2.0, 0.8, 0.64, -0.5, 1.0);
-  CertifyOptions o;
-  const CertifyResult with = certify::certify(prm, o);
-  o.use_symmetry = false;
-  const CertifyResult without = certify::certify(prm, o);
-  REQUIRE(with.verdict == Verdict::kCertified);
-  for (std::size_t i = 0; i < with.cases.size(); ++i) {
-    CHECK_FALSE(with.cases[i].constants_by_symmetry);
-    CHECK(case_uppers(with.cases[i]) == case_uppers(without.cases[i]));
   }
 }

@@ -121,7 +121,6 @@ TEST_CASE("map: agrees with the 3-D certifier at cell centres", "[io][map]") {
   const certify::Slice s = cli::parse_slice(kSlice, "s.toml");
   const certify::MapResult m = certify::build_map(s);
   certify::CertifyOptions co;
-  co.constants = false;
   co.max_boxes = 50000;
   co.max_seconds = 1e9;
   int checked[2] = {0, 0};

@@ -260,7 +260,6 @@ TEST_CASE("binding: certify and check agree when eps5 eps6 < 0", "[checker][bind
   const std::string f =
       w.set("negative", replaced(test::slurp(kParams), "eps6 = 0.6", "eps6 = -0.6"), "");
   certify::CertifyOptions co;
-  co.constants = false;
   const auto r = certify::certify(model::load_params(f), co);
   CHECK(r.verdict == certify::Verdict::kCertified);
   CHECK(r.det_Hxi_upper < 0);

@@ -50,7 +50,6 @@ const Genuine& genuine() {
     const bounds::BoundsInput in =
         bounds::load_bounds_input(kSrc + "/data/bounds/proven-regime.toml");
     certify::CertifyOptions co;
-    co.constants = false;
     co.max_seconds = 1e9;
     const certify::CertifyResult cr = certify::certify(out.p, co);
     REQUIRE(cr.verdict == certify::Verdict::kCertified);

@@ -25,7 +25,6 @@ const std::string kData = std::string(SKATEPROOF_SOURCE_DIR) + "/tests/checker/d
 std::vector<CaseCertificate> certified_cases(const model::Params& p, double tolerance) {
   certify::CertifyOptions co;
   co.tolerance = tolerance;
-  co.constants = false;
   co.max_seconds = 60;
   const certify::CertifyResult r = certify::certify(p, co);
   REQUIRE(r.verdict == certify::Verdict::kCertified);

@@ -82,7 +82,7 @@ TEST_CASE("table CSV and Markdown: L rounded down, U and max |det| up, parameter
     sets.push_back(q);
   }
   certify::CertifyOptions co;
-  co.constants = true;
+  co.max_det = true;
   co.max_seconds = 1e9;
   const auto rows = certify::build_table(sets, co);
   REQUIRE(rows.size() == 2);

@@ -99,7 +99,8 @@ BoundsResult compute(const model::Params& prm, const certify::CertifyResult& cr,
   r.K_norm = sqrt(n1 * ninf);
 
   appendix::SupOptions so;
-  so.eta_max = rc.eta_bar_max;
+  so.eta_lo = -rc.eta_bar_max;
+  so.eta_hi = rc.eta_bar_max;
   so.max_boxes = o.max_boxes;
   so.kappa_tolerance = o.kappa_tolerance;
   so.tolerance = o.tolerance;
@@ -197,7 +198,6 @@ BoundsResult compute(const model::Params& prm, const certify::CertifyResult& cr,
 CertifiedBounds certify_then_compute(const model::Params& p, const BoundsInput& in,
                                      certify::CertifyOptions co, const Options& o) {
   CertifiedBounds out;
-  co.constants = false;  // certify's suprema are over its domain; compute() has the class's
   out.certified = certify::certify(p, co);
   if (out.certified.verdict == certify::Verdict::kCertified)
     out.bounds = compute(p, out.certified, in, o);
@@ -270,6 +270,17 @@ AppendixRecords certificate_records(const BoundsResult& r, const BoundsInput& in
     }
   }
   return out;
+}
+
+void write_certificate(const std::string& path, const model::Params& params,
+                       const std::string& params_file_text, const certify::CertifyResult& cr,
+                       double case_slack, const AppendixRecords* appendix) {
+  const std::vector<CaseCertificate> cases = certify::certificate_cases(cr, case_slack);
+  if (appendix)
+    skateproof::write_certificate(path, params, params_file_text, cases, appendix->records,
+                                  appendix->question);
+  else
+    skateproof::write_certificate(path, params, params_file_text, cases);
 }
 
 }  // namespace skateproof::bounds

@@ -89,16 +89,15 @@ struct BoundsResult {
   double x5_zxi_gain() const;
 };
 
-/// Requires hypothesis 1 certified (`cr` from certify, constants not needed); throws
+/// Requires hypothesis 1 certified (`cr` from certify); throws
 /// InputError (reference_class.eta_bar_max) when the class leaves the certified domain, and
 /// (control.K_g / control.W_g) when the gains are not usable.
 BoundsResult compute(const model::Params& p, const certify::CertifyResult& cr,
                      const BoundsInput& in, const Options& o = {});
 
 /// "Certify, then compute the bounds", the one route of `bounds`, `check`'s regime gate, the
-/// campaign prediction and bench_bounds: hypothesis 1 by certify (its own suprema skipped:
-/// the Appendix's are over the class's η̄ range, computed here), then compute() when every
-/// case is certified. `co` gives the threads and budgets (its `constants` is ignored).
+/// campaign prediction and bench_bounds: hypothesis 1 by certify, then compute() (the suprema
+/// over the class's η̄ range) when every case is certified. `co` gives the threads and budgets.
 struct CertifiedBounds {
   certify::CertifyResult certified;
   std::optional<BoundsResult> bounds;  // when certified.verdict is kCertified
@@ -120,5 +119,13 @@ struct AppendixRecords {
   std::vector<ConstantCertificate> records;
 };
 AppendixRecords certificate_records(const BoundsResult& r, const BoundsInput& in, double slack);
+
+/// The one assembly of a certificate file (docs/certificate.md), for `certify --certificate`
+/// and `bounds --certificate`: hypothesis 1's cases of the certified `cr`, each box bound
+/// weakened by the relative `case_slack` (certify::certificate_cases), and, when `appendix` is
+/// given, its question and records. Written whole or not at all (certify::write_certificate).
+void write_certificate(const std::string& path, const model::Params& params,
+                       const std::string& params_file_text, const certify::CertifyResult& cr,
+                       double case_slack, const AppendixRecords* appendix = nullptr);
 
 }  // namespace skateproof::bounds

@@ -8,6 +8,7 @@
 
 #include "skateproof/bnb/search.hpp"
 #include "skateproof/transverse/case.hpp"
+#include "skateproof/transverse/symmetry.hpp"
 
 namespace skateproof::appendix {
 namespace {
@@ -180,42 +181,69 @@ std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr) {
   return out;
 }
 
+bool symmetric_quantity(Quantity q) {
+  return q == Quantity::kInvHg || q == Quantity::kFg || q == Quantity::kX4 ||
+         q == Quantity::kDfDeta;
+}
+
 Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSpec>& cases,
                   const SupOptions& o) {
+  if (!(o.eta_lo <= o.eta_hi)) throw std::invalid_argument("supremum: empty eta_bar range");
   Supremum s;
   s.upper = -kInf;
   s.attained = -kInf;
+  const bool flat = o.eta_lo == o.eta_hi;
   BoxDomain<3> dom;
   dom.axis[0] = Axis{Interval(0.0), interval_two_pi()};
   dom.axis[1] = dom.axis[0];
-  dom.axis[2] = Axis{Interval(-o.eta_max), Interval(o.eta_max)};
+  dom.axis[2] = Axis{Interval(o.eta_lo), Interval(o.eta_hi)};
   EngineOptions e;
   e.tolerance =
       q == Quantity::kKappa24 || q == Quantity::kKappa22 ? o.kappa_tolerance : o.tolerance;
   e.max_boxes = o.max_boxes;
   e.max_seconds = kInf;  // box budgets only: the result must not depend on timing
-  e.init_levels = {3, 3, o.eta_max > 0 ? 1 : 0};
+  e.init_levels = {3, 3, flat ? 0 : 1};
   Mat3<Interval> W;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) W(i, j) = Interval(o.W_g(i, j));
   const Vec3<Interval> kd(Interval(o.K_diag(0)), Interval(o.K_diag(1)), Interval(o.K_diag(2)));
   const auto& tr = prm.transverse;
-  const bool ends = o.eta_max > 0 && !o.full_search && eta_end_reducible(q, o.W_g);
+  const bool ends = !flat && !o.full_search && eta_end_reducible(q, o.W_g);
+  // Symmetries S and M (transverse/symmetry.hpp): both map T² × [−a, a] onto itself and leave
+  // the quantity unchanged, so a (μ, −) case with its (μ, +) in the list has its supremum, and
+  // for μ = 0 the half α1 ∈ [0, π] attains it.
+  const bool sym = o.use_symmetry && !o.keep_leaves && symmetric_quantity(q) &&
+                   transverse::eta_range_symmetric(o.eta_lo, o.eta_hi);
   BoxDomain<2> dom2;
   dom2.axis = {dom.axis[0], dom.axis[1]};
   EngineOptions e2 = e;
   e2.init_levels = {3, 3};
-  for (const CaseSpec& c : cases) {
+  s.case_upper.assign(cases.size(), -kInf);
+  s.case_by_symmetry.assign(cases.size(), false);
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const CaseSpec& c = cases[ci];
+    if (sym && c.eps_sign < 0) {
+      const auto plus = std::find_if(cases.begin(), cases.end(), [&](const CaseSpec& d) {
+        return d.mu == c.mu && d.eps_sign > 0 && d.sign == c.sign;
+      });
+      if (plus != cases.end()) {
+        s.case_by_symmetry[ci] = true;  // filled after the loop, from (μ, +)
+        continue;
+      }
+    }
     const transverse::FcParams<double> p =
         transverse::Case{c.mu, c.eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
     const NegPointwise fn{q,  p,   double(c.sign), c.min_abs_lower, W, w11_inverse(o.W_g),
                           kd, o.k, kDelta};
+    BoxDomain<3> cdom = dom;
+    BoxDomain<2> cdom2 = dom2;
+    if (sym && c.mu == 0) cdom.axis[0].hi = cdom2.axis[0].hi = interval_pi();
     double L = 0;
     std::array<double, 3> best{};
     if (ends) {
-      const auto r = minimize<2>(NegPointwiseEnds{fn, -o.eta_max, o.eta_max}, dom2, e2);
+      const auto r = minimize<2>(NegPointwiseEnds{fn, o.eta_lo, o.eta_hi}, cdom2, e2);
       L = r.min_lower;
-      best = {r.u_point[0], r.u_point[1], -o.eta_max};
+      best = {r.u_point[0], r.u_point[1], o.eta_lo};
       s.boxes += r.boxes;
       s.converged = s.converged && r.stop == bnb::Stop::kConverged;
       if (o.keep_leaves) {
@@ -229,7 +257,7 @@ Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSp
         s.leaves.push_back(std::move(cells));
       }
     } else {
-      const auto r = minimize<3>(fn, dom, e);
+      const auto r = minimize<3>(fn, cdom, e);
       L = r.min_lower;
       best = r.u_point;
       s.boxes += r.boxes;
@@ -255,10 +283,11 @@ Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSp
     };
     double att = attained_at(best);
     if (ends) {
-      const std::array<double, 3> other{best[0], best[1], o.eta_max};
+      const std::array<double, 3> other{best[0], best[1], o.eta_hi};
       const double a2 = attained_at(other);
       if (a2 > att) att = a2, best = other;
     }
+    s.case_upper[ci] = -L;
     s.upper = std::max(s.upper, -L);
     if (q == Quantity::kInvHg) att = inv_norm2_lower(p, c, best);
     if (att > s.attained) {
@@ -268,6 +297,11 @@ Supremum supremum(Quantity q, const model::Params& prm, const std::vector<CaseSp
       s.eps_sign = c.eps_sign;
     }
   }
+  for (std::size_t ci = 0; ci < cases.size(); ++ci)
+    if (s.case_by_symmetry[ci])
+      for (std::size_t pi = 0; pi < cases.size(); ++pi)
+        if (!s.case_by_symmetry[pi] && cases[pi].mu == cases[ci].mu && cases[pi].eps_sign > 0)
+          s.case_upper[ci] = s.case_upper[pi];
   return s;
 }
 

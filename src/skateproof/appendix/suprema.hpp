@@ -1,9 +1,12 @@
 #pragma once
 /// The suprema of the sharp Appendix bounds (proofs/appendix-bounds.md §4–7), each the
-/// supremum of a pointwise expression of appendix/coupling.hpp over α ∈ T², η̄ ∈ [−E, E] and
+/// supremum of a pointwise expression of appendix/coupling.hpp over α ∈ T², η̄ in a range given
+/// by the caller (the class range [−E, E] for `bounds`, the certified domain for `certify`) and
 /// every certified case (μ, sign), by the interval branch and bound of bnb/search.hpp:
 /// a proven upper bound, and the value proven at the best point found (a lower bound).
 /// Budgets are box counts only, so the results do not depend on timing or thread count.
+/// This is the one home of these suprema: certify's printed constants come from here too
+/// (appendix/domain.hpp).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -38,7 +41,7 @@ struct CaseSpec {
 std::vector<CaseSpec> certified_cases(const certify::CertifyResult& cr);
 
 struct SupOptions {
-  double eta_max = 0;                 // η̄ ∈ [−eta_max, eta_max]
+  double eta_lo = 0, eta_hi = 0;      // η̄ ∈ [eta_lo, eta_hi]
   std::uint64_t max_boxes = 400'000;  // per case and quantity
   double kappa_tolerance = 0.002;     // wanted relative gap upper/attained − 1 for κ
   double tolerance = 0.01;            // for the other suprema
@@ -50,7 +53,15 @@ struct SupOptions {
   /// Keep the final partition of each case with its proven upper bounds (the certificate's
   /// constant records, docs/certificate.md).
   bool keep_leaves = false;
+  /// Use symmetries S and M (transverse/symmetry.hpp, proofs/theorems/Symmetry.v) where they
+  /// are proven to apply: for ‖H̄_g⁻¹‖, |f_g|, |x4*| and ‖∂f_g/∂η̄‖ on a symmetric η̄ range, a
+  /// (μ, −) case has the supremum of (μ, +) and, for μ = 0, α1 ∈ [0, π] attains it. Never with
+  /// keep_leaves: a certificate record covers its case's whole torus.
+  bool use_symmetry = false;
 };
+
+/// Whether symmetries S and M apply to q (SupOptions::use_symmetry).
+bool symmetric_quantity(Quantity q);
 
 /// A dyadic cell of α × [−E, E] (level, index per axis, as bnb/cells.hpp) with a proven
 /// upper bound of the quantity on it.
@@ -68,10 +79,15 @@ struct Supremum {
   std::uint64_t boxes = 0;
   bool converged = true;  // every case reached its tolerance within the box budget
   std::vector<std::vector<SupLeaf>> leaves;  // per case, with SupOptions::keep_leaves
+  /// Per case of the list given (same order): its own proven upper bound, and whether it was
+  /// taken from case (μ, +) by symmetry S rather than searched.
+  std::vector<double> case_upper;
+  std::vector<bool> case_by_symmetry;
 };
 
-/// Whether the supremum of q over η̄ ∈ [−E, E] is, for every α, the larger of the values at
-/// η̄ = ±E (proofs/appendix-bounds.md §4): κ of (24) when (W_g)₁₁(W_g⁻¹)₁₁ ≤ 25 (proven in
+/// Whether the supremum of q over η̄ ∈ [lo, hi] is, for every α, the larger of the values at
+/// η̄ = lo and hi (proofs/appendix-bounds.md §4: nondecreasing in a function convex in η̄, or
+/// convex in η̄, so for any interval): κ of (24) when (W_g)₁₁(W_g⁻¹)₁₁ ≤ 25 (proven in
 /// interval arithmetic), and |f_12|. supremum() then searches over α only.
 bool eta_end_reducible(Quantity q, const Mat3<double>& W);
 

@@ -105,65 +105,11 @@ double scaled_up(double x, const Scaling& sc) {
   return std::isfinite(x) ? (Interval(x) * Interval(sc.inv_kappa())).upper() : x;
 }
 
-// −|f_g|² and −(x4*)²: their minima give ε_f of Prop. 4.1.
-struct NegFgSq {
-  transverse::FcParams<double> p;
-  template <typename T>
-  T operator()(const std::array<T, 3>& x) const {
-    const transverse::PsiValue<T> tv =
-        psi_value(transverse::fc_params_as<T>(p), transverse::fc_trig(x[0], x[1]), x[2]);
-    return -(tv.f_g(0) * tv.f_g(0) + tv.f_g(1) * tv.f_g(1) + tv.f_g(2) * tv.f_g(2));
-  }
-};
-struct NegX4Sq {
-  transverse::FcParams<double> p;
-  template <typename T>
-  T operator()(const std::array<T, 3>& x) const {
-    const transverse::PsiValue<T> tv =
-        psi_value(transverse::fc_params_as<T>(p), transverse::fc_trig(x[0], x[1]), x[2]);
-    return -(tv.x4_star * tv.x4_star);
-  }
-};
-
-// −‖H̄_g⁻¹‖_F² ≤ −‖H̄_g⁻¹‖₂², box by box: H̄_g⁻¹ = (N H̄_g⁻¹)/N(α) in the closed form of
-// first_subsystem.hpp, with s·N(α) ≥ L on the case (|N| = |det H̄_g|(1+w²)^{3/2} ≥ L). The
-// sup and the inf of |det| are taken at the same α, unlike sup ‖adj H̄_g‖ / L.
-struct NegInvSq {
-  transverse::FcParams<double> p;
-  double s, L;
-  template <typename T>
-  T operator()(const std::array<T, 3>& x) const {
-    const transverse::FcParams<T> pt = transverse::fc_params_as<T>(p);
-    const transverse::AlphaTrig<T> at =
-        transverse::alpha_trig(x[0], x[1]);  // once, for N and N H̄_g⁻¹
-    const T n = lit<T>(s) * det_H_g_bar_numerator(pt, at.t);
-    // The enclosure of s·N(α) raised to L (the true value lies there): never a divisor near 0.
-    const T n_floor = floor_at(n, L);
-    const Mat3<T> m = H_g_bar_inverse_times_N(pt, at, x[2]);
-    T sum = lit<T>(0);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) sum += sqr(m(i, j));
-    return -(sum / sqr(n_floor));
-  }
-};
-
-// −‖∂f_g/∂η̄‖²: ∂f_g/∂t = ∂f_g/∂η̄ · η̄̇_r (35).
-struct NegDfDetaSq {
-  transverse::FcParams<double> p;
-  template <typename T>
-  T operator()(const std::array<T, 3>& x) const {
-    const transverse::PsiValue<T> tv =
-        psi_value(transverse::fc_params_as<T>(p), transverse::fc_trig(x[0], x[1]), x[2]);
-    return -(tv.df_g_deta(0) * tv.df_g_deta(0) + tv.df_g_deta(1) * tv.df_g_deta(1) +
-             tv.df_g_deta(2) * tv.df_g_deta(2));
-  }
-};
-
-// Boxes of each search over β of hypothesis 2's cross-check and of ε_h (certify below): the
-// paper's set needs a few hundred; a set whose values underflow binary64 stops here.
+// Boxes of the search over β of hypothesis 2's cross-check (certify below): the paper's set
+// needs a few hundred; a set whose values underflow binary64 stops here.
 constexpr std::uint64_t kHxiBoxes = 4096;
 
-// ± det H_ξ(β) (31) and −|h(β)|² (39).
+// ± det H_ξ(β) (31).
 struct DetHxi {
   transverse::HParams<double> hp;
   double s;
@@ -173,22 +119,6 @@ struct DetHxi {
     return lit<T>(s) * transverse::det3(transverse::H_xi(h_fn(q, b[0]), dh_dbeta(q, b[0])));
   }
 };
-struct NegHSq {
-  transverse::HParams<double> hp;
-  template <typename T>
-  T operator()(const std::array<T, 1>& b) const {
-    const Vec3<T> h = h_fn(transverse::HParams<T>{lit<T>(hp.eps5), lit<T>(hp.eps6)}, b[0]);
-    return -(h(0) * h(0) + h(1) * h(1) + h(2) * h(2));
-  }
-};
-
-// Proven upper bound of sqrt(x) for x ≥ 0 given as a double (+inf stays +inf: no bound).
-double sqrt_up(double x) {
-  if (!(x < std::numeric_limits<double>::infinity()))
-    return std::numeric_limits<double>::infinity();
-  return sqrt(Interval(std::max(0.0, x))).upper();
-}
-
 BoxDomain<3> torus_domain(const model::Params& prm) {
   BoxDomain<3> d;
   d.axis[0] = Axis{Interval(0.0), interval_two_pi()};
@@ -226,27 +156,21 @@ transverse::FcParams<double> case_params(const model::Params& prm, int mu, int e
   return transverse::Case{mu, eps_sign}.fc_params(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
 }
 
-// The Appendix suprema of a certified case c with parameters p: max |det H̄_g|, ε_f's two
-// parts, sup ‖H̄_g⁻¹‖ (with the case's sign and L) and sup ‖∂f_g/∂η̄‖. For μ = 0 and a
-// symmetric η̄ range, symmetry M (transverse/symmetry.hpp) maps α1 ∈ [π, 2π] onto [0, π]
-// and leaves every one of these quantities unchanged, so α1 ∈ [0, π] attains the suprema.
-void case_constants(CaseResult& c, const transverse::FcParams<double>& p, const model::Params& prm,
-                    const CertifyOptions& o) {
+// max |det H̄_g| of a certified case c with parameters p. For μ = 0 and a symmetric η̄ range,
+// symmetry M (transverse/symmetry.hpp) maps α1 ∈ [π, 2π] onto [0, π] and leaves |det H̄_g|
+// unchanged, so α1 ∈ [0, π] attains it.
+void case_max_det(CaseResult& c, const transverse::FcParams<double>& p, const model::Params& prm,
+                  const CertifyOptions& o) {
   BoxDomain<3> dom = torus_domain(prm);
   if (o.use_symmetry && p.mu == 0 &&
       transverse::eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi))
     dom.axis[0].hi = interval_pi();
-  const double s = c.sign;
-  c.max_abs_upper = sup_of_neg(SignedDet{p, -s}, dom, o, prm);
-  c.f_g_sup = sqrt_up(sup_of_neg(NegFgSq{p}, dom, o, prm));
-  c.x4_star_sup = sqrt_up(sup_of_neg(NegX4Sq{p}, dom, o, prm));
-  c.inv_Hg_norm_upper = sqrt_up(sup_of_neg(NegInvSq{p, s, c.min_abs_lower}, dom, o, prm));
-  c.dfg_deta_norm_upper = sqrt_up(sup_of_neg(NegDfDetaSq{p}, dom, o, prm));
+  c.max_abs_upper = sup_of_neg(SignedDet{p, -double(c.sign)}, dom, o, prm);
 }
 
-// Hypothesis 1 for case (μ, eps_sign), and its Appendix suprema when `constants` is set.
+// Hypothesis 1 for case (μ, eps_sign), and max |det H̄_g| when `max_det` is set.
 CaseResult run_case(const model::Params& prm, int mu, int eps_sign, const CertifyOptions& o,
-                    bool constants) {
+                    bool max_det) {
   const auto t0 = std::chrono::steady_clock::now();
   CaseResult c;
   c.mu = mu;
@@ -356,7 +280,7 @@ CaseResult run_case(const model::Params& prm, int mu, int eps_sign, const Certif
     u.det_overflows = !std::isfinite(r.min_lower) && !(r.min_lower > 0);
     u.region = region_verdict(tr.eps1, tr.eps2, tr.eps3, tr.eps4);
   }
-  if (constants && c.verdict == Verdict::kCertified) case_constants(c, p, prm, o);
+  if (max_det && c.verdict == Verdict::kCertified) case_max_det(c, p, prm, o);
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return c;
 }
@@ -412,20 +336,20 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
   CertifyResult res;
   const std::vector<transverse::Case> specs =
       transverse::cases(prm.transverse.mu, prm.transverse.sign_switch);
-  // Symmetry S (transverse/symmetry.hpp): where the η̄ range is symmetric, every supremum of
-  // case_constants is the same for (μ, −) as for (μ, +), so the (μ, −) case takes those of
-  // (μ, +). The suprema are reported only when every case is certified (res.constants), so
-  // a (μ, −) case whose (μ, +) is not certified needs none.
+  // Symmetry S (transverse/symmetry.hpp): where the η̄ range is symmetric, max |det H̄_g| is
+  // the same for (μ, −) as for (μ, +), so the (μ, −) case takes that of (μ, +). It is reported
+  // only when every case is certified (res.max_det), so a (μ, −) case whose (μ, +) is not
+  // certified needs none.
   const bool mirror = o.use_symmetry && prm.transverse.sign_switch &&
                       transverse::eta_range_symmetric(prm.domain.eta_lo, prm.domain.eta_hi) &&
-                      o.constants;
+                      o.max_det;
   res.cases.resize(specs.size());
   std::atomic<std::size_t> done{0};
   {
     std::optional<tbb::global_control> gc;
     if (o.threads > 0) gc.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
     tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
-      const bool own = o.constants && !(mirror && specs[i].eps_sign < 0);
+      const bool own = o.max_det && !(mirror && specs[i].eps_sign < 0);
       res.cases[i] = run_case(prm, specs[i].mu, specs[i].eps_sign, o, own);
       if (o.progress) o.progress(++done, specs.size());
     });
@@ -440,11 +364,7 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
               "certify: the signs of det H_g_bar of cases (mu, +) and (mu, -) differ, against "
               "symmetry S");
         minus.max_abs_upper = plus.max_abs_upper;
-        minus.f_g_sup = plus.f_g_sup;
-        minus.x4_star_sup = plus.x4_star_sup;
-        minus.inv_Hg_norm_upper = plus.inv_Hg_norm_upper;
-        minus.dfg_deta_norm_upper = plus.dfg_deta_norm_upper;
-        minus.constants_by_symmetry = true;
+        minus.max_det_by_symmetry = true;
       }
   }
 
@@ -480,11 +400,6 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
     throw std::logic_error(
         "certify: the enclosure of det H_xi over beta misses eps5 eps6 / 2, against Lemma "
         "det_H_xi_const: the formula code of H_xi is wrong");
-  // ε_h = max |h| by the same search, within the same fixed budget: an upper bound whenever
-  // it stops (the engine's lower bound covers every box left).
-  EngineOptions e2 = e1;
-  e2.tolerance = 0.01;
-  res.eps_h_upper = sqrt_up(-minimize<1>(NegHSq{hp}, bd, e2).min_lower);
   res.boxes = lo.boxes + hi.boxes;
 
   bool all_cert = true, any_viol = false;
@@ -492,15 +407,12 @@ CertifyResult certify(const model::Params& prm, const CertifyOptions& o) {
     res.boxes += c.boxes;
     all_cert = all_cert && c.verdict == Verdict::kCertified;
     any_viol = any_viol || c.verdict == Verdict::kViolated;
-    res.eps_f_upper = std::max({res.eps_f_upper, c.f_g_sup, c.x4_star_sup});
-    res.inv_Hg_norm_upper = std::max(res.inv_Hg_norm_upper, c.inv_Hg_norm_upper);
-    res.dfg_deta_norm_upper = std::max(res.dfg_deta_norm_upper, c.dfg_deta_norm_upper);
   }
   // Hypothesis 2 holds when ε5ε6 ≠ 0 (the identity above); the parameter file requires it.
   const bool hxi_ok = res.det_Hxi_sign != 0;
   res.verdict = any_viol ? Verdict::kViolated
                          : (all_cert && hxi_ok ? Verdict::kCertified : Verdict::kUndecided);
-  res.constants = o.constants && res.verdict == Verdict::kCertified;
+  res.max_det = o.max_det && res.verdict == Verdict::kCertified;
   res.condition_38 = model::condition_38(prm.transverse.eps1, prm.transverse.eps2,
                                          prm.transverse.eps3, prm.transverse.eps4);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,7 +1,8 @@
 #pragma once
 /// `certify`: hypotheses 1 and 2 of Prop. 4.1 for a parameter set, per case (μ, sign of
 /// (ε1, ε3)): a proven sign and lower bound L of |det H̄_g| over T² × [η_lo, η_hi], or a
-/// verified witness of a sign change; det H_ξ; and the suprema the Appendix needs.
+/// verified witness of a sign change; det H_ξ; optionally max |det H̄_g|. The Appendix suprema
+/// over the same domain are appendix/domain.hpp's (one home with `bounds`).
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -24,9 +25,9 @@ struct CertifyOptions {
   std::uint64_t max_boxes = 5'000'000;  // per case
   double max_seconds = 120;             // per case
   bnb::Form form = bnb::Form::kBest;
-  bool constants = true;  // also ε_f, ε_h, sup ‖H̄_g⁻¹‖, sup ‖∂f_g/∂η̄‖, max |det|
-  int threads = 0;        // 0: oneTBB's default
-  /// Search the suprema with symmetries S and M (transverse/symmetry.hpp) where they apply;
+  bool max_det = false;  // also prove an upper bound of max |det H̄_g| (the top of det's range)
+  int threads = 0;       // 0: oneTBB's default
+  /// Search max |det H̄_g| with symmetries S and M (transverse/symmetry.hpp) where they apply;
   /// false searches every case over the whole torus (tests compare the two).
   bool use_symmetry = true;
   /// Called after each case with (cases done, cases in all), from worker threads.
@@ -63,7 +64,7 @@ struct CaseResult {
   double min_abs_upper = 0;  // smallest |det H̄_g| proven at a point: upper end of |enclosure| there
                              // (0 when violated: det changes sign, so it vanishes)
   std::array<double, 3> U_point{};
-  double max_abs_upper = 0;  // proven: |det H̄_g| ≤ this (certified, with constants)
+  double max_abs_upper = 0;  // proven: |det H̄_g| ≤ this (certified, with max_det)
   std::optional<Witness> witness;
   std::uint64_t boxes = 0;
   std::uint64_t remaining_boxes = 0;  // undecided: boxes not yet proven
@@ -72,11 +73,9 @@ struct CaseResult {
   double seconds = 0;
   bnb::Stop stop = bnb::Stop::kBoxBudget;  // why the branch and bound stopped
   std::vector<bnb::Leaf<3>> leaves;        // the partition, with proven bounds on sign·det
-  // Appendix suprema over the domain (upper bounds, proven), with constants.
-  double f_g_sup = 0, x4_star_sup = 0, inv_Hg_norm_upper = 0, dfg_deta_norm_upper = 0;
-  // Whether those suprema (and max_abs_upper) are case (μ, +)'s, equal to this (μ, −) case's
-  // by symmetry S (transverse/symmetry.hpp), rather than searched for this case.
-  bool constants_by_symmetry = false;
+  // Whether max_abs_upper is case (μ, +)'s, equal to this (μ, −) case's by symmetry S
+  // (transverse/symmetry.hpp), rather than searched for this case.
+  bool max_det_by_symmetry = false;
 };
 
 struct CertifyResult {
@@ -91,12 +90,8 @@ struct CertifyResult {
   /// whether it meets the identity's (always, or certify throws: a bug, never a verdict).
   double det_Hxi_search_lower = 0, det_Hxi_search_upper = 0;
   bool det_Hxi_contains_half_eps5_eps6 = false;
-  double eps_h_upper = 0;  // proven: max_β |h(β)| ≤ this
-  double eps_f_upper = 0;  // proven: max(sup |f_g|, sup |x4*|) ≤ this, over all cases
-  double inv_Hg_norm_upper = 0;
-  double dfg_deta_norm_upper = 0;
   bool condition_38 = false;
-  bool constants = false;  // whether the suprema above (and max |det|) were computed
+  bool max_det = false;  // whether max_abs_upper was computed (every case certified)
   std::uint64_t boxes = 0;
   double seconds = 0;
 };

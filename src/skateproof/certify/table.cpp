@@ -95,7 +95,7 @@ TableRow table_row(const model::Params& p, const CertifyOptions& co) {
     }
     row.min_abs_lower = L;
     row.min_abs_upper = U;
-    if (co.constants) row.max_abs_upper = M;
+    if (co.max_det) row.max_abs_upper = M;
   } else {
     // U: the smallest |det| proven at a point (0 for a proven sign change).
     std::optional<double> U;

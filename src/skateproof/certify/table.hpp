@@ -18,7 +18,7 @@ struct TableRow {
   std::string verdict;  // "certified", "violated", "undecided"; "interrupted": not certified
   std::optional<double> min_abs_lower;  // proven min |det H̄_g| ≥ this (certified only)
   std::optional<double> min_abs_upper;  // smallest |det H̄_g| proven at a point
-  std::optional<double> max_abs_upper;  // proven max |det H̄_g| ≤ this (with constants)
+  std::optional<double> max_abs_upper;  // proven max |det H̄_g| ≤ this (with max_det)
   unsigned long long boxes = 0;
   double seconds = 0;
   bool operator==(const TableRow&) const = default;

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace skateproof::bounds {
+namespace skateproof::appendix {
 
-namespace {
-nlohmann::json sup_json(const appendix::Supremum& s) {
+nlohmann::json to_json(const Supremum& s) {
   return {{"upper", s.upper},
           {"attained", s.attained},
           {"at",
@@ -18,6 +17,17 @@ nlohmann::json sup_json(const appendix::Supremum& s) {
           {"boxes", s.boxes},
           {"converged", s.converged}};
 }
+
+nlohmann::json domain_json(double eta_lo, double eta_hi) {
+  return {{"alpha", "T^2"}, {"eta_bar", {eta_lo, eta_hi}}};
+}
+
+}  // namespace skateproof::appendix
+
+namespace skateproof::bounds {
+
+namespace {
+nlohmann::json sup_json(const appendix::Supremum& s) { return appendix::to_json(s); }
 nlohmann::json finite_or_null(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
@@ -43,6 +53,7 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
   j["relaxation_rate_lower"] = r.regime == Regime::kProven ? nlohmann::json(r.relaxation_rate_lower)
                                                            : nlohmann::json(nullptr);
   nlohmann::json s;
+  s["domain"] = appendix::domain_json(-r.eta_max, r.eta_max);
   s["inv_Hg_norm"] = sup_json(r.inv_Hg);
   s["sigma1"] = sup_json(r.sigma1);
   s["f_12"] = sup_json(r.f12);
@@ -57,6 +68,8 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
   } else {
     s["rho22"] = sup_json(r.rho22);
   }
+  s["eps_h"] = {{"upper", r.eps_h.upper()}};
+  s["eps_f"] = {{"upper", std::max(r.f_g.upper, r.x4_star.upper)}};
   j["suprema"] = s;
   if (r.regime == Regime::kProven) {
     const Relaxation rl = r.relax(r.limsup_x4, r.limsup_x5);
@@ -66,11 +79,6 @@ nlohmann::json to_json(const BoundsResult& r, const BoundsInput& in) {
   }
   j["lambda_min_lower"] = r.lambda_min.lower();
   j["K_g_norm_upper"] = r.K_norm.upper();
-  j["eps_h_upper"] = r.eps_h.upper();
-  j["eps_f_upper"] = std::max(r.f_g.upper, r.x4_star.upper);
-  j["f_g_sup_upper"] = r.f_g.upper;
-  j["inv_Hg_norm_upper"] = r.inv_Hg.upper;
-  j["dfg_deta_norm_upper"] = r.dfg_deta.upper;
   j["inputs"] = {{"u_r_max", in.reference.u_r_max},
                  {"u_r3_max", in.reference.u_r3_max},
                  {"eta_bar_max", in.reference.eta_bar_max},

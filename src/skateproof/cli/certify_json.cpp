@@ -1,5 +1,7 @@
 #include "skateproof/cli/certify_json.hpp"
 
+#include "skateproof/cli/bounds_json.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,14 +62,15 @@ nlohmann::json det_json(const std::vector<const CaseResult*>& cs, bool constants
 
 }  // namespace
 
-nlohmann::json to_json(const CertifyResult& r, const model::Params& prm) {
+nlohmann::json to_json(const CertifyResult& r, const appendix::DomainSuprema* sup,
+                       const model::Params& prm) {
   std::vector<const CaseResult*> all;
   for (const auto& c : r.cases) all.push_back(&c);
   nlohmann::json j;
   j["verdict"] = to_string(r.verdict);
   j["params"] = prm.source;
   j["condition_38"] = r.condition_38;
-  const bool k = r.constants;
+  const bool k = r.max_det;
   j["det_Hg"] = det_json(all, k);
   // eps5 eps6 / 2 as the nearest double, null where it underflows (0 or subnormal: not the
   // value to within rounding); value_lower, value_upper and sign hold there too.
@@ -81,14 +84,26 @@ nlohmann::json to_json(const CertifyResult& r, const model::Params& prm) {
                   {"search_lower", r.det_Hxi_search_lower},
                   {"search_upper", r.det_Hxi_search_upper},
                   {"contains_half_eps5_eps6", r.det_Hxi_contains_half_eps5_eps6}};
-  j["eps_f_upper"] = bound(k, r.eps_f_upper);
-  j["eps_h_upper"] = r.eps_h_upper;
-  j["inv_Hg_norm_upper"] = bound(k, r.inv_Hg_norm_upper);
-  j["dfg_deta_norm_upper"] = bound(k, r.dfg_deta_norm_upper);
+  // appendix/domain.hpp: the code of `bounds`, over this file's domain; upper ends proven,
+  // `attained` proven at a point (for ‖H̄_g⁻¹‖: upper of the Frobenius norm, attained 2-norm).
+  if (sup) {
+    nlohmann::json s;
+    s["domain"] = appendix::domain_json(sup->eta_lo, sup->eta_hi);
+    s["f_g"] = appendix::to_json(sup->f_g);
+    s["x4_star"] = appendix::to_json(sup->x4_star);
+    s["inv_Hg_norm"] = appendix::to_json(sup->inv_Hg);
+    s["dfg_deta_norm"] = appendix::to_json(sup->dfg_deta);
+    s["eps_f"] = {{"upper", sup->eps_f_upper()}};
+    s["eps_h"] = {{"upper", sup->eps_h.upper()}};
+    j["suprema"] = s;
+  } else {
+    j["suprema"] = nullptr;
+  }
   j["boxes"] = r.boxes;
   j["seconds"] = r.seconds;
   j["cases"] = nlohmann::json::array();
-  for (const auto& c : r.cases) {
+  for (std::size_t i = 0; i < r.cases.size(); ++i) {
+    const CaseResult& c = r.cases[i];
     nlohmann::json cj;
     cj["mu"] = c.mu;
     cj["eps_sign"] = c.eps_sign;
@@ -97,12 +112,17 @@ nlohmann::json to_json(const CertifyResult& r, const model::Params& prm) {
     cj["verdict"] = to_string(c.verdict);
     cj["det_Hg"] = det_json({&c}, k);
     cj["det_Hg"]["min_abs_upper_at"] = point_json(c.U_point);
-    cj["eps_f_upper"] = bound(k, std::max(c.f_g_sup, c.x4_star_sup));
-    cj["f_g_sup_upper"] = bound(k, c.f_g_sup);
-    cj["x4_star_sup_upper"] = bound(k, c.x4_star_sup);
-    cj["inv_Hg_norm_upper"] = bound(k, c.inv_Hg_norm_upper);
-    cj["dfg_deta_norm_upper"] = bound(k, c.dfg_deta_norm_upper);
-    cj["constants_by_symmetry"] = k && c.constants_by_symmetry;
+    // This case's own upper bounds over the domain of the top-level `suprema`.
+    if (sup)
+      cj["suprema"] = {{"eps_f_upper", sup->case_eps_f_upper(i)},
+                       {"f_g_upper", sup->f_g.case_upper.at(i)},
+                       {"x4_star_upper", sup->x4_star.case_upper.at(i)},
+                       {"inv_Hg_norm_upper", sup->inv_Hg.case_upper.at(i)},
+                       {"dfg_deta_norm_upper", sup->dfg_deta.case_upper.at(i)},
+                       {"by_symmetry", bool(sup->f_g.case_by_symmetry.at(i))}};
+    else
+      cj["suprema"] = nullptr;
+    cj["max_abs_upper_by_symmetry"] = k && c.max_det_by_symmetry;
     cj["boxes"] = c.boxes;
     cj["leaves"] = c.leaves.size();
     cj["remaining_boxes"] = c.remaining_boxes;

@@ -148,8 +148,7 @@ void register_bounds(CLI::App& app) {
                   << o->certificate << "\n";
         return 3;
       }
-      write_certificate(o->certificate, p, io::read_file(o->params),
-                        certify::certificate_cases(cr, 1e-9), ks.records, ks.question);
+      bounds::write_certificate(o->certificate, p, io::read_file(o->params), cr, 1e-9, &ks);
     }
     if (o->json) {
       nlohmann::json j = bounds::to_json(r, in);

@@ -1,9 +1,12 @@
 // `skateproof certify PARAMS.toml`: hypotheses 1–2 of Prop. 4.1.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <mutex>
 #include <sstream>
 
+#include "skateproof/appendix/bounds.hpp"
+#include "skateproof/appendix/domain.hpp"
 #include "skateproof/certify/certificate.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/certify_json.hpp"
@@ -22,7 +25,14 @@ using io::outward;
 using io::upper;
 std::string secs(double s, int digits = 3) { return io::nearest(s, digits); }
 
-void print_human(const CertifyResult& r, const model::Params& p, bool constants, std::ostream& os) {
+double max_det(const CertifyResult& r) {
+  double m = 0;
+  for (const auto& c : r.cases) m = std::max(m, c.max_abs_upper);
+  return m;
+}
+
+void print_human(const CertifyResult& r, const appendix::DomainSuprema* sup, const model::Params& p,
+                 std::ostream& os) {
   const auto& t = p.transverse;
   // Values (parameters, witness points) are shown as the shortest decimal of the exact double,
   // so a printed witness is still a witness.
@@ -61,7 +71,7 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
     }
     os << "  [" << c.boxes << " boxes, " << secs(c.seconds) << " s";
     // Symmetry S (transverse/symmetry.hpp): this case's suprema were not searched again.
-    if (r.constants && c.constants_by_symmetry) os << "; Appendix suprema by symmetry";
+    if (r.max_det && c.max_det_by_symmetry) os << "; suprema by symmetry";
     os << "]\n";
   }
   // The identity's value and proven sign; the sign stands where the enclosure touches 0
@@ -75,11 +85,15 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
     os << " (underflows binary64; the sign is that of eps5 eps6, exactly)";
   os << "; cross-check over beta: " << outward(r.det_Hxi_search_lower, r.det_Hxi_search_upper, 9)
      << "\n";
-  if (constants && r.verdict == Verdict::kCertified) {
-    os << "\nAppendix constants (proven upper bounds):\n"
-       << "  eps_f <= " << upper(r.eps_f_upper) << "   eps_h <= " << upper(r.eps_h_upper)
-       << "   sup ||H_g_bar^-1||_2 <= " << upper(r.inv_Hg_norm_upper)
-       << "   sup ||d f_g / d eta_bar|| <= " << upper(r.dfg_deta_norm_upper) << "\n";
+  if (sup) {
+    // appendix/domain.hpp: the code of `bounds`, over this file's domain (not a class range).
+    os << "\nAppendix constants over the certified domain (alpha in T^2, eta_bar_r in ["
+       << v(sup->eta_lo) << ", " << v(sup->eta_hi) << "]; proven upper bounds):\n"
+       << "  eps_f = max(sup |f_g|, sup |x4*|) <= " << upper(sup->eps_f_upper())
+       << "   eps_h = max |h| <= " << upper(sup->eps_h.upper())
+       << "   max |det H_g_bar| <= " << upper(max_det(r)) << "\n"
+       << "  sup ||H_g_bar^-1||_2 <= sup ||H_g_bar^-1||_F <= " << upper(sup->inv_Hg.upper)
+       << "   sup |d f_g / d eta_bar| <= " << upper(sup->dfg_deta.upper) << "\n";
   }
   double L = 1e300;
   for (const auto& c : r.cases) L = std::min(L, c.min_abs_lower);
@@ -115,7 +129,8 @@ void register_certify(CLI::App& app) {
       ->check(skateproof::cli::thread_count());
   sub->add_option("--form", o->form, "enclosure: natural, mean-value, best or taylor2")
       ->check(CLI::IsMember({"natural", "mean-value", "best", "taylor2"}));
-  sub->add_flag("--no-constants", o->no_constants, "skip the Appendix suprema");
+  sub->add_flag("--no-constants", o->no_constants,
+                "skip the Appendix suprema over the domain and max |det H_g_bar|");
   sub->add_option("--certificate", o->certificate,
                   "write a proof certificate (docs/certificate.md) when certified");
   sub->add_option("--certificate-slack", o->certificate_slack,
@@ -129,7 +144,7 @@ void register_certify(CLI::App& app) {
     co.max_boxes = o->max_boxes;
     co.max_seconds = o->max_seconds;
     co.threads = o->threads;
-    co.constants = !o->no_constants;
+    co.max_det = !o->no_constants;
     co.form = o->form == "natural"      ? bnb::Form::kNatural
               : o->form == "mean-value" ? bnb::Form::kMeanValue
               : o->form == "taylor2"    ? bnb::Form::kTaylor2
@@ -142,20 +157,22 @@ void register_certify(CLI::App& app) {
       std::lock_guard<std::mutex> lock(mu);
       std::cerr << "certify: " << done << "/" << total << " cases done, " << secs(s, 2) << " s\n";
     };
-    const CertifyResult r = certify::certify(p, co);
+    const appendix::CertifiedDomain cd = appendix::certify_with_suprema(p, co, !o->no_constants);
+    const CertifyResult& r = cd.certified;
+    const appendix::DomainSuprema* sup = cd.suprema ? &*cd.suprema : nullptr;
     if (!o->certificate.empty()) {
       if (r.verdict != Verdict::kCertified) {
         std::cerr << "certify: not certified, so no certificate was written to " << o->certificate
                   << "\n";
       } else {
-        write_certificate(o->certificate, p, io::read_file(o->file),
-                          certificate_cases(r, o->certificate_slack));
+        bounds::write_certificate(o->certificate, p, io::read_file(o->file), r,
+                                  o->certificate_slack);
       }
     }
     if (o->json)
-      std::cout << to_json(r, p).dump(2) << "\n";
+      std::cout << to_json(r, sup, p).dump(2) << "\n";
     else
-      print_human(r, p, co.constants, std::cout);
+      print_human(r, sup, p, std::cout);
     return exit_code(r.verdict);
   });
 }

@@ -112,7 +112,6 @@ void register_export_coq(CLI::App& app) {
     }
     // Only a set certify certifies has theorems to state (hypotheses 1 and 2, no suprema).
     certify::CertifyOptions co = o->co;
-    co.constants = false;
     const certify::CertifyResult r = certify::certify(p, co);
     if (const std::string why = refusal(r, p); !why.empty()) {
       discard();

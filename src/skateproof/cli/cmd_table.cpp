@@ -52,7 +52,7 @@ void register_table(CLI::App& app) {
     const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     const auto options = [&] {
       certify::CertifyOptions co;
-      co.constants = o->constants;
+      co.max_det = o->constants;
       co.tolerance = o->tolerance;
       co.max_boxes = o->max_boxes;
       co.max_seconds = 1e9;  // box budget only: the result is independent of timing

@@ -196,7 +196,6 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
       return done(2, e.what());
     }
   } else {
-    co.constants = false;  // the margin only
     r = certify::certify(p, co);
   }
   const auto& t = p.transverse;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "skateproof/appendix/bounds.hpp"
+#include "skateproof/appendix/domain.hpp"
 #include "skateproof/campaign/campaign.hpp"
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/certify/paving.hpp"
@@ -115,7 +116,14 @@ bnb::Form form_of(const std::string& f) {
   throw InputError("form: must be one of natural, mean-value, best, taylor2, got '" + f + "'");
 }
 
-// --- certify: cmd_certify.cpp's options and its JSON producer.
+// --- certify: cmd_certify.cpp's route (certify, then the domain suprema) and JSON producer.
+nlohmann::json certify_json(const model::Params& p, const certify::CertifyOptions& co,
+                            bool constants, int* code = nullptr) {
+  const appendix::CertifiedDomain cd = appendix::certify_with_suprema(p, co, constants);
+  if (code) *code = certify::exit_code(cd.certified.verdict);
+  return certify::to_json(cd.certified, cd.suprema ? &*cd.suprema : nullptr, p);
+}
+
 py::tuple certify_py(const Text& text, const std::string& name, double tolerance,
                      std::uint64_t max_boxes, double max_seconds, std::optional<int> threads,
                      bool constants, const std::string& form, const py::object& progress) {
@@ -126,7 +134,7 @@ py::tuple certify_py(const Text& text, const std::string& name, double tolerance
   co.max_boxes = max_boxes;
   co.max_seconds = max_seconds;
   co.threads = thread_count(threads);
-  co.constants = constants;
+  co.max_det = constants;
   co.form = form_of(form);
   const model::Params p = params_of(text, name);
   struct Out {
@@ -134,12 +142,13 @@ py::tuple certify_py(const Text& text, const std::string& name, double tolerance
     int code;
   };
   auto out = run_long<Out>(
-      [p, co](Control& ctl) mutable {
+      [p, co, constants](Control& ctl) mutable {
         co.progress = [&ctl](std::size_t done, std::size_t total) {
           ctl.report(long(done), long(total));
         };
-        const certify::CertifyResult r = certify::certify(p, co);
-        return Out{certify::to_json(r, p), certify::exit_code(r.verdict)};
+        Out o;
+        o.json = certify_json(p, co, constants, &o.code);
+        return o;
       },
       progress, false);
   return py::make_tuple(to_py(out.value.json), out.value.code);
@@ -152,7 +161,9 @@ double bench_certify_library(const std::string& path, int repeats) {
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     const model::Params p = model::load_params(path);
-    const nlohmann::json j = certify::to_json(certify::certify(p, {}), p);
+    certify::CertifyOptions co;
+    co.max_det = true;
+    const nlohmann::json j = certify_json(p, co, true);
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (j.is_null()) throw std::logic_error("certify JSON is empty");
   }
@@ -166,7 +177,9 @@ double bench_certify_library(const std::string& path, int repeats) {
 // conversion to Python, in seconds.
 double bench_certify_overhead(const std::string& path, int repeats) {
   const model::Params p = model::load_params(path);
-  const nlohmann::json j = certify::to_json(certify::certify(p, {}), p);
+  certify::CertifyOptions co;
+  co.max_det = true;
+  const nlohmann::json j = certify_json(p, co, true);
   std::vector<double> t;
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -285,7 +298,7 @@ py::tuple table_py(const Text& text, const std::string& name, double tolerance,
   const std::vector<model::Params> sets =
       text ? model::parse_grid(*text, name) : model::load_grid(name);
   certify::CertifyOptions co;
-  co.constants = constants;
+  co.max_det = constants;
   co.tolerance = tolerance;
   co.max_boxes = max_boxes;
   co.max_seconds = 1e9;  // box budget only, as the program: independent of timing

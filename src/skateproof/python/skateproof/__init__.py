@@ -130,7 +130,7 @@ _CODES = {"certified": 0, "violated": 1, "undecided": 3}
 class CertifyResult:
     """The result of :func:`certify`: ``verdict`` ('certified', 'violated' or 'undecided'),
     ``exit_code`` (0, 1, 3 as the program's), and every key of ``certify --json`` as an
-    attribute (``det_Hg``, ``det_Hxi``, ``eps_f_upper``, ``cases``, ...). ``to_dict()`` is that
+    attribute (``det_Hg``, ``det_Hxi``, ``suprema``, ``cases``, ...). ``to_dict()`` is that
     JSON object, key for key and bit for bit (null is None)."""
 
     def __init__(self, d, code):
@@ -163,8 +163,9 @@ def certify(params, tolerance=0.01, threads=None, constants=True, *, max_boxes=5
 
     params: a parameter file (TOML, docs/formats.md#parameter-set) or a dict with its keys.
     tolerance: wanted relative gap (U - L)/U of min |det H_g_bar| (default 0.01, in [1e-9, 1]).
-    threads: worker threads (None or 0: all cores). constants: also the Appendix suprema
-    (eps_f, eps_h, sup ||H_g_bar^-1||_2, sup ||d f_g/d eta_bar||, max |det|; default True).
+    threads: worker threads (None or 0: all cores). constants: also the Appendix suprema over
+    the certified domain (``suprema``: eps_f, eps_h, sup ||H_g_bar^-1||, sup ||d f_g/d eta_bar||)
+    and max |det| (default True).
     max_boxes: box budget per case (5e6); max_seconds: wall-time budget per case (120 s);
     form: 'natural', 'mean-value', 'best' (default) or 'taylor2'. progress(done, total): cases.
 
