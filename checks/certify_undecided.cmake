@@ -33,5 +33,6 @@ expect(3 "undecided: box budget reached \\(64 boxes per case, --max-boxes\\)"
        "${EXE}|certify|${WORK}/near.toml|--max-boxes|64")
 expect(3 "undecided: time budget reached \\(1e-06 s per case, --max-seconds\\)"
        "${EXE}|certify|${WORK}/near.toml|--max-seconds|0.000001")
-expect(3 "tiny.toml: UNDECIDED: .* not decided: .*\\(underflow\\)"
-       "${EXE}|check|--certify|${WORK}/tiny.toml")
+# The gate with certify's budget flags: the same reason, named with the same flag.
+expect(3 "tiny.toml: UNDECIDED: .* not decided: box budget reached \\(20000 boxes per case, --max-boxes\\).*\\(underflow\\)"
+       "${EXE}|check|--certify|${WORK}/tiny.toml|--max-boxes|20000")

@@ -18,6 +18,7 @@ void register_check(CLI::App& app) {
     std::vector<std::string> files;
     std::string junit, cert_dir, reference;
     bool certify_only = false;
+    skateproof::gate::Budget budget;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
@@ -33,6 +34,12 @@ void register_check(CLI::App& app) {
   sub->add_option("--reference", o->reference,
                   "the bounds reference of the regime gate of sets with [gate] appendix = "
                   "\"proven\" (instead of their [gate] reference)");
+  sub->add_option("--max-boxes", o->budget.max_boxes,
+                  "box budget per case where a set is certified (as certify)")
+      ->check(skateproof::cli::box_budget());
+  sub->add_option("--max-seconds", o->budget.max_seconds,
+                  "time budget per case where a set is certified, in seconds of wall time")
+      ->check(skateproof::cli::seconds_budget());
   skateproof::cli::on_run(sub, [o]() -> int {
     std::vector<skateproof::gate::Outcome> outs;
     // Each verdict line is printed as it is reached (the progress). Ctrl-C stops after the
@@ -40,7 +47,8 @@ void register_check(CLI::App& app) {
     const skateproof::cli::InterruptGuard ctrl_c;
     for (const auto& f : o->files) {
       if (ctrl_c.interrupted()) break;
-      outs.push_back(skateproof::gate::check_one(f, o->cert_dir, o->certify_only, o->reference));
+      outs.push_back(
+          skateproof::gate::check_one(f, o->cert_dir, o->certify_only, o->reference, o->budget));
       // A verdict (ok, FAIL, UNDECIDED) is the result: stdout. Bad input is a diagnostic:
       // stderr, one line.
       (outs.back().code == 2 ? std::cerr : std::cout) << outs.back().message << "\n";

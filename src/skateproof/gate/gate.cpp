@@ -81,7 +81,10 @@ std::uint64_t recorded_file_hash(const std::string& cert_text) {
 }  // namespace
 
 Outcome check_one(const std::string& file, const std::string& cert_dir, bool certify_only,
-                  const std::string& reference) {
+                  const std::string& reference, const Budget& budget) {
+  certify::CertifyOptions co;
+  co.max_boxes = budget.max_boxes;
+  co.max_seconds = budget.max_seconds;
   Outcome out{file, 0, {}, 0, std::nullopt};
   const auto t0 = std::chrono::steady_clock::now();
   auto done = [&](int code, std::string msg) {
@@ -173,7 +176,7 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     }
     bounds::CertifiedBounds cb;
     try {
-      cb = bounds::certify_then_compute(p, *gate_in, {});
+      cb = bounds::certify_then_compute(p, *gate_in, co);
     } catch (const InputError& e) {
       return done(2, e.what());
     }
@@ -184,7 +187,6 @@ Outcome check_one(const std::string& file, const std::string& cert_dir, bool cer
     return regime_of(*cb.bounds, ok);
   }
 
-  certify::CertifyOptions co;
   std::optional<bounds::BoundsResult> gate_bounds;
   certify::CertifyResult r;
   if (gate_in) {
