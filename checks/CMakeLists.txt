@@ -113,7 +113,7 @@ foreach(n 1 2)
 endforeach()
 add_test(NAME map:bad-slice
          COMMAND ${CMAKE_COMMAND} -DEXPECT=2
-                 "-DCMD=$<TARGET_FILE:skateproof>|map|${CMAKE_CURRENT_SOURCE_DIR}/bad-slice.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad-slice|--no-plot"
+                 "-DCMD=$<TARGET_FILE:skateproof>|map|${CMAKE_CURRENT_SOURCE_DIR}/bad-slice.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad-slice|--no-plots"
                  "-DMATCH=bad-slice.toml: refine.max_depth: expected an integer in \\[1, 20\\]" -P ${_expect})
 set_tests_properties(map:bad-slice PROPERTIES LABELS "gate;map" TIMEOUT 60)
 # Ctrl-C keeps what is done: table and map, sent SIGINT mid-run, exit 3 and keep every finished
@@ -194,6 +194,22 @@ foreach(_mode run must-fail)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme-${_mode} -DMUST_FAIL=${_mf}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
   set_tests_properties(readme:${_mode} PROPERTIES LABELS readme TIMEOUT 300)
+endforeach()
+
+# Every other doc the same way, one test each (doc:<path>): docs/*.md, proofs/README.md,
+# data/*/README.md, examples/ and its folders' README.md. A doc without command blocks still has
+# its links checked and every sh/console/bash block must be run or marked skip with a reason.
+file(GLOB _docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOURCE_DIR}/proofs/README.md
+     ${PROJECT_SOURCE_DIR}/data/*/README.md ${PROJECT_SOURCE_DIR}/examples/README.md
+     ${PROJECT_SOURCE_DIR}/examples/*/README.md)
+foreach(_doc IN LISTS _docs)
+  file(RELATIVE_PATH _rel ${PROJECT_SOURCE_DIR} ${_doc})
+  string(REPLACE "/" "_" _slug "${_rel}")
+  add_test(NAME doc:${_rel}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc-${_slug} -DREADME=${_doc} -DALLOW_NONE=ON
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
+  set_tests_properties(doc:${_rel} PROPERTIES LABELS readme TIMEOUT 300)
 endforeach()
 
 # MPI runs against one process (label mpi).

@@ -65,16 +65,17 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "other-values set case failed")
 endif()
 
-# (5) A verdict is a result, on stdout, whatever it says; stderr stays empty. Bad input is a
-# diagnostic: one line on stderr, nothing on stdout.
+# (5) A verdict is a result, on stdout, whatever it says, followed by the counts line; stderr
+# stays empty. Bad input is a diagnostic: one line on stderr, on stdout only the counts.
 execute_process(COMMAND "${EXE}" check "${_p}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT out MATCHES "^[^\n]*: FAIL: [^\n]*\n$" OR NOT err STREQUAL "")
+if(NOT rc EQUAL 1 OR NOT out MATCHES "^[^\n]*: FAIL: [^\n]*\n0 ok, 1 FAIL, 0 undecided, 0 bad input\n$"
+   OR NOT err STREQUAL "")
   message(FATAL_ERROR "check FAIL: exit ${rc}, stdout '${out}', stderr '${err}'")
 endif()
 execute_process(COMMAND "${EXE}" check "${WORK}/absent.toml" RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR NOT err MATCHES "^[^\n]*absent.toml: \\(file\\): [^\n]*\n$")
+if(NOT rc EQUAL 2 OR NOT out STREQUAL "0 ok, 0 FAIL, 0 undecided, 1 bad input\n" OR NOT err MATCHES "^[^\n]*absent.toml: \\(file\\): [^\n]*\n$")
   message(FATAL_ERROR "check on a missing file: exit ${rc}, stdout '${out}', stderr '${err}'")
 endif()
 

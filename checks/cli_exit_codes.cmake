@@ -28,7 +28,7 @@ expect(montecarlo-out-is-file 2 "a-file: --out: exists and is not a directory\n$
 expect(table-out-proc-self 2 "/proc/self: --out: cannot write in this directory"
        table "${ROOT}/data/grids/small.toml" --out /proc/self)
 expect(map-out-proc-self 2 "/proc/self/map: --out: cannot write in /proc/self"
-       map "${ROOT}/data/slices/small.toml" --out /proc/self/map --no-plot)
+       map "${ROOT}/data/slices/small.toml" --out /proc/self/map --no-plots)
 expect(merge-out-is-file 2 "a-file: --out: exists and is not a directory\n$"
        merge "${WORK}/a-file" --out "${WORK}/a-file")
 expect(export-coq-out-is-file 2 "a-file: --out: exists and is not a directory\n$"
@@ -48,7 +48,7 @@ foreach(_kind dotted-key table-header)
   expect(grid-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
          table "${_deep}/grid/deep-${_kind}.toml" --out "${WORK}/deep-table")
   expect(slice-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
-         map "${_deep}/slice/deep-${_kind}.toml" --out "${WORK}/deep-map" --no-plot)
+         map "${_deep}/slice/deep-${_kind}.toml" --out "${WORK}/deep-map" --no-plots)
   expect(checker-params-deep-${_kind} 2 "^[^\n]*deep-${_kind}.toml${_too_deep}"
          verify-certificate "${ROOT}/proofs/certificates/paper-section5.cert"
          --params "${_deep}/checker_params/deep-${_kind}.toml")

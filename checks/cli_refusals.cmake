@@ -20,27 +20,7 @@ set(_failures "")
 set(_data "${ROOT}/tests/cli/data")
 set(_paper "${ROOT}/data/params/paper-section5.toml")
 
-# expect(<name> <code> <regex on stdout+stderr> <arg>...): the exit code and the output; exit 2
-# (bad input or usage) must also be one line on stderr (CLI11's usage errors add a "Run with
-# --help" line, which is allowed) and nothing on stdout.
-function(expect name code match)
-  execute_process(COMMAND "${EXE}" ${ARGN} WORKING_DIRECTORY "${WORK}"
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(_why "")
-  if(NOT rc EQUAL code)
-    set(_why "exit ${rc}, want ${code}")
-  elseif(NOT "${out}${err}" MATCHES "${match}")
-    set(_why "output does not match '${match}'")
-  elseif(code EQUAL 2)
-    string(REGEX REPLACE "Run with --help for more information\\.\n$" "" _e "${err}")
-    if(NOT out STREQUAL "" OR NOT _e MATCHES "^[^\n]+\n$")
-      set(_why "bad input must be one line on stderr and nothing on stdout")
-    endif()
-  endif()
-  if(_why)
-    set(_failures "${_failures}\n${name}: ${_why}; stdout '${out}', stderr '${err}'" PARENT_SCOPE)
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
 function(expect_absent name path)
   if(EXISTS "${path}")
@@ -133,9 +113,13 @@ elseif(CASE STREQUAL "params-validated")
          verify-certificate "${ROOT}/proofs/certificates/paper-section5.cert"
          --params "${_data}/plant-J-zero.toml")
   expect(certify 2 "^[^\n]*${_line}" certify "${_data}/plant-J-zero.toml")
-  expect(check 2 "^[^\n]*${_line}" check "${_data}/plant-J-zero.toml")
-  expect(check-with-certificate 2 "^[^\n]*${_line}"
+  # check: the line on stderr, and on stdout only its closing counts.
+  set(EXPECT_MANY_LINES ON)
+  set(_counts "0 ok, 0 FAIL, 0 undecided, 1 bad input\n")
+  expect(check 2 "^${_counts}[^\n]*${_line}" check "${_data}/plant-J-zero.toml")
+  expect(check-with-certificate 2 "^${_counts}[^\n]*${_line}"
          check "${_data}/plant-J-zero.toml" --certificates "${_data}")
+  set(EXPECT_MANY_LINES OFF)
   expect(export-coq 2 "^[^\n]*${_line}" export-coq "${_data}/plant-J-zero.toml" --out out)
   expect_absent(export-coq "${WORK}/out")
   # Without --params the certificate alone is judged (its values are its own claim).
@@ -204,7 +188,7 @@ elseif(CASE STREQUAL "numeric-options")
   option(--threads "${_whole} 0 to 4096" verify-certificate "${_cert}")
   option(--max-evaluations "[^\n]*1 to 1099511627776" verify-certificate "${_cert}")
   option(--threads "${_whole} 0 to 4096" map "${ROOT}/data/slices/small.toml" --out out/map
-         --no-plot)
+         --no-plots)
   option(--threads "${_whole} 0 to 4096" montecarlo "${ROOT}/data/campaigns/paper-section5.toml"
          --out out/mc)
   option(--grace "${_real}0 and <= 3600" montecarlo "${ROOT}/data/campaigns/paper-section5.toml"

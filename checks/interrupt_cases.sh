@@ -37,7 +37,7 @@ echo "table: exit 3, 5 of 162 rows finished, all as committed"
 # map: SIGINT after 300 cells of the first round that has as many (a deeper one: depth 3 has 64).
 set +e
 SKATEPROOF_TEST_SIGINT_AFTER=300 "$exe" map "$data/slices/paper-neighbourhood.toml" \
-  --out "$work/map" --threads 1 --no-plot >"$work/map.out" 2>"$work/map.err"
+  --out "$work/map" --threads 1 --no-plots >"$work/map.out" 2>"$work/map.err"
 rc=$?
 set -e
 [ "$rc" -eq 3 ] || fail "map: exit $rc after SIGINT, expected 3: $(cat "$work/map.err")"

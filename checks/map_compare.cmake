@@ -4,7 +4,7 @@
 get_filename_component(_dir "${OUT}" DIRECTORY)
 file(MAKE_DIRECTORY "${_dir}")
 file(REMOVE "${OUT}.csv")
-execute_process(COMMAND "${EXE}" map "${SLICE}" --out "${OUT}" --threads ${THREADS} --no-plot
+execute_process(COMMAND "${EXE}" map "${SLICE}" --out "${OUT}" --threads ${THREADS} --no-plots
                 RESULT_VARIABLE _rc)
 if(NOT _rc EQUAL 0)
   message(FATAL_ERROR "skateproof map exited ${_rc}")

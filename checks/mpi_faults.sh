@@ -97,9 +97,9 @@ sigint-map)
   # outlasts mpirun's 1 s before it passes the signal on; the reference is the one-process map.
   sed 's/^max_depth = 8/max_depth = 10/; s/^max_boxes = 20000/max_boxes = 60000/' \
     "$src/data/slices/paper-neighbourhood.toml" >deep.toml
-  "$exe" map deep.toml --out ref --threads 2 --no-plot >/dev/null 2>&1 ||
+  "$exe" map deep.toml --out ref --threads 2 --no-plots >/dev/null 2>&1 ||
     fail "the one-process reference map failed"
-  sigint_run 50 -np 2 "$exe" map deep.toml --out map --threads 1 --no-plot
+  sigint_run 50 -np 2 "$exe" map deep.toml --out map --threads 1 --no-plots
   rc=$?
   [ "$rc" -ne 0 ] || fail "mpirun exited 0 after SIGINT"
   grep -q 'rank 0 exits 3' err.txt || fail "rank 0 did not exit 3"

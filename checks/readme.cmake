@@ -1,6 +1,10 @@
-# cmake -DEXE=<skateproof> -DROOT=<repo> -DWORK=<scratch dir> [-DREADME=<file>]
-#       [-DMUST_FAIL=ON] -P readme.cmake
-# Runs every command block of README.md and compares what it prints with the README's text.
+# cmake -DEXE=<skateproof> -DROOT=<repo> -DWORK=<scratch dir> [-DREADME=<file>] [-DNAME=<shown>]
+#       [-DLINK_DIR=<dir>] [-DALLOW_NONE=ON] [-DMUST_FAIL=ON] -P readme.cmake
+# Runs every command block of README.md (or of the Markdown file README: docs/*.md,
+# proofs/README.md, data/*/README.md, examples/README.md have a test each, doc:<file>) and
+# compares what it prints with the file's text. Messages name the file as NAME (default: its
+# path below ROOT); links are resolved from LINK_DIR (default: the file's folder); ALLOW_NONE
+# lets a file have no command block (a doc of formats), every other rule is the same.
 #
 # A fenced block whose lines start with "$ " is a command block: each "$ " line is a command,
 # the lines after it up to the next "$ " line (or the fence) are its expected output, stdout and
@@ -31,6 +35,12 @@ foreach(v EXE ROOT WORK)
 endforeach()
 if(NOT DEFINED README)
   set(README "${ROOT}/README.md")
+endif()
+if(NOT DEFINED NAME)
+  file(RELATIVE_PATH NAME "${ROOT}" "${README}")
+endif()
+if(NOT DEFINED LINK_DIR)
+  get_filename_component(LINK_DIR "${README}" DIRECTORY)
 endif()
 
 # CMake lists split on ';' and treat '[' ']' specially: carry the text with those three
@@ -94,8 +104,10 @@ if(MUST_FAIL)
   math(EXPR _tail_at "${_at} + ${_len}")
   string(SUBSTRING "${_text}" ${_tail_at} -1 _tail)
   file(WRITE "${WORK}/README-altered.md" "${_head}${_altered}${_tail}")
+  get_filename_component(_link_dir "${README}" DIRECTORY)
   execute_process(COMMAND "${CMAKE_COMMAND}" -DEXE=${EXE} -DROOT=${ROOT} -DWORK=${WORK}/run
-                          -DREADME=${WORK}/README-altered.md -DSTOP_AT_FIRST=ON
+                          -DREADME=${WORK}/README-altered.md -DSTOP_AT_FIRST=ON -DNAME=${NAME}
+                          -DLINK_DIR=${_link_dir}
                           -P "${CMAKE_CURRENT_LIST_FILE}"
                   RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _out)
   message("${_out}")
@@ -106,36 +118,41 @@ if(MUST_FAIL)
   return()
 endif()
 
-# The scratch repository and the program on PATH.
+# The scratch repository and the program on PATH, made before the first command runs (a doc
+# without commands needs neither).
 file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}/repo" "${WORK}/bin")
-file(GLOB _top RELATIVE "${ROOT}" "${ROOT}/*" "${ROOT}/.[a-z]*")
-foreach(e IN LISTS _top)
-  if(e MATCHES "^(build.*|\\.git|out)$")
-    continue()
-  endif()
-  if(IS_DIRECTORY "${ROOT}/${e}")
-    file(COPY "${ROOT}/${e}" DESTINATION "${WORK}/repo")
-  else()
-    file(COPY "${ROOT}/${e}" DESTINATION "${WORK}/repo")
-  endif()
-endforeach()
-file(CREATE_LINK "${EXE}" "${WORK}/bin/skateproof" SYMBOLIC)
 set(_path "${WORK}/bin:$ENV{PATH}")
+set(_repo_made OFF)
+macro(make_repo)
+  if(NOT _repo_made)
+    set(_repo_made ON)
+    file(MAKE_DIRECTORY "${WORK}/repo" "${WORK}/bin")
+    file(GLOB _top RELATIVE "${ROOT}" "${ROOT}/*" "${ROOT}/.[a-z]*")
+    foreach(e IN LISTS _top)
+      if(e MATCHES "^(build.*|\\.git|out)$")
+        continue()
+      endif()
+      file(COPY "${ROOT}/${e}" DESTINATION "${WORK}/repo")
+    endforeach()
+    file(CREATE_LINK "${EXE}" "${WORK}/bin/skateproof" SYMBOLIC)
+  endif()
+endmacro()
 
 file(READ "${README}" _text)
 set(_failures 0)
-# The README points only inside the repository: every Markdown link is a URL or a path that
-# exists below ROOT, never absolute or above it.
+# The file points only inside the repository: every Markdown link is a URL or a path, from
+# the file's folder, that exists below ROOT, never absolute or outside it.
 string(REGEX MATCHALL "\\]\\([^)]+\\)" _links "${_text}")
 foreach(_l IN LISTS _links)
   string(REGEX REPLACE "^\\]\\(([^)#]*).*$" "\\1" _t "${_l}")
   if(_t MATCHES "^https?:" OR _t STREQUAL "")
     continue()
   endif()
-  if(_t MATCHES "^/" OR _t MATCHES "(^|/)\\.\\./" OR NOT EXISTS "${ROOT}/${_t}")
+  get_filename_component(_abs "${_t}" ABSOLUTE BASE_DIR "${LINK_DIR}")
+  string(FIND "${_abs}/" "${ROOT}/" _inside)
+  if(_t MATCHES "^/" OR NOT _inside EQUAL 0 OR NOT EXISTS "${_abs}")
     math(EXPR _failures "${_failures} + 1")
-    message("FAIL  README.md: the link ${_t} does not name a file of the repository")
+    message("FAIL  ${NAME}: the link ${_t} does not name a file of the repository")
   endif()
 endforeach()
 encode(_text "${_text}")
@@ -158,6 +175,7 @@ macro(finish_command)
     if(_c MATCHES "# exit ([0-9]+)[^\n]*$")
       set(_want_rc ${CMAKE_MATCH_1})
     endif()
+    make_repo()
     execute_process(COMMAND "${CMAKE_COMMAND}" -E env "PATH=${_path}" LC_ALL=C.UTF-8
                             bash --noprofile --norc -c "${_c}"
                     WORKING_DIRECTORY "${WORK}/repo"
@@ -207,12 +225,12 @@ macro(finish_command)
       string(APPEND _bad "output differs from README at line ${_at}:\n  README: ${_de}\n  output: ${_dg}")
     endif()
     if(_bad STREQUAL "")
-      message("ok    README.md:${_cmd_line}: ${_c}")
+      message("ok    ${NAME}:${_cmd_line}: ${_c}")
     else()
       math(EXPR _failures "${_failures} + 1")
-      message("FAIL  README.md:${_cmd_line}: ${_c}\n  ${_bad}\n  --- whole output (masked) ---\n${_gm}\n  ---")
+      message("FAIL  ${NAME}:${_cmd_line}: ${_c}\n  ${_bad}\n  --- whole output (masked) ---\n${_gm}\n  ---")
       if(STOP_AT_FIRST)
-        message(FATAL_ERROR "README.md:${_cmd_line}: the output differs from README")
+        message(FATAL_ERROR "${NAME}:${_cmd_line}: the output differs from ${NAME}")
       endif()
     endif()
     set(_cmd "")
@@ -244,7 +262,7 @@ foreach(l IN LISTS _lines)
       finish_command()
       if(NOT _block_has_cmd AND _block_lang MATCHES "^(sh|console|bash|shell)$")
         math(EXPR _failures "${_failures} + 1")
-        message("FAIL  README.md:${_block_line}: a ```${_block_lang} block without \"$ \" lines "
+        message("FAIL  ${NAME}:${_block_line}: a ```${_block_lang} block without \"$ \" lines "
                 "and without a readme-test skip line")
       endif()
       if(_block_has_cmd)
@@ -275,10 +293,10 @@ foreach(l IN LISTS _lines)
   endif()
 endforeach()
 if(_in_fence)
-  message(FATAL_ERROR "README.md: a fence opened at line ${_block_line} is never closed")
+  message(FATAL_ERROR "${NAME}: a fence opened at line ${_block_line} is never closed")
 endif()
 
-message("README test: ${_commands} commands in ${_blocks} blocks, ${_failures} differ from README")
-if(_failures GREATER 0 OR _commands EQUAL 0)
-  message(FATAL_ERROR "README test: ${_failures} command(s) differ from README (see above)")
+message("${NAME} test: ${_commands} commands in ${_blocks} blocks, ${_failures} differ from ${NAME}")
+if(_failures GREATER 0 OR (_commands EQUAL 0 AND NOT ALLOW_NONE))
+  message(FATAL_ERROR "${NAME} test: ${_failures} command(s) or link(s) differ from ${NAME} (see above)")
 endif()

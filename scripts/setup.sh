@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the missing Debian 12 packages (as root) and builds skateproof into build/.
 # Usage: bash scripts/setup.sh [BUILD_DIR [extra cmake args...]]
+# SKATEPROOF_TARGETS="a b" builds only those targets (scripts/main.sh: the program alone);
+# unset, everything (the tests, benchmarks, fuzz targets of the configuration).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -28,4 +30,6 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-cmake --build "$build" -j"$(nproc)"
+targets=()
+for t in ${SKATEPROOF_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$build" -j"$(nproc)" "${targets[@]}"

@@ -15,8 +15,19 @@ function(skateproof_test name)
   list(JOIN T_LABELS "_" _label)
   catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:"
                        PROPERTIES LABELS "${_label}")
-  catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}:"
-                       PROPERTIES LABELS "${_label}_slow")
+  # The [slow] pass only where a source has a [slow] case: on an executable without one,
+  # Catch2's discovery warns "contains no tests", which reads as a broken build.
+  set(_has_slow OFF)
+  foreach(src IN LISTS T_SOURCES)
+    file(STRINGS "${src}" _slow_lines REGEX "\\[slow\\]")
+    if(_slow_lines)
+      set(_has_slow ON)
+    endif()
+  endforeach()
+  if(_has_slow)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}:"
+                         PROPERTIES LABELS "${_label}_slow")
+  endif()
 endfunction()
 
 foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker coq sim campaign cli)

@@ -24,7 +24,7 @@ CASES = [
      lambda: skateproof.certify("data/params/invalid/malformed.toml")),
     (("table", "checks/bad-grid.toml", "--out", "/tmp"),
      lambda: skateproof.table("checks/bad-grid.toml")),
-    (("map", "checks/bad-slice.toml", "--no-plot", "--out", "/tmp/x"),
+    (("map", "checks/bad-slice.toml", "--no-plots", "--out", "/tmp/x"),
      lambda: skateproof.map("checks/bad-slice.toml")),
     (("certify", "data/params/no-such-file.toml"),
      lambda: skateproof.certify("data/params/no-such-file.toml")),
@@ -38,7 +38,7 @@ CASES = [
 for kind, fn in (("params", "certify"), ("grid", "table"), ("slice", "map"),
                  ("scenario", "simulate")):
     for f in sorted(glob.glob(f"{REG}/{kind}/deep-*.toml")):
-        extra = {"table": ["--out", "/tmp"], "map": ["--no-plot", "--out", "/tmp/x"],
+        extra = {"table": ["--out", "/tmp"], "map": ["--no-plots", "--out", "/tmp/x"],
                  "simulate": ["--no-plots", "--out", "/tmp/never"]}.get(fn, [])
         CASES.append(((fn, f, *extra), lambda fn=fn, f=f: getattr(skateproof, fn)(f)))
 

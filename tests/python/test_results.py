@@ -102,7 +102,7 @@ def test_table_equals_cli_csv(tmp_path):
 
 def test_map_equals_cli_csv(tmp_path):
     prefix = str(tmp_path / "small")
-    code, _, _ = run_cli("map", "data/slices/small.toml", "--out", prefix, "--no-plot")
+    code, _, _ = run_cli("map", "data/slices/small.toml", "--out", prefix, "--no-plots")
     assert code == 0
     rows = read_csv(open(prefix + ".csv").read())
     m = skateproof.map("data/slices/small.toml")
@@ -220,7 +220,9 @@ def test_check_regime_gate_equals_cli():
     code, out, _ = run_cli("check", *files)
     r = skateproof.check(files)
     assert r["exit_code"] == code == 1
-    assert [o["message"] for o in r["outcomes"]] == out.splitlines()
+    *lines, counts = out.splitlines()  # the CLI closes with "N ok, M FAIL, ..."
+    assert [o["message"] for o in r["outcomes"]] == lines
+    assert counts == "1 ok, 1 FAIL, 0 undecided, 0 bad input"
     assert all(o["kappa_eps5_upper"] is not None for o in r["outcomes"])
 
 
@@ -229,4 +231,6 @@ def test_check_equals_cli():
     code, out, _ = run_cli("check", *files, "--certificates", "proofs/certificates")
     r = skateproof.check(files, certificates="proofs/certificates")
     assert r["exit_code"] == code == 1
-    assert [o["message"] for o in r["outcomes"]] == out.splitlines()
+    *lines, counts = out.splitlines()  # the CLI closes with "N ok, M FAIL, ..."
+    assert [o["message"] for o in r["outcomes"]] == lines
+    assert counts == "1 ok, 1 FAIL, 0 undecided, 0 bad input"

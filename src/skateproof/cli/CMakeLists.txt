@@ -14,7 +14,7 @@ target_link_libraries(cli_json PUBLIC skateproof::certify skateproof::appendix
 target_include_directories(cli_json PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Both are linked into the Python module, a shared object.
 set_target_properties(cli_map cli_json PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp
+add_executable(skateproof main.cpp command.cpp distributed.cpp file_kind.cpp progress.cpp
                ${SKATEPROOF_CMD_SOURCES})
 target_compile_definitions(skateproof PRIVATE SKATEPROOF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skateproof PRIVATE

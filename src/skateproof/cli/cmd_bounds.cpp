@@ -14,6 +14,7 @@
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/bounds_json.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
 
@@ -120,8 +121,11 @@ void register_bounds(CLI::App& app) {
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   cli::on_run(sub, [o]() {
+    cli::expect_kind(o->params, cli::FileKind::kParams);
+    cli::expect_kind(o->reference, cli::FileKind::kBounds);
     const model::Params p = model::load_params(o->params);
     const bounds::BoundsInput in = bounds::load_bounds_input(o->reference);
+    if (!o->certificate.empty()) cli::check_output_file(o->certificate, "--certificate");
     certify::CertifyOptions co;
     co.threads = o->threads;
     std::optional<tbb::global_control> gc;
@@ -150,6 +154,9 @@ void register_bounds(CLI::App& app) {
       }
       write_certificate(o->certificate, p, io::read_file(o->params),
                         certify::certificate_cases(cr, 1e-9), ks.records, ks.question);
+      cli::say_wrote(o->certificate, "certificate, " + std::to_string(cr.cases.size()) +
+                                         " cases and " + std::to_string(ks.records.size()) +
+                                         " Appendix records");
     }
     if (o->json) {
       nlohmann::json j = bounds::to_json(r, in);

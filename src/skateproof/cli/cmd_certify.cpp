@@ -8,6 +8,7 @@
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/certify_json.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
 
@@ -37,7 +38,7 @@ void print_human(const CertifyResult& r, const model::Params& p, bool constants,
      << "  domain      alpha in T^2, eta_bar_r in [" << v(p.domain.eta_lo) << ", "
      << v(p.domain.eta_hi) << "]\n"
      << "  condition (38): " << (r.condition_38 ? "satisfied" : "NOT satisfied")
-     << " (sufficient, not necessary: the certificate below decides)\n\n"
+     << " (sufficient, not necessary: the search below decides)\n\n"
      << "Hypothesis 1 of Prop. 4.1: det H_g_bar(alpha, eta_bar) != 0 (19)\n";
   for (const auto& c : r.cases) {
     os << "  mu=" << c.mu << " (eps1, eps3) = (" << v(c.eps_sign * t.eps1) << ", "
@@ -123,7 +124,9 @@ void register_certify(CLI::App& app) {
                   "independent checker (a looser enclosure) can confirm them")
       ->check(skateproof::cli::real_in(0.0, 0.5));
   cli::on_run(sub, [o]() {
+    cli::expect_kind(o->file, cli::FileKind::kParams);
     const model::Params p = model::load_params(o->file);
+    if (!o->certificate.empty()) cli::check_output_file(o->certificate, "--certificate");
     CertifyOptions co;
     co.tolerance = o->tolerance;
     co.max_boxes = o->max_boxes;
@@ -150,6 +153,7 @@ void register_certify(CLI::App& app) {
       } else {
         write_certificate(o->certificate, p, io::read_file(o->file),
                           certificate_cases(r, o->certificate_slack));
+        cli::say_wrote(o->certificate, "certificate, " + std::to_string(r.cases.size()) + " cases");
       }
     }
     if (o->json)

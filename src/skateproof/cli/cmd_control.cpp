@@ -5,6 +5,7 @@
 #include <string>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/sim/report.hpp"
 #include "skateproof/sim/scenario.hpp"
@@ -17,6 +18,7 @@ void register_control(CLI::App& app) {
   sub->add_option("--state", *state, "closed-loop state JSON file")->required();
   skateproof::cli::on_run(sub, [scenario, state]() -> int {
     using namespace skateproof;
+    cli::expect_kind(*scenario, cli::FileKind::kScenario);
     const sim::Scenario sc = sim::load_scenario(*scenario);
     const sim::ControlQuery q =
         sim::parse_control_query(*state, io::read_file(*state, sim::kMaxStateBytes));

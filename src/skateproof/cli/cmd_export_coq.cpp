@@ -11,6 +11,7 @@
 
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/coq/export.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
@@ -73,7 +74,7 @@ void register_export_coq(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("PARAMS", o->params, "parameter file (TOML)")->required();
-  sub->add_option("--out", o->out, "output directory (default proofs/coq/<stem of PARAMS>)");
+  sub->add_option("--out", o->out, "output directory (default out/coq/<stem of PARAMS>)");
   sub->add_option("--certificate", o->certificate,
                   "certificate (docs/certificate.md) about exactly PARAMS's values and cases: its "
                   "signs and L; its partition coarsened");
@@ -91,10 +92,11 @@ void register_export_coq(CLI::App& app) {
                   "time budget per case of that certification, in seconds of wall time")
       ->check(skateproof::cli::seconds_budget());
   skateproof::cli::on_run(sub, [o]() -> int {
+    cli::expect_kind(o->params, cli::FileKind::kParams);
     const model::Params p = model::load_params(o->params);
     const std::string text = io::read_file(o->params);
     const std::string stem = std::filesystem::path(o->params).stem().string();
-    const std::string dir = o->out.empty() ? "proofs/coq/" + stem : o->out;
+    const std::string dir = o->out.empty() ? "out/coq/" + stem : o->out;
     const std::vector<std::filesystem::path> created = missing_dirs(dir);
     io::prepare_output_dir(dir);  // before any work
     const auto discard = [&] {    // a refusal leaves no directory behind (each only if empty)
@@ -121,7 +123,7 @@ void register_export_coq(CLI::App& app) {
     }
     if (o->certificate.empty()) cases = coq_cases_sampled(p, o->level, o->margin);
     write_coq_development(dir, coq_development(p, text, stem, cases));
-    std::cout << "wrote " << dir << " (" << cases.size() << " cases)\n";
+    cli::say_wrote(dir, std::to_string(cases.size()) + " cases");
     return 0;
   });
 }

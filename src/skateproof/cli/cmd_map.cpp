@@ -1,4 +1,4 @@
-// `skateproof map SLICE.toml [--out PREFIX] [--threads N] [--no-plot]`: a certified paving of a
+// `skateproof map SLICE.toml [--out PREFIX] [--threads N] [--no-plots]`: a certified paving of a
 // 2-D slice of parameter space into transverse / not transverse / undecided cells
 // (src/skateproof/certify/paving.hpp, format data/maps/README.md), written as PREFIX.csv,
 // PREFIX.png and PREFIX.svg (gnuplot) with the boundary of condition (38) overlaid
@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/cli/distributed.hpp"
 #include "skateproof/cli/map_output.hpp"
 #include "skateproof/cli/progress.hpp"
@@ -40,10 +41,11 @@ void register_map(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "map", "Certified transversality map of a 2-D parameter slice (CSV + PNG + SVG)");
   sub->add_option("SLICE", o->slice, "slice file (TOML, docs/formats.md)")->required();
-  sub->add_option("--out", o->out, "output prefix: PREFIX.csv, .png, .svg (default: ./<stem>)");
+  sub->add_option("--out", o->out,
+                  "output prefix: PREFIX.csv, .png, .svg (default out/maps/<stem of SLICE>)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
-  sub->add_flag("--no-plot", o->no_plot, "write the CSV only (no gnuplot needed)");
+  sub->add_flag("--no-plots", o->no_plot, "write the CSV only (no gnuplot needed)");
   cli::add_timing_options(sub, o->timing);
   cli::on_run(sub, [o]() -> int {
     const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
@@ -53,6 +55,7 @@ void register_map(CLI::App& app) {
       if (!cli::worker_start(mpi)) return 0;     // rank 0 failed and says why, with its exit code
       std::optional<certify::Slice> s;
       try {
+        cli::expect_kind(o->slice, cli::FileKind::kSlice);
         s = cli::load_slice(o->slice);
       } catch (const InputError& e) {
         cli::worker_input_error(mpi, e);
@@ -71,12 +74,13 @@ void register_map(CLI::App& app) {
       if (!o->no_plot) {
         if (!io::gnuplot_available())
           throw InputError(
-              "gnuplot: not found (install gnuplot-nox, or pass --no-plot); nothing written");
+              "gnuplot: not found (install gnuplot-nox, or pass --no-plots); nothing written");
         terminal = io::gnuplot_png_terminal();
       }
+      cli::expect_kind(o->slice, cli::FileKind::kSlice);
       const certify::Slice s = cli::load_slice(o->slice);
       const std::string prefix =
-          o->out.empty() ? std::filesystem::path(o->slice).stem().string() : o->out;
+          o->out.empty() ? "out/maps/" + std::filesystem::path(o->slice).stem().string() : o->out;
       io::prepare_output_prefix(prefix);  // before any work
       if (gate) gate->open("");
       std::optional<tbb::global_control> gc;
@@ -104,7 +108,7 @@ void register_map(CLI::App& app) {
 
       std::ostringstream cmd;
       cmd << "skateproof map " << o->slice << " --out " << prefix;
-      if (o->no_plot) cmd << " --no-plot";
+      if (o->no_plot) cmd << " --no-plots";
       const std::string counts =
           std::to_string(m.leaves.size()) + " cells: " + std::to_string(n[0]) + " transverse, " +
           std::to_string(n[1]) + " not_transverse, " + std::to_string(n[2]) + " undecided (depth " +

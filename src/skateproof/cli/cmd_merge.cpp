@@ -14,12 +14,12 @@
 void register_merge(CLI::App& app) {
   struct Opts {
     std::vector<std::string> shards;
-    std::string out = "mc-out";
+    std::string out = "out/merged";
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("merge", "Combine montecarlo --shard outputs into one result");
   sub->add_option("SHARD", o->shards, "shard output folders (or their runs.rec files)")->required();
-  sub->add_option("--out", o->out, "output folder (default mc-out)");
+  sub->add_option("--out", o->out, "output folder (default out/merged)");
   skateproof::cli::on_run(sub, [o]() -> int {
     using namespace skateproof::campaign;
     namespace fs = std::filesystem;
@@ -33,6 +33,8 @@ void register_merge(CLI::App& app) {
     if (!write_outputs(o->out, m.meta, m.records, s))
       std::cerr << "skateproof merge: gnuplot failed; the script is " << o->out
                 << "/histograms.gp\n";
-    return print_summary(s, std::cout);
+    const int code = print_summary(s, std::cout);
+    skateproof::cli::say_wrote(o->out, "runs.rec, runs.csv, summary.json, histograms");
+    return code;
   });
 }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/cli/distributed.hpp"
 #include "skateproof/cli/progress.hpp"
 #include "skateproof/io/files.hpp"
@@ -49,7 +50,7 @@ std::string missing_runs(long lo, long hi, const std::vector<skateproof::campaig
 
 void register_montecarlo(CLI::App& app) {
   struct Opts {
-    std::string campaign, out = "mc-out", shard = "1/1";
+    std::string campaign, out = "out/mc", shard = "1/1";
     int threads = 0;
     bool resume = false;
     std::vector<std::string> test_hooks;
@@ -59,7 +60,7 @@ void register_montecarlo(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "montecarlo", "Monte-Carlo campaign of closed-loop runs against the Appendix bounds");
   sub->add_option("CAMPAIGN", o->campaign, "campaign file (TOML, docs/formats.md)")->required();
-  sub->add_option("--out", o->out, "output folder (default mc-out)");
+  sub->add_option("--out", o->out, "output folder (default out/mc)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   sub->add_option("--shard", o->shard, "run slice I of N (1 <= I <= N) of the runs; see `merge`");
@@ -98,6 +99,7 @@ void register_montecarlo(CLI::App& app) {
       const Predicted p = predicted_from_wire(*start);  // rank 0's bounds: not computed again
       std::optional<Campaign> c;
       try {
+        cli::expect_kind(o->campaign, cli::FileKind::kCampaign);
         c = load_campaign(o->campaign);
         parse_hooks(false);
       } catch (const InputError& e) {
@@ -125,6 +127,7 @@ void register_montecarlo(CLI::App& app) {
           throw InputError("--shard: " + o->shard + ": expected I/N with 1 <= I <= N <= " +
                            std::to_string(std::numeric_limits<int>::max()));
       }
+      cli::expect_kind(o->campaign, cli::FileKind::kCampaign);
       const Campaign c = load_campaign(o->campaign);
       io::prepare_output_dir(o->out);  // before any work
       parse_hooks(true);
@@ -161,6 +164,7 @@ void register_montecarlo(CLI::App& app) {
         std::cerr << "skateproof montecarlo: gnuplot failed; the script is " << o->out
                   << "/histograms.gp\n";
       const int code = print_summary(s, std::cout);
+      cli::say_wrote(o->out, "runs.rec, runs.csv, summary.json, histograms");
       if (r.resumed > 0) std::cout << "resumed: " << r.resumed << " runs were already recorded\n";
       if (r.interrupted) {
         std::cout << "interrupted: " << r.records.size() << " of " << r.slice_runs

@@ -1,7 +1,7 @@
 /// `skateproof simulate SCENARIO.toml [--out DIR] [--t-end T] [--no-plots] [--convergence]`:
 /// runs the closed loop of Sec. V, writes DIR/timeseries.csv (docs/simulate-csv.md),
-/// DIR/summary.txt and the figures (Fig. 2, Figs. 3/4 (a)–(e)) as PNG and SVG with their
-/// gnuplot script, and prints the summary.
+/// DIR/summary.txt, DIR/summary.json (docs/formats-outputs.md#simulate) and the figures (Fig. 2,
+/// Figs. 3/4 (a)–(e)) as PNG and SVG with their gnuplot script, and prints the summary.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/io/error.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/io/files.hpp"
@@ -82,12 +83,12 @@ void register_simulate(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("simulate", "Run the closed loop of Sec. V and write CSV and plots");
   auto scenario = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("sim-out");
+  auto out = std::make_shared<std::string>();
   auto convergence = std::make_shared<bool>(false);
   auto no_plots = std::make_shared<bool>(false);
   auto t_end = std::make_shared<double>(0.0);
   sub->add_option("scenario", *scenario, "scenario TOML file")->required();
-  sub->add_option("--out", *out, "output folder (default sim-out)");
+  sub->add_option("--out", *out, "output folder (default out/sim/<stem of SCENARIO>)");
   // Whether --t-end was given is its count, not a sentinel value: `--t-end nan` is a value,
   // refused below with the range (the range depends on the scenario's chart).
   CLI::Option* t_end_opt =
@@ -99,6 +100,7 @@ void register_simulate(CLI::App& app) {
                 "threshold (0.1 % of its range); exit 3 if it is not converged");
   skateproof::cli::on_run(sub, [scenario, out, convergence, no_plots, t_end, t_end_opt]() -> int {
     using namespace skateproof;
+    cli::expect_kind(*scenario, cli::FileKind::kScenario);
     sim::Scenario sc = sim::load_scenario(*scenario);  // validates everything before any output
     if (t_end_opt->count() > 0) {
       if (!(*t_end > sc.t_start && *t_end <= sc.reference.t_end()))
@@ -107,6 +109,7 @@ void register_simulate(CLI::App& app) {
                          sc.reference_path + ")");
       sc.t_end = *t_end;
     }
+    if (out->empty()) *out = "out/sim/" + std::filesystem::path(*scenario).stem().string();
     io::prepare_output_dir(*out);  // and the output folder before any work
     sim::SimOptions opt;
     opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)
@@ -139,9 +142,17 @@ void register_simulate(CLI::App& app) {
     sim::write_summary(summary, sc, r);
     const bool converged = !*convergence || check_convergence(summary, sc, r, opt);
     io::write_file_atomic(*out + "/summary.txt", summary.str());
+    nlohmann::ordered_json js = sim::summary_json(sc, r);
+    if (*convergence) js["converged"] = converged;
+    io::write_file_atomic(*out + "/summary.json", js.dump(2) + "\n");
     std::cout << summary.str();
-    if (!*no_plots && !sim::write_plots(*out, sc, r))
+    const bool plotted = !*no_plots && sim::write_plots(*out, sc, r);
+    if (!*no_plots && !plotted)
       std::cerr << "skateproof simulate: gnuplot failed; the script is " << *out << "/plots.gp\n";
+    cli::say_wrote(*out, std::string("timeseries.csv, summary.txt, summary.json") +
+                             (*no_plots ? ""
+                              : plotted ? ", plots.gp and the figures as PNG and SVG"
+                                        : ", plots.gp"));
     if (!nonfinite.empty()) {
       std::cerr << *scenario << ": (result): " << nonfinite
                 << "; no result (tighten abs_tol/rel_tol, or see " << *out << "/timeseries.csv)\n";

@@ -16,6 +16,7 @@
 
 #include "skateproof/certify/certify.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/cli/distributed.hpp"
 #include "skateproof/cli/progress.hpp"
 #include "skateproof/model/grid.hpp"
@@ -27,7 +28,7 @@ using namespace skateproof;
 
 void register_table(CLI::App& app) {
   struct Opts {
-    std::string grid, out = ".";
+    std::string grid, out = "out/tables";
     int threads = 0;
     bool constants = false;
     double tolerance = 0.01;
@@ -38,7 +39,7 @@ void register_table(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "table", "Table of certified bounds of |det H_g_bar| over a parameter grid (CSV + Markdown)");
   sub->add_option("GRID", o->grid, "grid file (TOML, docs/formats.md)")->required();
-  sub->add_option("--out", o->out, "output directory (default: current)");
+  sub->add_option("--out", o->out, "output directory (default out/tables)");
   sub->add_option("--threads", o->threads, "worker threads (0: all cores)")
       ->check(skateproof::cli::thread_count());
   sub->add_option("--tolerance", o->tolerance, "wanted relative gap (U - L)/U per case")
@@ -65,6 +66,7 @@ void register_table(CLI::App& app) {
       if (!cli::worker_start(mpi)) return 0;     // rank 0 failed and says why, with its exit code
       std::vector<model::Params> sets;
       try {
+        cli::expect_kind(o->grid, cli::FileKind::kGrid);
         sets = model::load_grid(o->grid);
       } catch (const InputError& e) {
         cli::worker_input_error(mpi, e);
@@ -78,6 +80,7 @@ void register_table(CLI::App& app) {
     return mpi.leave([&]() -> int {
       std::optional<dist::StartGate> gate;  // tells the workers to leave if this fails
       if (mpi.distributed()) gate.emplace(mpi);
+      cli::expect_kind(o->grid, cli::FileKind::kGrid);
       const std::vector<model::Params> sets = model::load_grid(o->grid);
       io::prepare_output_dir(o->out);  // before any work
       if (gate) gate->open("");

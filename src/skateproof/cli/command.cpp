@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <numeric>
 
 #include "skateproof/io/decimal.hpp"
+#include "skateproof/io/files.hpp"
 #include "skateproof/model/params.hpp"
 
 namespace skateproof::cli {
@@ -93,6 +95,47 @@ std::string nearest_name(const std::string& typed, const std::vector<std::string
     if (d < best_d) best = n, best_d = d;
   }
   return best;
+}
+
+void check_output_file(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw InputError("(empty): " + option + ": an empty file name");
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(path + ": " + option + ": the folder " + dir.string() +
+                     (fs::exists(dir, ec) ? " is not a folder" : " does not exist"));
+  io::prepare_output_prefix(path, option);  // not a folder itself; its folder writable
+}
+
+void say_wrote(const std::string& path, const std::string& what) {
+  std::cout.flush();  // after the result lines, also when both go to one pipe
+  std::cerr << "wrote " << path << (what.empty() ? "" : " (" + what + ")") << "\n";
+}
+
+std::string unknown_option_hint(CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return "";
+  CLI::App* sub = nullptr;
+  for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
+    if (s->get_name() == argv[1]) sub = s;
+  if (!sub) return "";
+  std::vector<std::string> known;
+  for (const CLI::App* a : {static_cast<const CLI::App*>(sub), static_cast<const CLI::App*>(&app)})
+    for (const CLI::Option* opt : a->get_options())
+      for (const std::string& n : opt->get_lnames()) known.push_back("--" + n);
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;  // what follows is positional
+    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    const std::string near = nearest_name(name, known);
+    return "skateproof " + sub->get_name() + ": unknown option '" + name + "'" +
+           (near.empty() ? "" : "; did you mean '" + near + "'?") + " (skateproof help " +
+           sub->get_name() + ")";
+  }
+  return "";
 }
 
 }  // namespace skateproof::cli

@@ -46,4 +46,18 @@ CLI::Validator seconds_budget();
 /// The subcommand nearest to a mistyped one (edit distance at most 3), or "".
 std::string nearest_name(const std::string& typed, const std::vector<std::string>& names);
 
+/// Checks an output file option (--junit, --certificate, --json FILE) before any work: its
+/// folder must already exist (a mistyped folder is bad input, not created) and be writable,
+/// and the path must not be a folder. Throws InputError `PATH: OPTION: problem`.
+void check_output_file(const std::string& path, const std::string& option);
+
+/// The line every command prints, on stderr, for each file or folder it wrote:
+/// "wrote PATH (what)". stdout stays the result alone (a JSON object stays parseable).
+void say_wrote(const std::string& path, const std::string& what);
+
+/// For a command line CLI11 refused: when an argument `--name[=value]` is no option of the
+/// chosen subcommand (or of the program), the line "skateproof CMD: unknown option '--name';
+/// did you mean '--nearest'? (skateproof help CMD)"; "" when every long option is known.
+std::string unknown_option_hint(CLI::App& app, int argc, char** argv);
+
 }  // namespace skateproof::cli

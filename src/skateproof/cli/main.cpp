@@ -49,20 +49,54 @@ int main(int argc, char** argv) {
     names.push_back(sub->get_name());
     sub->footer(skateproof::cli::kExitCodes);
   }
-  if (argc >= 2 && argv[1][0] != '-') {
+  // `skateproof help [CMD]`: the same text as `skateproof [CMD] --help`, on stdout.
+  std::vector<char*> args(argv, argv + argc);
+  static char help_flag[] = "--help";
+  if (argc >= 2 && std::string(argv[1]) == "help") {
+    if (argc == 2) {
+      std::cout << app.help();
+      return 0;
+    }
+    const std::string cmd = argv[2];
+    if (argc > 3 || std::find(names.begin(), names.end(), cmd) == names.end()) {
+      const std::string near = argc == 3 ? skateproof::cli::nearest_name(cmd, names) : "";
+      std::cerr << "skateproof help: "
+                << (argc == 3 ? "unknown subcommand '" + cmd + "'"
+                              : std::string("one subcommand at most"))
+                << (near.empty() ? "" : "; did you mean '" + near + "'?")
+                << " (skateproof help lists them)\n";
+      return 2;
+    }
+    args = {argv[0], argv[2], help_flag};  // parsed below as `skateproof CMD --help`
+  }
+  // `skateproof` alone: the list of commands (a usage error: exit 2).
+  if (argc == 1) {
+    std::cerr << app.help();
+    return 2;
+  }
+  if (argc >= 2 && argv[1][0] != '-' && std::string(argv[1]) != "help") {
     if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-      const std::string near = skateproof::cli::nearest_name(argv[1], names);
+      std::vector<std::string> known = names;
+      known.push_back("help");
+      const std::string near = skateproof::cli::nearest_name(argv[1], known);
       std::cerr << "skateproof: unknown subcommand '" << argv[1] << "'"
                 << (near.empty() ? "" : "; did you mean '" + near + "'?")
-                << " (skateproof --help lists them)\n";
+                << " (skateproof help lists them)\n";
       return 2;
     }
   }
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A mistyped option: name the nearest of the subcommand's own (CLI11 says only that the
+    // argument was not expected).
+    if (const std::string hint = skateproof::cli::unknown_option_hint(app, argc, argv);
+        !hint.empty()) {
+      std::cerr << hint << "\n";
+      return 2;
+    }
     app.exit(e);
     return 2;  // DESIGN.md: bad usage is exit code 2
   }

@@ -1,6 +1,7 @@
 #include "skateproof/sim/output.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -164,7 +165,8 @@ void write_csv(std::ostream& os, const SimResult& r) {
 std::vector<PhaseSummary> phase_summary(const Scenario& sc, const SimResult& r) {
   std::vector<PhaseSummary> out;
   for (const RefPiece& p : sc.reference.pieces) {
-    PhaseSummary ph{p.t0, p.t1};
+    if (!(p.t0 < r.t_final)) continue;  // a piece the run did not reach
+    PhaseSummary ph{p.t0, std::min(p.t1, r.t_final)};
     bool any = false;
     for (const Sample& s : r.samples) {
       if (!in_phase(s, p.t0, p.t1)) continue;
@@ -179,32 +181,96 @@ std::vector<PhaseSummary> phase_summary(const Scenario& sc, const SimResult& r) 
   return out;
 }
 
+int breakpoints_crossed(const Scenario& sc, const SimResult& r) {
+  int n = 0;
+  for (double b : sc.reference.breakpoints()) n += b > sc.t_start && b < r.t_final;
+  return n;
+}
+
+int mode_switches_crossed(const Scenario& sc, const SimResult& r) {
+  int n = 0;
+  for (double b : sc.reference.threshold_crossings(sc.control.threshold))
+    n += b > sc.t_start && b < r.t_final;
+  return n;
+}
+
+namespace {
+
+// The largest |psi|, |phi|, |tau_psi|, |phi_dot| over the samples.
+std::array<double, 4> extremes(const SimResult& r) {
+  std::array<double, 4> m{};
+  for (const Sample& s : r.samples) {
+    const double v[4] = {s.psi, s.phi, s.tau_psi, s.phi_dot};
+    for (int i = 0; i < 4; ++i) m[i] = std::max(m[i], std::fabs(v[i]));
+  }
+  return m;
+}
+
+// The closing bracket of a phase: ")" for a whole piece, "]" where the run ended inside it.
+char phase_end(const Scenario& sc, const PhaseSummary& p) {
+  for (const RefPiece& q : sc.reference.pieces)
+    if (q.t0 == p.t0) return q.t1 == p.t1 ? ')' : ']';
+  return ')';
+}
+
+}  // namespace
+
 void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r) {
   os << "scenario " << sc.source << ": t in [" << sc.t_start << ", " << r.t_final << "], "
      << (sc.plant == PlantKind::kPhysical ? "physical" : "nominal")
      << " plant, friction k = " << sc.friction_k << ", tau_max = " << sc.control.tau_max << "\n";
   os << "steps " << r.stats.steps << ", rhs evaluations " << r.stats.rhs_evals << ", segments "
-     << r.stats.segments << " (chart breakpoints " << r.stats.chart_breaks << ", mode switches "
-     << r.stats.mode_switches << ", saturation on/off " << r.stats.sat_on << "/" << r.stats.sat_off
-     << "), " << std::setprecision(3) << r.stats.seconds << " s\n";
+     << r.stats.segments << " (chart breakpoints " << breakpoints_crossed(sc, r)
+     << ", mode switches " << mode_switches_crossed(sc, r) << ", saturation on/off "
+     << r.stats.sat_on << "/" << r.stats.sat_off << "), " << std::setprecision(3) << r.stats.seconds
+     << " s\n";
   os << "phase            max|g~12|  max|g~3|   end|g~12|  end|g~3|\n";
   for (const PhaseSummary& p : phase_summary(sc, r)) {
     char line[160];
-    std::snprintf(line, sizeof line, "[%5.1f, %5.1f)  %9.4f  %9.4f  %9.4f  %9.4f\n", p.t0, p.t1,
-                  p.max_g12, p.max_g3, p.end_g12, p.end_g3);
+    std::snprintf(line, sizeof line, "[%5.1f, %5.1f%c  %9.4f  %9.4f  %9.4f  %9.4f\n", p.t0, p.t1,
+                  phase_end(sc, p), p.max_g12, p.max_g3, p.end_g12, p.end_g3);
     os << line;
   }
-  double mpsi = 0, mphi = 0, mtau = 0, mphid = 0;
-  for (const Sample& s : r.samples) {
-    mpsi = std::max(mpsi, std::fabs(s.psi));
-    mphi = std::max(mphi, std::fabs(s.phi));
-    mtau = std::max(mtau, std::fabs(s.tau_psi));
-    mphid = std::max(mphid, std::fabs(s.phi_dot));
-  }
-  os << std::setprecision(4) << "max|psi| " << mpsi << " rad, max|phi| " << mphi
-     << " rad, max|tau_psi| " << mtau << " N m, max|phi_dot| " << mphid
+  const std::array<double, 4> m = extremes(r);
+  os << std::setprecision(4) << "max|psi| " << m[0] << " rad, max|phi| " << m[1]
+     << " rad, max|tau_psi| " << m[2] << " N m, max|phi_dot| " << m[3]
      << " rad/s (over the samples, period " << sc.sample
      << " s, and both one-sided values at each jump)\n";
+}
+
+nlohmann::ordered_json summary_json(const Scenario& sc, const SimResult& r) {
+  // nlohmann writes a non-finite double as null.
+  nlohmann::ordered_json j;
+  j["scenario"] = sc.source;
+  j["description"] = sc.description;
+  j["plant"] = sc.plant == PlantKind::kPhysical ? "physical" : "nominal";
+  j["friction_k"] = sc.friction_k;
+  j["tau_max"] = sc.control.tau_max;  // null: no saturation (infinite)
+  j["t_start"] = sc.t_start;
+  j["t_end"] = sc.t_end;
+  j["t_reached"] = r.t_final;
+  j["stopped"] = r.stats.stopped;
+  j["steps"] = r.stats.steps;
+  j["rhs_evaluations"] = r.stats.rhs_evals;
+  j["segments"] = r.stats.segments;
+  j["chart_breakpoints"] = breakpoints_crossed(sc, r);
+  j["mode_switches"] = mode_switches_crossed(sc, r);
+  j["saturation_on"] = r.stats.sat_on;
+  j["saturation_off"] = r.stats.sat_off;
+  j["seconds"] = r.stats.seconds;
+  j["phases"] = nlohmann::ordered_json::array();
+  for (const PhaseSummary& p : phase_summary(sc, r))
+    j["phases"].push_back({{"t0", p.t0},
+                           {"t1", p.t1},
+                           {"whole_piece", phase_end(sc, p) == ')'},
+                           {"max_g12", p.max_g12},
+                           {"max_g3", p.max_g3},
+                           {"end_g12", p.end_g12},
+                           {"end_g3", p.end_g3}});
+  const std::array<double, 4> m = extremes(r);
+  j["max_abs"] = {{"psi", m[0]}, {"phi", m[1]}, {"tau_psi", m[2]}, {"phi_dot", m[3]}};
+  j["sample_period"] = sc.sample;
+  return j;
 }
 
 std::string plot_script(const Scenario& sc, const SimResult& r) {

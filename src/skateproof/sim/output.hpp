@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "skateproof/sim/closed_loop.hpp"
 
 namespace skateproof::sim {
@@ -23,11 +25,22 @@ struct PhaseSummary {
   double t0 = 0, t1 = 0, max_g12 = 0, max_g3 = 0, end_g12 = 0, end_g3 = 0;
 };
 
-/// The phases of the chart that hold samples, in order (the table of write_summary).
+/// The phases of the chart that hold samples, in order (the table of write_summary). A run
+/// that ends inside a piece (--t-end) ends its last phase there: t1 = the time reached.
 std::vector<PhaseSummary> phase_summary(const Scenario& sc, const SimResult& r);
+
+/// The chart's breakpoints the run crossed: those strictly between t_start and the time reached.
+int breakpoints_crossed(const Scenario& sc, const SimResult& r);
+
+/// The (eps1, eps3, mu) mode switches the run crossed, likewise (SimStats counts the chart's).
+int mode_switches_crossed(const Scenario& sc, const SimResult& r);
 
 /// Per-phase pose errors and extreme values, for the text summary.
 void write_summary(std::ostream& os, const Scenario& sc, const SimResult& r);
+
+/// The same as one JSON object (DIR/summary.json, docs/formats-outputs.md#simulate); a
+/// non-finite value is null.
+nlohmann::ordered_json summary_json(const Scenario& sc, const SimResult& r);
 
 /// The gnuplot script of fig2 and fig_a..fig_e (PNG and SVG), reading timeseries.csv from its
 /// own folder: titles say what is shown and for which scenario, axes carry units, spiky

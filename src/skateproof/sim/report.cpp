@@ -85,7 +85,8 @@ nlohmann::ordered_json control_report(const Scenario& sc, const ControlQuery& q)
   const ClState<double> sd = closed_loop_state_dot(sc, e, q.s);
   nlohmann::ordered_json o;
   o["t"] = q.t;
-  o["mode"] = {{"eps1", mode.eps1}, {"eps3", mode.eps3}, {"mu", mode.mu}};
+  // mu is 0 or 1 (an index of the transverse function), printed as the integer it is.
+  o["mode"] = {{"eps1", mode.eps1}, {"eps3", mode.eps3}, {"mu", static_cast<int>(mode.mu)}};
   o["u_r"] = arr(ur);
   o["eta_star"] = e.s1.eta_star;
   Eigen::Vector4d f;
