@@ -96,6 +96,16 @@ void register_check(CLI::App& app) {
       // stderr, one line.
       (outs.back().code == 2 ? std::cerr : std::cout) << outs.back().message << "\n";
     }
+    int code = skateproof::gate::exit_code(outs);
+    if (outs.size() < o->files.size()) {
+      std::cerr << "skateproof check: interrupted after " << outs.size() << " of "
+                << o->files.size() << " files\n";
+      if (code == 0) code = 3;  // incomplete, unless a verdict already says more
+    }
+    std::array<int, 4> counts{};  // ok, FAIL, undecided, bad input
+    for (const auto& x : outs) ++counts[x.code == 0 ? 0 : x.code == 1 ? 1 : x.code == 3 ? 2 : 3];
+    std::cout << counts[0] << " ok, " << counts[1] << " FAIL, " << counts[2] << " undecided, "
+              << counts[3] << " bad input\n";
     if (!o->junit.empty()) {
       std::vector<skateproof::io::JUnitCase> cases;
       for (const auto& x : outs) {
@@ -108,16 +118,6 @@ void register_check(CLI::App& app) {
       skateproof::io::write_junit(o->junit, "skateproof check", "skateproof.check", cases);
       skateproof::cli::say_wrote(o->junit, "JUnit XML, " + std::to_string(cases.size()) + " cases");
     }
-    int code = skateproof::gate::exit_code(outs);
-    if (outs.size() < o->files.size()) {
-      std::cerr << "skateproof check: interrupted after " << outs.size() << " of "
-                << o->files.size() << " files\n";
-      if (code == 0) code = 3;  // incomplete, unless a verdict already says more
-    }
-    std::array<int, 4> counts{};  // ok, FAIL, undecided, bad input
-    for (const auto& x : outs) ++counts[x.code == 0 ? 0 : x.code == 1 ? 1 : x.code == 3 ? 2 : 3];
-    std::cout << counts[0] << " ok, " << counts[1] << " FAIL, " << counts[2] << " undecided, "
-              << counts[3] << " bad input\n";
     if (!o->json.empty()) {
       skateproof::io::write_file_atomic(o->json, json_summary(outs, counts, o->files.size(), code));
       skateproof::cli::say_wrote(o->json, "JSON summary");
