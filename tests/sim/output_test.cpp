@@ -119,7 +119,10 @@ TEST_CASE("simulate plots: gnuplot told noenhanced after the terminal, titles sa
     pos = eol;
   }
   CHECK(terminals == 12);  // 6 figures, PNG and SVG
-  CHECK(gp.find("Fig. 4(d): torque tau_psi applied to the momentum bar") != std::string::npos);
-  CHECK(gp.find("+-tau_max = 300 N m") != std::string::npos);
+  CHECK(gp.find("Fig. 4(d): torque τ_ψ applied to the momentum bar") != std::string::npos);
+  CHECK(gp.find("±τ_max = 300 N m") != std::string::npos);
+  // The files name the paper's figures; breakpoints and mode switches are drawn apart.
+  CHECK(gp.find("set output 'fig4d_torque.png'") != std::string::npos);
+  CHECK(gp.find("nohead dt (10,6) lw 1.5 lc rgb '#d95f02'") != std::string::npos);
   CHECK(gp.find("paper-section5-saturated.toml") != std::string::npos);
 }

@@ -108,6 +108,11 @@ std::string gp_string(const std::string& s) {
   return o + "'";
 }
 
+// The event lines of the time plots: the chart's breakpoints dashed orange, the mode switches
+// solid purple, both apart from the faint solid grid.
+constexpr const char* kBreakStyle = "dt (10,6) lw 1.5 lc rgb '#d95f02'";
+constexpr const char* kSwitchStyle = "lw 2 lc rgb '#7570b3'";
+
 std::string num(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", x);
@@ -279,23 +284,50 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
   if (r.t_final < sc.t_end) what += ", t in [" + num(sc.t_start) + ", " + num(r.t_final) + "] s";
   const bool saturating = std::isfinite(sc.control.tau_max);
   const std::string fig = saturating ? "Fig. 4" : "Fig. 3";
+  // The file names name the paper's figure: fig2_reference, fig3a_trajectory ... (fig4* under
+  // saturation).
+  const std::string stem = saturating ? "fig4" : "fig3";
   std::ostringstream gp;
   gp << "# gnuplot script written by skateproof simulate; run from this folder: gnuplot plots.gp\n"
      << "# Columns of timeseries.csv: docs/simulate-csv.md. At each jump of the reference chart\n"
      << "# or of the (eps1, eps3, mu) mode there are two rows at the same t (side -1, +1), so\n"
      << "# the lines draw the jump of the controls as a vertical segment.\n"
-     << "set datafile separator ','\nset grid\nset key box opaque\n"
-     << "set offsets 0, 0, graph 0.06, graph 0.06  # no curve on the frame (e.g. +-tau_max)\n"
+     << "# Text is UTF-8 (Greek letters as in the paper), printed as written (noenhanced).\n"
+     << "set encoding utf8\nset datafile separator ','\n"
+     << "set grid lt 1 lw 0.5 lc rgb '#d0d0d0'  # faint and solid: apart from the event lines\n"
+     << "set key tmargin horizontal box  # above the data, under the title: it hides no curve\n"
+     << "set offsets 0, 0, graph 0.06, graph 0.06  # no curve on the frame (e.g. ±τ_max)\n"
      << "set lmargin 12  # the same left edge for both panels of a two-panel figure\n";
-  // Breakpoints of the chart, drawn on every time plot.
+  // Breakpoints of the chart (dashed orange) and the (eps1, eps3, mu) mode switches (solid
+  // purple), drawn on every time plot.
   std::string marks;
   for (double b : sc.reference.breakpoints())
     if (b > sc.t_start && b <= r.t_final)
-      marks += "set arrow from " + num(b) + ", graph 0 to " + num(b) +
-               ", graph 1 nohead dt 3 lw 1 lc rgb 'gray50' back\n";
-  const std::string marks_note =
-      marks.empty() ? "" : " (dotted: the breakpoints of the reference chart)";
+      marks += "set arrow from " + num(b) + ", graph 0 to " + num(b) + ", graph 1 nohead " +
+               kBreakStyle + " back\n";
+  bool switches = false;
+  for (double b : sc.reference.threshold_crossings(sc.control.threshold))
+    if (b > sc.t_start && b <= r.t_final) {
+      switches = true;
+      marks += "set arrow from " + num(b) + ", graph 0 to " + num(b) + ", graph 1 nohead " +
+               kSwitchStyle + " back\n";
+    }
+  // Their key entries (gnuplot >= 5.2.6 keyentry), appended to the plot of each time plot.
+  std::string marks_key;
+  if (!marks.empty())
+    marks_key = std::string(", keyentry with lines ") + kBreakStyle +
+                " title 'breakpoint of the reference chart'";
+  if (switches)
+    marks_key += std::string(", keyentry with lines ") + kSwitchStyle +
+                 " title 'switch of the (ε1, ε3, μ) mode'";
   const std::string csv = "'timeseries.csv' ";
+  // The body's last plot command (the lower panel of a two-panel figure) gets the event keys.
+  const auto with_marks_key = [&marks_key](std::string body) {
+    const std::size_t at = body.rfind("\nplot ");
+    const std::size_t eol = body.find('\n', at + 1);
+    if (at != std::string::npos && eol != std::string::npos) body.insert(eol, marks_key);
+    return body;
+  };
   auto plot = [&](const std::string& name, const std::string& title, bool time_axis,
                   const std::string& body) {
     for (const char* term : {"pngcairo size 1000,650 font ',12'", "svg size 1000,650 font ',12'"}) {
@@ -305,29 +337,29 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
          << (png ? ".png" : ".svg") << "'\nset title " << gp_string(title) << " . \"\\n\" . "
          << gp_string(what) << "\nunset arrow\n"
          << "set size noratio 1,1\nset origin 0,0\n"
-         << (time_axis ? marks : "") << body << "unset multiplot\nunset output\n";
+         << (time_axis ? marks : "") << (time_axis ? with_marks_key(body) : body)
+         << "unset multiplot\nunset output\n";
     }
   };
   plot("fig2_reference", "Fig. 2: reference frame trajectory (x_r, y_r)", false,
-       "set size ratio -1\nset xlabel 'x_r (m)'\nset ylabel 'y_r (m)'\nset key top left\nplot " +
-           csv + using_cols("x_r", "y_r") +
+       "set size ratio -1\nset xlabel 'x_r (m)'\nset ylabel 'y_r (m)'\nplot " + csv +
+           using_cols("x_r", "y_r") +
            " with lines lw 2 lc rgb 'black' title 'reference frame position'\n");
-  plot("fig_a_trajectory", fig + "(a): skateboard position (x, y) and reference position", false,
-       "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset key top left\nplot " + csv +
+  plot(stem + "a_trajectory", fig + "(a): skateboard position (x, y) and reference position", false,
+       "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nplot " + csv +
            using_cols("x", "y") + " with lines lw 2 lc rgb 'blue' title 'skateboard (x, y)', " +
            csv + using_cols("x_r", "y_r") +
            " with lines dt 3 lw 2 lc rgb 'black' title 'reference frame (x_r, y_r)'\n");
-  plot("fig_b_pose_errors",
-       fig + "(b): pose error g~ = (g~1, g~2, g~3), in the reference frame" + marks_note, true,
-       "set xlabel 't (s)'\nset ylabel 'g~1, g~2 (m);  g~3 (rad)'\nset key top right\nplot " + csv +
-           using_cols("t", "gt1") + " with lines lw 1.5 lc rgb 'blue' title 'g~1 (m)', " + csv +
-           using_cols("t", "gt2") + " with lines lw 1.5 lc rgb 'red' title 'g~2 (m)', " + csv +
-           using_cols("t", "gt3") + " with lines lw 1.5 lc rgb 'dark-green' title 'g~3 (rad)'\n");
-  plot("fig_c_angles",
-       fig + "(c): momentum bar angle psi and driving wheels angle phi" + marks_note, true,
-       "set xlabel 't (s)'\nset ylabel 'angle (rad)'\nset key top right\nplot " + csv +
-           using_cols("t", "psi") + " with lines lw 1.5 lc rgb 'blue' title 'psi (rad)', " + csv +
-           using_cols("t", "phi") + " with lines lw 1.5 lc rgb 'red' title 'phi (rad)'\n");
+  plot(stem + "b_pose_errors", fig + "(b): pose error g̃ = (g̃1, g̃2, g̃3), in the reference frame",
+       true,
+       "set xlabel 't (s)'\nset ylabel 'g̃1, g̃2 (m);  g̃3 (rad)'\nplot " + csv +
+           using_cols("t", "gt1") + " with lines lw 1.5 lc rgb 'blue' title 'g̃1 (m)', " + csv +
+           using_cols("t", "gt2") + " with lines lw 1.5 lc rgb 'red' title 'g̃2 (m)', " + csv +
+           using_cols("t", "gt3") + " with lines lw 1.5 lc rgb 'dark-green' title 'g̃3 (rad)'\n");
+  plot(stem + "c_angles", fig + "(c): momentum bar angle ψ and driving wheels angle φ", true,
+       "set xlabel 't (s)'\nset ylabel 'angle (rad)'\nplot " + csv + using_cols("t", "psi") +
+           " with lines lw 1.5 lc rgb 'blue' title 'ψ (rad)', " + csv + using_cols("t", "phi") +
+           " with lines lw 1.5 lc rgb 'red' title 'φ (rad)'\n");
 
   // Spiky signals: the full range on top, a readable scale below (clipped, said in the key).
   auto spiky = [&](const std::string& name, const std::string& title, const char* column,
@@ -343,34 +375,37 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
     const std::string yl = std::string("set ylabel '") + label + " (" + unit + ")'\n";
     const std::string line =
         std::string(" with lines lw 1.2 lc rgb 'blue' title '") + label + " (" + unit + ")";
-    std::string body = "set xlabel 't (s)'\n" + yl + "set key top right\n";
+    std::string body = "set xlabel 't (s)'\n" + yl;
     if (y == 0) {
       body += "plot " + csv + using_cols("t", column) + line + "'" + extra + "\n";
     } else {
-      body += "set multiplot layout 2,1\nset size 1,0.4\nset origin 0,0.6\nset title " +
-              gp_string(title) + " . \"\\n\" . " + gp_string(what) + "\nunset xlabel\nplot " + csv +
-              using_cols("t", column) + line + ", full range: largest |" + label + "| " + num(top) +
-              " " + unit + " at t = " + num(t_top) + " s'" + extra +
-              "\nset size 1,0.6\nset origin 0,0\nunset title\nset xlabel 't (s)'\n"
-              "set yrange [" +
-              num(-y) + ":" + num(y) + "]\nplot " + csv + using_cols("t", column) + line +
-              ", clipped to +-" + num(y) + " " + unit + " (impulsive values leave the frame)'" +
-              extra + "\nset autoscale y\n";
+      body +=
+          "set multiplot layout 2,1\nset size 1,0.4\nset origin 0,0.6\n"
+          "set key below horizontal box  # the top panel has no x label\nset title " +
+          gp_string(title) + " . \"\\n\" . " + gp_string(what) + "\nunset xlabel\nplot " + csv +
+          using_cols("t", column) + line + ", full range: largest |" + label + "| " + num(top) +
+          " " + unit + " at t = " + num(t_top) + " s'" + extra +
+          "\nset size 1,0.6\nset origin 0,0\nunset title\nset xlabel 't (s)'\n"
+          "set key tmargin horizontal box\n"
+          "set yrange [" +
+          num(-y) + ":" + num(y) + "]\nplot " + csv + using_cols("t", column) + line +
+          ", clipped to ±" + num(y) + " " + unit + " (impulsive values leave the frame)'" + extra +
+          "\nset autoscale y\n";
     }
-    plot(name, title + marks_note, true, body);
+    plot(name, title, true, body);
   };
   std::string tau_extra;
   if (saturating)
     tau_extra = ", " + num(sc.control.tau_max) + " with lines dt 2 lw 1.5 lc rgb 'red' title " +
-                gp_string("+-tau_max = " + num(sc.control.tau_max) + " N m") + ", " +
+                gp_string("±τ_max = " + num(sc.control.tau_max) + " N m") + ", " +
                 num(-sc.control.tau_max) + " with lines dt 2 lw 1.5 lc rgb 'red' notitle";
   spiky(
-      "fig_d_torque", fig + "(d): torque tau_psi applied to the momentum bar", "tau_psi", "tau_psi",
+      stem + "d_torque", fig + "(d): torque τ_ψ applied to the momentum bar", "tau_psi", "τ_ψ",
       "N m", [](const Sample& s) { return s.tau_psi; },
       saturating ? 1.15 * sc.control.tau_max : 1.0, tau_extra);
   spiky(
-      "fig_e_phi_dot", fig + "(e): driving wheels angle velocity phi_dot", "phi_dot", "phi_dot",
-      "rad/s", [](const Sample& s) { return s.phi_dot; }, 0.1, "");
+      stem + "e_phi_dot", fig + "(e): driving wheels angle velocity φ̇", "phi_dot", "φ̇", "rad/s",
+      [](const Sample& s) { return s.phi_dot; }, 0.1, "");
   return gp.str();
 }
 
