@@ -3,7 +3,8 @@
 # Runs every command of the ledger from the repository root and fails when one no longer shows
 # what its row says. A row ends in two machine-read cells: | `COMMAND` | `EXIT ~ TEXT` |, EXIT
 # the expected exit status and TEXT a substring of stdout + stderr (empty: any output). In
-# COMMAND, `build` names the build directory (replaced by BUILD) and `ctest` is CTEST.
+# COMMAND, `build` names the build directory (replaced by BUILD) and `ctest` is CTEST, run with
+# --no-tests=error.
 file(STRINGS "${LEDGER}" _lines ENCODING UTF-8)
 set(_rows 0)
 set(_failed "")
@@ -28,6 +29,12 @@ foreach(_l IN LISTS _lines)
     endif()
     list(APPEND _run "${_a}")
   endforeach()
+  # A test that is not registered (coqc missing, a test renamed) fails the row: ctest alone
+  # says "No tests were found" and exits 0.
+  list(GET _run 0 _first)
+  if(_first STREQUAL "${CTEST}")
+    list(APPEND _run --no-tests=error)
+  endif()
   # Rows that cite the same command share one run of it (a slow test is cited by two rows).
   string(MD5 _key "${_cmd}")
   if(DEFINED _rc_${_key})

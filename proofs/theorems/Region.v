@@ -14,7 +14,7 @@
    gives the region
      |x| > 4/3  and  |z| > zmin x = 3/16 (x^2 - |x| sqrt (x^2 - 16/9)).
    Equivalently (region_poly): |x| > 4/3 and (x^2 <= 16 z^2 or 16 z^2 + x^2 < 6 x^2 |z|);
-   also zmin x = |x| / (3 (|x| + sqrt (x^2 - 16/9))), decreasing from 1/4 at |x| = 4/3 to 1/6.
+   also zmin x = |x| / (3 (|x| + sqrt (x^2 - 16/9))), decreasing from 1/3 at |x| = 4/3 towards 1/6.
    The paper's (38) is the stronger |x| > 4/3, |z| > |x| / (6 |x| - 8) (cond38_region).
 
    No numeric bound here needs Coq.Interval: the counterexample and the Section V set are
