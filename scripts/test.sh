@@ -15,7 +15,8 @@ git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
 (cd build && ctest -j"$jobs" --output-on-failure -LE claims)
 # The claims ledger (proofs/CLAIMS.md, label claims) after the pass, alone: its rows run
 # `ctest --test-dir build -R ...` themselves, which must not share the build's test log with
-# a running pass (about 10 s).
+# a running pass (about 50 s, of which some 30 s rerun the Coq theorems of proofs/theorems/ for
+# the Coq-backed rows).
 (cd build && ctest --output-on-failure -L claims)
 
 # Sanitizer pass, in the clang build of the fuzz targets (-ffp-model=strict: the interval code's
