@@ -198,3 +198,16 @@ endforeach()
 
 # MPI runs against one process (label mpi).
 include(${CMAKE_CURRENT_SOURCE_DIR}/mpi_tests.cmake)
+
+# The design search (docs/design.md): a small spec's front, each point re-checked alone; a bad
+# spec is one line and exit 2.
+add_test(NAME design:small-front
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof>
+                 -DSPEC=${PROJECT_SOURCE_DIR}/tests/design/small-spec.toml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/design-small -P ${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)
+set_tests_properties(design:small-front PROPERTIES LABELS design TIMEOUT 300)
+add_test(NAME design:bad-spec
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=2
+                 "-DCMD=$<TARGET_FILE:skateproof>|design|${CMAKE_CURRENT_SOURCE_DIR}/design-bad.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/design-bad"
+                 "-DMATCH=design-bad.toml: constraints.rho: must be > 0 and < 1" -P ${_expect})
+set_tests_properties(design:bad-spec PROPERTIES LABELS design TIMEOUT 60)

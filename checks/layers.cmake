@@ -4,7 +4,7 @@
 # independent checker only io/ (it must share no code with certify/ or the formulas it
 # re-checks). So no cycle can form. Fails with every offending include listed.
 set(order io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim
-          campaign cli python)
+          campaign design cli python)
 set(allowed_checker io checker)
 file(GLOB_RECURSE files RELATIVE ${SRC} ${SRC}/*.hpp ${SRC}/*.cpp)
 list(FILTER files EXCLUDE REGEX "^$")

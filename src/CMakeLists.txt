@@ -31,7 +31,7 @@ function(skateproof_layer name)
 endfunction()
 
 foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim
-              campaign cli)
+              campaign design cli)
   add_subdirectory(skateproof/${layer})
 endforeach()
 if(SKATEPROOF_PYTHON)

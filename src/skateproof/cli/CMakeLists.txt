@@ -19,5 +19,5 @@ add_executable(skateproof main.cpp command.cpp distributed.cpp progress.cpp
 target_compile_definitions(skateproof PRIVATE SKATEPROOF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skateproof PRIVATE
   skateproof::certify skateproof::appendix skateproof::checker skateproof::gate skateproof::coq skateproof::sim
-  skateproof::campaign skateproof::io skateproof::dist cli_map cli_json TBB::tbb nlohmann_json::nlohmann_json)
+  skateproof::campaign skateproof::design skateproof::io skateproof::dist cli_map cli_json TBB::tbb nlohmann_json::nlohmann_json)
 install(TARGETS skateproof RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,6 +17,7 @@ void register_merge(CLI::App& app);
 void register_table(CLI::App& app);
 void register_map(CLI::App& app);
 void register_check(CLI::App& app);
+void register_design(CLI::App& app);
 
 #ifndef SKATEPROOF_VERSION
 #define SKATEPROOF_VERSION "unknown"
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   register_table(app);
   register_map(app);
   register_check(app);
+  register_design(app);
   // A mistyped subcommand: name the nearest one rather than CLI11's "extra arguments".
   std::vector<std::string> names;
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
