@@ -205,7 +205,20 @@ add_test(NAME design:small-front
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof>
                  -DSPEC=${PROJECT_SOURCE_DIR}/tests/design/small-spec.toml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/design-small -P ${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)
-set_tests_properties(design:small-front PROPERTIES LABELS design TIMEOUT 300)
+set_tests_properties(design:small-front PROPERTIES LABELS design TIMEOUT 300
+                     FIXTURES_SETUP design-small)
+if(SKATEPROOF_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME design:mpi
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof>
+                   -DSPEC=${PROJECT_SOURCE_DIR}/tests/design/small-spec.toml
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DREF=${CMAKE_CURRENT_BINARY_DIR}/design-small
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/design-mpi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)
+  # OpenMPI refuses to run as root unless told (checks/mpi_tests.cmake).
+  set_tests_properties(design:mpi PROPERTIES LABELS "design;mpi" TIMEOUT 300
+                       FIXTURES_REQUIRED design-small
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
 add_test(NAME design:bad-spec
          COMMAND ${CMAKE_COMMAND} -DEXPECT=2
                  "-DCMD=$<TARGET_FILE:skateproof>|design|${CMAKE_CURRENT_SOURCE_DIR}/design-bad.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/design-bad"

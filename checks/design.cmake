@@ -1,20 +1,42 @@
-# cmake -DEXE=skateproof -DSPEC=small-spec.toml -DWORK=dir -P design.cmake
-# `skateproof design` on a small spec: exit 0, a front of at least one point, the theorem's
-# rejection counted, and every front point passes `skateproof check` when re-run alone: its
-# own command (the certificate, with its Appendix records, verified independently) and
-# `check --certify` (certified and bounded afresh).
+# cmake -DEXE=skateproof -DSPEC=small-spec.toml -DWORK=dir [-DMPIEXEC=mpirun -DREF=dir]
+#       -P design.cmake
+# `skateproof design SPEC --out o`, run in WORK: exit 0, a front of at least one point, the
+# theorem's rejection counted, and every front point passes `skateproof check` when re-run
+# alone: its own command (the certificate, with its Appendix records, verified independently)
+# and `check --certify` (certified and bounded afresh).
+# With MPIEXEC: the same under `mpirun -np 3 --oversubscribe`, whose files must equal REF/o's
+# (the one-process run's) byte for byte.
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${EXE} design ${SPEC} --out ${WORK} --threads 2
+file(MAKE_DIRECTORY ${WORK})
+set(cmd ${EXE} design ${SPEC} --out o --threads 1)
+if(DEFINED MPIEXEC)
+  set(cmd ${MPIEXEC} -np 3 --oversubscribe ${cmd})
+endif()
+execute_process(COMMAND ${cmd} WORKING_DIRECTORY ${WORK}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "design: exit ${rc}, expected 0")
 endif()
+set(WORK ${WORK}/o)
 foreach(f front.csv front.md points.csv)
   if(NOT EXISTS ${WORK}/${f})
     message(FATAL_ERROR "design wrote no ${f}")
   endif()
 endforeach()
+if(DEFINED MPIEXEC)
+  file(GLOB_RECURSE files RELATIVE ${REF}/o ${REF}/o/*.csv ${REF}/o/*.md ${REF}/o/*.toml
+       ${REF}/o/*.cert)
+  foreach(f IN LISTS files)
+    file(READ ${REF}/o/${f} a)
+    file(READ ${WORK}/${f} b)
+    if(NOT a STREQUAL b)
+      message(FATAL_ERROR "${f} differs from the one-process run's")
+    endif()
+  endforeach()
+  message(STATUS "design under mpirun: the one-process files, byte for byte")
+  return()
+endif()
 file(READ ${WORK}/front.md md)
 if(NOT md MATCHES "3 points evaluated in 1 rounds [(]1 outside the transversality region")
   message(FATAL_ERROR "front.md: the theorem's rejection of eps3 = 0.15 is not counted")
