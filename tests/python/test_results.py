@@ -144,9 +144,10 @@ def test_simulate_equals_cli_csv(tmp_path):
     assert np.all(tr.side[jumps + 1] == 1) and np.all(tr.t[jumps + 1] == tr.t[jumps])
     # the printed summary is the program's, but for its wall time
     assert tr.summary.splitlines()[2:] == out.splitlines()[2:]
-    # the phases are the printout's table (the right-limit row at 16 opens [16, 26))
+    # the phases are the printout's table: the part that ran, up to t = 16 (the right-limit row
+    # at 16 does not open a phase [16, 26) the run never entered)
     shown = [ln for ln in out.splitlines() if ln.startswith("[")]
-    assert len(tr.phases) == len(shown) == 5
+    assert len(tr.phases) == len(shown) == 4
     for ph, ln in zip(tr.phases, shown):
         assert "[%5.1f, %5.1f)  %9.4f  %9.4f  %9.4f  %9.4f" % tuple(ph) == ln
 

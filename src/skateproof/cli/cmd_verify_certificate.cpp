@@ -13,6 +13,7 @@
 
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/cli/command.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/io/decimal.hpp"
 #include "skateproof/model/params.hpp"
 
@@ -54,6 +55,8 @@ void register_verify_certificate(CLI::App& app) {
     // The parameter file is validated as every other command validates it (model::load_params:
     // plant.J = 0 is bad input, exit 2, the same one line); the checker then reads its values
     // again with its own reader, independently of this one.
+    if (!o->params.empty())
+      skateproof::cli::expect_kind(o->params, skateproof::cli::FileKind::kParams);
     if (!o->params.empty()) (void)skateproof::model::load_params(o->params);
     skateproof::checker::VerifyOptions opt;
     opt.params_file = o->params;

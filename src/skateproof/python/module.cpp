@@ -26,6 +26,7 @@
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/cli/bounds_json.hpp"
 #include "skateproof/cli/certify_json.hpp"
+#include "skateproof/cli/file_kind.hpp"
 #include "skateproof/cli/slice_file.hpp"
 #include "skateproof/control/bounds_file.hpp"
 #include "skateproof/gate/gate.hpp"
@@ -83,9 +84,11 @@ py::object to_py(const Json& j) {
 
 // The loaders: the file's when text is None, else the same validator on the text.
 model::Params params_of(const Text& text, const std::string& name) {
+  if (!text) cli::expect_kind(name, cli::FileKind::kParams);  // as the program names a wrong file
   return text ? model::parse_params(*text, name) : model::load_params(name);
 }
 sim::Scenario scenario_of(const Text& text, const std::string& name) {
+  if (!text) cli::expect_kind(name, cli::FileKind::kScenario);
   return text ? sim::parse_scenario(*text, name) : sim::load_scenario(name);
 }
 
@@ -184,6 +187,7 @@ py::tuple bounds_py(const Text& ptext, const std::string& pname, const Text& rte
   if (max_boxes == 0) throw InputError("max_boxes: must be > 0");
   const int n = thread_count(threads);
   const model::Params p = params_of(ptext, pname);
+  if (!rtext) cli::expect_kind(rname, cli::FileKind::kBounds);
   const bounds::BoundsInput in =
       rtext ? bounds::parse_bounds_input(*rtext, rname) : bounds::load_bounds_input(rname);
   struct Out {
@@ -282,6 +286,7 @@ py::tuple table_py(const Text& text, const std::string& name, double tolerance,
                    const py::object& progress) {
   check_real("tolerance", tolerance, 1e-9, 1.0);
   const int n = thread_count(threads);
+  if (!text) cli::expect_kind(name, cli::FileKind::kGrid);
   const std::vector<model::Params> sets =
       text ? model::parse_grid(*text, name) : model::load_grid(name);
   certify::CertifyOptions co;
@@ -318,6 +323,7 @@ py::tuple table_py(const Text& text, const std::string& name, double tolerance,
 py::tuple map_py(const Text& text, const std::string& name, std::optional<int> threads,
                  const py::object& progress) {
   const int n = thread_count(threads);
+  if (!text) cli::expect_kind(name, cli::FileKind::kSlice);
   const certify::Slice s = text ? cli::parse_slice(*text, name) : cli::load_slice(name);
   auto out = run_long<certify::MapResult>(
       [s, n](Control& ctl) {
@@ -466,6 +472,7 @@ py::tuple montecarlo_py(const Text& text, const std::string& name, std::optional
                         bool resume, const py::object& progress) {
   using namespace skateproof::campaign;
   const int n = thread_count(threads);
+  if (!text) skateproof::cli::expect_kind(name, skateproof::cli::FileKind::kCampaign);
   Campaign c = text ? parse_campaign(*text, name) : load_campaign(name);
   if (runs) {
     if (*runs < 1 || *runs > kMaxRuns)
