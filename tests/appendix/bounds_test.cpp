@@ -79,6 +79,32 @@ TEST_CASE("X5 = sup |(e5 e6/4) sin 2b + X e6 cos b| over beta and |x| <= X", "[a
   CHECK(s.upper <= std::fabs(e5 * e6) / 4 + X * std::fabs(e6));  // the issue's closed bound
 }
 
+TEST_CASE("(49) as stated holds: |eps5| <= eps_h, X5 <= eps_h (1 + eps_f); not sharp",
+          "[appendix]") {
+  // The paper's (49): limsup |x4~| <= eps_h and limsup |x5~| <= eps_h (1 + eps_f), with
+  // eps_h = max |h| and eps_f >= X = sup |x4*|. The sharp limsups are |eps5| (an identity of
+  // step 2) and X5; the paper's follow from them because eps_h >= |h(pi/2)| = |eps5| and
+  // X5 <= |eps5 eps6|/4 + X |eps6| <= eps_h (1 + X). The x5~ bound is never sharp here; the x4~
+  // one is not where eps6 is large against eps5 (both shipped sets), and is where it is small.
+  struct Case {
+    double e5, e6, X;
+    bool x4_sharp;
+  };
+  for (const Case c :
+       {Case{0.6, 0.6, 3.0233414, false}, Case{0.04, 0.6, 2.9, false}, Case{1.0, 0.1, 0.5, true},
+        Case{2.0, 3.0, 1.0, false}, Case{0.6, 1e-3, 3.0, true}, Case{1e-3, 0.6, 3.0, false}}) {
+    const Interval eh = appendix::eps_h_closed(c.e5, c.e6);
+    const appendix::Supremum x5 = appendix::x5_limsup(c.e5, c.e6, c.X, 20000);
+    CHECK(eh.upper() >= std::fabs(c.e5));                 // (49) for x4~ holds
+    CHECK(x5.upper <= eh.lower() * (1 + c.X));            // (49) for x5~ holds with eps_f = X
+    CHECK(x5.attained < eh.lower() * (1 + c.X) * 0.999);  // and is not sharp
+    if (c.x4_sharp)
+      CHECK(eh.lower() <= std::fabs(c.e5) * (1 + 1e-12));  // eps_h = |eps5|: sharp
+    else
+      CHECK(eh.lower() > std::fabs(c.e5) * 1.001);  // eps_h > |eps5|: not sharp
+  }
+}
+
 TEST_CASE("suprema: kappa and the lower-order constants contain sampled maxima", "[appendix]") {
   const model::Params p = paper(0.04, 0.6);
   certify::CertifyOptions co;
