@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
       "skateproof"};
   app.set_version_flag("--version", std::string("skateproof ") + SKATEPROOF_VERSION);
   app.require_subcommand(1);
-  app.footer(std::string("skateproof help CMD (or skateproof CMD --help) documents one command.\n\n") +
-             skateproof::cli::kExitCodes);
+  app.footer(
+      std::string("skateproof help CMD (or skateproof CMD --help) documents one command.\n\n") +
+      skateproof::cli::kExitCodes);
   // Every option's --help line shows its default (subcommands inherit this).
   app.option_defaults()->always_capture_default();
   register_certify(app);
