@@ -18,8 +18,7 @@ int main(int argc, char** argv) {
   using namespace skateproof;
   try {
     const model::Params params = model::load_params(argv[1]);
-    certify::CertifyOptions options;
-    options.constants = false;  // the Appendix suprema are not needed for the verdict
+    const certify::CertifyOptions options;  // the verdict only (no max |det|)
     const certify::CertifyResult r = certify::certify(params, options);
 
     std::cout << "parameter set: " << params.source << "\n";
