@@ -3,7 +3,7 @@
 # include only headers of L itself and of layers before L in the order below, and the
 # independent checker only io/ (it must share no code with certify/ or the formulas it
 # re-checks). So no cycle can form. Fails with every offending include listed.
-set(order io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim
+set(order io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim validated
           campaign cli python)
 set(allowed_checker io checker)
 file(GLOB_RECURSE files RELATIVE ${SRC} ${SRC}/*.hpp ${SRC}/*.cpp)

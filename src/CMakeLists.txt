@@ -30,7 +30,7 @@ function(skateproof_layer name)
   install(TARGETS ${tgt} EXPORT skateproofTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim
+foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker gate coq sim validated
               campaign cli)
   add_subdirectory(skateproof/${layer})
 endforeach()

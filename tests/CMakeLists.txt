@@ -19,7 +19,7 @@ function(skateproof_test name)
                        PROPERTIES LABELS "${_label}_slow")
 endfunction()
 
-foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker coq sim campaign cli)
+foreach(layer io dist scalar lie bnb transverse model reference control certify appendix checker coq sim validated campaign cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -389,15 +390,21 @@ TEST_CASE("bad campaign input: one line FILE: KEY: problem", "[campaign]") {
   }
 }
 
-TEST_CASE("summary: ratios above 1 within the slack are counted and named, not violations",
-          "[campaign]") {
-  TempDir d("within_slack");
-  const Campaign c = load_campaign(d.file("c.toml", small_campaign()));
+// Bounds on all four quantities, all claimed (proven regime), for the summary tests.
+static Predicted all_claimed() {
   Predicted p = no_bounds();
   p.upper = {0.04, 2.0, 30.0, 31.0};
   p.claimed = {true, true, true, true};
   p.regime = bounds::Regime::kProven;
   p.reason = "proven: test";
+  return p;
+}
+
+TEST_CASE("summary: ratios above 1 within the slack are counted and named, not violations",
+          "[campaign]") {
+  TempDir d("within_slack");
+  const Campaign c = load_campaign(d.file("c.toml", small_campaign()));
+  const Predicted p = all_claimed();
   // Three ok runs: x̃4 ratio 1 + 2⁻¹⁵ with no violation bit (above, inside the slack), 1.5 with
   // its bit (a violation), 0.9 (below).
   std::vector<RunRecord> recs(3);
@@ -425,4 +432,47 @@ TEST_CASE("summary: ratios above 1 within the slack are counted and named, not v
   CHECK(out.find("x5_tilde: ") == std::string::npos);
   // The largest of those ratios rounded up to 7 digits (1.0000305... -> 1.000031), not 1.5.
   CHECK(out.find("largest observed/bound 1.000031:") != std::string::npos);
+}
+
+TEST_CASE("summary: a claimed bound not checked on a run is counted, named and exit 3",
+          "[campaign]") {
+  TempDir d("unchecked");
+  const Campaign c = load_campaign(d.file("c.toml", small_campaign("", 3)));
+  const Predicted p = all_claimed();
+  // Three ok runs; run 1 has no z_g / g~ bound at its window start (ratio NaN), the others do.
+  std::vector<RunRecord> recs(3);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < 3; ++i) {
+    recs[i].index = long(i);
+    recs[i].status = RunStatus::kOk;
+    recs[i].observed = {0.03, 0.5, 0.1, 0.2};
+    recs[i].window_ratio = {0.9, 0.25, i == 1 ? nan : 0.01, i == 1 ? nan : 0.02};
+    recs[i].z_xi_t1 = i == 1 ? 2000.0 : 0.1;
+  }
+  nlohmann::ordered_json s = summarize(campaign_meta(c, p), recs);
+  CHECK(s.at("unchecked").get<long>() == 1);
+  CHECK(s.at("unchecked_runs").at(0).at("run").get<long>() == 1);
+  CHECK(s.at("unchecked_runs").at(0).at("quantities") ==
+        nlohmann::ordered_json::array({"z_g", "g_tilde"}));
+  const auto& qz = s.at("quantities").at("z_g");
+  CHECK(qz.at("not_checked").get<long>() == 1);
+  CHECK(!qz.at("claimed").get<bool>());  // claimed means checked on every run
+  CHECK(qz.at("claimed_by_bounds").get<bool>());
+  CHECK(s.at("quantities").at("x4_tilde").at("claimed").get<bool>());
+  CHECK(s.at("quantities").at("x4_tilde").at("not_checked").get<long>() == 0);
+  std::ostringstream os;
+  CHECK(print_summary(s, os) == 3);
+  const std::string out = os.str();
+  CHECK(out.find("NOT CHECKED: run 1 seed ") != std::string::npos);
+  CHECK(out.find("z_g: claimed by the bounds but NOT CHECKED on 1 of 3 ok runs") !=
+        std::string::npos);
+  CHECK(out.find("1 run(s) leave a claimed bound unchecked (runs 1)") != std::string::npos);
+  CHECK(out.find("unchk") != std::string::npos);
+  // Checked everywhere: exit 0, no such line.
+  recs[1].window_ratio = {0.9, 0.25, 0.01, 0.02};
+  s = summarize(campaign_meta(c, p), recs);
+  std::ostringstream os2;
+  CHECK(print_summary(s, os2) == 0);
+  CHECK(os2.str().find("NOT CHECKED") == std::string::npos);
+  CHECK(s.at("unchecked").get<long>() == 0);
 }

@@ -7,3 +7,5 @@ skateproof_test(scalar_test SOURCES autodiff_test.cpp interval_test.cpp interval
 # warns that this overrides skateproof::scalar's -ffp-model=strict, which is the point here.
 set_source_files_properties(interval_fold_test.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-rounding-math;$<$<CXX_COMPILER_ID:Clang>:-Wno-overriding-t-option>")
+# Series<C> (taylor.hpp): known series and containment; MPFR enclosures of the exact rationals.
+skateproof_test(taylor_test SOURCES taylor_test.cpp LIBS skateproof::scalar LABELS interval)

@@ -89,4 +89,8 @@ bool violates(const RunRecord& r, const Predicted& p) {
   return false;
 }
 
+bool checked_on(const RunRecord& r, const Predicted& p, std::size_t q) {
+  return !p.claimed[q] || r.status != RunStatus::kOk || !std::isnan(r.window_ratio[q]);
+}
+
 }  // namespace skateproof::campaign

@@ -56,4 +56,11 @@ bool exceeds(double observed, double upper);
 /// violates every claimed bound).
 bool violates(const RunRecord& r, const Predicted& p);
 
+/// Whether quantity q of run r was checked against its claimed bound: true when q is not
+/// claimed or the run is not ok (those count as violations or unfinished runs); false when the
+/// bound is claimed but the run has no finite-window bound for it (window_ratio NaN: for z_g
+/// and g~ the small-gain condition kappa (|eps5| + |z_xi(t1)|) < 1 is not proven at the window
+/// start). A campaign with such a run is not a success (summary.hpp: exit 3).
+bool checked_on(const RunRecord& r, const Predicted& p, std::size_t q);
+
 }  // namespace skateproof::campaign

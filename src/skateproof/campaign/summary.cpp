@@ -1,6 +1,7 @@
 #include "skateproof/campaign/summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -21,6 +22,13 @@ double quantile(const std::vector<double>& v, double p) {
 }
 
 constexpr int kBins = 20;
+
+// The table's "claimed" column: yes (checked on every ok run), no, or "unchk" (claimed by
+// the bounds, not checked on some run: see the NOT CHECKED lines).
+const char* claimed_text(const nlohmann::ordered_json& e) {
+  if (e.at("claimed").get<bool>()) return "yes";
+  return e.contains("claimed_by_bounds") && e.at("claimed_by_bounds").get<bool>() ? "unchk" : "no";
+}
 
 // Histogram range: [0, max(1, largest)] for ratios, [0, largest] for raw values.
 nlohmann::ordered_json histogram(const std::vector<double>& v, bool ratio) {
@@ -84,6 +92,29 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
     }
   s["violations"] = static_cast<long>(viol.size());
   s["violating_runs"] = viol;
+  // No silent drop: an ok run on which a claimed bound was not checked (its precondition
+  // failed at the window start, e.g. kappa (|eps5| + delta) >= 1 for z_g and g~, so no
+  // finite-window bound exists: window_ratio is NaN) is named with the quantities it leaves
+  // unchecked and delta = |z_xi(t1)|.
+  nlohmann::ordered_json unchecked = nlohmann::ordered_json::array();
+  std::array<long, kQuantities> not_checked{};
+  for (const RunRecord& r : records) {
+    if (r.status != RunStatus::kOk) continue;
+    nlohmann::ordered_json qn = nlohmann::ordered_json::array();
+    for (std::size_t q = 0; q < kQuantities; ++q)
+      if (!checked_on(r, p, q)) {
+        qn.push_back(kQuantityNames[q]);
+        ++not_checked[q];
+      }
+    if (!qn.empty())
+      unchecked.push_back({{"run", r.index},
+                           {"seed", io::hex64(r.seed)},
+                           {"kinds", r.kinds},
+                           {"quantities", qn},
+                           {"z_xi_t1", r.z_xi_t1}});
+  }
+  s["unchecked"] = static_cast<long>(unchecked.size());
+  s["unchecked_runs"] = unchecked;
   nlohmann::ordered_json qs;
   for (std::size_t q = 0; q < kQuantities; ++q) {
     std::vector<double> v;
@@ -93,7 +124,11 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
     nlohmann::ordered_json e;
     const bool has = std::isfinite(p.upper[q]);
     e["predicted_upper"] = io::number_or_null(p.upper[q]);
-    e["claimed"] = p.claimed[q];
+    // "claimed": the bound was claimed and checked on every ok run; "claimed_by_bounds": the
+    // bounds claim it (predict.hpp), "not_checked": the ok runs on which it was not checked.
+    e["claimed"] = p.claimed[q] && not_checked[q] == 0;
+    e["claimed_by_bounds"] = p.claimed[q];
+    e["not_checked"] = not_checked[q];
     long exc = 0;
     for (double x : v) exc += has && exceeds(x, p.upper[q]);
     e["exceedances"] = exc;
@@ -173,7 +208,7 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
     for (const auto& r : s.at("violating_runs"))
       if (r.at("window_ratio").contains(q)) ++nv;
     std::snprintf(line, sizeof line, "  %-9s  %10s  %-7s  %8s / %-8s  %8s / %-8s / %-8s  %ld\n", q,
-                  up(e.at("predicted_upper")).c_str(), e.at("claimed").get<bool>() ? "yes" : "no",
+                  up(e.at("predicted_upper")).c_str(), claimed_text(e),
                   ob.is_null() ? "-" : num(ob.at("p50")).c_str(),
                   ob.is_null() ? "-" : num(ob.at("max")).c_str(),
                   wr.is_null() ? "-" : num(wr.at("p50")).c_str(),
@@ -194,6 +229,29 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
          << ": within the numerical error, not counted as violations\n";
     }
   }
+  // Claimed bounds left unchecked on some runs: never a silent success.
+  for (const char* q : kQuantityNames) {
+    const auto& e = s.at("quantities").at(q);
+    const long n = e.contains("not_checked") ? e.at("not_checked").get<long>() : 0;
+    if (n > 0)
+      os << "  " << q << ": claimed by the bounds but NOT CHECKED on " << n << " of "
+         << s.at("ok").get<long>() << " ok runs (no finite-window bound at the window start"
+         << (std::string(q) == "z_g" || std::string(q) == "g_tilde"
+                 ? ": kappa (|eps5| + |z_xi(t1)|) < 1 is not proven there)"
+                 : ")")
+         << "\n";
+  }
+  const nlohmann::ordered_json none = nlohmann::ordered_json::array();
+  const auto& unchecked = s.contains("unchecked_runs") ? s.at("unchecked_runs") : none;
+  std::string unchecked_list;
+  for (const auto& r : unchecked) {
+    os << "NOT CHECKED: run " << r.at("run").get<long>() << " seed "
+       << r.at("seed").get<std::string>() << " (reference " << r.at("kinds").get<std::string>()
+       << "):";
+    for (const auto& q : r.at("quantities")) os << " " << q.get<std::string>();
+    os << "; |z_xi(t1)| = " << io::nearest(r.at("z_xi_t1").get<double>(), 4) << "\n";
+    unchecked_list += (unchecked_list.empty() ? "" : ",") + std::to_string(r.at("run").get<long>());
+  }
   const long v = s.at("violations").get<long>();
   for (const auto& r : s.at("violating_runs")) {
     os << "VIOLATION: run " << r.at("run").get<long>() << " seed "
@@ -211,6 +269,11 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
   if (v > 0) {
     os << v << " run(s) violate a proven bound: a bug in the code or in the paper\n";
     return 1;
+  }
+  if (!unchecked.empty()) {
+    os << unchecked.size() << " run(s) leave a claimed bound unchecked (runs " << unchecked_list
+       << "): the campaign proves nothing about them\n";
+    return 3;
   }
   const long expected =
       s.contains("shard_runs") ? s.at("shard_runs").get<long>() : s.at("runs").get<long>();
