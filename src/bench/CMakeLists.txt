@@ -13,3 +13,5 @@ skateproof_bench(bench_campaign skateproof::campaign)
 # [mpirun -np N] bench_mpi CAMPAIGN.toml: docs/mpi.md's figures.
 skateproof_bench(bench_mpi skateproof::campaign skateproof::dist)
 skateproof_bench(bench_bounds skateproof::appendix)
+# bench_validated [T_END [ORDER [taylor|first]]]: docs/validated.md's figures.
+skateproof_bench(bench_validated skateproof::validated skateproof::io)

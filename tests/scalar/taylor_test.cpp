@@ -78,6 +78,10 @@ TEST_CASE("series: 1/(1 - tau), sqrt(1 + tau), atan, tanh", "[taylor]") {
   CHECK(holds_ratio(th[5], 2, 15));
   CHECK(holds_ratio(th[7], -17, 315));
   CHECK(holds_ratio(th[9], 62, 2835));
+  // cosh τ = 1 + τ²/2 + τ⁴/24 + ...
+  const IS ch = cosh(t);
+  for (int k = 0; k <= 8; k += 2) CHECK(holds_ratio(ch[k], 1, factorial(k)));
+  CHECK(holds(ch[3], 0.0));
   // A wrong coefficient is caught: the enclosure of tanh's τ⁵ coefficient misses 1/15.
   CHECK_FALSE(holds_ratio(th[5], 1, 15));
 }

@@ -133,6 +133,24 @@ TEST_CASE("validated: a linear system is enclosed at every step", "[validated]")
     }
   }
   CHECK(run.final.max_width() < 1e-11);
+  // Dense output inside each step, for both Jacobian enclosures.
+  for (const v::Jacobian jac : {v::Jacobian::kTaylor, v::Jacobian::kFirstOrder}) {
+    v::Options o;
+    o.jacobian = jac;
+    const auto r = v::integrate<3>([&](double) -> const Linear& { return f; }, 0.0, 3.0,
+                                   point<3>({1.0, 0.0, 0.0}), o);
+    REQUIRE(r.complete);
+    for (const auto& s : r.steps) {
+      const double tm = 0.5 * (s.t0 + s.t1);
+      const auto ex = Linear::exact(tm);
+      const auto in = s.at(tm);
+      for (int i = 0; i < 3; ++i) {
+        REQUIRE(inside(ex[std::size_t(i)], in[std::size_t(i)]));
+        REQUIRE(width(in[std::size_t(i)]) < 1e-9);
+      }
+    }
+    CHECK(r.final.max_width() < 1e-9);
+  }
 }
 
 TEST_CASE("validated: the oscillator's box does not wrap (QR), its point stays thin",
@@ -175,6 +193,7 @@ TEST_CASE("validated: the unicycle on SE(2), with a breakpoint where omega chang
   const auto run = v::integrate<3>(at, 0.0, 6.0, point<3>(x0), v::Options{}, {2.0},
                                    [&](const v::StepEnclosure<3>& s) {
                                      if (s.t1 == 2.0) hit = true, at2 = s.end;
+                                     return std::string();
                                    });
   REQUIRE(run.complete);
   REQUIRE(hit);  // a step ends exactly at the breakpoint

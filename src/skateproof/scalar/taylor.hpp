@@ -17,6 +17,7 @@
 /// series of different lengths (a bug) throw std::logic_error.
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -169,19 +170,29 @@ C integral_term(const Series<C>& a, const Series<C>& g, int k) {
 }
 }  // namespace series_detail
 
+namespace series_detail {
+/// The pair (s, c) with s' = a' c and c' = σ a' s from (s_0, c_0): σ = −1 for (sin, cos),
+/// +1 for (sinh, cosh).
+template <typename C>
+SinCos<Series<C>> pair(const Series<C>& a, const C& s0, const C& c0, bool hyperbolic) {
+  Series<C> s, c;
+  s[0] = s0;
+  c[0] = c0;
+  for (int k = 1; k <= a.order(); ++k) {
+    s[k] = integral_term(a, c, k);
+    const C t = integral_term(a, s, k);
+    c[k] = hyperbolic ? t : -t;
+  }
+  return {s, c};
+}
+}  // namespace series_detail
+
 /// sin and cos together: s' = a' c, c' = −a' s.
 template <typename C>
 SinCos<Series<C>> sin_cos(const Series<C>& a) {
   using std::cos;
   using std::sin;
-  Series<C> s, c;
-  s[0] = sin(a[0]);
-  c[0] = cos(a[0]);
-  for (int k = 1; k <= a.order(); ++k) {
-    s[k] = series_detail::integral_term(a, c, k);
-    c[k] = -series_detail::integral_term(a, s, k);
-  }
-  return {s, c};
+  return series_detail::pair(a, C(sin(a[0])), C(cos(a[0])), false);
 }
 template <typename C>
 Series<C> sin(const Series<C>& a) {
@@ -206,6 +217,21 @@ Series<C> tanh(const Series<C>& a) {
     y[k] = series_detail::integral_term(a, d, k);
   }
   return y;
+}
+/// cosh and sinh of an Interval from the proven tanh, cosh = 1/sqrt(1 − tanh²) and
+/// sinh = tanh·cosh: sound by interval arithmetic (loose where |tanh| → 1). Eigen's tanh rule
+/// for AutoDiffScalar differentiates through cosh, so AD<N, Interval> needs them.
+inline Interval cosh(const Interval& x) {
+  const Interval t = tanh(x);
+  return Interval(1.0) / sqrt(Interval(1.0) - sqr(t));
+}
+inline Interval sinh(const Interval& x) { return tanh(x) * cosh(x); }
+/// cosh (for Eigen's tanh rule on AD<1, Series<C>>), with sinh: c' = a' s, s' = a' c.
+template <typename C>
+Series<C> cosh(const Series<C>& a) {
+  using std::cosh;
+  using std::sinh;
+  return series_detail::pair(a, C(sinh(a[0])), C(cosh(a[0])), true).c;
 }
 /// atan: y' = a' / (1 + a²).
 template <typename C>
@@ -256,3 +282,31 @@ C evaluate(const Series<C>& a, const X& tau) {
 }
 
 }  // namespace skateproof
+
+namespace Eigen {
+
+/// Series<C> as an Eigen scalar (the closed-loop formulas hold Vec3<T>, Mat3<T>) and as the
+/// value type of AutoDiffScalar (ẋ* by a directional derivative). No comparisons, as for
+/// Interval: algorithms that pivot do not compile for it.
+template <typename C>
+struct NumTraits<skateproof::Series<C>> : GenericNumTraits<skateproof::Series<C>> {
+  using Real = skateproof::Series<C>;
+  using NonInteger = skateproof::Series<C>;
+  using Nested = skateproof::Series<C>;
+  using Literal = double;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1 };
+  enum { ReadCost = 20, AddCost = 40, MulCost = 400 };
+  static int digits10() { return std::numeric_limits<double>::digits10; }
+  static int digits() { return std::numeric_limits<double>::digits; }
+};
+
+template <typename C, typename BinaryOp>
+struct ScalarBinaryOpTraits<skateproof::Series<C>, double, BinaryOp> {
+  using ReturnType = skateproof::Series<C>;
+};
+template <typename C, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, skateproof::Series<C>, BinaryOp> {
+  using ReturnType = skateproof::Series<C>;
+};
+
+}  // namespace Eigen

@@ -47,6 +47,60 @@ void closed_loop_rhs(const Scenario& sc, const Regime& r, const SimVector& y, Si
 ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
                                       const ClState<double>& s);
 
+/// One reference term (reference.hpp) at t on any scalar: coef (t − shift)^power
+/// trig(freq (t − shift) + phase), the power by repeated products. For double it equals
+/// RefTerm::value up to std::pow's rounding (tests/sim: "the templated closed loop").
+template <typename T>
+T ref_term_at(const RefTerm& r, const T& t) {
+  using std::cos;
+  using std::sin;
+  const T s = t - T(r.shift);
+  T p = T(r.coef);
+  for (int k = 0; k < r.power; ++k) p = p * s;
+  if (r.trig == RefTerm::Trig::kCos) p = p * cos(T(r.freq) * s + T(r.phase));
+  if (r.trig == RefTerm::Trig::kSin) p = p * sin(T(r.freq) * s + T(r.phase));
+  return p;
+}
+/// u_r of piece i at t on any scalar (the piece's smooth extension, as u_r_piece).
+template <typename T>
+Vec3<T> u_r_piece_at(const Reference& ref, int i, const T& t) {
+  Vec3<T> u(T(0.0), T(0.0), T(0.0));
+  for (int c = 0; c < 3; ++c)
+    for (const RefTerm& term : ref.pieces[std::size_t(i)].u[std::size_t(c)])
+      u(c) = u(c) + ref_term_at(term, t);
+  return u;
+}
+
+/// The closed loop on model (10) without friction or saturation (the loop of the Appendix),
+/// written once on the scalar T: double (checked against closed_loop_rhs), Series<Interval>
+/// and Series<AD<N, Interval>> for the validated integrator (validated/closed_loop.hpp). The
+/// controller is evaluate_controller's: step 1, the u-free drift, ẋ* as the directional
+/// derivative along (drift, u̇_r) by AD<1, T>, u̇_r as the derivative of u_r in t, step 2; then
+/// (10) is the drift plus (u1, x4 u2, u2) in (x4, x5, x6) and β̇.
+template <typename T>
+ClState<T> nominal_closed_loop(const Scenario& sc, const Regime& r, const ClState<T>& s,
+                               const T& t) {
+  using A1 = Eigen::AutoDiffScalar<Eigen::Matrix<T, 1, 1>>;
+  const ControlConfig& c = sc.control;
+  const Vec3<A1> ua =
+      u_r_piece_at<A1>(sc.reference, r.piece, A1(t, Eigen::Matrix<T, 1, 1>(T(1.0))));
+  const Vec3<T> u_r(ua(0).value(), ua(1).value(), ua(2).value());
+  const Step1Result<T> s1 = step1(c, r.mode, s, u_r);
+  ClState<T> d = drift(c, s, u_r, s1);
+  ClState<A1> sa;
+  for (int i = 0; i < kStateDim; ++i) sa(i) = A1(s(i), Eigen::Matrix<T, 1, 1>(d(i)));
+  const Step1Result<A1> ra = step1(c, r.mode, sa, ua);
+  const Vec3<T> x_star_dot(ra.tv.x4_star.derivatives()(0), ra.v_g(0).derivatives()(0),
+                           ra.x6_star.derivatives()(0));
+  const Vec3<T> x456(s(idx::x4), s(idx::x5), s(idx::x6));
+  const Step2Result<T> s2 = step2(c, x456, s1.x_star(), x_star_dot, s(idx::beta));
+  d(idx::x4) = s2.v_xi(0);
+  d(idx::x5) = s(idx::x4) * s2.v_xi(1);
+  d(idx::x6) = s2.v_xi(1);
+  d(idx::beta) = s2.v_xi(2);
+  return d;
+}
+
 struct Sample {
   double t = 0;
   /// At a breakpoint of the chart or a mode switch (the controls jump there) a run has two

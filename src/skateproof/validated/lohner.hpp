@@ -50,8 +50,16 @@ using IVec = std::array<Interval, N>;
 /// must catch. Never set outside tests.
 inline thread_local int wrong_coefficient_hook = 0;
 
+/// How the Jacobian of the step map over the hull is enclosed: kTaylor, ∂T/∂x from the Taylor
+/// coefficients on AD<N, Interval> (tight; N + 1 times the cost of the coefficients);
+/// kFirstOrder, the variational equation's first-order enclosure I + h Df(B) W, Df(B) from N
+/// first-order series (directional derivatives over the box B; width O(h²) per step, so the
+/// set's width grows faster).
+enum class Jacobian { kTaylor, kFirstOrder };
+
 struct Options {
-  int order = 14;          // K: Taylor terms 0..K−1, remainder of order K
+  int order = 14;  // K: Taylor terms 0..K−1, remainder of order K
+  Jacobian jacobian = Jacobian::kTaylor;
   double tol = 1e-14;      // per-step size of the last Taylor term (chooses h)
   double h_max = 0.25;     // largest step
   double h_min = 1e-9;     // smaller: the run stops (no a-priori enclosure found)
@@ -127,6 +135,24 @@ template <int N>
 struct StepEnclosure {
   double t0 = 0, t1 = 0;
   IVec<N> tube{}, end{};
+  double h_taylor = 0;  // the step the Taylor terms asked for (t1 − t0 is smaller when the
+                        // a-priori enclosure needed halvings, or at a breakpoint)
+  /// Dense output: per state, the Taylor coefficients c_0..c_{K−1} from the hull and the
+  /// remainder coefficient c_K over [t0, t1] × B, so that every solution at t ∈ [t0, t1] lies in
+  /// Σ_{k<K} c_k τ^k + c_K τ^K, τ = t − t0 (at(t)).
+  std::array<std::vector<Interval>, N> coefficients{};
+  IVec<N> at(double t) const {
+    const Interval tau = Interval(t) - Interval(t0);
+    const Interval tau_c(std::max(0.0, tau.lower()), std::max(0.0, tau.upper()));
+    IVec<N> r;
+    for (int i = 0; i < N; ++i) {
+      const auto& c = coefficients[std::size_t(i)];
+      Interval p = c.back();  // c_K τ^K + ... by Horner
+      for (int k = int(c.size()) - 2; k >= 0; --k) p = p * tau_c + c[std::size_t(k)];
+      r[std::size_t(i)] = intersect_or(p, tube[std::size_t(i)]);
+    }
+    return r;
+  }
 };
 
 /// Why a step could not be made (the run ends there, with this reason stated).
@@ -218,6 +244,7 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
     if (m > 0) h = std::min(h, 0.8 * std::pow(o.tol / m, 1.0 / k));
   }
   if (!(h > 0)) return StepFailure{"no step size (non-finite Taylor coefficients)"};
+  const double h_taylor = h;
   // 1. A-priori enclosure by first-order Picard iteration, halving h until it holds.
   IVec<N> B{};
   bool found = false;
@@ -262,34 +289,90 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
   const Interval H(0.0, Hp.upper()), T(t0, t1);
   // 2. Remainder coefficient over [t0, t0 + h] × B.
   const auto cr = solution_coefficients<N, Interval>(f, T, B, K);
-  // 3. Taylor map at x̂ and its Jacobian over the hull.
-  std::array<AD, N> xa;
-  for (int i = 0; i < N; ++i)
-    xa[std::size_t(i)] = ad_variable<N, Interval>(set.hull[std::size_t(i)], i);
-  const auto ca = solution_coefficients<N, AD>(f, ad_constant<N, Interval>(Interval(t0)), xa, K);
-  IVec<N> z, tube_taylor;
+  // 3. Taylor map at x̂ (with its remainder) and its Jacobian over the hull.
+  IVec<N> z, tube_taylor = B;
   detail::IMat<N> J;
-  Interval hk_rem(1.0);
-  for (int k = 0; k < K; ++k) hk_rem *= Hp;
-  Interval Hk_rem(1.0);  // [0, h]^K
-  for (int k = 0; k < K; ++k) Hk_rem *= H;
+  std::array<std::vector<Interval>, N> dense;
+  Interval hk_rem(1.0), Hk_rem(1.0);  // h^K and [0, h]^K
+  for (int k = 0; k < K; ++k) hk_rem *= Hp, Hk_rem *= H;
   for (int i = 0; i < N; ++i) {
-    const auto& c = cp[std::size_t(i)];
-    Interval s = cr[std::size_t(i)][std::size_t(K)] * hk_rem,
-             st = cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
-    Interval pt(0.0), ptt(0.0);
-    for (int k = K - 1; k >= 0; --k) {
-      pt = pt * Hp + c[std::size_t(k)];
-      ptt = ptt * H + ca[std::size_t(i)][std::size_t(k)].value();
+    Interval pt(0.0);
+    for (int k = K - 1; k >= 0; --k) pt = pt * Hp + cp[std::size_t(i)][std::size_t(k)];
+    z[std::size_t(i)] = pt + cr[std::size_t(i)][std::size_t(K)] * hk_rem;
+  }
+  if (o.jacobian == Jacobian::kTaylor) {
+    // J = ∂T/∂x over the hull: the Taylor coefficients on AD<N, Interval>.
+    std::array<AD, N> xa;
+    for (int i = 0; i < N; ++i)
+      xa[std::size_t(i)] = ad_variable<N, Interval>(set.hull[std::size_t(i)], i);
+    const auto ca = solution_coefficients<N, AD>(f, ad_constant<N, Interval>(Interval(t0)), xa, K);
+    for (int i = 0; i < N; ++i) {
+      Interval ptt(0.0);
+      for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ca[std::size_t(i)][std::size_t(k)].value();
+      tube_taylor[std::size_t(i)] = ptt + cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
+      for (int k = 0; k < K; ++k)
+        dense[std::size_t(i)].push_back(ca[std::size_t(i)][std::size_t(k)].value());
+      dense[std::size_t(i)].push_back(cr[std::size_t(i)][std::size_t(K)]);
+      for (int j = 0; j < N; ++j) {
+        Interval d(0.0);
+        for (int k = K - 1; k >= 0; --k)
+          d = d * Hp + ca[std::size_t(i)][std::size_t(k)].derivatives()(j);
+        J(i, j) = d;
+      }
     }
-    z[std::size_t(i)] = pt + s;
-    tube_taylor[std::size_t(i)] = ptt + st;
-    for (int j = 0; j < N; ++j) {
-      Interval d(0.0);
-      for (int k = K - 1; k >= 0; --k)
-        d = d * Hp + ca[std::size_t(i)][std::size_t(k)].derivatives()(j);
-      J(i, j) = d;
+  } else {
+    const auto ch = solution_coefficients<N, Interval>(f, Interval(t0), set.hull, K);
+    for (int i = 0; i < N; ++i) {
+      Interval ptt(0.0);
+      for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ch[std::size_t(i)][std::size_t(k)];
+      tube_taylor[std::size_t(i)] = ptt + cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
+      dense[std::size_t(i)].assign(ch[std::size_t(i)].begin(), ch[std::size_t(i)].end() - 1);
+      dense[std::size_t(i)].push_back(cr[std::size_t(i)][std::size_t(K)]);
     }
+    // J ∋ ∂φ_h/∂x = V(h), V' = Df(x(s)) V, V(0) = I, along every solution from the hull (all
+    // in B): with D = Df([t0, t1], B) and W ⊇ V([0, h]) (I + [0, h] D W ⊆ W, Picard on the
+    // linear variational equation), V(h) = I + ∫ Df V ∈ I + h D W (an average lies in the
+    // convex interval matrix). The φ_h of the true T differs from T by the remainder only, and
+    // the mean value theorem is applied to φ_h itself: z encloses φ_h(x̂).
+    // Column j of Df([t0, t1], B): the order-1 coefficient of f(T, B + τ e_j), t held at T.
+    detail::IMat<N> D, I, W;
+    {
+      const SeriesOrder first(1);
+      for (int j = 0; j < N; ++j) {
+        std::array<Series<Interval>, N> xs, fs;
+        for (int i = 0; i < N; ++i) {
+          xs[std::size_t(i)] = Series<Interval>(B[std::size_t(i)]);
+          if (i == j) xs[std::size_t(i)][1] = Interval(1.0);
+        }
+        f(Series<Interval>(T), xs, fs);
+        for (int i = 0; i < N; ++i) D(i, j) = fs[std::size_t(i)][1];
+      }
+    }
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) I(i, j) = Interval(i == j ? 1.0 : 0.0);
+    W = I;
+    bool ok = false;
+    for (int it = 0; it < 8 && !ok; ++it) {
+      detail::IMat<N> Wn = detail::mat_mat<N>(D, W);
+      ok = true;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Wn(i, j) = I(i, j) + H * Wn(i, j);
+          ok = ok && subset_of(Wn(i, j), W(i, j));
+        }
+      if (ok) break;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Interval u;
+          hull_of(Wn(i, j), W(i, j), &u);
+          const double w = width(u) * 0.1 + 1e-15;
+          W(i, j) = Interval(u.lower() - w, u.upper() + w);
+        }
+    }
+    if (!ok) return StepFailure{"no enclosure of the variational equation"};
+    const detail::IMat<N> DW = detail::mat_mat<N>(D, W);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) J(i, j) = I(i, j) + Hp * DW(i, j);
   }
   // 4. Lohner's QR wrapping control.
   const detail::IMat<N> M = detail::mat_mat<N>(J, detail::to_interval<N>(set.A));
@@ -321,6 +404,8 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
   StepEnclosure<N> e;
   e.t0 = t0;
   e.t1 = t1;
+  e.h_taylor = h_taylor;
+  e.coefficients = std::move(dense);
   for (int i = 0; i < N; ++i) {
     const Interval direct = z[std::size_t(i)] + Mr[std::size_t(i)];
     next.hull[std::size_t(i)] =
@@ -342,13 +427,17 @@ struct Run {
   std::string stop_reason;  // empty when complete
 };
 
+/// A check of each step before it is accepted: "" accepts it, a reason rejects it (the run
+/// ends before the step, with that reason).
+template <int N>
+using StepCheck = std::function<std::string(const StepEnclosure<N>&)>;
+
 /// Integrates from (t0, set) to t1 with steps that end exactly at each breakpoint in (t0, t1)
 /// (where the caller's vector field may change: `f_at(t_mid)` gives the field of the segment
-/// containing t_mid). Stops at the first failed step with its reason.
+/// containing t_mid). Stops at the first failed or rejected step with its reason.
 template <int N, typename FieldAt>
 Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, const Options& o,
-                 std::vector<double> breakpoints = {},
-                 const std::function<void(const StepEnclosure<N>&)>& on_step = {}) {
+                 std::vector<double> breakpoints = {}, const StepCheck<N>& on_step = {}) {
   Run<N> run;
   breakpoints.push_back(t1);
   std::sort(breakpoints.begin(), breakpoints.end());
@@ -364,6 +453,7 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
         return run;
       }
       const auto& f = f_at(0.5 * (t + b));
+      const LohnerSet<N> before = set;
       std::variant<StepEnclosure<N>, StepFailure> s;
       try {
         s = lohner_step<N>(f, t, b, set, o);
@@ -377,8 +467,15 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
         return run;
       }
       const StepEnclosure<N> e = std::get<StepEnclosure<N>>(s);
+      if (on_step) {
+        if (std::string why = on_step(e); !why.empty()) {
+          run.stop_reason = std::move(why);
+          run.final = before;
+          run.t_reached = t;
+          return run;
+        }
+      }
       t = e.t1;
-      if (on_step) on_step(e);
       run.steps.push_back(e);
     }
   }

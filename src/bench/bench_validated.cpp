@@ -1,0 +1,55 @@
+/// Benchmark: the validated closed loop (validated/closed_loop.hpp) on the Sec. V scenario with
+/// model (10) (data/scenarios/paper-section5-nominal.toml, plant.model = "nominal"): CPU time,
+/// steps, the horizon reached (and why it stops, if it does) and the pose width (the widest of
+/// x, y, θ enclosures) at t = 0.1, 0.5, 1, 5, 16, 26 when reached and at the end.
+/// Usage: bench_validated [T_END [ORDER [taylor|first]]] (defaults 1, 8, first).
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+#include "skateproof/io/files.hpp"
+#include "skateproof/validated/closed_loop.hpp"
+#include "guard.hpp"
+
+int main(int argc, char** argv) {
+  using namespace skateproof;
+  return bench::guarded(argv[0], [&] {
+    const double t_end = argc > 1 ? std::stod(argv[1]) : 1.0;
+    validated::Options o;
+    o.order = argc > 2 ? std::stoi(argv[2]) : 8;
+    o.jacobian = argc > 3 && std::string(argv[3]) == "taylor" ? validated::Jacobian::kTaylor
+                                                              : validated::Jacobian::kFirstOrder;
+    const std::string path =
+        std::string(SKATEPROOF_SOURCE_DIR) + "/data/scenarios/paper-section5-nominal.toml";
+    std::string text = io::read_file(path);
+    const std::string from = "model = \"physical\"";
+    text.replace(text.find(from), from.size(), "model = \"nominal\"");
+    const sim::Scenario sc = sim::parse_scenario(text, path);
+    const double marks[] = {0.1, 0.5, 1.0, 5.0, 16.0, 26.0};
+    std::size_t next = 0;
+    const auto pose_width = [](const validated::IVec<validated::kLoopDim>& x) {
+      return std::max({width(x[0]), width(x[1]), width(x[2])});
+    };
+    const std::clock_t c0 = std::clock();
+    const validated::LoopRun run = validated::validate_closed_loop(
+        sc, t_end, o, [&](const validated::StepEnclosure<validated::kLoopDim>& e) {
+          while (next < std::size(marks) && marks[next] <= e.t1) {
+            if (marks[next] >= e.t0)
+              std::printf("  t = %g: pose width %.3g (CPU %.1f s)\n", marks[next],
+                          pose_width(e.at(marks[next])),
+                          double(std::clock() - c0) / CLOCKS_PER_SEC);
+            ++next;
+          }
+        });
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::printf(
+        "validated Sec. V (model (10)), order %d, %s Jacobian: %zu steps, horizon %g of %g s%s%s; "
+        "pose width at the end %.3g, widest state %.3g; %.1f s CPU\n",
+        o.order, o.jacobian == validated::Jacobian::kTaylor ? "Taylor" : "first-order",
+        run.steps.size(), run.t_reached, t_end,
+        run.complete ? "" : ", stopped: ", run.stop_reason.c_str(), pose_width(run.final.hull),
+        run.final.max_width(), cpu);
+    return 0;
+  });
+}

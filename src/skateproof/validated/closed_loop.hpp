@@ -1,0 +1,43 @@
+#pragma once
+/// The closed loop of the Appendix (model (10), controllers (24)/(33), the reference, the η̄ and
+/// θ̄ filters, the oscillator α) through the validated integrator: sim::nominal_closed_loop, the
+/// one formula, evaluated on Interval, Series<Interval> and Series<AD<16, Interval>>.
+///
+/// Breakpoints at known times (the chart's pieces, the mode-switching instants) restart a
+/// step. The mode of each step is checked on the step's whole time interval (|u_r1| certainly
+/// below or certainly not below the threshold, by interval evaluation of u_r1): when it cannot
+/// be decided (a switch inside the step, known only to bisection accuracy) the run ends with
+/// that reason. Friction and saturation are refused (the loop is then not the Appendix's).
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "skateproof/sim/closed_loop.hpp"
+#include "skateproof/validated/lohner.hpp"
+
+namespace skateproof::validated {
+
+inline constexpr int kLoopDim = kStateDim;  // 16: model (10) and the controller's states
+
+struct LoopRun {
+  std::vector<StepEnclosure<kLoopDim>> steps;
+  double t_reached = 0;
+  bool complete = false;
+  std::string stop_reason;  // empty when complete
+  LohnerSet<kLoopDim> final;
+  double seconds = 0;
+};
+
+/// Why the scenario cannot be integrated validated ("" when it can): a physical plant,
+/// friction, saturation.
+std::string unsupported(const sim::Scenario& sc);
+
+/// Validated run of the scenario's closed loop from its (point) initial state over
+/// [t_start, t_end]; `on_step` sees every step. Throws std::invalid_argument when
+/// unsupported(sc) is not empty.
+LoopRun validate_closed_loop(
+    const sim::Scenario& sc, double t_end, const Options& o = {},
+    const std::function<void(const StepEnclosure<kLoopDim>&)>& on_step = {});
+
+}  // namespace skateproof::validated
