@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
           }
         });
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    for (int i = 0; i < validated::kLoopDim; ++i)  // the state widths at the end, by index
+      std::printf("  state %d: width %.3g\n", i, width(run.final.hull[std::size_t(i)]));
     std::printf(
         "validated Sec. V (model (10)), order %d, %s Jacobian: %zu steps, horizon %g of %g s%s%s; "
         "pose width at the end %.3g, widest state %.3g; %.1f s CPU\n",

@@ -19,6 +19,7 @@
 #include "skateproof/sim/closed_loop.hpp"
 #include "skateproof/sim/output.hpp"
 #include "skateproof/sim/scenario.hpp"
+#include "skateproof/validated/closed_loop.hpp"
 
 namespace {
 
@@ -78,6 +79,47 @@ bool check_convergence(std::ostream& os, const skateproof::sim::Scenario& sc,
 
 }  // namespace
 
+namespace {
+
+// `simulate --validated` (docs/validated.md): the scenario's closed loop through the validated
+// integrator; prints the horizon reached (and why it stops), the pose width (widest of the x, y,
+// θ enclosures) at t = 5, 16, 26 when reached and at the end. Exit 0 when the whole horizon
+// is enclosed, 3 when the run stops early; a scenario the integrator does not cover is bad input.
+int simulate_validated(const skateproof::sim::Scenario& sc) {
+  using namespace skateproof;
+  if (const std::string why = validated::unsupported(sc); !why.empty())
+    throw InputError(sc.source + ": plant: --validated: " + why);
+  validated::Options o;
+  o.order = 8;
+  o.jacobian = validated::Jacobian::kFirstOrder;
+  const auto pose = [](const validated::IVec<validated::kLoopDim>& x) {
+    return std::max({width(x[0]), width(x[1]), width(x[2])});
+  };
+  std::size_t next = 0;
+  const double marks[] = {5.0, 16.0, 26.0};
+  const validated::LoopRun run = validated::validate_closed_loop(
+      sc, sc.t_end, o, [&](const validated::StepEnclosure<validated::kLoopDim>& e) {
+        for (; next < std::size(marks) && marks[next] <= e.t1; ++next)
+          if (marks[next] >= e.t0)
+            std::cout << "validated: pose width at t = " << marks[next]
+                      << " s: " << io::upper(pose(e.at(marks[next])), 3) << " m\n";
+      });
+  std::cout << "validated: " << run.steps.size() << " steps, horizon " << run.t_reached << " of "
+            << sc.t_end << " s" << (run.complete ? "" : " (stopped: " + run.stop_reason + ")")
+            << ", pose width at the end " << io::upper(pose(run.final.hull), 3) << " m, "
+            << run.seconds << " s\n";
+  return run.complete ? 0 : 3;
+}
+
+// The --validated flag (a function-local static, so that the hunk leaves the lambda's capture
+// list, and the lines other changes touch, as they are).
+bool& validated_flag() {
+  static bool v = false;
+  return v;
+}
+
+}  // namespace
+
 void register_simulate(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("simulate", "Run the closed loop of Sec. V and write CSV and plots");
@@ -94,6 +136,8 @@ void register_simulate(CLI::App& app) {
       sub->add_option("--t-end", *t_end,
                       "end time in s (default: the scenario's t_end; at most the chart's last t1)");
   sub->add_flag("--no-plots", *no_plots, "write the CSV and the summary only (no gnuplot)");
+  sub->add_flag("--validated", validated_flag(),
+                "validated (interval) integration of model (10) instead (docs/validated.md)");
   sub->add_flag("--convergence", *convergence,
                 "rerun at 100x tighter tolerances; name the worst state component and its "
                 "threshold (0.1 % of its range); exit 3 if it is not converged");
@@ -107,6 +151,7 @@ void register_simulate(CLI::App& app) {
                          sc.reference_path + ")");
       sc.t_end = *t_end;
     }
+    if (validated_flag()) return simulate_validated(sc);
     io::prepare_output_dir(*out);  // and the output folder before any work
     sim::SimOptions opt;
     opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)
