@@ -14,6 +14,7 @@
 
 int main(int argc, char** argv) {
   using namespace skateproof;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the marks as they come, even if interrupted
   return bench::guarded(argv[0], [&] {
     const double t_end = argc > 1 ? std::stod(argv[1]) : 1.0;
     validated::Options o;
