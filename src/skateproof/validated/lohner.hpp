@@ -1,0 +1,488 @@
+#pragma once
+/// Validated integration of x' = f(t, x) (N states): an interval Taylor method with Lohner's QR
+/// wrapping control (R. Lohner 1987; N. Nedialkov, K. Jackson, G. Corliss 1999; the design of
+/// kv's ode-lohner.hpp and CAPD's C0 solvers, written anew on the project's interval layer).
+///
+/// The vector field is written ONCE, as a functor templated on the scalar,
+///   template <class T> void operator()(const T& t, const std::array<T, N>& x,
+///                                      std::array<T, N>& dx) const;
+/// and evaluated here on Interval (a-priori enclosure), Series<Interval> (Taylor coefficients
+/// and remainder) and Series<AD<N, Interval>> (the Jacobian of the Taylor map).
+///
+/// The set. After each step the solutions from the initial set lie in
+///   { x̂ + A r : r ∈ r̲ } ∩ hull,
+/// x̂ a double point, A a double matrix (the last Q), r̲ an interval vector. One step of size h:
+///  1. a-priori enclosure B with hull + [0, h] f([t, t+h], B) ⊆ B: by Picard–Lindelöf every
+///     solution from hull exists on [t, t+h] and stays in B;
+///  2. the Taylor polynomial T(x) = Σ_{k<K} c_k(t, x) h^k of the solution, and its Lagrange
+///     remainder, componentwise h^K c_K(ξ, x(ξ)) ∈ h^K c_K([t, t+h], B);
+///  3. by the mean value theorem on T over hull, for x = x̂ + A r:
+///     φ_h(x) ∈ z + (J A) r̲, z = T(x̂) + h^K c_K([t, t+h], B), J = ∂T/∂x(hull);
+///  4. Lohner: x̂' = mid z, A' = Q of a column-pivoted QR of mid(J A) diag(rad r̲),
+///     r̲' = (A'⁻¹ J A) r̲ + A'⁻¹ (z − x̂'), with A'⁻¹ enclosed rigorously (Neumann series
+///     bound on I − Aᵀ A), and hull' = (z + J A r̲) ∩ (x̂' + A' r̲').
+/// Every operation on enclosures is an Interval operation (directed rounding, elementary
+/// functions proven against MPFR); doubles only choose x̂, A and h, which need no proof.
+#include <Eigen/Core>
+#include <Eigen/QR>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "skateproof/scalar/autodiff.hpp"
+#include "skateproof/scalar/interval.hpp"
+#include "skateproof/scalar/interval_eigen.hpp"
+#include "skateproof/scalar/taylor.hpp"
+
+namespace skateproof::validated {
+
+template <int N>
+using IVec = std::array<Interval, N>;
+
+/// Test hook (the must-fail test): when ≥ 1, the Taylor coefficient of this order of every
+/// solution is multiplied by 1 + 2⁻¹⁰, a deliberately wrong coefficient that a containment test
+/// must catch. Never set outside tests.
+inline thread_local int wrong_coefficient_hook = 0;
+
+/// How the Jacobian of the step map over the hull is enclosed: kTaylor, ∂T/∂x from the Taylor
+/// coefficients on AD<N, Interval> (tight; N + 1 times the cost of the coefficients);
+/// kFirstOrder, the variational equation's first-order enclosure I + h Df(B) W, Df(B) from N
+/// first-order series (directional derivatives over the box B; width O(h²) per step, so the
+/// set's width grows faster).
+enum class Jacobian { kTaylor, kFirstOrder };
+
+struct Options {
+  int order = 14;  // K: Taylor terms 0..K−1, remainder of order K
+  Jacobian jacobian = Jacobian::kTaylor;
+  double tol = 1e-14;      // per-step size of the last Taylor term (chooses h)
+  double h_max = 0.25;     // largest step
+  double h_min = 1e-9;     // smaller: the run stops (no a-priori enclosure found)
+  int apriori_tries = 12;  // halvings of h before giving up
+  long max_steps = 1000000;
+};
+
+inline bool hull_of(const Interval& x, const Interval& y, Interval* out) {
+  *out = Interval(std::min(x.lower(), y.lower()), std::max(x.upper(), y.upper()));
+  return true;
+}
+inline bool subset_of(const Interval& a, const Interval& b) {
+  return b.lower() <= a.lower() && a.upper() <= b.upper();
+}
+inline Interval intersect_or(const Interval& a, const Interval& b) {
+  const double lo = std::max(a.lower(), b.lower()), hi = std::min(a.upper(), b.upper());
+  // Both enclose the same true value, so they meet; were they not to (a bug), keep a.
+  return lo <= hi ? Interval(lo, hi) : a;
+}
+inline double mid(const Interval& x) { return median(x); }
+inline double rad(const Interval& x) {
+  return (Interval(x.upper()) - Interval(x.lower())).upper() / 2;  // rounded up
+}
+
+/// Taylor coefficients c_0..c_K of the solution of x' = f(t, x) with x(t0) = x0, in the
+/// coefficient type C (the iteration of automatic Taylor differentiation: coefficient k of
+/// f(t, x(t)) needs x's coefficients 0..k only, and gives x_{k+1} = f_k / (k+1)).
+template <int N, typename C, typename F>
+std::array<std::vector<C>, N> solution_coefficients(const F& f, const C& t0,
+                                                    const std::array<C, N>& x0, int K) {
+  std::array<std::vector<C>, N> c;
+  for (int i = 0; i < N; ++i) c[std::size_t(i)].assign(1, x0[std::size_t(i)]);
+  for (int k = 0; k < K; ++k) {
+    const SeriesOrder order(k);
+    std::array<Series<C>, N> x, dx;
+    for (int i = 0; i < N; ++i) x[std::size_t(i)] = Series<C>::from_coefficients(c[std::size_t(i)]);
+    const Series<C> t = Series<C>::variable(t0);
+    f(t, x, dx);
+    for (int i = 0; i < N; ++i) {
+      C next = dx[std::size_t(i)][k] / lit<C>(double(k + 1));
+      if (k + 1 == wrong_coefficient_hook) next = next * lit<C>(1.0 + 0x1p-10);
+      c[std::size_t(i)].push_back(next);
+    }
+  }
+  return c;
+}
+
+/// The enclosure of the solution set after a step, and what a caller may ask of it.
+template <int N>
+struct LohnerSet {
+  std::array<double, N> center{};
+  Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Identity();
+  IVec<N> r{};
+  IVec<N> hull{};
+  static LohnerSet from_box(const IVec<N>& box) {
+    LohnerSet s;
+    for (int i = 0; i < N; ++i) {
+      s.center[std::size_t(i)] = mid(box[std::size_t(i)]);
+      s.r[std::size_t(i)] = box[std::size_t(i)] - Interval(s.center[std::size_t(i)]);
+    }
+    s.hull = box;
+    return s;
+  }
+  double max_width() const {
+    double w = 0;
+    for (const Interval& x : hull) w = std::max(w, width(x));
+    return w;
+  }
+};
+
+/// One step's enclosures: `end` at t1 = t0 + h, `tube` over [t0, t1].
+template <int N>
+struct StepEnclosure {
+  double t0 = 0, t1 = 0;
+  IVec<N> tube{}, end{};
+  double h_taylor = 0;  // the step the Taylor terms asked for (t1 − t0 is smaller when the
+                        // a-priori enclosure needed halvings, or at a breakpoint)
+  /// Dense output: per state, the Taylor coefficients c_0..c_{K−1} from the hull and the
+  /// remainder coefficient c_K over [t0, t1] × B, so that every solution at t ∈ [t0, t1] lies in
+  /// Σ_{k<K} c_k τ^k + c_K τ^K, τ = t − t0 (at(t)).
+  std::array<std::vector<Interval>, N> coefficients{};
+  IVec<N> at(double t) const {
+    const Interval tau = Interval(t) - Interval(t0);
+    const Interval tau_c(std::max(0.0, tau.lower()), std::max(0.0, tau.upper()));
+    IVec<N> r;
+    for (int i = 0; i < N; ++i) {
+      const auto& c = coefficients[std::size_t(i)];
+      Interval p = c.back();  // c_K τ^K + ... by Horner
+      for (int k = int(c.size()) - 2; k >= 0; --k) p = p * tau_c + c[std::size_t(k)];
+      r[std::size_t(i)] = intersect_or(p, tube[std::size_t(i)]);
+    }
+    return r;
+  }
+};
+
+/// Why a step could not be made (the run ends there, with this reason stated).
+struct StepFailure {
+  std::string reason;
+};
+
+namespace detail {
+
+template <int N>
+using IMat = Eigen::Matrix<Interval, N, N>;
+
+template <int N>
+IMat<N> to_interval(const Eigen::Matrix<double, N, N>& m) {
+  IMat<N> r;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) r(i, j) = Interval(m(i, j));
+  return r;
+}
+
+template <int N>
+IVec<N> mat_vec(const IMat<N>& m, const IVec<N>& v) {
+  IVec<N> r;
+  for (int i = 0; i < N; ++i) {
+    Interval s(0.0);
+    for (int j = 0; j < N; ++j) s += m(i, j) * v[std::size_t(j)];
+    r[std::size_t(i)] = s;
+  }
+  return r;
+}
+
+template <int N>
+IMat<N> mat_mat(const IMat<N>& a, const IMat<N>& b) {
+  IMat<N> r;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      Interval s(0.0);
+      for (int k = 0; k < N; ++k) s += a(i, k) * b(k, j);
+      r(i, j) = s;
+    }
+  return r;
+}
+
+/// An enclosure of Q⁻¹ for a nearly orthogonal Q: with P = Qᵀ and E = I − P Q, ‖E‖∞ < 1 gives
+/// Q⁻¹ = (I − E)⁻¹ P and ‖Q⁻¹ − P‖∞ ≤ ‖E‖∞ ‖P‖∞ / (1 − ‖E‖∞), which bounds every entry.
+template <int N>
+std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q) {
+  const IMat<N> Q = to_interval<N>(q), P = to_interval<N>(q.transpose());
+  const IMat<N> PQ = mat_mat<N>(P, Q);
+  Interval e_norm(0.0), p_norm(0.0);
+  for (int i = 0; i < N; ++i) {
+    Interval se(0.0), sp(0.0);
+    for (int j = 0; j < N; ++j) {
+      se += abs((i == j ? Interval(1.0) : Interval(0.0)) - PQ(i, j));
+      sp += abs(P(i, j));
+    }
+    e_norm = Interval(std::max(e_norm.upper(), se.upper()));
+    p_norm = Interval(std::max(p_norm.upper(), sp.upper()));
+  }
+  if (!(e_norm.upper() < 0.5)) return std::nullopt;
+  const double d = (e_norm * p_norm / (Interval(1.0) - e_norm)).upper();
+  IMat<N> r = P;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) r(i, j) += Interval(-d, d);
+  return r;
+}
+
+}  // namespace detail
+
+/// One validated step from (t0, set) to some t1 ≤ t_limit (a breakpoint, t_end; t1 = t_limit
+/// exactly when the step reaches it): on success the set is advanced and the step's enclosures
+/// returned; on failure the set is unchanged. The step's length is the exact real t1 − t0,
+/// enclosed by Interval(t1) − Interval(t0), so no rounding of t0 + h enters the enclosure.
+template <int N, typename F>
+std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, double t_limit,
+                                                        LohnerSet<N>& set, const Options& o) {
+  using AD = skateproof::AD<N, Interval>;
+  const int K = o.order;
+  // Point coefficients (from x̂) choose h: the last terms of size tol.
+  std::array<Interval, N> xc;
+  for (int i = 0; i < N; ++i) xc[std::size_t(i)] = Interval(set.center[std::size_t(i)]);
+  const auto cp = solution_coefficients<N, Interval>(f, Interval(t0), xc, K);
+  double h = std::min(o.h_max, t_limit - t0);
+  for (int k : {K - 1, K}) {
+    double m = 0;
+    for (const auto& c : cp)
+      m = std::max(
+          m, std::max(std::fabs(c[std::size_t(k)].lower()), std::fabs(c[std::size_t(k)].upper())));
+    if (m > 0) h = std::min(h, 0.8 * std::pow(o.tol / m, 1.0 / k));
+  }
+  if (!(h > 0)) return StepFailure{"no step size (non-finite Taylor coefficients)"};
+  const double h_taylor = h;
+  // 1. A-priori enclosure by first-order Picard iteration, halving h until it holds.
+  IVec<N> B{};
+  bool found = false;
+  double t1 = t0;
+  const auto end_of = [&](double hh) { return t0 + hh >= t_limit ? t_limit : t0 + hh; };
+  for (int attempt = 0; attempt < o.apriori_tries && !found; ++attempt, h *= 0.5) {
+    if (h < o.h_min) break;
+    t1 = end_of(h);
+    const Interval T(t0, t1);
+    const Interval H(0.0, (Interval(t1) - Interval(t0)).upper());
+    IVec<N> fx;
+    f(T, set.hull, fx);
+    for (int i = 0; i < N; ++i) {
+      const Interval b = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
+      const double w = width(b) * 0.1 + 1e-12 * (1 + std::fabs(mid(b)));
+      B[std::size_t(i)] = Interval(b.lower() - w, b.upper() + w);
+    }
+    for (int it = 0; it < 4 && !found; ++it) {
+      f(T, B, fx);
+      bool inside = true;
+      IVec<N> nb;
+      for (int i = 0; i < N; ++i) {
+        nb[std::size_t(i)] = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
+        inside = inside && subset_of(nb[std::size_t(i)], B[std::size_t(i)]);
+      }
+      if (inside) {
+        found = true;
+        break;
+      }
+      for (int i = 0; i < N; ++i) {  // widen to what the iteration asks for, and a bit
+        Interval u;
+        hull_of(nb[std::size_t(i)], B[std::size_t(i)], &u);
+        const double w = width(u) * 0.1;
+        B[std::size_t(i)] = Interval(u.lower() - w, u.upper() + w);
+      }
+    }
+    if (found) break;
+  }
+  if (!found) return StepFailure{"no a-priori enclosure down to step " + std::to_string(h)};
+  if (!(t1 > t0)) return StepFailure{"step below the resolution of t"};
+  const Interval Hp = Interval(t1) - Interval(t0);  // the exact length, enclosed
+  const Interval H(0.0, Hp.upper()), T(t0, t1);
+  // 2. Remainder coefficient over [t0, t0 + h] × B.
+  const auto cr = solution_coefficients<N, Interval>(f, T, B, K);
+  // 3. Taylor map at x̂ (with its remainder) and its Jacobian over the hull.
+  IVec<N> z, tube_taylor = B;
+  detail::IMat<N> J;
+  std::array<std::vector<Interval>, N> dense;
+  Interval hk_rem(1.0), Hk_rem(1.0);  // h^K and [0, h]^K
+  for (int k = 0; k < K; ++k) hk_rem *= Hp, Hk_rem *= H;
+  for (int i = 0; i < N; ++i) {
+    Interval pt(0.0);
+    for (int k = K - 1; k >= 0; --k) pt = pt * Hp + cp[std::size_t(i)][std::size_t(k)];
+    z[std::size_t(i)] = pt + cr[std::size_t(i)][std::size_t(K)] * hk_rem;
+  }
+  if (o.jacobian == Jacobian::kTaylor) {
+    // J = ∂T/∂x over the hull: the Taylor coefficients on AD<N, Interval>.
+    std::array<AD, N> xa;
+    for (int i = 0; i < N; ++i)
+      xa[std::size_t(i)] = ad_variable<N, Interval>(set.hull[std::size_t(i)], i);
+    const auto ca = solution_coefficients<N, AD>(f, ad_constant<N, Interval>(Interval(t0)), xa, K);
+    for (int i = 0; i < N; ++i) {
+      Interval ptt(0.0);
+      for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ca[std::size_t(i)][std::size_t(k)].value();
+      tube_taylor[std::size_t(i)] = ptt + cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
+      for (int k = 0; k < K; ++k)
+        dense[std::size_t(i)].push_back(ca[std::size_t(i)][std::size_t(k)].value());
+      dense[std::size_t(i)].push_back(cr[std::size_t(i)][std::size_t(K)]);
+      for (int j = 0; j < N; ++j) {
+        Interval d(0.0);
+        for (int k = K - 1; k >= 0; --k)
+          d = d * Hp + ca[std::size_t(i)][std::size_t(k)].derivatives()(j);
+        J(i, j) = d;
+      }
+    }
+  } else {
+    const auto ch = solution_coefficients<N, Interval>(f, Interval(t0), set.hull, K);
+    for (int i = 0; i < N; ++i) {
+      Interval ptt(0.0);
+      for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ch[std::size_t(i)][std::size_t(k)];
+      tube_taylor[std::size_t(i)] = ptt + cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
+      dense[std::size_t(i)].assign(ch[std::size_t(i)].begin(), ch[std::size_t(i)].end() - 1);
+      dense[std::size_t(i)].push_back(cr[std::size_t(i)][std::size_t(K)]);
+    }
+    // J ∋ ∂φ_h/∂x = V(h), V' = Df(x(s)) V, V(0) = I, along every solution from the hull (all
+    // in B): with D = Df([t0, t1], B) and W ⊇ V([0, h]) (I + [0, h] D W ⊆ W, Picard on the
+    // linear variational equation), V(h) = I + ∫ Df V ∈ I + h D W (an average lies in the
+    // convex interval matrix). The φ_h of the true T differs from T by the remainder only, and
+    // the mean value theorem is applied to φ_h itself: z encloses φ_h(x̂).
+    // Column j of Df([t0, t1], B): the order-1 coefficient of f(T, B + τ e_j), t held at T.
+    detail::IMat<N> D, I, W;
+    {
+      const SeriesOrder first(1);
+      for (int j = 0; j < N; ++j) {
+        std::array<Series<Interval>, N> xs, fs;
+        for (int i = 0; i < N; ++i) {
+          xs[std::size_t(i)] = Series<Interval>(B[std::size_t(i)]);
+          if (i == j) xs[std::size_t(i)][1] = Interval(1.0);
+        }
+        f(Series<Interval>(T), xs, fs);
+        for (int i = 0; i < N; ++i) D(i, j) = fs[std::size_t(i)][1];
+      }
+    }
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) I(i, j) = Interval(i == j ? 1.0 : 0.0);
+    W = I;
+    bool ok = false;
+    for (int it = 0; it < 8 && !ok; ++it) {
+      detail::IMat<N> Wn = detail::mat_mat<N>(D, W);
+      ok = true;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Wn(i, j) = I(i, j) + H * Wn(i, j);
+          ok = ok && subset_of(Wn(i, j), W(i, j));
+        }
+      if (ok) break;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Interval u;
+          hull_of(Wn(i, j), W(i, j), &u);
+          const double w = width(u) * 0.1 + 1e-15;
+          W(i, j) = Interval(u.lower() - w, u.upper() + w);
+        }
+    }
+    if (!ok) return StepFailure{"no enclosure of the variational equation"};
+    const detail::IMat<N> DW = detail::mat_mat<N>(D, W);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) J(i, j) = I(i, j) + Hp * DW(i, j);
+  }
+  // 4. Lohner's QR wrapping control.
+  const detail::IMat<N> M = detail::mat_mat<N>(J, detail::to_interval<N>(set.A));
+  Eigen::Matrix<double, N, N> Mm;
+  bool any_width = false;
+  for (int j = 0; j < N; ++j) any_width = any_width || rad(set.r[std::size_t(j)]) > 0;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      Mm(i, j) = mid(M(i, j)) * (any_width ? rad(set.r[std::size_t(j)]) : 1.0);
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, N, N>> qr(Mm);
+  Eigen::Matrix<double, N, N> Q = qr.householderQ();
+  std::optional<detail::IMat<N>> Qinv = detail::inverse_enclosure<N>(Q);
+  if (!Qinv) {  // Q far from orthogonal (cannot happen for Householder): the identity
+    Q.setIdentity();
+    Qinv = detail::to_interval<N>(Q);
+  }
+  LohnerSet<N> next;
+  IVec<N> zc;
+  for (int i = 0; i < N; ++i) {
+    next.center[std::size_t(i)] = mid(z[std::size_t(i)]);
+    zc[std::size_t(i)] = z[std::size_t(i)] - Interval(next.center[std::size_t(i)]);
+  }
+  const IVec<N> Mr = detail::mat_vec<N>(M, set.r);
+  const IVec<N> r1 = detail::mat_vec<N>(detail::mat_mat<N>(*Qinv, M), set.r);
+  const IVec<N> r2 = detail::mat_vec<N>(*Qinv, zc);
+  next.A = Q;
+  for (int i = 0; i < N; ++i) next.r[std::size_t(i)] = r1[std::size_t(i)] + r2[std::size_t(i)];
+  const IVec<N> via_q = detail::mat_vec<N>(detail::to_interval<N>(Q), next.r);
+  StepEnclosure<N> e;
+  e.t0 = t0;
+  e.t1 = t1;
+  e.h_taylor = h_taylor;
+  e.coefficients = std::move(dense);
+  for (int i = 0; i < N; ++i) {
+    const Interval direct = z[std::size_t(i)] + Mr[std::size_t(i)];
+    next.hull[std::size_t(i)] =
+        intersect_or(direct, Interval(next.center[std::size_t(i)]) + via_q[std::size_t(i)]);
+    e.end[std::size_t(i)] = next.hull[std::size_t(i)];
+    e.tube[std::size_t(i)] = intersect_or(B[std::size_t(i)], tube_taylor[std::size_t(i)]);
+  }
+  set = next;
+  return e;
+}
+
+/// What integrate() did.
+template <int N>
+struct Run {
+  std::vector<StepEnclosure<N>> steps;
+  LohnerSet<N> final;
+  double t_reached = 0;
+  bool complete = false;
+  std::string stop_reason;  // empty when complete
+};
+
+/// A check of each step before it is accepted: "" accepts it, a reason rejects it (the run
+/// ends before the step, with that reason).
+template <int N>
+using StepCheck = std::function<std::string(const StepEnclosure<N>&)>;
+
+/// Integrates from (t0, set) to t1 with steps that end exactly at each breakpoint in (t0, t1)
+/// (where the caller's vector field may change: `f_at(t_mid)` gives the field of the segment
+/// containing t_mid). Stops at the first failed or rejected step with its reason.
+template <int N, typename FieldAt>
+Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, const Options& o,
+                 std::vector<double> breakpoints = {}, const StepCheck<N>& on_step = {}) {
+  Run<N> run;
+  breakpoints.push_back(t1);
+  std::sort(breakpoints.begin(), breakpoints.end());
+  double t = t0;
+  for (double b : breakpoints) {
+    if (b <= t) continue;
+    if (b > t1) break;
+    while (t < b) {
+      if (long(run.steps.size()) >= o.max_steps) {
+        run.stop_reason = "step budget reached";
+        run.final = set;
+        run.t_reached = t;
+        return run;
+      }
+      const auto& f = f_at(0.5 * (t + b));
+      const LohnerSet<N> before = set;
+      std::variant<StepEnclosure<N>, StepFailure> s;
+      try {
+        s = lohner_step<N>(f, t, b, set, o);
+      } catch (const std::exception& e) {  // a NaN bound or an empty interval
+        s = StepFailure{std::string("interval evaluation failed: ") + e.what()};
+      }
+      if (auto* fail = std::get_if<StepFailure>(&s)) {
+        run.stop_reason = fail->reason;
+        run.final = set;
+        run.t_reached = t;
+        return run;
+      }
+      const StepEnclosure<N> e = std::get<StepEnclosure<N>>(s);
+      if (on_step) {
+        if (std::string why = on_step(e); !why.empty()) {
+          run.stop_reason = std::move(why);
+          run.final = before;
+          run.t_reached = t;
+          return run;
+        }
+      }
+      t = e.t1;
+      run.steps.push_back(e);
+    }
+  }
+  run.final = set;
+  run.t_reached = t;
+  run.complete = true;
+  return run;
+}
+
+}  // namespace skateproof::validated
