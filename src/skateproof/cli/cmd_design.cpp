@@ -196,8 +196,8 @@ void register_design(CLI::App& app) {
         const model::Params written = model::load_params(toml_path);
         const bounds::BoundsResult& r = *re[i].bounds.bounds;
         const bounds::AppendixRecords ks = bounds::certificate_records(r, s.bounds, 1e-3);
-        bounds::write_certificate((out / cert_rel).string(), written, text,
-                                  re[i].bounds.certified, 1e-9, &ks);
+        bounds::write_certificate((out / cert_rel).string(), written, text, re[i].bounds.certified,
+                                  1e-9, &ks);
         rows.push_back(design::FrontRow{
             p, toml_rel, cert_rel,
             "skateproof check " + toml_path + " --certificates " + pts_dir.string()});
