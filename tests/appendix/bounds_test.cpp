@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include "skateproof/appendix/bounds.hpp"
@@ -276,4 +277,37 @@ TEST_CASE("bounds: input validation, one line FILE: KEY: problem", "[appendix]")
   k22.gains.step1 = 22;
   k22.gains.K_g[0][1] = 0.1;
   CHECK_THROWS_AS(compute(pp, certify::certify(pp, co), k22), InputError);
+}
+
+TEST_CASE(
+    "(50): the step after it needs (eps_h_bar - eps_h)/2, the paper's (eps_h + eps_h_bar)/2 fails",
+    "[appendix]") {
+  // The paper, after (50): with ε̄_h = 2λ/(c(1 + ε_f)) and |x̃4| < (ε_h + ε̄_h)/2 it writes
+  //   2λ − c(1 + ε_f)|x̃4| > c(1 + ε_f)(ε_h + ε̄_h)/2.
+  // The left side is > 2λ − c(1 + ε_f)(ε_h + ε̄_h)/2 = c(1 + ε_f)(ε̄_h − ε_h)/2, which is the
+  // right side with the second term corrected. Over seeded random (λ, c, ε_f, ε_h < ε̄_h) and
+  // |x̃4| = θ(ε_h + ε̄_h)/2, θ ∈ [0, 0.999]: the corrected inequality is proven in interval
+  // arithmetic at every draw, and the printed one is refuted (certainly false) at every draw
+  // with θ ≥ 0.51 and ε_h ≥ 0.34 ε̄_h: it fails iff 2ε̄_h ≤ (1 + θ)(ε_h + ε̄_h), and there
+  // (1 + θ)(ε_h + ε̄_h) ≥ 1.51 · 1.34 ε̄_h > 2.02 ε̄_h.
+  namespace bl = boost::numeric::interval_lib;
+  std::mt19937 rng(50);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int refuted = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Interval lam(0.1 + 5 * u(rng)), c(0.1 + 5 * u(rng)), ef(3 * u(rng));
+    const Interval cf = c * (Interval(1.0) + ef);
+    const Interval eh_bar = Interval(2.0) * lam / cf;
+    const double frac = 0.999 * u(rng);
+    const Interval eh = eh_bar * Interval(frac);  // ε_h < ε̄_h
+    const double theta = 0.999 * u(rng);
+    const Interval x4 = Interval(theta) * (eh + eh_bar) / Interval(2.0);
+    const Interval lhs = Interval(2.0) * lam - cf * x4;
+    INFO("draw " << i);
+    CHECK(bl::cergt(lhs, cf * (eh_bar - eh) / Interval(2.0)));  // the corrected step
+    const bool printed_false = bl::cerle(lhs, cf * (eh + eh_bar) / Interval(2.0));
+    if (theta >= 0.51 && frac >= 0.34) CHECK(printed_false);
+    refuted += printed_false;
+  }
+  CHECK(refuted >= 600);  // at least the draws with θ ≥ 0.51 and ε_h ≥ 0.34 ε̄_h (about 32 %)
 }
