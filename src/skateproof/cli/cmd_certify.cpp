@@ -108,7 +108,7 @@ void print_human(const CertifyResult& r, const appendix::DomainSuprema* sup, con
 void register_certify(CLI::App& app) {
   struct Opts {
     std::string file, certificate;
-    bool json = false, no_constants = false;
+    bool json = false, skip_suprema = false;
     double tolerance = 0.01, max_seconds = 120;
     std::uint64_t max_boxes = 5'000'000;
     int threads = 0;
@@ -130,7 +130,7 @@ void register_certify(CLI::App& app) {
       ->check(skateproof::cli::thread_count());
   sub->add_option("--form", o->form, "enclosure: natural, mean-value, best or taylor2")
       ->check(CLI::IsMember({"natural", "mean-value", "best", "taylor2"}));
-  sub->add_flag("--no-constants", o->no_constants,
+  sub->add_flag("--no-constants", o->skip_suprema,
                 "skip the Appendix suprema over the domain and max |det H_g_bar|");
   sub->add_option("--certificate", o->certificate,
                   "write a proof certificate (docs/certificate.md) when certified");
@@ -147,7 +147,7 @@ void register_certify(CLI::App& app) {
     co.max_boxes = o->max_boxes;
     co.max_seconds = o->max_seconds;
     co.threads = o->threads;
-    co.max_det = !o->no_constants;
+    co.max_det = !o->skip_suprema;
     co.form = o->form == "natural"      ? bnb::Form::kNatural
               : o->form == "mean-value" ? bnb::Form::kMeanValue
               : o->form == "taylor2"    ? bnb::Form::kTaylor2
@@ -160,7 +160,7 @@ void register_certify(CLI::App& app) {
       std::lock_guard<std::mutex> lock(mu);
       std::cerr << "certify: " << done << "/" << total << " cases done, " << secs(s, 2) << " s\n";
     };
-    const appendix::CertifiedDomain cd = appendix::certify_with_suprema(p, co, !o->no_constants);
+    const appendix::CertifiedDomain cd = appendix::certify_with_suprema(p, co, !o->skip_suprema);
     const CertifyResult& r = cd.certified;
     const appendix::DomainSuprema* sup = cd.suprema ? &*cd.suprema : nullptr;
     if (!o->certificate.empty()) {

@@ -30,7 +30,7 @@ void register_table(CLI::App& app) {
   struct Opts {
     std::string grid, out = "out/tables";
     int threads = 0;
-    bool constants = false;
+    bool max_det = false;  // --constants
     double tolerance = 0.01;
     std::uint64_t max_boxes = 200'000;
     dist::Timing timing;
@@ -46,14 +46,14 @@ void register_table(CLI::App& app) {
       ->check(skateproof::cli::real_in(1e-9, 1.0));
   sub->add_option("--max-boxes", o->max_boxes, "box budget per case (default 200000)")
       ->check(skateproof::cli::box_budget());
-  sub->add_flag("--constants", o->constants,
+  sub->add_flag("--constants", o->max_det,
                 "also prove max |det H_g_bar| (about 2 s per set instead of ~0.1 s)");
   cli::add_timing_options(sub, o->timing);
   cli::on_run(sub, [o]() -> int {
     const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     const auto options = [&] {
       certify::CertifyOptions co;
-      co.max_det = o->constants;
+      co.max_det = o->max_det;
       co.tolerance = o->tolerance;
       co.max_boxes = o->max_boxes;
       co.max_seconds = 1e9;  // box budget only: the result is independent of timing
@@ -110,7 +110,7 @@ void register_table(CLI::App& app) {
       const std::string stem = std::filesystem::path(o->grid).stem().string();
       std::ostringstream cmd;
       cmd << "skateproof table " << o->grid << " --out " << o->out;
-      if (o->constants) cmd << " --constants";
+      if (o->max_det) cmd << " --constants";
       if (o->tolerance != 0.01) cmd << " --tolerance " << o->tolerance;
       if (o->max_boxes != 200'000) cmd << " --max-boxes " << o->max_boxes;
       std::vector<std::string> header{"Certified bounds of |det H_g_bar| (19) over the grid " +
