@@ -91,11 +91,13 @@ execute_process(COMMAND "${EXE}" map "${ROOT}/data/slices/small.toml" --out "${_
 if(NOT rc EQUAL 0 OR NOT EXISTS "${_odd}/small.csv" OR NOT EXISTS "${_odd}/small.png")
   set(_failures "${_failures}\nmap into an odd directory: exit ${rc}, stderr '${err}'")
 endif()
-execute_process(COMMAND "${EXE}" simulate "${_scen}" --out "${_odd}/sim"
+# 2 s of the run make every figure the 70 s run makes (what is tested is the path, not the run).
+execute_process(COMMAND "${EXE}" simulate "${_scen}" --t-end 2 --out "${_odd}/sim"
                 WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 file(GLOB _pngs "${_odd}/sim/*.png")
-if(NOT rc EQUAL 0 OR NOT _pngs)
+list(LENGTH _pngs _npngs)
+if(NOT rc EQUAL 0 OR NOT _npngs EQUAL 6)  # Fig. 2 and Fig. 3a-e
   set(_failures "${_failures}\nsimulate into an odd directory: exit ${rc}, stderr '${err}'")
 endif()
 if(EXISTS "${WORK}/pwned" OR EXISTS "${ROOT}/pwned")

@@ -70,12 +70,23 @@ TEST_CASE("the development states the file's doubles exactly and covers the squa
   CHECK(count(params, "Definition eps3 := (3602879701896397 / 4503599627370496).") == 1);
   CHECK(count(params, "Definition eta_lo := (- 1).") == 1);
   CHECK(count(params, "params_file_fnv1a64 ") == 1);
-  for (const char* name :
-       {"Case_mu0_pos.v", "Case_mu0_neg.v", "Case_mu1_pos.v", "Case_mu1_neg.v"}) {
+  for (const char* name : {"Case_mu0_pos.v", "Case_mu1_pos.v"}) {
     const std::string& v = f.at(name);
     CHECK(count(v, "Proof. piece. Qed.") == 2 * 16);  // 4 × 4 pieces at each end of η̄
     CHECK(count(v, "exact (split_") == 2 * 15);       // a binary tree over 16 leaves
     CHECK(count(v, "Theorem det_Hg_bar_") == 1);
+  }
+  // η̄ ∈ [−1, 1]: each negated case is its μ's case mirrored, the lo end from the hi end.
+  for (const char* mu : {"mu0", "mu1"}) {
+    const std::string& v = f.at(std::string("Case_") + mu + "_neg.v");
+    const std::string from = std::string("Case_") + mu + "_pos";
+    CHECK(count(v, "Proof. piece. Qed.") == 0);
+    CHECK(count(v, "Require Skateproof." + from + ".") == 1);
+    CHECK(count(v, "exact (" + from + ".hi_all b y Hb Hy).") == 1);
+    CHECK(count(v, "exact (" + from + ".lo_all b y Hb Hy).") == 1);
+    CHECK(count(v, "Theorem det_Hg_bar_") == 1);
+    const std::string& pos = f.at(from + ".v");
+    CHECK(v.substr(v.find("Definition L := "), 40) == pos.substr(pos.find("Definition L := "), 40));
   }
   for (const auto& [name, v] : f) {
     CHECK(count(v, "Admitted") == 0);
@@ -106,12 +117,37 @@ TEST_CASE("every theorem is stated for the file's decimals too, exactly as writt
     // The same L and the same pieces for both readings.
     CHECK(count(d, "Proof. piece. Qed.") == count(bin, "Proof. piece. Qed."));
     CHECK(bin.substr(bin.find("Definition L := "), 40) == d.substr(d.find("Definition L := "), 40));
-    CHECK(count(f.at("All.v"), std::string("Print Assumptions det_Hg_bar_") + c + "_decimal.") ==
-          1);
+    CHECK(count(f.at("All.v"), std::string(", det_Hg_bar_") + c + "_decimal") == 1);
     CHECK(count(f.at("_CoqProject"), std::string("Case_") + c + "_decimal.v\n") == 1);
   }
+  CHECK(count(f.at("All.v"), "Print Assumptions all_theorems.") == 1);
+  CHECK(count(f.at("All.v"), "Print Assumptions") == 1);
   CHECK(count(f.at("HxiDecimal.v"), "Theorem det_H_xi_value_decimal") == 1);
   CHECK(count(f.at("_CoqProject"), "ParamsDecimal.v\nHxi.v\nHxiDecimal.v\n") == 1);
+}
+
+TEST_CASE("without lo = -hi in a reading, the negated cases get their own pieces", "[coq]") {
+  const std::string text = read(kParams);
+  const auto with_eta = [&](const std::string& eta) {
+    const std::string from = "eta_bar = [-1.0, 1.0]";
+    REQUIRE(text.find(from) != std::string::npos);
+    std::string t = text;
+    t.replace(t.find(from), from.size(), "eta_bar = " + eta);
+    const std::string path = "coq-export-eta-" + std::to_string(::getpid()) + ".toml";
+    std::ofstream(path) << t;
+    const auto p = skateproof::model::load_params(path);
+    std::filesystem::remove(path);
+    return skateproof::coq_development(p, t, "x", skateproof::coq_cases_sampled(p, 2, 0.995));
+  };
+  // Asymmetric: both readings prove each case piece by piece.
+  const auto a = with_eta("[-1.0, 0.5]");
+  for (const char* c : {"Case_mu0_neg.v", "Case_mu0_neg_decimal.v", "Case_mu1_neg_decimal.v"})
+    CHECK(count(a.at(c), "Proof. piece. Qed.") == 2 * 16);
+  // The same doubles, spelled -1.0 and 1: the doubles mirror; the decimals (- (10 / 10)) and
+  // (1) are not spelled as negatives of each other, so they take the pieces (never wrong).
+  const auto b = with_eta("[-1.0, 1]");
+  CHECK(count(b.at("Case_mu0_neg.v"), "Proof. piece. Qed.") == 0);
+  CHECK(count(b.at("Case_mu0_neg_decimal.v"), "Proof. piece. Qed.") == 2 * 16);
 }
 
 TEST_CASE("decimal literals: TOML's spellings, each the exact rational it denotes", "[coq]") {

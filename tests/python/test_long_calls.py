@@ -158,7 +158,8 @@ def test_reference_counts_steady_over_ten_thousand_calls():
 
 
 def test_montecarlo_interrupt_keeps_the_finished_runs_and_resumes(tmp_path):
-    camp, out = "data/campaigns/proven-regime.toml", str(tmp_path / "mc")
+    # The short campaign (runs of 6 s, about 0.25 s CPU each): 8 of them outlast the interrupt.
+    camp, out = "checks/campaigns/short-proven.toml", str(tmp_path / "mc")
     sent = []
 
     def progress(done, total):

@@ -18,7 +18,8 @@ Definition P_hi x y := Nc E1 eps2 E3 eps4 x y / den (w E1 eps2 E3 eps4 MU x y et
 
 Ltac piece := intros x y Hx Hy;
   unfold P_lo, P_hi, Nc, den, w, fc1, fc3, L, E1, E3, MU, eps1, eps2, eps3, eps4, eta_lo, eta_hi;
-  interval with (i_bisect x, i_bisect y, i_depth 30).
+  first [interval with (i_bisect x, i_bisect y, i_autodiff y, i_depth 30)
+        | interval with (i_bisect x, i_bisect y, i_depth 30)].
 
 Lemma lo_0 : Box2 P_lo 0 (2 * PI * 1 / 4) 0 (2 * PI * 1 / 4).
 Proof. piece. Qed.

@@ -222,6 +222,26 @@ Proof.
   - apply H2; lra.
 Qed.
 
+(* --- The sign mirror (S of proofs/theorems/Symmetry.v): negating (e1, e3) while alpha1 goes
+   to pi - alpha1 (mod 2pi) and eta to -eta leaves Nc and w unchanged. So on an eta range
+   with lo = -hi, the negated case follows from the case as in the file, end for end. --- *)
+Lemma mirror_Nc_w e1 e2 e3 e4 mu eta a1 a2 : 0 <= a1 <= 2 * PI ->
+  exists b1, 0 <= b1 <= 2 * PI /\
+    Nc (- e1) e2 (- e3) e4 a1 a2 = Nc e1 e2 e3 e4 b1 a2 /\
+    w (- e1) e2 (- e3) e4 mu a1 a2 eta = w e1 e2 e3 e4 mu b1 a2 (- eta).
+Proof.
+  intros H.
+  assert (K : forall b1, sin b1 = sin a1 -> cos b1 = - cos a1 ->
+            Nc (- e1) e2 (- e3) e4 a1 a2 = Nc e1 e2 e3 e4 b1 a2 /\
+            w (- e1) e2 (- e3) e4 mu a1 a2 eta = w e1 e2 e3 e4 mu b1 a2 (- eta)).
+  { intros b1 Hs Hc. unfold Nc, w, fc1, fc3. rewrite !sin_2a, Hs, Hc. split; field. }
+  destruct (Rle_lt_dec a1 PI) as [Hle | Hlt].
+  - exists (PI - a1). split; [lra |]. apply K; [apply sin_PI_x | apply Rtrigo_facts.cos_pi_minus].
+  - exists (3 * PI - a1). split; [lra |].
+    replace (3 * PI - a1) with (PI - a1 + 2 * INR 1 * PI) by (simpl; ring).
+    apply K; rewrite ?sin_period, ?cos_period; [apply sin_PI_x | apply Rtrigo_facts.cos_pi_minus].
+Qed.
+
 (* --- (39) and H_xi of Sec. IV.C: det H_xi(beta) = e5 e6 / 2 for every beta. --- *)
 Section SecondSubsystem.
 Variables e5 e6 : R.
