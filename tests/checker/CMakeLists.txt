@@ -16,6 +16,13 @@ if(TARGET skateproof::appendix)
     LABELS slow)
   target_compile_definitions(checker_kappa_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+# controller (22)'s records (kappa22, rho22) from a genuine small certificate (~5 s in all).
+if(TARGET skateproof::appendix)
+  skateproof_test(checker_kappa22_test
+    SOURCES kappa22_test.cpp
+    LIBS skateproof::checker skateproof::appendix skateproof::certify skateproof::model)
+  target_compile_definitions(checker_kappa22_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 if(TARGET skateproof::certify)
   skateproof_test(checker_mutation_test
     SOURCES mutation_test.cpp binding_test.cpp

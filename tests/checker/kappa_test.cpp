@@ -22,6 +22,7 @@
 #include "skateproof/checker/reader.hpp"
 #include "skateproof/checker/verify.hpp"
 #include "skateproof/model/params.hpp"
+#include "genuine.hpp"
 #include "scaffold.hpp"
 
 namespace {
@@ -32,37 +33,11 @@ const std::string kSrc = SKATEPROOF_SOURCE_DIR;
 
 // What `bounds data/params/proven-regime.toml --reference data/bounds/proven-regime.toml
 // --certificate FILE` writes, through the library.
-struct Genuine {
-  model::Params p;
-  std::string params_text;
-  std::vector<CaseCertificate> cases;
-  std::vector<ConstantCertificate> ks;
-  AppendixQuestion q;
-  bounds::BoundsResult r;
-  std::string text;
-};
+using Genuine = test::Genuine;
 
 const Genuine& genuine() {
-  static const Genuine g = [] {
-    Genuine out;
-    out.p = model::load_params(kSrc + "/data/params/proven-regime.toml");
-    out.params_text = test::slurp(out.p.source);
-    const bounds::BoundsInput in =
-        bounds::load_bounds_input(kSrc + "/data/bounds/proven-regime.toml");
-    certify::CertifyOptions co;
-    co.max_seconds = 1e9;
-    const certify::CertifyResult cr = certify::certify(out.p, co);
-    REQUIRE(cr.verdict == certify::Verdict::kCertified);
-    bounds::Options bo;
-    bo.keep_record_leaves = true;
-    out.r = bounds::compute(out.p, cr, in, bo);
-    out.cases = certify::certificate_cases(cr, 1e-9);
-    const bounds::AppendixRecords rec = bounds::certificate_records(out.r, in, 1e-3);
-    out.ks = rec.records;
-    out.q = rec.question;
-    out.text = certificate_text(out.p, out.params_text, out.cases, out.ks, out.q);
-    return out;
-  }();
+  static const Genuine g = test::make_genuine(kSrc + "/data/params/proven-regime.toml",
+                                              kSrc + "/data/bounds/proven-regime.toml");
   return g;
 }
 
@@ -110,18 +85,18 @@ TEST_CASE("constant records: the genuine records are accepted, quickly", "[check
   // Each record proves its quantity ≤ upper: the branch and bound's bound raised by the slack
   // 1e-3; the value attained at a verified point lies below.
   using K = checker::ConstantKind;
-  const std::pair<K, const appendix::Supremum*> kinds[] = {
-      {K::kKappa24, &g.r.kappa}, {K::kInvHg, &g.r.inv_Hg},    {K::kFg, &g.r.f_g},
-      {K::kX4, &g.r.x4_star},    {K::kDfDeta, &g.r.dfg_deta}, {K::kF12, &g.r.f12},
-      {K::kSigma1, &g.r.sigma1}, {K::kQ0, &g.r.q0},           {K::kBeta1, &g.r.beta1},
-      {K::kBeta0, &g.r.beta0}};
-  for (const auto& [kind, sup] : kinds) {
-    INFO(checker::constant_kind_name(kind));
-    CHECK(rep.of(kind).records == 4);
-    CHECK(rep.of(kind).upper >= sup->upper);
-    CHECK(rep.of(kind).upper <= sup->upper * (1 + 1.1e-3));
-    CHECK(rep.of(kind).upper >= sup->attained);
-  }
+  test::check_kinds(rep,
+                    {{K::kKappa24, &g.r.kappa},
+                     {K::kInvHg, &g.r.inv_Hg},
+                     {K::kFg, &g.r.f_g},
+                     {K::kX4, &g.r.x4_star},
+                     {K::kDfDeta, &g.r.dfg_deta},
+                     {K::kF12, &g.r.f12},
+                     {K::kSigma1, &g.r.sigma1},
+                     {K::kQ0, &g.r.q0},
+                     {K::kBeta1, &g.r.beta1},
+                     {K::kBeta0, &g.r.beta0}},
+                    4);
   // The checker's own regime and limsups, from the re-verified numbers: the same verdict as
   // `bounds`, and bounds at least as large (its suprema are the records' uppers, 1e-3 above
   // bounds', and its X5 its own 1-D search), by at most a few times the slack.
@@ -339,7 +314,10 @@ TEST_CASE("kappa24 records: mutations are rejected with their reason", "[checker
     require_rejected(none, "constants: 0 records");
     require_rejected(replace_after(g.text, sec, "constant 1 ", "constant 2 "),
                      "constant number out of sequence");
-    require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa22 "), "unknown kind");
+    require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa25 "), "unknown kind");
+    // A (22) kind in the (24) question: about another controller's coupling.
+    require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa22 "),
+                     "kind: not a record of controller (24)");
   }
 }
 

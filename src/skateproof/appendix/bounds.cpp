@@ -225,9 +225,8 @@ std::vector<CertBox> record_boxes(const std::vector<appendix::SupLeaf>& leaves, 
 }  // namespace
 
 AppendixRecords certificate_records(const BoundsResult& r, const BoundsInput& in, double slack) {
-  if (r.step1 != 24)
-    throw std::invalid_argument("certificate records exist for controller (24) only");
-  if (r.kappa.leaves.empty())
+  const bool s24 = r.step1 == 24;
+  if (s24 && r.kappa.leaves.empty())
     throw std::invalid_argument("kappa was not bounded with the eta_bar-end reduction");
   AppendixRecords out;
   AppendixQuestion& q = out.question;
@@ -241,26 +240,41 @@ AppendixRecords certificate_records(const BoundsResult& r, const BoundsInput& in
   const Mat3& W = in.gains.W_g;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) q.K_g[3 * i + j] = K[i][j];
+  // (22) uses neither W_g nor eps_g: the question holds W_g = I and eps_g = 0 (the bounds
+  // file's reader gives those for (22); docs/certificate.md).
   q.W_g = {W[0][0], W[0][1], W[0][2], W[1][1], W[1][2], W[2][2]};
-  q.eps_g = in.gains.eps_g;
+  q.eps_g = s24 ? in.gains.eps_g : 0.0;
   using Kind = ConstantCertificate::Kind;
-  const std::pair<Kind, const appendix::Supremum*> sups[] = {
-      {Kind::kKappa24, &r.kappa}, {Kind::kInvHg, &r.inv_Hg},    {Kind::kFg, &r.f_g},
-      {Kind::kX4, &r.x4_star},    {Kind::kDfDeta, &r.dfg_deta}, {Kind::kF12, &r.f12},
-      {Kind::kSigma1, &r.sigma1}, {Kind::kQ0, &r.q0},           {Kind::kBeta1, &r.beta1},
-      {Kind::kBeta0, &r.beta0}};
-  const char* names[] = {"kappa",  "||H_g_bar^-1||", "|f_g|", "|x4*|", "|d f_g/d eta_bar|",
-                         "|f_12|", "sigma1",         "q0",    "beta1", "beta0"};
-  for (std::size_t n = 0; n < std::size(sups); ++n) {
-    const appendix::Supremum& s = *sups[n].second;
-    const std::string what = names[n];
+  struct Sup {
+    Kind kind;
+    const appendix::Supremum* sup;
+    const char* name;
+  };
+  // The suprema the limsups use, and D and ||H_g_bar^-1|| that `bounds` prints: (24) §6, (22) §7.
+  std::vector<Sup> sups = {{s24 ? Kind::kKappa24 : Kind::kKappa22, &r.kappa, "kappa"},
+                           {Kind::kInvHg, &r.inv_Hg, "||H_g_bar^-1||"},
+                           {Kind::kFg, &r.f_g, "|f_g|"},
+                           {Kind::kX4, &r.x4_star, "|x4*|"},
+                           {Kind::kDfDeta, &r.dfg_deta, "|d f_g/d eta_bar|"},
+                           {Kind::kF12, &r.f12, "|f_12|"},
+                           {Kind::kSigma1, &r.sigma1, "sigma1"}};
+  if (s24) {
+    sups.push_back({Kind::kQ0, &r.q0, "q0"});
+    sups.push_back({Kind::kBeta1, &r.beta1, "beta1"});
+    sups.push_back({Kind::kBeta0, &r.beta0, "beta0"});
+  } else {
+    sups.push_back({Kind::kRho22, &r.rho22, "rho22"});
+  }
+  for (const Sup& sp : sups) {
+    const appendix::Supremum& s = *sp.sup;
+    const std::string what = sp.name;
     if (s.leaves.empty())
       throw std::invalid_argument("the partitions of " + what + " were not kept");
     if (!s.converged)
       throw std::invalid_argument("the search for " + what + " stopped at its box budget");
     for (std::size_t i = 0; i < s.leaves.size(); ++i) {
       ConstantCertificate k;
-      k.kind = sups[n].first;
+      k.kind = sp.kind;
       k.case_index = i;
       k.eta_lo = q.eta_lo;
       k.eta_hi = q.eta_hi;

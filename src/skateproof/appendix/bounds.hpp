@@ -107,13 +107,16 @@ CertifiedBounds certify_then_compute(const model::Params& p, const BoundsInput& 
 
 /// The certificate's Appendix section (docs/certificate.md): the question (the class and
 /// gains of `in`, the range |η̄| ≤ E of `r`) and, per kind and then per case, one record of
-/// each supremum the limsups use: kappa24 (κ's α partition, the η̄-end reduction), then the
-/// 3-D partitions of α × [−E, E] of inv_hg (‖H̄_g⁻¹‖_F), f_g, x4_star, dfg_deta, f12,
-/// sigma1, q0, beta1 and beta0 (from compute with Options::keep_record_leaves). Every box
-/// claims its record's largest proven box bound raised by the relative `slack`, rounded up
-/// (still proven on every box; room for the independent checker).
-/// Throws std::invalid_argument (why none can be written) for controller (22), a κ found
-/// without the η̄-end reduction, partitions not kept, or a search stopped by its box budget.
+/// each supremum the limsups use and `bounds` prints. Controller (24): kappa24 (κ's α
+/// partition, the η̄-end reduction), then the 3-D partitions of α × [−E, E] of inv_hg
+/// (‖H̄_g⁻¹‖_F), f_g, x4_star, dfg_deta, f12, sigma1, q0, beta1 and beta0. Controller (22)
+/// (K_g = diag(k, k, k3), §7; the question's W_g = I and eps_g = 0): kappa22 (3-D: κ22 has no
+/// η̄-end reduction), inv_hg, f_g, x4_star, dfg_deta, f12, sigma1 and rho22. All from compute
+/// with Options::keep_record_leaves. Every box claims its record's largest proven box bound
+/// raised by the relative `slack`, rounded up (still proven on every box; room for the
+/// independent checker).
+/// Throws std::invalid_argument (why none can be written) for a κ of (24) found without the
+/// η̄-end reduction, partitions not kept, or a search stopped by its box budget.
 struct AppendixRecords {
   AppendixQuestion question;
   std::vector<ConstantCertificate> records;

@@ -107,6 +107,10 @@ const char* kind_name(ConstantCertificate::Kind k) {
       return "beta1";
     case ConstantCertificate::Kind::kBeta0:
       return "beta0";
+    case ConstantCertificate::Kind::kKappa22:
+      return "kappa22";
+    case ConstantCertificate::Kind::kRho22:
+      return "rho22";
   }
   throw std::invalid_argument("certificate: unknown constant kind");
 }

@@ -44,7 +44,8 @@ struct ConstantCertificate {
   /// kappa24: κ of (24) for W_g, cells over the whole η̄ range. Cells of α × η̄ (W unused):
   /// inv_hg ‖H̄_g⁻¹‖_F, f_g |f_g|, x4_star |x4*|, dfg_deta |∂f_g/∂η̄|, f12 |f_12|, sigma1
   /// |A_g H̄_g e1|, and the lower-order terms of §6 with the question's class and gains: q0,
-  /// beta1, beta0.
+  /// beta1, beta0; for controller (22) (§7, K_g = diag(k, k, k3) of the question), kappa22
+  /// (κ22, cells of α × η̄) and rho22 (ρ22).
   enum class Kind {
     kKappa24,
     kInvHg,
@@ -55,7 +56,9 @@ struct ConstantCertificate {
     kSigma1,
     kQ0,
     kBeta1,
-    kBeta0
+    kBeta0,
+    kKappa22,
+    kRho22
   } kind = Kind::kKappa24;
   std::size_t case_index = 0;
   double eta_lo = 0, eta_hi = 0;

@@ -148,7 +148,8 @@ DualN<n> nn_sqrt(const DualN<n>& x) {
 ///   σ1² = |A_g H̄_g e1|² = (cos f3 + f2 x4*)² + (sin f3 − f1 x4*)² + x4*²  (A_g = I + n e3ᵀ,
 ///         n = (f2, −f1, 0), H̄_g e1 = (cos f3, sin f3, x4*)),
 ///   ff = |∂f_g/∂η̄| η̇ + M + M3 |f_12|,  q0 = ‖A_g‖ ff,
-///   β1 = |b| |e1ᵀH̄_g⁻¹| (‖A_g‖ K + M3),  β0 = |b| |e1ᵀH̄_g⁻¹| ff,  |b|² = cᵀ W c (c = H̄_g⁻¹e3).
+///   β1 = |b| |e1ᵀH̄_g⁻¹| (‖A_g‖ K + M3),  β0 = |b| |e1ᵀH̄_g⁻¹| ff,  |b|² = cᵀ W c (c = H̄_g⁻¹e3),
+///   ρ22 = |e1ᵀH̄_g⁻¹| |A_g e3| ff,  |A_g e3|² = |(f2, −f1, 1)|² = 1 + |f_12|².
 template <class S>
 S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2, const S& eta,
                  const KConsts& k, const ClassBalls& cb, int sign, double L) {
@@ -174,7 +175,9 @@ S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& 
   const S ff = cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
   if (kind == NormKind::kQ0) return sqr(a_norm * ff);
   const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
-  const S b_r1_sq = f.kappa_parts(cb.w).q * (f.row1_sq_n2(eta) / sqr(f.n));  // |b|² |e1ᵀH̄⁻¹|²
+  const S r1_sq = f.row1_sq_n2(eta) / sqr(f.n);  // |e1ᵀH̄⁻¹|²
+  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff);
+  const S b_r1_sq = f.kappa_parts(cb.w).q * r1_sq;  // |b|² |e1ᵀH̄⁻¹|²
   if (kind == NormKind::kBeta1) return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
   return b_r1_sq * sqr(ff);  // kBeta0
 }
@@ -215,6 +218,65 @@ double kappa_upper(double q_up, double x0_abs_up, const WConsts& w) {
   const Ball q = Ball(std::max(q_up, 0.0));
   return upper_of((sqrt(w.w11_inv * q) + Ball(x0_abs_up)) / Ball(2.0), 1);
 }
+
+// The bisection step of the 3-D engines (NormClaim, Kappa22): at the depth or evaluation
+// budget the box stays unconfirmed with its weakest bound `upper`; otherwise it is halved
+// across `axis` (exact: dyadic) and `again` confirms each half, the second only while the
+// first held.
+template <class Again>
+void bisect(const UnitBox& b, int axis, double upper, int depth, std::size_t max_eval,
+            Confirmation& c, const Again& again) {
+  if (depth == 0 || c.evaluations >= max_eval) {
+    c.best = std::max(c.best, upper);
+    c.confirmed = false;
+    return;
+  }
+  ++c.splits;
+  const auto w = static_cast<std::size_t>(axis);
+  UnitBox lo = b, hi = b;
+  const double m = 0.5 * (b.lo[w] + b.hi[w]);
+  lo.hi[w] = m;
+  hi.lo[w] = m;
+  again(lo);
+  if (!c.confirmed || c.refuted) return;
+  again(hi);
+}
+
+// The unit coordinates of the 3-D claims: α = 2π u1, 2π u2, η̄ = eta_lo + eta_span u3.
+struct UnitMap {
+  Ball two_pi, eta_lo, eta_span;
+  void set_unit_map(const CaseParams& p) {
+    arb_const_pi(two_pi.get(), kPrec);
+    arb_mul_2exp_si(two_pi.get(), two_pi.get(), 1);
+    eta_lo = Ball(p.eta_lo);
+    eta_span = Ball(p.eta_hi) - Ball(p.eta_lo);
+  }
+  Ball eta_at(const Ball& u3) const { return eta_lo + eta_span * u3; }
+
+  /// A box's centre and half-widths in unit coordinates (exact: dyadic), and sin, cos of α1,
+  /// α2 and η̄ on it as first-order duals in (u1, u2, u3).
+  struct BoxDuals {
+    std::array<double, 3> mid, rad;
+    DualN<3> s1, c1, s2, c2, eta;
+  };
+  BoxDuals duals(const UnitBox& b) const {
+    BoxDuals x;
+    for (std::size_t d = 0; d < 3; ++d) {
+      x.mid[d] = 0.5 * (b.lo[d] + b.hi[d]);
+      x.rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
+    }
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), s1, c1);
+    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), s2, c2);
+    const Ball z, one(1.0);
+    x.s1 = {s1, {c1, z, z}};
+    x.c1 = {c1, {-s1, z, z}};
+    x.s2 = {s2, {z, c2, z}};
+    x.c2 = {c2, {z, -s2, z}};
+    x.eta = {eta_at(interval(b.lo[2], b.hi[2])), {z, z, one}};
+    return x;
+  }
+};
 
 }  // namespace
 
@@ -361,16 +423,13 @@ Confirmation Kappa::confirm(const UnitBox& box, double bound, int max_depth,
   return c;
 }
 
-struct NormClaim::Impl {
+struct NormClaim::Impl : UnitMap {
   using D3 = DualN<3>;
   NormKind kind = NormKind::kInvHg;
   KConsts k;
   ClassBalls cb;
   int sign = 1;
   double L = 0;
-  Ball two_pi, eta_lo, eta_span;  // η̄ = eta_lo + eta_span · u3
-
-  Ball eta_at(const Ball& u3) const { return eta_lo + eta_span * u3; }
 
   // The square of the norm (the engine below bounds it: no square root in the enclosures).
   template <class S>
@@ -405,18 +464,9 @@ struct NormClaim::Impl {
   // square: the norm is ≤ bound on the box where its upper end is ≤ bound² rounded down.
   Eval eval(const UnitBox& b, double bound) const {
     Eval out;
-    std::array<double, 3> mid, rad;
-    for (int d = 0; d < 3; ++d) {
-      mid[d] = 0.5 * (b.lo[d] + b.hi[d]);  // exact: dyadic
-      rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
-    }
-    Ball s1, c1, s2, c2;
-    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), s1, c1);
-    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), s2, c2);
-    const Ball z, one(1.0);
-    const D3 ds1{s1, {c1, z, z}}, dc1{c1, {-s1, z, z}}, ds2{s2, {z, c2, z}}, dc2{c2, {z, -s2, z}},
-        deta{eta_at(interval(b.lo[2], b.hi[2])), {z, z, one}};
-    const D3 nat = norm_sq<D3>(ds1, dc1, ds2, dc2, deta);
+    const BoxDuals x = duals(b);
+    const std::array<double, 3>&mid = x.mid, &rad = x.rad;
+    const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
     const Ball bound_sq = sqr(Ball(bound));
     out.upper = upper_of(nat.v, 1);
     if (out.upper <= lower_of(bound_sq, 1)) return out;
@@ -455,20 +505,8 @@ struct NormClaim::Impl {
     }
     const Ball bound_sq = sqr(Ball(bound));
     if (e.upper <= lower_of(bound_sq, 1)) return;
-    if (depth == 0 || c.evaluations >= max_eval) {
-      c.best = std::max(c.best, e.upper);
-      c.confirmed = false;
-      return;
-    }
-    ++c.splits;
-    const auto w = static_cast<std::size_t>(e.widest);
-    UnitBox lo = b, hi = b;
-    const double m = 0.5 * (b.lo[w] + b.hi[w]);  // exact (dyadic)
-    lo.hi[w] = m;
-    hi.lo[w] = m;
-    confirm(lo, bound, depth - 1, max_eval, c);
-    if (!c.confirmed || c.refuted) return;
-    confirm(hi, bound, depth - 1, max_eval, c);
+    bisect(b, e.widest, e.upper, depth, max_eval, c,
+           [&](const UnitBox& half) { confirm(half, bound, depth - 1, max_eval, c); });
   }
 };
 
@@ -484,10 +522,7 @@ NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L,
   impl_->cb.K = Ball(q.K_norm);
   impl_->sign = det_sign > 0 ? 1 : -1;
   impl_->L = L;
-  arb_const_pi(impl_->two_pi.get(), kPrec);
-  arb_mul_2exp_si(impl_->two_pi.get(), impl_->two_pi.get(), 1);
-  impl_->eta_lo = Ball(p.eta_lo);
-  impl_->eta_span = Ball(p.eta_hi) - Ball(p.eta_lo);
+  impl_->set_unit_map(p);
 }
 
 NormClaim::~NormClaim() { delete impl_; }
@@ -507,6 +542,157 @@ Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
   if (c.refuted) c.confirmed = false;
   if (!c.confirmed && !c.refuted && std::isfinite(c.best))
     c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // report the norm, not its square
+  return c;
+}
+
+struct Kappa22::Impl : UnitMap {
+  using D3 = DualN<3>;
+  KConsts k;
+  Ball M3, inv_k, inv_k3, kk, k3;  // K_g = diag(kk, kk, k3)
+  int sign = 1;
+  double L = 0;
+
+  /// The four branches at (α, η̄), index 2s + t: u_r3 = M3 (s = 0) or −M3 (s = 1), and
+  /// (|K^{−1/2}c||K^{−1/2}d| + cᵀK⁻¹d)/2 (t = 0) or with − (t = 1) (kappa.hpp).
+  template <class S>
+  std::array<S, 4> branches(const S& s1, const S& c1, const S& s2, const S& c2,
+                            const S& eta) const {
+    const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
+    // f1 = f_c1, f2 = f_c4 + η̄ f_c1²/2 (36), with f_c4 as in lower_order_sq.
+    const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
+    const S f1 = f.F1;
+    const S f2 = F4 + Ball(0.5) * (eta * sqr(f.F1));
+    // r = H̄_g⁻ᵀ e1: row 1 of N H̄_g⁻¹ = ((P + η̄(f_c1 G − A))√d, −G√d, A d^{3/2}), over n.
+    const S rd = sqrt(f.d);
+    const S r0 = (f.P + eta * (f.F1 * f.G - f.A)) * rd / f.n;
+    const S r1 = -(f.G * rd / f.n);
+    const S r2 = f.A * (f.d * rd) / f.n;
+    // |K^{−1/2}d|², d = A_g e3 = (f2, −f1, 1).
+    const S dd = inv_k3 + inv_k * (sqr(f1) + sqr(f2));
+    std::array<S, 4> out;
+    for (std::size_t s = 0; s < 2; ++s) {
+      const Ball u = s == 0 ? M3 : -M3;
+      // c = Mᵀ r, M = A_g⁻¹ K_g + u Ĵ = [[k, u, −f2 k3], [−u, k, f1 k3], [0, 0, k3]].
+      const S c0 = kk * r0 - u * r1;
+      const S c1v = u * r0 + kk * r1;
+      const S c2v = k3 * ((r2 - f2 * r0) + f1 * r1);
+      const S cc = inv_k * (sqr(c0) + sqr(c1v)) + inv_k3 * sqr(c2v);
+      const S cd = inv_k * (c0 * f2 - c1v * f1) + inv_k3 * c2v;
+      const S prod = nn_sqrt(cc * dd);
+      out[2 * s] = Ball(0.5) * (prod + cd);
+      out[2 * s + 1] = Ball(0.5) * (prod - cd);
+    }
+    return out;
+  }
+
+  std::array<Ball, 4> at_point(const std::array<double, 3>& u) const {
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * Ball(u[0]), s1, c1);
+    sin_cos(two_pi * Ball(u[1]), s2, c2);
+    return branches<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
+  }
+
+  struct Eval {
+    std::array<bool, 4> left{};  // the branches not confirmed on the box
+    double upper = -std::numeric_limits<double>::infinity();  // the largest of theirs
+    int widest = 0;
+    bool refuted = false;
+    double value = 0;  // a branch's lower bound at the centre, when refuted
+  };
+
+  // Per branch wanted: the better of the natural extension and the mean-value form at the
+  // centre; a branch above the bound at the centre refutes the claim.
+  Eval eval(const UnitBox& b, const std::array<bool, 4>& want, double bound) const {
+    Eval out;
+    const BoxDuals x = duals(b);
+    const std::array<double, 3>&mid = x.mid, &rad = x.rad;
+    const std::array<D3, 4> nat = branches<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
+    std::array<Ball, 4> centre;
+    bool have_centre = false;
+    std::array<double, 3> spread{};
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!want[i]) continue;
+      double up = upper_of(nat[i].v, 1);
+      if (up <= bound) continue;
+      if (!have_centre) centre = at_point(mid), have_centre = true;
+      if (lower_of(centre[i], 1) > bound) {
+        out.refuted = true;
+        out.value = lower_of(centre[i], 1);
+        return out;
+      }
+      Ball mv = centre[i];
+      for (std::size_t d = 0; d < 3; ++d) {
+        const Ball term = nat[i].d[d] * zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
+        mv = mv + term;
+        spread[d] = std::max(spread[d], upper_abs_d(term));
+      }
+      up = std::min(up, upper_of(mv, 1));
+      if (up <= bound) continue;
+      out.left[i] = true;
+      out.upper = std::max(out.upper, up);
+    }
+    // Split where the mean-value terms spread most; where they are unbounded (a root at 0),
+    // the widest side (2π r in α, eta_span r in η̄).
+    const bool finite =
+        std::isfinite(spread[0]) && std::isfinite(spread[1]) && std::isfinite(spread[2]);
+    for (std::size_t d = 0; d < 3; ++d)
+      if (!finite) spread[d] = rad[d] * (d < 2 ? 6.3 : upper_of(eta_span, 1));
+    for (int d = 1; d < 3; ++d)
+      if (spread[static_cast<std::size_t>(d)] > spread[static_cast<std::size_t>(out.widest)])
+        out.widest = d;
+    return out;
+  }
+
+  void confirm(const UnitBox& b, const std::array<bool, 4>& want, double bound, int depth,
+               std::size_t max_eval, Confirmation& c) const {
+    const Eval e = eval(b, want, bound);
+    ++c.evaluations;
+    if (e.refuted) {
+      c.refuted = true;
+      c.confirmed = false;
+      for (std::size_t d = 0; d < 3; ++d) c.point[d] = 0.5 * (b.lo[d] + b.hi[d]);
+      c.value = e.value;
+      return;
+    }
+    if (!(e.left[0] || e.left[1] || e.left[2] || e.left[3])) return;
+    bisect(b, e.widest, e.upper, depth, max_eval, c,
+           [&](const UnitBox& half) { confirm(half, e.left, bound, depth - 1, max_eval, c); });
+  }
+};
+
+Kappa22::Kappa22(const CaseParams& p, int det_sign, double L, const ClassConsts& q)
+    : impl_(new Impl) {
+  impl_->k = case_consts(p);
+  impl_->M3 = Ball(q.u_r3_max);
+  impl_->kk = Ball(q.K_diag[0]);
+  impl_->k3 = Ball(q.K_diag[2]);
+  impl_->inv_k = Ball(1.0) / impl_->kk;
+  impl_->inv_k3 = Ball(1.0) / impl_->k3;
+  impl_->sign = det_sign > 0 ? 1 : -1;
+  impl_->L = L;
+  impl_->set_unit_map(p);
+}
+
+Kappa22::~Kappa22() = default;
+
+std::array<double, 2> Kappa22::at_unit_point(const std::array<double, 3>& u) const {
+  const std::array<Ball, 4> b = impl_->at_point(u);
+  double lo = -std::numeric_limits<double>::infinity(), hi = lo;
+  for (const Ball& x : b) {
+    lo = std::max(lo, lower_of(x, 1));
+    hi = std::max(hi, upper_of(x, 1));
+  }
+  return {lo, hi};
+}
+
+Confirmation Kappa22::confirm(const UnitBox& box, double bound, int max_depth,
+                              std::size_t max_evaluations) const {
+  Confirmation c;
+  if (!(bound >= 0) || !std::isfinite(bound)) return c;
+  c.confirmed = true;
+  c.best = -std::numeric_limits<double>::infinity();
+  impl_->confirm(box, {true, true, true, true}, bound, max_depth, max_evaluations, c);
+  if (c.refuted) c.confirmed = false;
   return c;
 }
 

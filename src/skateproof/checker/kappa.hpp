@@ -11,6 +11,7 @@
 /// Transcribed here from (37) and that derivation, not from src/skateproof/appendix; Arb.
 #include <array>
 #include <cstddef>
+#include <memory>
 
 #include "skateproof/checker/det_closed.hpp"
 #include "skateproof/checker/det_hg.hpp"
@@ -78,14 +79,18 @@ class Kappa final : public ConstantClaim {
 /// - kQ0, kBeta1, kBeta0: the lower-order terms of proofs/appendix-bounds.md §6 for the class
 ///   constants and gains of ClassConsts: q0 = ‖A_g‖ ff, β1 = |b| |e1ᵀH̄_g⁻¹| (‖A_g‖ K + M3),
 ///   β0 = |b| |e1ᵀH̄_g⁻¹| ff, with ‖A_g‖ = (|f_12| + √(|f_12|² + 4))/2,
-///   ff = |∂f_g/∂η̄| η̇ + M + M3 |f_12| and |b|² = cᵀ W_g c, c = H̄_g⁻¹ e3.
-enum class NormKind { kInvHg, kFg, kX4, kDfDeta, kF12, kSigma1, kQ0, kBeta1, kBeta0 };
+///   ff = |∂f_g/∂η̄| η̇ + M + M3 |f_12| and |b|² = cᵀ W_g c, c = H̄_g⁻¹ e3;
+/// - kRho22: the |z|-linear coefficient of controller (22) (§7): ρ22 = |e1ᵀH̄_g⁻¹| |A_g e3| ff,
+///   |A_g e3|² = 1 + |f_12|² (A_g of (17)).
+enum class NormKind { kInvHg, kFg, kX4, kDfDeta, kF12, kSigma1, kQ0, kBeta1, kBeta0, kRho22 };
 
 /// The class constants and gains the lower-order terms use (the certificate's `question`):
-/// M = u_r_max, M3 = u_r3_max, η̇ = eta_bar_dot_max, K ≥ ‖K_g‖₂ (k_norm_upper), W_g.
+/// M = u_r_max, M3 = u_r3_max, η̇ = eta_bar_dot_max, K ≥ ‖K_g‖₂ (k_norm_upper), W_g, and
+/// for controller (22) K_g's diagonal (k, k, k3).
 struct ClassConsts {
   SymMat3 W{1, 0, 0, 1, 0, 1};
   double u_r_max = 0, u_r3_max = 0, eta_bar_dot_max = 0, K_norm = 0;
+  std::array<double, 3> K_diag{1, 1, 1};
 };
 
 /// ‖K‖₂ ≤ sqrt(‖K‖₁ ‖K‖∞), rounded up (K row-major).
@@ -110,6 +115,36 @@ class NormClaim final : public ConstantClaim {
 
  private:
   Impl* impl_;
+};
+
+/// κ22 of controller (22) for K_g = diag(k, k, k3) (proofs/appendix-bounds.md §7),
+/// transcribed from (14), (17), (21)–(22) of the paper: B_g⁻¹ = H̄_g⁻¹ A_g⁻¹ R̄(−z3), so with
+/// ẑ = R̄(−z3) z_g (K_g and Ĵ commute with R̄) the z-linear part of x5* is −e1ᵀH̄_g⁻¹ M ẑ,
+///   M = A_g⁻¹ K_g + u_r3 Ĵ,  A_g⁻¹ = I − n e3ᵀ, n = (f2, −f1, 0) (17),
+///   Ĵ = [[0, 1, 0], [−1, 0, 0], [0, 0, 0]] (p_g's z-part u_r3 (g̃2, −g̃1, 0), (14)),
+/// and the coupling term of (42') is x̃4 x5* dᵀẑ, d = A_g e3 = (f2, −f1, 1). With
+/// c = Mᵀ H̄_g⁻ᵀ e1, |cᵀẑ dᵀẑ| ≤ κ(c, d) ẑᵀK_gẑ for the K-weighted Cauchy–Schwarz form
+///   κ(c, d) = ( |K^{−1/2}c| |K^{−1/2}d| + |cᵀK⁻¹d| ) / 2,
+/// the largest |eigenvalue| of (c dᵀ + d cᵀ)/2 in the metric of K_g. κ22 is the supremum over
+/// α, η̄ and u_r3 = ±M3 (convex in u_r3: the ends suffice), so a claim κ22 ≤ bound on a box is
+/// four claims, one per branch (|K^{−1/2}c||K^{−1/2}d| ± cᵀK⁻¹d)/2 at u_r3 = ±M3, each
+/// confirmed on the box (bisected in α and η̄ until every branch is). e1ᵀH̄_g⁻¹ is row 1 of
+/// N H̄_g⁻¹ (NormClaim, kInvHg) over N. Arb.
+class Kappa22 final : public ConstantClaim {
+ public:
+  /// `q`: M3 = u_r3_max and K_diag (k, k, k3) with k, k3 > 0 (the caller checks).
+  Kappa22(const CaseParams& p, int det_sign, double L, const ClassConsts& q);
+  ~Kappa22() override;
+
+  /// Enclosure of κ22 (the largest branch) at the unit point u.
+  std::array<double, 2> at_unit_point(const std::array<double, 3>& u) const;
+  Confirmation confirm(const UnitBox& box, double bound, int max_depth,
+                       std::size_t max_evaluations) const override;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;  // not copyable
 };
 
 }  // namespace skateproof::checker

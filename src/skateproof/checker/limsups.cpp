@@ -46,7 +46,7 @@ double x5_upper(const Ball& a, const Ball& c) {
 
 }  // namespace
 
-Limsups appendix_limsups(const SupremaUpper& s, double eps5, double eps6, double eps_g,
+Limsups appendix_limsups(int step1, const SupremaUpper& s, double eps5, double eps6, double eps_g,
                          const std::array<double, 9>& K_g) {
   Limsups out;
   const Ball one(1.0), two(2.0), four(4.0);
@@ -66,10 +66,14 @@ Limsups appendix_limsups(const SupremaUpper& s, double eps5, double eps6, double
   const Ball a = Ball(out.lambda_lower) * (one - kx);
   const Ball x5 = at(out.x5_sup);
   const Ball sigma3 = sqrt(one + at(s.f12) * at(s.f12));
-  const Ball half_root_eps_g = sqrt(Ball(eps_g)) / two;
-  const Ball b1 =
-      x5 * (at(s.sigma1) + e5 * sigma3) + e5 * (kappa * at(s.q0) + half_root_eps_g * at(s.beta1));
-  const Ball b0 = e5 * half_root_eps_g * at(s.beta0);
+  Ball b1 = x5 * (at(s.sigma1) + e5 * sigma3), b0;
+  if (step1 == 24) {
+    const Ball half_root_eps_g = sqrt(Ball(eps_g)) / two;
+    b1 = b1 + e5 * (kappa * at(s.q0) + half_root_eps_g * at(s.beta1));
+    b0 = e5 * half_root_eps_g * at(s.beta0);
+  } else {
+    b1 = b1 + e5 * at(s.rho22);
+  }
   // B falls with a and rises with b1, b0: evaluated at a's lower and the b's upper ends.
   const Ball al(lower_of(a, 1)), b1u(upper_of(b1, 1)), b0u(std::max(0.0, upper_of(b0, 1)));
   const Ball B = (b1u + sqrt(b1u * b1u + four * al * b0u)) / (two * al);

@@ -28,6 +28,10 @@ const char* constant_kind_name(ConstantKind k) {
       return "beta1";
     case ConstantKind::kBeta0:
       return "beta0";
+    case ConstantKind::kKappa22:
+      return "kappa22";
+    case ConstantKind::kRho22:
+      return "rho22";
   }
   return "?";
 }
@@ -354,7 +358,7 @@ Certificate parse_certificate(std::string_view text) {
       if (kind == kConstantKinds)
         in.fail(
             "constant: unknown kind (expected kappa24, inv_hg, f_g, x4_star, dfg_deta, f12, "
-            "sigma1, q0, beta1 or beta0)");
+            "sigma1, q0, beta1, beta0, kappa22 or rho22)");
       k.kind = static_cast<ConstantKind>(kind);
       // The index of `upper`: kappa24 carries W_g (7 tokens) before it.
       const std::size_t at = k.kind == ConstantKind::kKappa24 ? 15 : 8;

@@ -34,11 +34,26 @@ struct CaseRecord {
 /// whole η̄ range). The others are cells of α × η̄ (η̄ unit coordinates over [eta_lo,
 /// eta_hi]), W unused: kInvHg ‖H̄_g⁻¹‖_F (≥ ‖H̄_g⁻¹‖₂), kFg |f_g|, kX4 |x4*|, kDfDeta
 /// |∂f_g/∂η̄|, kF12 |f_12|, kSigma1 |A_g H̄_g e1|, and the lower-order terms of §6 for the
-/// question's class and gains, kQ0, kBeta1, kBeta0 (kappa.hpp). Their names in the file are
-/// constant_kind_name's.
-enum class ConstantKind { kKappa24, kInvHg, kFg, kX4, kDfDeta, kF12, kSigma1, kQ0, kBeta1, kBeta0 };
-inline constexpr std::size_t kConstantKinds = 10;
-/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta", "f12", "sigma1", "q0", "beta1", "beta0".
+/// question's class and gains, kQ0, kBeta1, kBeta0 (kappa.hpp); for controller (22) (§7),
+/// kKappa22 (κ22 for the question's K_g = diag(k, k, k3) and |u_r3| ≤ u_r3_max) and kRho22
+/// (ρ22), both cells of α × η̄. Their names in the file are constant_kind_name's.
+enum class ConstantKind {
+  kKappa24,
+  kInvHg,
+  kFg,
+  kX4,
+  kDfDeta,
+  kF12,
+  kSigma1,
+  kQ0,
+  kBeta1,
+  kBeta0,
+  kKappa22,
+  kRho22
+};
+inline constexpr std::size_t kConstantKinds = 12;
+/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta", "f12", "sigma1", "q0", "beta1", "beta0",
+/// "kappa22", "rho22".
 const char* constant_kind_name(ConstantKind k);
 struct ConstantRecord {
   ConstantKind kind = ConstantKind::kKappa24;

@@ -217,6 +217,8 @@ NormKind norm_kind(ConstantKind k) {
       return NormKind::kBeta1;
     case ConstantKind::kBeta0:
       return NormKind::kBeta0;
+    case ConstantKind::kRho22:
+      return NormKind::kRho22;
     default:
       return NormKind::kInvHg;
   }
@@ -241,6 +243,10 @@ const char* norm_label(ConstantKind k) {
       return "beta1";
     case ConstantKind::kBeta0:
       return "beta0";
+    case ConstantKind::kRho22:
+      return "rho22";
+    case ConstantKind::kKappa22:
+      return "kappa22";
     default:
       return "||H_g_bar^-1||_F";
   }
@@ -251,18 +257,57 @@ std::string constant_name(const ConstantRecord& k, std::size_t i) {
          constant_kind_name(k.kind) + ")";
 }
 
+// The kinds of record a question's controller calls for (docs/certificate.md): the suprema its
+// limsups use and D, ||H_g_bar^-1||; every case needs one record of each, and no other kind.
+bool kind_of_controller(ConstantKind k, int step1) {
+  switch (k) {
+    case ConstantKind::kKappa24:
+    case ConstantKind::kQ0:
+    case ConstantKind::kBeta1:
+    case ConstantKind::kBeta0:
+      return step1 == 24;
+    case ConstantKind::kKappa22:
+    case ConstantKind::kRho22:
+      return step1 == 22;
+    default:
+      return true;
+  }
+}
+
+// The gains of the question, by its controller: (24) W_g positive definite is the kappa24
+// claim's to check; (22) is bounded for K_g = diag(k, k, k3), k, k3 > 0 (§7: K_g commutes with
+// R̄), and uses neither W_g nor eps_g, which the question then holds as I and 0.
+std::optional<std::string> gains_failure(const Question& q, const std::string& qname) {
+  if (q.step1 == 24) return std::nullopt;
+  const std::array<double, 9>& K = q.K;
+  for (std::size_t j : {1, 2, 3, 5, 6, 7})
+    if (K[j] != 0)
+      return qname + "K_g: controller (22) is bounded for K_g = diag(k, k, k3) only, and K_g[" +
+             std::to_string(j / 3) + "][" + std::to_string(j % 3) + "] = " + hex_double(K[j]);
+  if (!same(K[0], K[4]))
+    return qname + "K_g: controller (22) is bounded for K_g = diag(k, k, k3) only, and K_g[0][0] " +
+           "= " + hex_double(K[0]) + " differs from K_g[1][1] = " + hex_double(K[4]);
+  if (!(K[0] > 0 && K[8] > 0 && std::isfinite(K[0]) && std::isfinite(K[8])))
+    return qname + "K_g: the diagonal (k, k, k3) must be positive";
+  const std::array<double, 6> I{1, 0, 0, 1, 0, 1};
+  for (std::size_t j = 0; j < 6; ++j)
+    if (!same(q.W[j], I[j])) return qname + "W_g: controller (22) has none (the question holds I)";
+  if (!same(q.eps_g, 0.0)) return qname + "eps_g: controller (22) has none (the question holds 0)";
+  return std::nullopt;
+}
+
 // The structure of the Appendix constant records: a known case, an η̄ range inside the
 // domain, cells over the whole η̄ range covering T² exactly, in order, finite bounds ≥ 0,
 // `upper` their maximum.
 std::optional<std::string> constants_structure_failure(const Certificate& c, const ParamValues& v) {
   if (c.constants.empty()) return std::nullopt;
-  // The question: one class |η̄| ≤ E inside the domain, controller (24) (the records of
-  // (22) are not in the format), every record about exactly it, and of each kind exactly one
-  // record per case, so that every supremum of the limsups is bounded over every case.
+  // The question: one class |η̄| ≤ E inside the domain, controller (24) or (22), every record
+  // about exactly it, and of each kind its controller calls for exactly one record per case,
+  // so that every supremum of the limsups is bounded over every case.
   const Question& q = c.question;
   const std::string qname = "question (line " + std::to_string(q.line) + "): ";
-  if (q.step1 != 24)
-    return qname + "step1: only controller (24) has Appendix records in this format";
+  if (q.step1 != 24 && q.step1 != 22) return qname + "step1: must be 22 or 24";
+  if (auto e = gains_failure(q, qname)) return e;
   if (!(q.eta_hi >= 0) || q.eta_lo != -q.eta_hi || q.eta_lo < v.eta_lo || q.eta_hi > v.eta_hi)
     return qname + "eta_bar: [" + hex_double(q.eta_lo) + ", " + hex_double(q.eta_hi) +
            "] is not a range |eta_bar| <= E inside domain.eta_bar";
@@ -284,6 +329,9 @@ std::optional<std::string> constants_structure_failure(const Certificate& c, con
       return name + "eta_bar: [" + hex_double(k.eta_lo) + ", " + hex_double(k.eta_hi) +
              "] is not the question's range [" + hex_double(q.eta_lo) + ", " +
              hex_double(q.eta_hi) + "]";
+    if (!kind_of_controller(k.kind, q.step1))
+      return name + "kind: not a record of controller (" + std::to_string(q.step1) +
+             "), the question's";
     if (k.kind == ConstantKind::kKappa24 && k.W != q.W)
       return name + "W_g: differs from the question's W_g";
     std::size_t& n = seen[k.case_index][static_cast<std::size_t>(k.kind)];
@@ -309,7 +357,7 @@ std::optional<std::string> constants_structure_failure(const Certificate& c, con
   }
   for (std::size_t i = 0; i < c.cases.size(); ++i)
     for (std::size_t kind = 0; kind < kConstantKinds; ++kind)
-      if (seen[i][kind] == 0)
+      if (kind_of_controller(static_cast<ConstantKind>(kind), q.step1) && seen[i][kind] == 0)
         return "constants: case " + std::to_string(i) + " has no " +
                constant_kind_name(static_cast<ConstantKind>(kind)) +
                " record (every case needs one of each kind)";
@@ -510,6 +558,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
   cls.u_r3_max = q.u_r3_max;
   cls.eta_bar_dot_max = q.eta_bar_dot_max;
   cls.K_norm = k_norm_upper(q.K);
+  cls.K_diag = {q.K[0], q.K[4], q.K[8]};
   std::vector<std::unique_ptr<ConstantClaim>> claims;
   std::vector<std::pair<std::size_t, std::size_t>> kwork;  // (record, box) in file order
   for (std::size_t i = 0; i < c.constants.size(); ++i) {
@@ -517,7 +566,9 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     const CaseRecord& r = c.cases[k.case_index];
     const CaseParams cp{values.eps[0], values.eps[1], values.eps[2], values.eps[3],
                         r.mu,          r.eps_sign,    k.eta_lo,      k.eta_hi};
-    if (k.kind != ConstantKind::kKappa24) {
+    if (k.kind == ConstantKind::kKappa22) {
+      claims.push_back(std::make_unique<Kappa22>(cp, r.det_sign, r.L, cls));
+    } else if (k.kind != ConstantKind::kKappa24) {
       claims.push_back(std::make_unique<NormClaim>(norm_kind(k.kind), cp, r.det_sign, r.L, cls));
     } else {
       auto kappa = std::make_unique<Kappa>(cp, k.W, r.det_sign, r.L);
@@ -577,7 +628,7 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     rep.question = q;
     auto up = [&](ConstantKind k) { return rep.of(k).upper; };
     SupremaUpper su;
-    su.kappa = up(ConstantKind::kKappa24);
+    su.kappa = up(q.step1 == 24 ? ConstantKind::kKappa24 : ConstantKind::kKappa22);
     su.sigma1 = up(ConstantKind::kSigma1);
     su.f12 = up(ConstantKind::kF12);
     su.x4_star = up(ConstantKind::kX4);
@@ -585,7 +636,8 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     su.q0 = up(ConstantKind::kQ0);
     su.beta1 = up(ConstantKind::kBeta1);
     su.beta0 = up(ConstantKind::kBeta0);
-    rep.limsups = appendix_limsups(su, values.eps[4], values.eps[5], q.eps_g, q.K);
+    su.rho22 = up(ConstantKind::kRho22);
+    rep.limsups = appendix_limsups(q.step1, su, values.eps[4], values.eps[5], q.eps_g, q.K);
   }
   rep.exit_code = 0;
   rep.L = c.result_L;

@@ -82,11 +82,12 @@ void register_verify_certificate(CLI::App& app) {
     // The Appendix constant records (docs/certificate.md), rounded up: upper bounds stay so.
     // The time, of the whole verification, ends the last line.
     if (rep.constants > 0) {
-      // Per kind, in the order of ConstantKind: the record count and the claim.
+      // Per kind (κ first): the record count and the claim.
       using skateproof::checker::ConstantKind;
       using skateproof::io::upper;
       static constexpr std::pair<ConstantKind, const char*> kClaims[] = {
           {ConstantKind::kKappa24, "kappa of (24) <= "},
+          {ConstantKind::kKappa22, "kappa of (22) <= "},
           {ConstantKind::kInvHg, "||H_g_bar^-1||_2 <= "},
           {ConstantKind::kFg, "sup |f_g| <= "},
           {ConstantKind::kX4, "sup |x4*| <= "},
@@ -95,7 +96,8 @@ void register_verify_certificate(CLI::App& app) {
           {ConstantKind::kSigma1, "sigma1 <= "},
           {ConstantKind::kQ0, "q0 <= "},
           {ConstantKind::kBeta1, "beta1 <= "},
-          {ConstantKind::kBeta0, "beta0 <= "}};
+          {ConstantKind::kBeta0, "beta0 <= "},
+          {ConstantKind::kRho22, "rho22 <= "}};
       std::vector<std::string> claims;
       std::size_t records = 0;
       for (const auto& [kind, claim] : kClaims) {
@@ -109,11 +111,14 @@ void register_verify_certificate(CLI::App& app) {
       std::string gains = "K_g = [";
       for (std::size_t j = 0; j < 9; ++j)
         gains += (j == 0 ? "" : j % 3 == 0 ? "; " : " ") + skateproof::io::shortest(q.K[j]);
-      gains += "], W_g = [";
-      const std::size_t wi[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
-      for (std::size_t j = 0; j < 9; ++j)
-        gains += (j == 0 ? "" : j % 3 == 0 ? "; " : " ") + skateproof::io::shortest(q.W[wi[j]]);
-      gains += "], eps_g = " + skateproof::io::shortest(q.eps_g);
+      gains += "]";
+      if (q.step1 == 24) {  // (22) has no W_g, eps_g (the question holds I and 0)
+        gains += ", W_g = [";
+        const std::size_t wi[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
+        for (std::size_t j = 0; j < 9; ++j)
+          gains += (j == 0 ? "" : j % 3 == 0 ? "; " : " ") + skateproof::io::shortest(q.W[wi[j]]);
+        gains += "], eps_g = " + skateproof::io::shortest(q.eps_g);
+      }
       std::cout << "\n"
                 << o->file << ": valid: " << records << " Appendix records (" << rep.cases
                 << " cases x " << records / std::max<std::size_t>(rep.cases, 1) << " kinds), "
