@@ -315,9 +315,12 @@ TEST_CASE("kappa24 records: mutations are rejected with their reason", "[checker
     require_rejected(replace_after(g.text, sec, "constant 1 ", "constant 2 "),
                      "constant number out of sequence");
     require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa25 "), "unknown kind");
-    // A (22) kind in the (24) question: about another controller's coupling.
+    // kappa22 has no W_g: the (24) record's W_g tokens are then too many.
     require_rejected(replace_after(g.text, sec, " kappa24 ", " kappa22 "),
-                     "kind: not a record of controller (24)");
+                     "constant: expected 12 fields");
+    // A (22) kind in the (24) question: about another controller's coupling.
+    require_rejected(replace_after(g.text, sec, " q0 case 0 ", " rho22 case 0 "),
+                     "rho22): kind: not a record of controller (24)");
   }
 }
 
