@@ -66,7 +66,8 @@ struct ConstantRecord {
 };
 
 /// The `question` line of the constants section: what every record is about (the bounds
-/// reference's class |η̄| ≤ E and its step-1 gains, as docs/certificate.md gives them).
+/// reference's class |η̄| ≤ E and its step-1 gains, as docs/certificate.md gives them). For
+/// controller (22) W is I and eps_g 0 (it has neither; verify.cpp requires exactly those).
 struct Question {
   int step1 = 24;
   double eta_lo = 0, eta_hi = 0;
