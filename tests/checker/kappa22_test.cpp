@@ -1,6 +1,7 @@
 // The Appendix records of controller (22) (docs/certificate.md): kappa22 and rho22 with the
 // (22) question (K_g = diag(k, k, k3), no W_g or eps_g). The checker's transcriptions agree
-// with the certifier's and with κ22's definition; a genuine (22) certificate from `bounds`
+// with the certifier's and with κ22's definition, and a κ22 box is confirmed only when all
+// four branches are; a genuine (22) certificate from `bounds`
 // verifies, bound to its parameter file and bounds reference, and gives the checker's own
 // regime and limsups; each new record kind mutated (bound lowered, box dropped, wrong case,
 // left out, a record of the other controller) and the (22) question mutated are rejected with
@@ -341,4 +342,50 @@ TEST_CASE("(22) question: K_g diag(k, k, k3), no W_g or eps_g, bit for bit the r
     q.u_r3_max = 1.2;
     require_rejected(text_with(q), "reference_class.u_r3_max", true);
   }
+}
+
+TEST_CASE("kappa22: every branch is confirmed on every box", "[checker]") {
+  // For each of the four branches (u_r3 = ±M3, ±cᵀK⁻¹d), a point where it is the largest (found
+  // among random points, by appendix::kappa22_branches in double), and a tiny box around it
+  // claiming κ22 ≤ 0.999 × that value: the claim is false and must not be confirmed; a checker
+  // that bounded fewer branches would confirm it wherever the branch it skips is the largest.
+  // The same box with 1.01 × the value is confirmed (the enclosures are tight there).
+  const model::Params p = model::load_params(kSrc + "/data/params/proven-regime.toml");
+  const auto& t = p.transverse;
+  const double M3 = 1.05, k = 0.7, k3 = 3.0;
+  checker::ClassConsts cc;
+  cc.u_r3_max = M3;
+  cc.u_r_max = M3;
+  cc.K_diag = {k, k, k3};
+  const Vec3<double> kd(k, k, k3);
+  const transverse::FcParams<double> fp{t.eps1, t.eps2, t.eps3, t.eps4, 0.0};
+  const double sign = det_H_g_bar_numerator(fp, 0.3, 0.4) > 0 ? 1 : -1;
+  const checker::Kappa22 kap({t.eps1, t.eps2, t.eps3, t.eps4, 0, 1, -0.89, 0.89}, int(sign), 0.0,
+                             cc);
+  std::mt19937_64 gen(20261225);
+  std::array<bool, 4> seen{};
+  for (int i = 0; i < 2000 && !(seen[0] && seen[1] && seen[2] && seen[3]); ++i) {
+    // A dyadic box of side 2^-20 (unit coordinates) and its centre.
+    std::array<double, 3> u;
+    for (double& x : u) x = std::ldexp(double(gen() >> 44), -20);
+    checker::UnitBox box;
+    for (std::size_t d = 0; d < 3; ++d) box.lo[d] = u[d], box.hi[d] = u[d] + 0x1p-20;
+    std::array<double, 3> c;
+    for (std::size_t d = 0; d < 3; ++d) c[d] = u[d] + 0x1p-21;
+    const appendix::HgPoint<double> h =
+        appendix::hg_point(fp, 2 * M_PI * c[0], 2 * M_PI * c[1], -0.89 + 1.78 * c[2], sign, 0.0);
+    const auto br = appendix::kappa22_branches(h, kd, M3);
+    const std::size_t top = std::size_t(std::max_element(br.begin(), br.end()) - br.begin());
+    if (seen[top]) continue;
+    seen[top] = true;
+    INFO("branch " << top << " at (" << c[0] << ", " << c[1] << ", " << c[2] << ")");
+    const checker::Confirmation low = kap.confirm(box, 0.999 * br[top], 40, 4096);
+    CHECK_FALSE(low.confirmed);
+    const checker::Confirmation high = kap.confirm(box, 1.01 * br[top], 40, 4096);
+    CHECK(high.confirmed);
+  }
+  CHECK(seen[0]);
+  CHECK(seen[1]);
+  CHECK(seen[2]);
+  CHECK(seen[3]);
 }
