@@ -34,11 +34,26 @@ struct CaseRecord {
 /// whole η̄ range). The others are cells of α × η̄ (η̄ unit coordinates over [eta_lo,
 /// eta_hi]), W unused: kInvHg ‖H̄_g⁻¹‖_F (≥ ‖H̄_g⁻¹‖₂), kFg |f_g|, kX4 |x4*|, kDfDeta
 /// |∂f_g/∂η̄|, kF12 |f_12|, kSigma1 |A_g H̄_g e1|, and the lower-order terms of §6 for the
-/// question's class and gains, kQ0, kBeta1, kBeta0 (kappa.hpp). Their names in the file are
-/// constant_kind_name's.
-enum class ConstantKind { kKappa24, kInvHg, kFg, kX4, kDfDeta, kF12, kSigma1, kQ0, kBeta1, kBeta0 };
-inline constexpr std::size_t kConstantKinds = 10;
-/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta", "f12", "sigma1", "q0", "beta1", "beta0".
+/// question's class and gains, kQ0, kBeta1, kBeta0 (kappa.hpp); for controller (22) (§7),
+/// kKappa22 (κ22 for the question's K_g = diag(k, k, k3) and |u_r3| ≤ u_r3_max) and kRho22
+/// (ρ22), both cells of α × η̄. Their names in the file are constant_kind_name's.
+enum class ConstantKind {
+  kKappa24,
+  kInvHg,
+  kFg,
+  kX4,
+  kDfDeta,
+  kF12,
+  kSigma1,
+  kQ0,
+  kBeta1,
+  kBeta0,
+  kKappa22,
+  kRho22
+};
+inline constexpr std::size_t kConstantKinds = 12;
+/// "kappa24", "inv_hg", "f_g", "x4_star", "dfg_deta", "f12", "sigma1", "q0", "beta1", "beta0",
+/// "kappa22", "rho22".
 const char* constant_kind_name(ConstantKind k);
 struct ConstantRecord {
   ConstantKind kind = ConstantKind::kKappa24;
@@ -51,7 +66,8 @@ struct ConstantRecord {
 };
 
 /// The `question` line of the constants section: what every record is about (the bounds
-/// reference's class |η̄| ≤ E and its step-1 gains, as docs/certificate.md gives them).
+/// reference's class |η̄| ≤ E and its step-1 gains, as docs/certificate.md gives them). For
+/// controller (22) W is I and eps_g 0 (it has neither; verify.cpp requires exactly those).
 struct Question {
   int step1 = 24;
   double eta_lo = 0, eta_hi = 0;
