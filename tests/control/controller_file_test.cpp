@@ -88,9 +88,20 @@ TEST_CASE("the shipped scenarios, campaigns and bounds references name one contr
     INFO(e.path());
     CHECK(fs::equivalent(campaign::load_campaign(e.path().string()).controller_path, kController));
   }
+  const bounds::BoundsInput paper =
+      bounds::load_bounds_input(kData + "/bounds/paper-section5.toml");
   for (const auto& e : fs::directory_iterator(kData + "/bounds")) {
     const bounds::BoundsInput b = bounds::load_bounds_input(e.path().string());
     INFO(e.path());
+    if (b.gains.step1 == 22) {
+      // A reference for controller (22) (no W_g, eps_g; K_g = diag(k, k, k3) of its own) states
+      // the Sec. V class, the paper reference's class, number for number.
+      CHECK(b.reference.u_r_max == paper.reference.u_r_max);
+      CHECK(b.reference.u_r3_max == paper.reference.u_r3_max);
+      CHECK(b.reference.eta_bar_max == paper.reference.eta_bar_max);
+      CHECK(b.reference.eta_bar_dot_max == paper.reference.eta_bar_dot_max);
+      continue;
+    }
     CHECK(b.gains.step1 == c.step1);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
