@@ -141,6 +141,7 @@ void register_bounds(CLI::App& app) {
       return certify::exit_code(cr.verdict);
     }
     const bounds::BoundsResult& r = *cb.bounds;
+    std::string wrote;  // said after the result, as every command does
     if (!o->certificate.empty()) {
       // Hypothesis 1's cases as certify writes them (slack 1e-9), then the question and a
       // record of every supremum the limsups use.
@@ -153,9 +154,8 @@ void register_bounds(CLI::App& app) {
         return 3;
       }
       bounds::write_certificate(o->certificate, p, io::read_file(o->params), cr, 1e-9, &ks);
-      cli::say_wrote(o->certificate, "certificate, " + std::to_string(cr.cases.size()) +
-                                         " cases and " + std::to_string(ks.records.size()) +
-                                         " Appendix records");
+      wrote = "certificate, " + std::to_string(cr.cases.size()) + " cases and " +
+              std::to_string(ks.records.size()) + " Appendix records";
     }
     if (o->json) {
       nlohmann::json j = bounds::to_json(r, in);
@@ -164,6 +164,7 @@ void register_bounds(CLI::App& app) {
     } else {
       print_human(r, in, p, std::cout);
     }
+    if (!wrote.empty()) cli::say_wrote(o->certificate, wrote);
     return (o->require_proven && r.regime != bounds::Regime::kProven) ? 1 : 0;
   });
 }
