@@ -7,6 +7,8 @@ endfunction()
 skateproof_bench(bench_interval skateproof::scalar)
 skateproof_bench(bench_certify skateproof::certify)
 skateproof_bench(bench_map skateproof::certify cli_map TBB::tbb)
+# bench_table [GRID.toml] [--threads N] [--max-boxes B]: `skateproof table`'s rows per second.
+skateproof_bench(bench_table skateproof::certify skateproof::model TBB::tbb)
 skateproof_bench(bench_verify skateproof::checker)
 skateproof_bench(bench_sim skateproof::sim)
 skateproof_bench(bench_campaign skateproof::campaign)
