@@ -172,14 +172,17 @@ S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& 
   }
   const S f12 = nn_sqrt(f12sq);
   const S a_norm = Ball(0.5) * (f12 + sqrt(Ball(4.0) + f12sq));
-  const S ff = cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
-  if (kind == NormKind::kQ0) return sqr(a_norm * ff);
+  // ff and the cofactors only for the kinds that use them (β1 has no ff, q0 no cofactors).
+  auto ff = [&] {
+    return cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
+  };
+  if (kind == NormKind::kQ0) return sqr(a_norm * ff());
   const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
   const S r1_sq = f.row1_sq_n2(eta) / sqr(f.n);  // |e1ᵀH̄⁻¹|²
-  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff);
+  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff());
   const S b_r1_sq = f.kappa_parts(cb.w).q * r1_sq;  // |b|² |e1ᵀH̄⁻¹|²
   if (kind == NormKind::kBeta1) return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
-  return b_r1_sq * sqr(ff);  // kBeta0
+  return b_r1_sq * sqr(ff());  // kBeta0
 }
 
 /// The three Appendix norms of the transverse values (35)–(37) alone, squared (det_hg.cpp's
@@ -259,23 +262,32 @@ struct UnitMap {
     std::array<double, 3> mid, rad;
     DualN<3> s1, c1, s2, c2, eta;
   };
-  BoxDuals duals(const UnitBox& b) const {
+  /// sin, cos of α1, α2 and η̄ over a box, as balls (the natural extension's arguments).
+  struct BoxBalls {
+    Ball s1, c1, s2, c2, eta;
+  };
+  BoxBalls balls(const UnitBox& b) const {
+    BoxBalls x;
+    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), x.s1, x.c1);
+    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), x.s2, x.c2);
+    x.eta = eta_at(interval(b.lo[2], b.hi[2]));
+    return x;
+  }
+  BoxDuals duals(const UnitBox& b, const BoxBalls& v) const {
     BoxDuals x;
     for (std::size_t d = 0; d < 3; ++d) {
       x.mid[d] = 0.5 * (b.lo[d] + b.hi[d]);
       x.rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
     }
-    Ball s1, c1, s2, c2;
-    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), s1, c1);
-    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), s2, c2);
     const Ball z, one(1.0);
-    x.s1 = {s1, {c1, z, z}};
-    x.c1 = {c1, {-s1, z, z}};
-    x.s2 = {s2, {z, c2, z}};
-    x.c2 = {c2, {z, -s2, z}};
-    x.eta = {eta_at(interval(b.lo[2], b.hi[2])), {z, z, one}};
+    x.s1 = {v.s1, {v.c1, z, z}};
+    x.c1 = {v.c1, {-v.s1, z, z}};
+    x.s2 = {v.s2, {z, v.c2, z}};
+    x.c2 = {v.c2, {z, -v.s2, z}};
+    x.eta = {v.eta, {z, z, one}};
     return x;
   }
+  BoxDuals duals(const UnitBox& b) const { return duals(b, balls(b)); }
 };
 
 }  // namespace
@@ -462,14 +474,20 @@ struct NormClaim::Impl : UnitMap {
 
   // The better of the natural extension and the mean-value form at the centre, of the
   // square: the norm is ≤ bound on the box where its upper end is ≤ bound² rounded down.
+  //
+  // The natural extension first over balls alone: the value part of the dual evaluation is
+  // the same sequence of ball operations, so where it suffices the gradient (several times
+  // its cost) cannot change the verdict and is not computed.
   Eval eval(const UnitBox& b, double bound) const {
     Eval out;
-    const BoxDuals x = duals(b);
+    const BoxBalls v = balls(b);
+    const Ball bound_sq = sqr(Ball(bound));
+    out.upper = upper_of(norm_sq<Ball>(v.s1, v.c1, v.s2, v.c2, v.eta), 1);
+    if (out.upper <= lower_of(bound_sq, 1)) return out;
+    const BoxDuals x = duals(b, v);
     const std::array<double, 3>&mid = x.mid, &rad = x.rad;
     const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
-    const Ball bound_sq = sqr(Ball(bound));
-    out.upper = upper_of(nat.v, 1);
-    if (out.upper <= lower_of(bound_sq, 1)) return out;
+    out.upper = std::min(out.upper, upper_of(nat.v, 1));
     const Ball cm = at_point(mid);
     if (arb_gt(cm.get(), bound_sq.get())) {  // norm² > bound² at the centre
       out.refuted = true;
