@@ -205,19 +205,21 @@ struct DualN {
 using Dual = DualN<3>;
 
 // Linear operations act on the value and every derivative alike.
-template <std::size_t n, class Op>
-DualN<n> zip(const DualN<n>& a, const DualN<n>& b, Op op) {
-  DualN<n> r{op(a.v, b.v), {}};
-  for (std::size_t i = 0; i < n; ++i) r.d[i] = op(a.d[i], b.d[i]);
+// The dual operations below write each component in place (no temporary balls): the same
+// rigorous Arb operations, fewer allocations; a'b + ab' as one fused arb_addmul (one rounding).
+template <std::size_t n>
+DualN<n> operator+(const DualN<n>& a, const DualN<n>& b) {
+  DualN<n> r;
+  arb_add(r.v.get(), a.v.get(), b.v.get(), kPrec);
+  for (std::size_t i = 0; i < n; ++i) arb_add(r.d[i].get(), a.d[i].get(), b.d[i].get(), kPrec);
   return r;
 }
 template <std::size_t n>
-DualN<n> operator+(const DualN<n>& a, const DualN<n>& b) {
-  return zip(a, b, [](const Ball& x, const Ball& y) { return x + y; });
-}
-template <std::size_t n>
 DualN<n> operator-(const DualN<n>& a, const DualN<n>& b) {
-  return zip(a, b, [](const Ball& x, const Ball& y) { return x - y; });
+  DualN<n> r;
+  arb_sub(r.v.get(), a.v.get(), b.v.get(), kPrec);
+  for (std::size_t i = 0; i < n; ++i) arb_sub(r.d[i].get(), a.d[i].get(), b.d[i].get(), kPrec);
+  return r;
 }
 template <std::size_t n>
 DualN<n> operator-(const DualN<n>& a) {
@@ -228,14 +230,19 @@ DualN<n> operator-(const DualN<n>& a) {
 // (ab)' = a'b + ab'
 template <std::size_t n>
 DualN<n> operator*(const DualN<n>& a, const DualN<n>& b) {
-  DualN<n> r{a.v * b.v, {}};
-  for (std::size_t i = 0; i < n; ++i) r.d[i] = a.d[i] * b.v + a.v * b.d[i];
+  DualN<n> r;
+  arb_mul(r.v.get(), a.v.get(), b.v.get(), kPrec);
+  for (std::size_t i = 0; i < n; ++i) {
+    arb_mul(r.d[i].get(), a.d[i].get(), b.v.get(), kPrec);
+    arb_addmul(r.d[i].get(), a.v.get(), b.d[i].get(), kPrec);
+  }
   return r;
 }
 template <std::size_t n>
 DualN<n> operator*(const Ball& k, const DualN<n>& a) {
-  DualN<n> r{k * a.v, {}};
-  for (std::size_t i = 0; i < n; ++i) r.d[i] = k * a.d[i];
+  DualN<n> r;
+  arb_mul(r.v.get(), k.get(), a.v.get(), kPrec);
+  for (std::size_t i = 0; i < n; ++i) arb_mul(r.d[i].get(), k.get(), a.d[i].get(), kPrec);
   return r;
 }
 template <std::size_t n>
@@ -246,13 +253,15 @@ DualN<n> operator+(const Ball& k, const DualN<n>& a) {
 template <std::size_t n>
 DualN<n> chain(const DualN<n>& a, Ball f, const Ball& f1) {
   DualN<n> r{std::move(f), {}};
-  for (std::size_t i = 0; i < n; ++i) r.d[i] = f1 * a.d[i];
+  for (std::size_t i = 0; i < n; ++i) arb_mul(r.d[i].get(), f1.get(), a.d[i].get(), kPrec);
   return r;
 }
-// (a²)' = 2a a'
+// (a²)' = 2a a' (the doubling exact)
 template <std::size_t n>
 DualN<n> sqr(const DualN<n>& a) {
-  return chain(a, sqr(a.v), Ball(2.0) * a.v);
+  Ball two_a;
+  arb_mul_2exp_si(two_a.get(), a.v.get(), 1);
+  return chain(a, sqr(a.v), two_a);
 }
 template <std::size_t n>
 DualN<n> at_least_one(const DualN<n>& a) {
@@ -261,8 +270,14 @@ DualN<n> at_least_one(const DualN<n>& a) {
 // (a/b)' = (a' − (a/b) b')/b
 template <std::size_t n>
 DualN<n> operator/(const DualN<n>& a, const DualN<n>& b) {
-  DualN<n> r{a.v / b.v, {}};
-  for (std::size_t i = 0; i < n; ++i) r.d[i] = (a.d[i] - r.v * b.d[i]) / b.v;
+  DualN<n> r;
+  arb_div(r.v.get(), a.v.get(), b.v.get(), kPrec);
+  Ball t;
+  for (std::size_t i = 0; i < n; ++i) {
+    arb_set(t.get(), a.d[i].get());
+    arb_submul(t.get(), r.v.get(), b.d[i].get(), kPrec);
+    arb_div(r.d[i].get(), t.get(), b.v.get(), kPrec);
+  }
   return r;
 }
 // (√a)' = a'/(2√a)
