@@ -328,12 +328,15 @@ struct Kappa::Impl {
     Ball s1, c1, s2, c2;
     sin_cos(two_pi * interval(lo[0], hi[0]), s1, c1);
     sin_cos(two_pi * interval(lo[1], hi[1]), s2, c2);
+    // The natural extension over balls first: the duals' value parts are the same ball
+    // operations, so where it suffices their gradient cannot change the verdict.
+    const KParts<Ball> nb = kparts<Ball>(s1, c1, s2, c2, eta[e], k, w, sign, L);
+    double q_up = upper_of(nb.q, 1), x_up = upper_abs_d(nb.x0);
+    out.upper = kappa_upper(q_up, x_up, w);
+    if (out.upper <= bound) return out;
     const Ball z;
     const D2 ds1{s1, {c1, z}}, dc1{c1, {-s1, z}}, ds2{s2, {z, c2}}, dc2{c2, {z, -s2}};
     const KParts<D2> nat = kparts<D2>(ds1, dc1, ds2, dc2, eta[e], k, w, sign, L);
-    double q_up = upper_of(nat.q.v, 1), x_up = upper_abs_d(nat.x0.v);
-    out.upper = kappa_upper(q_up, x_up, w);
-    if (out.upper <= bound) return out;
     // Mean-value form about the centre m: f(X) ⊂ f(m) + Σ ∇f(X)_d · 2π[−r_d, r_d].
     const KParts<Ball> cm = at_point(mid[0], mid[1], e);
     {
@@ -465,52 +468,74 @@ struct NormClaim::Impl : UnitMap {
     return norm_sq<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
   }
 
+  using Grad = std::array<Ball, 3>;
+
   struct Eval {
     double upper = std::numeric_limits<double>::infinity();  // of the norm² on the box
     int widest = 0;
     bool refuted = false;
     double value = 0;  // lower bound of the norm at the centre when refuted
+    Grad grad;         // an enclosure of ∇f over the box (for its halves), when computed
+    bool have_grad = false;
   };
+
+  // The mean-value form about the centre m with the gradient enclosure g over the box:
+  // f(X) ⊂ f(m) + Σ g_d · Δ_d, Δ = 2π[−r, r] in α and eta_span·[−r, r] in η̄. `widest`
+  // (if given) receives the direction whose term is widest.
+  Ball mean_value(const Ball& cm, const Grad& g, const std::array<double, 3>& rad,
+                  int* widest) const {
+    Ball mv = cm;
+    double w = -1;
+    for (std::size_t d = 0; d < 3; ++d) {
+      const Ball term = g[d] * zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
+      mv = mv + term;
+      const double t = upper_abs_d(term);
+      if (widest != nullptr && t > w) w = t, *widest = static_cast<int>(d);
+    }
+    return mv;
+  }
 
   // The better of the natural extension and the mean-value form at the centre, of the
   // square: the norm is ≤ bound on the box where its upper end is ≤ bound² rounded down.
   //
-  // The natural extension first over balls alone: the value part of the dual evaluation is
-  // the same sequence of ball operations, so where it suffices the gradient (several times
-  // its cost) cannot change the verdict and is not computed.
-  Eval eval(const UnitBox& b, double bound) const {
+  // Cheap sufficient tests first, each ending the evaluation where it suffices (none can
+  // change the verdict of the tests after it, which still run where it does not):
+  // - the natural extension over balls alone: the value part of the dual evaluation is the
+  //   same sequence of ball operations, so the gradient (several times its cost) is not
+  //   computed where it is enough;
+  // - for a half of a bisected box, the mean-value form with the gradient enclosure of the
+  //   enclosing box (`outer`: it encloses ∇f over every sub-box), about the half's centre;
+  // - then the half's own gradient, as before.
+  Eval eval(const UnitBox& b, double bound, const Grad* outer) const {
     Eval out;
     const BoxBalls v = balls(b);
     const Ball bound_sq = sqr(Ball(bound));
+    const double limit = lower_of(bound_sq, 1);
     out.upper = upper_of(norm_sq<Ball>(v.s1, v.c1, v.s2, v.c2, v.eta), 1);
-    if (out.upper <= lower_of(bound_sq, 1)) return out;
+    if (out.upper <= limit) return out;
     const BoxDuals x = duals(b, v);
     const std::array<double, 3>&mid = x.mid, &rad = x.rad;
-    const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
-    out.upper = std::min(out.upper, upper_of(nat.v, 1));
     const Ball cm = at_point(mid);
     if (arb_gt(cm.get(), bound_sq.get())) {  // norm² > bound² at the centre
       out.refuted = true;
       out.value = lower_of(sqrt(cm), 1);
       return out;
     }
-    // f(X) ⊂ f(m) + Σ ∂f/∂x_d(X) · Δ_d, Δ = 2π[−r, r] in α and eta_span·[−r, r] in η̄.
-    Ball mv = cm;
-    double widest = -1;
-    for (int d = 0; d < 3; ++d) {
-      const Ball delta = zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
-      const Ball term = nat.d[static_cast<std::size_t>(d)] * delta;
-      mv = mv + term;
-      const double t = upper_abs_d(term);
-      if (t > widest) widest = t, out.widest = d;
+    if (outer != nullptr) {
+      out.upper = std::min(out.upper, upper_of(mean_value(cm, *outer, rad, nullptr), 1));
+      if (out.upper <= limit) return out;
     }
-    out.upper = std::min(out.upper, upper_of(mv, 1));
+    const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
+    out.upper = std::min(out.upper, upper_of(nat.v, 1));
+    out.upper = std::min(out.upper, upper_of(mean_value(cm, nat.d, rad, &out.widest), 1));
+    out.grad = nat.d;
+    out.have_grad = true;
     return out;
   }
 
-  void confirm(const UnitBox& b, double bound, int depth, std::size_t max_eval,
-               Confirmation& c) const {
-    const Eval e = eval(b, bound);
+  void confirm(const UnitBox& b, double bound, int depth, std::size_t max_eval, Confirmation& c,
+               const Grad* outer) const {
+    const Eval e = eval(b, bound, outer);
     ++c.evaluations;
     if (e.refuted) {
       c.refuted = true;
@@ -523,8 +548,9 @@ struct NormClaim::Impl : UnitMap {
     }
     const Ball bound_sq = sqr(Ball(bound));
     if (e.upper <= lower_of(bound_sq, 1)) return;
+    const Grad* g = e.have_grad ? &e.grad : outer;
     bisect(b, e.widest, e.upper, depth, max_eval, c,
-           [&](const UnitBox& half) { confirm(half, bound, depth - 1, max_eval, c); });
+           [&](const UnitBox& half) { confirm(half, bound, depth - 1, max_eval, c, g); });
   }
 };
 
@@ -556,7 +582,7 @@ Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
   if (!(bound >= 0) || !std::isfinite(bound)) return c;
   c.confirmed = true;
   c.best = -std::numeric_limits<double>::infinity();
-  impl_->confirm(box, bound, max_depth, max_evaluations, c);
+  impl_->confirm(box, bound, max_depth, max_evaluations, c, nullptr);
   if (c.refuted) c.confirmed = false;
   if (!c.confirmed && !c.refuted && std::isfinite(c.best))
     c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // report the norm, not its square
