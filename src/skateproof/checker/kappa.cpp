@@ -154,35 +154,37 @@ template <class S>
 S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2, const S& eta,
                  const KConsts& k, const ClassBalls& cb, int sign, double L) {
   const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
-  const S F2 = k.e2 * c1;
-  const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
   const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
-  const S w = F3 + eta * F1;
-  const S d = at_least_one(Ball(1.0) + sqr(w));
-  const S f2 = F4 + Ball(0.5) * (eta * sqr(F1));
-  const S f12sq = sqr(F1) + sqr(f2);
+  const S F1sq = sqr(F1);
+  const S f2 = F4 + Ball(0.5) * (eta * F1sq);
+  const S f12sq = F1sq + sqr(f2);
   if (kind == NormKind::kF12) return f12sq;
+  // d = 1 + w², w = F3 + η̄ F1 (Cof computes the same d, with the same operations).
+  auto d_of = [&](const S& F3) { return at_least_one(Ball(1.0) + sqr(F3 + eta * F1)); };
   if (kind == NormKind::kSigma1) {
     // Expanded with cos² f3 + sin² f3 = 1 and x4* = y d^{−3/2}, y = F2 + η̄:
     // σ1² = (1 + w²)/d + 2 x4* (f2 − w f1)/√d + x4*² (1 + |f_12|²)
     //     = 1 + 2 y (f2 − w F1)/d² + y² (1 + |f_12|²)/d³.
-    const S y = F2 + eta;
+    const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
+    const S w = F3 + eta * F1;
+    const S d = at_least_one(Ball(1.0) + sqr(w));
+    const S y = k.e2 * c1 + eta;  // F2 + η̄
     return Ball(1.0) + (Ball(2.0) * (y * (f2 - w * F1)) / at_least_one(sqr(d)) +
                         sqr(y * rpow32(d)) * (Ball(1.0) + f12sq));
   }
   const S f12 = nn_sqrt(f12sq);
   const S a_norm = Ball(0.5) * (f12 + sqrt(Ball(4.0) + f12sq));
   // ff and the cofactors only for the kinds that use them (β1 has no ff, q0 no cofactors).
-  auto ff = [&] {
-    return cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
+  auto ff = [&](const S& d) {
+    return cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(F1sq) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
   };
-  if (kind == NormKind::kQ0) return sqr(a_norm * ff());
+  if (kind == NormKind::kQ0) return sqr(a_norm * ff(d_of(k.k3 * (s1 * c1) - k.e4 * c2)));
   const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
   const S r1_sq = f.row1_sq_n2(eta) / sqr(f.n);  // |e1ᵀH̄⁻¹|²
-  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff());
+  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff(f.d));
   const S b_r1_sq = f.kappa_parts(cb.w).q * r1_sq;  // |b|² |e1ᵀH̄⁻¹|²
   if (kind == NormKind::kBeta1) return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
-  return b_r1_sq * sqr(ff());  // kBeta0
+  return b_r1_sq * sqr(ff(f.d));  // kBeta0
 }
 
 /// The three Appendix norms of the transverse values (35)–(37) alone, squared (det_hg.cpp's
