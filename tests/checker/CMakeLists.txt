@@ -3,7 +3,7 @@
 # into checker_test directly so that the format tests do not depend on the rest of the
 # certify layer.
 skateproof_test(checker_test
-  SOURCES det_hg_test.cpp det_closed_test.cpp format_test.cpp coverage_test.cpp
+  SOURCES det_hg_test.cpp det_closed_test.cpp format_test.cpp coverage_test.cpp norm_claim_test.cpp
           ${PROJECT_SOURCE_DIR}/src/skateproof/certify/certificate.cpp
   LIBS skateproof::checker skateproof::model)
 target_compile_definitions(checker_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
