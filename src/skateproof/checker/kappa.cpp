@@ -154,32 +154,37 @@ template <class S>
 S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2, const S& eta,
                  const KConsts& k, const ClassBalls& cb, int sign, double L) {
   const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
-  const S F2 = k.e2 * c1;
-  const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
   const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
-  const S w = F3 + eta * F1;
-  const S d = at_least_one(Ball(1.0) + sqr(w));
-  const S f2 = F4 + Ball(0.5) * (eta * sqr(F1));
-  const S f12sq = sqr(F1) + sqr(f2);
+  const S F1sq = sqr(F1);
+  const S f2 = F4 + Ball(0.5) * (eta * F1sq);
+  const S f12sq = F1sq + sqr(f2);
   if (kind == NormKind::kF12) return f12sq;
+  // d = 1 + w², w = F3 + η̄ F1 (Cof computes the same d, with the same operations).
+  auto d_of = [&](const S& F3) { return at_least_one(Ball(1.0) + sqr(F3 + eta * F1)); };
   if (kind == NormKind::kSigma1) {
     // Expanded with cos² f3 + sin² f3 = 1 and x4* = y d^{−3/2}, y = F2 + η̄:
     // σ1² = (1 + w²)/d + 2 x4* (f2 − w f1)/√d + x4*² (1 + |f_12|²)
     //     = 1 + 2 y (f2 − w F1)/d² + y² (1 + |f_12|²)/d³.
-    const S y = F2 + eta;
+    const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
+    const S w = F3 + eta * F1;
+    const S d = at_least_one(Ball(1.0) + sqr(w));
+    const S y = k.e2 * c1 + eta;  // F2 + η̄
     return Ball(1.0) + (Ball(2.0) * (y * (f2 - w * F1)) / at_least_one(sqr(d)) +
                         sqr(y * rpow32(d)) * (Ball(1.0) + f12sq));
   }
   const S f12 = nn_sqrt(f12sq);
   const S a_norm = Ball(0.5) * (f12 + sqrt(Ball(4.0) + f12sq));
-  const S ff = cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
-  if (kind == NormKind::kQ0) return sqr(a_norm * ff);
+  // ff and the cofactors only for the kinds that use them (β1 has no ff, q0 no cofactors).
+  auto ff = [&](const S& d) {
+    return cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(F1sq) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
+  };
+  if (kind == NormKind::kQ0) return sqr(a_norm * ff(d_of(k.k3 * (s1 * c1) - k.e4 * c2)));
   const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
   const S r1_sq = f.row1_sq_n2(eta) / sqr(f.n);  // |e1ᵀH̄⁻¹|²
-  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff);
+  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff(f.d));
   const S b_r1_sq = f.kappa_parts(cb.w).q * r1_sq;  // |b|² |e1ᵀH̄⁻¹|²
   if (kind == NormKind::kBeta1) return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
-  return b_r1_sq * sqr(ff);  // kBeta0
+  return b_r1_sq * sqr(ff(f.d));  // kBeta0
 }
 
 /// The three Appendix norms of the transverse values (35)–(37) alone, squared (det_hg.cpp's
@@ -259,23 +264,32 @@ struct UnitMap {
     std::array<double, 3> mid, rad;
     DualN<3> s1, c1, s2, c2, eta;
   };
-  BoxDuals duals(const UnitBox& b) const {
+  /// sin, cos of α1, α2 and η̄ over a box, as balls (the natural extension's arguments).
+  struct BoxBalls {
+    Ball s1, c1, s2, c2, eta;
+  };
+  BoxBalls balls(const UnitBox& b) const {
+    BoxBalls x;
+    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), x.s1, x.c1);
+    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), x.s2, x.c2);
+    x.eta = eta_at(interval(b.lo[2], b.hi[2]));
+    return x;
+  }
+  BoxDuals duals(const UnitBox& b, const BoxBalls& v) const {
     BoxDuals x;
     for (std::size_t d = 0; d < 3; ++d) {
       x.mid[d] = 0.5 * (b.lo[d] + b.hi[d]);
       x.rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
     }
-    Ball s1, c1, s2, c2;
-    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), s1, c1);
-    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), s2, c2);
     const Ball z, one(1.0);
-    x.s1 = {s1, {c1, z, z}};
-    x.c1 = {c1, {-s1, z, z}};
-    x.s2 = {s2, {z, c2, z}};
-    x.c2 = {c2, {z, -s2, z}};
-    x.eta = {eta_at(interval(b.lo[2], b.hi[2])), {z, z, one}};
+    x.s1 = {v.s1, {v.c1, z, z}};
+    x.c1 = {v.c1, {-v.s1, z, z}};
+    x.s2 = {v.s2, {z, v.c2, z}};
+    x.c2 = {v.c2, {z, -v.s2, z}};
+    x.eta = {v.eta, {z, z, one}};
     return x;
   }
+  BoxDuals duals(const UnitBox& b) const { return duals(b, balls(b)); }
 };
 
 }  // namespace
@@ -316,12 +330,15 @@ struct Kappa::Impl {
     Ball s1, c1, s2, c2;
     sin_cos(two_pi * interval(lo[0], hi[0]), s1, c1);
     sin_cos(two_pi * interval(lo[1], hi[1]), s2, c2);
+    // The natural extension over balls first: the duals' value parts are the same ball
+    // operations, so where it suffices their gradient cannot change the verdict.
+    const KParts<Ball> nb = kparts<Ball>(s1, c1, s2, c2, eta[e], k, w, sign, L);
+    double q_up = upper_of(nb.q, 1), x_up = upper_abs_d(nb.x0);
+    out.upper = kappa_upper(q_up, x_up, w);
+    if (out.upper <= bound) return out;
     const Ball z;
     const D2 ds1{s1, {c1, z}}, dc1{c1, {-s1, z}}, ds2{s2, {z, c2}}, dc2{c2, {z, -s2}};
     const KParts<D2> nat = kparts<D2>(ds1, dc1, ds2, dc2, eta[e], k, w, sign, L);
-    double q_up = upper_of(nat.q.v, 1), x_up = upper_abs_d(nat.x0.v);
-    out.upper = kappa_upper(q_up, x_up, w);
-    if (out.upper <= bound) return out;
     // Mean-value form about the centre m: f(X) ⊂ f(m) + Σ ∇f(X)_d · 2π[−r_d, r_d].
     const KParts<Ball> cm = at_point(mid[0], mid[1], e);
     {
@@ -453,46 +470,74 @@ struct NormClaim::Impl : UnitMap {
     return norm_sq<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
   }
 
+  using Grad = std::array<Ball, 3>;
+
   struct Eval {
     double upper = std::numeric_limits<double>::infinity();  // of the norm² on the box
     int widest = 0;
     bool refuted = false;
     double value = 0;  // lower bound of the norm at the centre when refuted
+    Grad grad;         // an enclosure of ∇f over the box (for its halves), when computed
+    bool have_grad = false;
   };
+
+  // The mean-value form about the centre m with the gradient enclosure g over the box:
+  // f(X) ⊂ f(m) + Σ g_d · Δ_d, Δ = 2π[−r, r] in α and eta_span·[−r, r] in η̄. `widest`
+  // (if given) receives the direction whose term is widest.
+  Ball mean_value(const Ball& cm, const Grad& g, const std::array<double, 3>& rad,
+                  int* widest) const {
+    Ball mv = cm;
+    double w = -1;
+    for (std::size_t d = 0; d < 3; ++d) {
+      const Ball term = g[d] * zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
+      mv = mv + term;
+      const double t = upper_abs_d(term);
+      if (widest != nullptr && t > w) w = t, *widest = static_cast<int>(d);
+    }
+    return mv;
+  }
 
   // The better of the natural extension and the mean-value form at the centre, of the
   // square: the norm is ≤ bound on the box where its upper end is ≤ bound² rounded down.
-  Eval eval(const UnitBox& b, double bound) const {
+  //
+  // Cheap sufficient tests first, each ending the evaluation where it suffices (none can
+  // change the verdict of the tests after it, which still run where it does not):
+  // - the natural extension over balls alone: the value part of the dual evaluation is the
+  //   same sequence of ball operations, so the gradient (several times its cost) is not
+  //   computed where it is enough;
+  // - for a half of a bisected box, the mean-value form with the gradient enclosure of the
+  //   enclosing box (`outer`: it encloses ∇f over every sub-box), about the half's centre;
+  // - then the half's own gradient, as before.
+  Eval eval(const UnitBox& b, double bound, const Grad* outer) const {
     Eval out;
-    const BoxDuals x = duals(b);
-    const std::array<double, 3>&mid = x.mid, &rad = x.rad;
-    const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
+    const BoxBalls v = balls(b);
     const Ball bound_sq = sqr(Ball(bound));
-    out.upper = upper_of(nat.v, 1);
-    if (out.upper <= lower_of(bound_sq, 1)) return out;
+    const double limit = lower_of(bound_sq, 1);
+    out.upper = upper_of(norm_sq<Ball>(v.s1, v.c1, v.s2, v.c2, v.eta), 1);
+    if (out.upper <= limit) return out;
+    const BoxDuals x = duals(b, v);
+    const std::array<double, 3>&mid = x.mid, &rad = x.rad;
     const Ball cm = at_point(mid);
     if (arb_gt(cm.get(), bound_sq.get())) {  // norm² > bound² at the centre
       out.refuted = true;
       out.value = lower_of(sqrt(cm), 1);
       return out;
     }
-    // f(X) ⊂ f(m) + Σ ∂f/∂x_d(X) · Δ_d, Δ = 2π[−r, r] in α and eta_span·[−r, r] in η̄.
-    Ball mv = cm;
-    double widest = -1;
-    for (int d = 0; d < 3; ++d) {
-      const Ball delta = zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
-      const Ball term = nat.d[static_cast<std::size_t>(d)] * delta;
-      mv = mv + term;
-      const double t = upper_abs_d(term);
-      if (t > widest) widest = t, out.widest = d;
+    if (outer != nullptr) {
+      out.upper = std::min(out.upper, upper_of(mean_value(cm, *outer, rad, nullptr), 1));
+      if (out.upper <= limit) return out;
     }
-    out.upper = std::min(out.upper, upper_of(mv, 1));
+    const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
+    out.upper = std::min(out.upper, upper_of(nat.v, 1));
+    out.upper = std::min(out.upper, upper_of(mean_value(cm, nat.d, rad, &out.widest), 1));
+    out.grad = nat.d;
+    out.have_grad = true;
     return out;
   }
 
-  void confirm(const UnitBox& b, double bound, int depth, std::size_t max_eval,
-               Confirmation& c) const {
-    const Eval e = eval(b, bound);
+  void confirm(const UnitBox& b, double bound, int depth, std::size_t max_eval, Confirmation& c,
+               const Grad* outer) const {
+    const Eval e = eval(b, bound, outer);
     ++c.evaluations;
     if (e.refuted) {
       c.refuted = true;
@@ -505,8 +550,9 @@ struct NormClaim::Impl : UnitMap {
     }
     const Ball bound_sq = sqr(Ball(bound));
     if (e.upper <= lower_of(bound_sq, 1)) return;
+    const Grad* g = e.have_grad ? &e.grad : outer;
     bisect(b, e.widest, e.upper, depth, max_eval, c,
-           [&](const UnitBox& half) { confirm(half, bound, depth - 1, max_eval, c); });
+           [&](const UnitBox& half) { confirm(half, bound, depth - 1, max_eval, c, g); });
   }
 };
 
@@ -538,7 +584,7 @@ Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
   if (!(bound >= 0) || !std::isfinite(bound)) return c;
   c.confirmed = true;
   c.best = -std::numeric_limits<double>::infinity();
-  impl_->confirm(box, bound, max_depth, max_evaluations, c);
+  impl_->confirm(box, bound, max_depth, max_evaluations, c, nullptr);
   if (c.refuted) c.confirmed = false;
   if (!c.confirmed && !c.refuted && std::isfinite(c.best))
     c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // report the norm, not its square
