@@ -3,12 +3,15 @@
 /// 2 threads; and on a few runs, the change of the observed tail maxima and of the window
 /// ratios (what decides a violation, and what kSlackRel/kSlackAbs must dominate) under 100×
 /// tighter tolerances, and of the tail maxima on a 10× finer sample grid.
+/// CPU-s/run is the process CPU time over the runs (on 1 thread: the cost of one run; on 2,
+/// what the load steals shows as wall time, not as CPU time).
 /// Usage: skateproof_bench_campaign CAMPAIGN.toml [RUNS] (default 40 runs per thread count).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <time.h>
 #include <string>
 
 #include "skateproof/campaign/campaign.hpp"
@@ -36,9 +39,13 @@ int main(int argc, char** argv) {
       ExecOptions o;
       o.out = dir;
       o.threads = th;
+      timespec c0{}, c1{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
       const auto t0 = std::chrono::steady_clock::now();
       const ExecResult r = execute(c, p, o);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+      const double cpu = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
       rate[th] = double(r.records.size()) / s;
       steps = budget = 0;
       for (const RunRecord& x : r.records) {
@@ -46,9 +53,9 @@ int main(int argc, char** argv) {
         budget += x.status != RunStatus::kOk;
       }
       std::printf(
-          "%s: %ld runs of %.1f s on %d thread(s): %.2f s wall, %.2f runs/s, "
+          "%s: %ld runs of %.1f s on %d thread(s): %.2f s wall, %.2f runs/s, %.3f CPU-s/run, "
           "%.0f steps/run, %ld not ok\n",
-          argv[1], long(r.records.size()), c.t_end, th, s, rate[th],
+          argv[1], long(r.records.size()), c.t_end, th, s, rate[th], cpu / double(r.records.size()),
           double(steps) / double(r.records.size()), budget);
     }
     std::printf("scaling 1 -> 2 threads: %.2fx; projected 1000 runs on 2 threads: %.0f s\n",
