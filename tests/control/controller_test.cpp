@@ -275,3 +275,37 @@ TEST_CASE("autodiff x6*-dot equals the closed form of Sec. IV.C", "[control]") {
     REQUIRE(std::fabs(p.e.x_star_dot(2) - expected) <= 1e-12 * (1 + std::fabs(expected)));
   }
 }
+
+TEST_CASE("evaluate_controller's shared W^-1 and alpha trig give bitwise today's per-step path",
+          "[control]") {
+  // evaluate_controller forms W_g^-1, W_xi^-1 once and hands the double pass's sin/cos of
+  // alpha to the autodiff pass (chain rule only). The path without sharing: step1, drift,
+  // step1 on autodiff with the state seeded by the drift and u_r by u_r-dot, step2, each with
+  // its own inverse and trigonometry. Equality is bitwise: the same operations in the same
+  // order, so any changed term (a wrong derivative of 2 alpha, a stale inverse) shows.
+  const sim::Scenario sc = section5();
+  ControlConfig c = sc.control;
+  c.W_g << 1.0, 0.2, 0.0, 0.1, 0.5, 0.0, 0.0, 0.3, 0.02;   // not diagonal: a transposed
+  c.W_xi << 2.0, 0.0, 0.1, 0.0, 1.0, 0.0, 0.4, 0.0, 0.05;  // inverse would show
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 10000; ++k) {
+    const ClState<double> s = random_state(rng);
+    const Vec3<double> ur(u(rng), u(rng), u(rng)), urd(u(rng), u(rng), u(rng));
+    const Mode m = mode_for(c, ur(0));
+    const ControlEval e = evaluate_controller(c, m, ur, urd, s, Saturation::kOff);
+    const Step1Result<double> r = step1(c, m, s, ur);
+    const ClState<double> d = drift(c, s, ur, r);
+    const Step1Result<A1> ra = step1(c, m, seeded(s, d), seeded(ur, urd));
+    const Vec3<double> xsd(ra.tv.x4_star.derivatives()(0), ra.v_g(0).derivatives()(0),
+                           ra.x6_star.derivatives()(0));
+    const Vec3<double> x456(s(idx::x4), s(idx::x5), s(idx::x6));
+    const Step2Result<double> r2 = step2(c, x456, r.x_star(), xsd, s(idx::beta));
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(e.s1.v_g(i) == r.v_g(i));
+      REQUIRE(e.x_star_dot(i) == xsd(i));
+      REQUIRE(e.s2.v_xi(i) == r2.v_xi(i));
+    }
+    REQUIRE(e.drift == d);
+  }
+}

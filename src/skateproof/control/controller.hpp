@@ -88,11 +88,24 @@ T theta_bar_dot(const ControlConfig& c, const ClState<T>& s) {
   return T(c.theta_A) * tanh(T(c.theta_B) * (s(idx::x3) - s(idx::theta_bar)));
 }
 
+/// W_g⁻¹ and W_ξ⁻¹ of (24) and (33), formed once by a caller that evaluates the controller
+/// many times (a simulation: three times per right-hand side otherwise).
+struct WeightInverses {
+  Eigen::Matrix3d W_g_inv, W_xi_inv;
+};
+inline WeightInverses weight_inverses(const ControlConfig& c) {
+  return WeightInverses{c.W_g.inverse(), c.W_xi.inverse()};
+}
+
+/// Step 1 with W_g⁻¹ = W_g_inv and the trigonometric values of α (alpha_trig(α1, α2), or for
+/// autodiff over double the same values with the chain rule, as evaluate_controller forms
+/// them from its double pass): bitwise the same as the overload below.
 template <typename T>
 Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>& s,
-                     const Vec3<T>& u_r) {
+                     const Vec3<T>& u_r, const Eigen::Matrix3d& W_g_inv,
+                     const transverse::AlphaTrig<T>& at) {
   Step1Result<T> r;
-  r.tv = transverse_value(fc_params<T>(c, mode), s(idx::a1), s(idx::a2), s(idx::eta));
+  r.tv = transverse_value(fc_params<T>(c, mode), at, s(idx::eta));
   r.g = Vec3<T>(s(idx::x1), s(idx::x2), s(idx::x3));
   const Vec3<T> g_r(s(idx::xr), s(idx::yr), s(idx::thr));
   r.g_tilde = transverse::pose_error(g_r, r.g);
@@ -102,7 +115,7 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
   r.q_g = q_g(ra, r.z_g, r.tv, s(idx::eta_dot), r.p_g);
   r.B_g = B_g(ra, r.tv);
   const Vec3<T> rhs = c.K_g.template cast<T>() * r.z_g + r.q_g;
-  r.v_g = tf_law<T>(c.step1 == 24, r.B_g, r.z_g, rhs, c.W_g.inverse(), c.eps_g);
+  r.v_g = tf_law<T>(c.step1 == 24, r.B_g, r.z_g, rhs, W_g_inv, c.eps_g);
   r.eta_star = eta_star(c, u_r);
   r.theta_bar_dot = theta_bar_dot(c, s);
   const double m = c.plant.m, J = c.plant.J, Jb = c.plant.Jb;
@@ -111,6 +124,12 @@ Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>&
   // (26), with θ̇ read as the derivative of the filtered θ̄ (Sec. V; the OCR drops the bar).
   r.x6_star = -(Jb / m) * (1 + J / Jb) * r.theta_bar_dot + c.k7 * (Jb / m) * r.psi;
   return r;
+}
+
+template <typename T>
+Step1Result<T> step1(const ControlConfig& c, const Mode& mode, const ClState<T>& s,
+                     const Vec3<T>& u_r) {
+  return step1(c, mode, s, u_r, c.W_g.inverse(), transverse::alpha_trig(s(idx::a1), s(idx::a2)));
 }
 
 /// The part of the closed-loop derivative that does not involve (u1, u2, β̇): components x4,
@@ -161,9 +180,10 @@ struct Step2Result {
   Vec3<T> v_xi;  // (u1, u2, β̇) before saturation
 };
 
+/// Step 2 with W_ξ⁻¹ = W_xi_inv.
 template <typename T>
 Step2Result<T> step2(const ControlConfig& c, const Vec3<T>& x456, const Vec3<T>& x_star,
-                     const Vec3<T>& x_star_dot, const T& beta) {
+                     const Vec3<T>& x_star_dot, const T& beta, const Eigen::Matrix3d& W_xi_inv) {
   Step2Result<T> r;
   const transverse::HParams<T> hp{T(c.transverse.eps5), T(c.transverse.eps6)};
   r.xi = transverse::xi(x456, x_star);                     // (27)
@@ -174,8 +194,14 @@ Step2Result<T> step2(const ControlConfig& c, const Vec3<T>& x456, const Vec3<T>&
   r.q_xi = transverse::q_xi(r.p_xi, r.h);  // (31)
   r.B_xi = transverse::B_xi(r.z_xi, r.h, r.dh);
   const Vec3<T> rhs = c.K_xi.template cast<T>() * r.z_xi + r.q_xi;
-  r.v_xi = tf_law<T>(c.step2 == 33, r.B_xi, r.z_xi, rhs, c.W_xi.inverse(), c.eps_xi);
+  r.v_xi = tf_law<T>(c.step2 == 33, r.B_xi, r.z_xi, rhs, W_xi_inv, c.eps_xi);
   return r;
+}
+
+template <typename T>
+Step2Result<T> step2(const ControlConfig& c, const Vec3<T>& x456, const Vec3<T>& x_star,
+                     const Vec3<T>& x_star_dot, const T& beta) {
+  return step2(c, x456, x_star, x_star_dot, beta, c.W_xi.inverse());
 }
 
 /// z_ξ as a function of the closed-loop state and u_r (for the (34) tests).
@@ -212,6 +238,10 @@ struct ControlEval {
 ControlEval evaluate_controller(const ControlConfig& c, const Mode& mode, const Vec3<double>& u_r,
                                 const Vec3<double>& u_r_dot, const ClState<double>& s,
                                 Saturation sat = Saturation::kAuto);
+/// The same with W⁻¹ given (w = weight_inverses(c)): bitwise the same result.
+ControlEval evaluate_controller(const ControlConfig& c, const WeightInverses& w, const Mode& mode,
+                                const Vec3<double>& u_r, const Vec3<double>& u_r_dot,
+                                const ClState<double>& s, Saturation sat = Saturation::kAuto);
 
 /// τ_ψ = −m(1 + (J/m)η²) u2 − J u1 v_x (from (7)–(8)).
 inline double tau_from_u(const model::PlantParams& p, double eta, double v_x, double u1,

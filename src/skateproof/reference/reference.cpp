@@ -9,30 +9,22 @@
 
 namespace skateproof {
 
-double RefTerm::value(double t) const {
-  const double s = t - shift;
-  const double p = power == 0 ? 1.0 : std::pow(s, power);
-  double g = 1.0;
-  if (trig == Trig::kCos) g = std::cos(freq * s + phase);
-  if (trig == Trig::kSin) g = std::sin(freq * s + phase);
-  return coef * p * g;
-}
-
-double RefTerm::derivative(double t) const {
+std::array<double, 2> RefTerm::value_and_derivative(double t) const {
   const double s = t - shift;
   const double p = power == 0 ? 1.0 : std::pow(s, power);
   const double dp = power == 0 ? 0.0 : power * (power == 1 ? 1.0 : std::pow(s, power - 1));
   double g = 1.0, dg = 0.0;
-  if (trig == Trig::kCos) {
-    g = std::cos(freq * s + phase);
-    dg = -freq * std::sin(freq * s + phase);
+  if (trig != Trig::kNone) {
+    const double a = freq * s + phase, sn = std::sin(a), cs = std::cos(a);
+    g = trig == Trig::kCos ? cs : sn;
+    dg = trig == Trig::kCos ? -freq * sn : freq * cs;
   }
-  if (trig == Trig::kSin) {
-    g = std::sin(freq * s + phase);
-    dg = freq * std::cos(freq * s + phase);
-  }
-  return coef * (dp * g + p * dg);
+  return {coef * p * g, coef * (dp * g + p * dg)};
 }
+
+double RefTerm::value(double t) const { return value_and_derivative(t)[0]; }
+
+double RefTerm::derivative(double t) const { return value_and_derivative(t)[1]; }
 
 int Reference::piece_index(double t) const {
   const int n = static_cast<int>(pieces.size());
@@ -52,6 +44,17 @@ Vec3<double> Reference::u_r_dot_piece(int i, double t) const {
   Vec3<double> u = Vec3<double>::Zero();
   for (int c = 0; c < 3; ++c)
     for (const RefTerm& term : pieces[i].u[c]) u(c) += term.derivative(t);
+  return u;
+}
+
+std::array<Vec3<double>, 2> Reference::u_r_and_dot_piece(int i, double t) const {
+  std::array<Vec3<double>, 2> u = {Vec3<double>::Zero(), Vec3<double>::Zero()};
+  for (int c = 0; c < 3; ++c)
+    for (const RefTerm& term : pieces[i].u[c]) {
+      const std::array<double, 2> v = term.value_and_derivative(t);
+      u[0](c) += v[0];
+      u[1](c) += v[1];
+    }
   return u;
 }
 

@@ -31,6 +31,8 @@ struct RefTerm {
 
   double value(double t) const;
   double derivative(double t) const;
+  /// value(t) and derivative(t) together, bitwise, with one sin/cos of the phase.
+  std::array<double, 2> value_and_derivative(double t) const;
 };
 
 struct RefPiece {
@@ -58,6 +60,8 @@ class Reference {
   /// Piece i's expression at any t: the smooth extension used inside one integration segment.
   Vec3<double> u_r_piece(int i, double t) const;
   Vec3<double> u_r_dot_piece(int i, double t) const;
+  /// u_r_piece(i, t) and u_r_dot_piece(i, t), bitwise, each term evaluated once.
+  std::array<Vec3<double>, 2> u_r_and_dot_piece(int i, double t) const;
   /// Interior breakpoints (t1 of every piece but the last).
   std::vector<double> breakpoints() const;
   /// Breakpoints where some component of u_r jumps by more than tol.

@@ -40,8 +40,8 @@ SimVector from_closed_loop(const Scenario& sc, const ClState<double>& s) {
 
 ControlEval control_at(const Scenario& sc, const Regime& r, const SimVector& y, double t) {
   const ClState<double> s = to_closed_loop(sc, y);
-  return evaluate_controller(sc.control, r.mode, sc.reference.u_r_piece(r.piece, t),
-                             sc.reference.u_r_dot_piece(r.piece, t), s, r.sat);
+  const std::array<Vec3<double>, 2> u = sc.reference.u_r_and_dot_piece(r.piece, t);
+  return evaluate_controller(sc.control, r.mode, u[0], u[1], s, r.sat);
 }
 
 Step1Result<double> step1_at(const Scenario& sc, const Regime& r, const SimVector& y, double t) {
@@ -59,9 +59,14 @@ ClState<double> closed_loop_state_dot(const Scenario& sc, const ControlEval& e,
 
 void closed_loop_rhs(const Scenario& sc, const Regime& r, const SimVector& y, SimVector& dy,
                      double t, ControlEval* eval) {
+  closed_loop_rhs(sc, weight_inverses(sc.control), r, y, dy, t, eval);
+}
+
+void closed_loop_rhs(const Scenario& sc, const WeightInverses& w, const Regime& r,
+                     const SimVector& y, SimVector& dy, double t, ControlEval* eval) {
   const ClState<double> s = to_closed_loop(sc, y);
-  const ControlEval e = evaluate_controller(sc.control, r.mode, sc.reference.u_r_piece(r.piece, t),
-                                            sc.reference.u_r_dot_piece(r.piece, t), s, r.sat);
+  const std::array<Vec3<double>, 2> u = sc.reference.u_r_and_dot_piece(r.piece, t);
+  const ControlEval e = evaluate_controller(sc.control, w, r.mode, u[0], u[1], s, r.sat);
   for (int i = 7; i < kStateDim; ++i) dy[i] = e.drift(i);
   dy[idx::beta] = e.beta_dot;
   if (sc.plant == PlantKind::kPhysical) {
@@ -136,6 +141,7 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
     const Regime r0 = regime_between(sc, t, bounds.front(), Saturation::kOff);
     if (sat_event(sc, r0, y, t) > 0) sat = Saturation::kOn;
   }
+  const WeightInverses w_inv = weight_inverses(sc.control);  // the same for the whole run
   auto stepper = ode::make_dense_output(sc.abs_tol * opt.tol_scale, sc.rel_tol * opt.tol_scale,
                                         ode::runge_kutta_dopri5<SimVector>());
   double dt = sc.dt0;
@@ -194,7 +200,7 @@ SimResult simulate(const Scenario& sc, const SimOptions& opt) {
       reg = regime_between(sc, t, b, sat);
       auto rhs = [&](const SimVector& yy, SimVector& dd, double tt) {
         ++rhs_evals;
-        closed_loop_rhs(sc, reg, yy, dd, tt);
+        closed_loop_rhs(sc, w_inv, reg, yy, dd, tt);
       };
       ++res.stats.segments;
       if (init) {

@@ -41,6 +41,9 @@ Step1Result<double> step1_at(const Scenario& sc, const Regime& r, const SimVecto
 /// dy/dt of the closed loop in regime r; `eval` (if non-null) receives the controller output.
 void closed_loop_rhs(const Scenario& sc, const Regime& r, const SimVector& y, SimVector& dy,
                      double t, ControlEval* eval = nullptr);
+/// The same with W⁻¹ given (w = weight_inverses(sc.control), formed once per run): bitwise.
+void closed_loop_rhs(const Scenario& sc, const WeightInverses& w, const Regime& r,
+                     const SimVector& y, SimVector& dy, double t, ControlEval* eval = nullptr);
 
 /// Closed-loop derivative in model-(10) coordinates (DESIGN.md state_dot order), with the
 /// scenario's friction mapped by proofs/friction.md.
