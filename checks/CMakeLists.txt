@@ -154,6 +154,16 @@ foreach(_case ok wrong-bound broken-controller)
                        FIXTURES_REQUIRED mc-${_case})
 endforeach()
 
+# The verdict does not depend on the integrator tolerance (issue 26): a 1-run cut of
+# data/campaigns/proven-regime.toml exits 0 at abs_tol = rel_tol = 1e-5, 1e-6 and 1e-8 (the old
+# fixed slack gave exit 1 at 1e-5 and 1e-6), its run above the x4 bound refereed as attained
+# within the estimated error (docs/campaigns.md). About 6 s of CPU.
+add_test(NAME montecarlo:tolerance-independent
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mc-tolerance
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_tolerance.cmake)
+set_tests_properties(montecarlo:tolerance-independent PROPERTIES LABELS montecarlo TIMEOUT 120)
+
 # A non-finite result is never a success (exit 3, one line on stderr): control at a huge eta_bar.
 add_test(NAME cli:non-finite-is-not-success
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}

@@ -106,3 +106,80 @@ TEST_CASE("the predicted bounds survive their MPI wire format", "[campaign][slow
   CHECK(back.reason == none.reason);
   CHECK_THROWS_AS(predicted_from_wire(predicted_to_wire(p) + " extra"), std::logic_error);
 }
+
+// Refereeing (docs/campaigns.md): a run above a claimed bound at the campaign tolerance is
+// re-run 100x tighter, and e = |ratio - ratio one level looser| is the estimated error of the
+// ratio judged. On seeded runs of the short sharp-regime campaign at loose tolerances, e must
+// dominate the judged ratio's actual error, measured against a reference run at 1e-12.
+TEST_CASE("the referee's error estimate dominates the error against a 1e-12 run",
+          "[campaign][slow]") {
+  const std::string src = SKATEPROOF_SOURCE_DIR;
+  const auto read = [&](const std::string& name) {
+    std::ifstream in(src + "/checks/campaigns/" + name);
+    std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t k; (k = t.find("\"../../")) != std::string::npos;)
+      t.replace(k, 7, "\"" + src + "/");
+    return t;
+  };
+  const auto with = [](std::string text, const std::string& key, const std::string& value) {
+    const std::size_t k = text.find("\n" + key + " = ");
+    REQUIRE(k != std::string::npos);
+    const std::size_t e = text.find('\n', k + 1);
+    text.replace(k + 1, e - k - 1, key + " = " + value);
+    return text;
+  };
+  const fs::path dir = fs::temp_directory_path() / "skateproof_mc_referee";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto campaign_at = [&](const std::string& text, const std::string& name,
+                               const std::string& tol) {
+    const std::string f = (dir / (name + tol + ".toml")).string();
+    std::ofstream(f) << with(with(text, "abs_tol", tol), "rel_tol", tol);
+    return load_campaign(f);
+  };
+  // The short sharp-regime campaign (5 runs of 6 s) and the tolerance test's cut of
+  // proven-regime.toml (1 run of 30 s): the same parameters, bounds and controller.
+  const std::string shortp = with(read("short-proven.toml"), "runs", "5");
+  const std::string cut = read("tolerance-cut.toml");
+  const Predicted p = predict(campaign_at(cut, "cut", "1e-8"));
+  REQUIRE(p.regime == bounds::Regime::kProven);
+  const auto window = [&p](double delta, double z_g_t1) { return window_bound(p, delta, z_g_t1); };
+  long judged = 0, attained = 0;
+  double worst = 0;  // largest |judged - reference| / e where attained
+  for (const auto& [text, name] : {std::pair{shortp, "short"}, std::pair{cut, "cut"}}) {
+    const Campaign ref = campaign_at(text, name, "1e-12");
+    for (const std::string tol : {"1e-5", "1e-6"}) {
+      const Campaign c = campaign_at(text, name, tol);
+      for (long i = 0; i < c.runs; ++i) {
+        const RunRecord r = *run_one(c, i, {}, nullptr, window);
+        REQUIRE(r.status == RunStatus::kOk);
+        std::optional<RunRecord> rr;
+        for (std::size_t q = 0; q < kQuantities; ++q) {
+          CHECK(r.verdict[q] != Verdict::kViolated);
+          if (r.verdict[q] != Verdict::kHeld && r.verdict[q] != Verdict::kAttained) continue;
+          if (!rr) rr = run_one(ref, i, {}, nullptr, window);
+          const double actual = std::fabs(r.referee_ratio[q] - rr->window_ratio[q]);
+          INFO(name << " tol " << tol << " run " << i << " " << kQuantityNames[q] << ": judged "
+                    << r.referee_ratio[q] << ", e " << r.referee_error[q] << ", reference "
+                    << rr->window_ratio[q]);
+          // Where the verdict uses e (attained: ratio - 1 <= e), e must dominate the judged
+          // ratio's error both ways. Where the refereed run is below the bound (held), the
+          // verdict does not use e; the reference may then differ from the judged ratio by
+          // more than e (the sample phase of the fast beta moves the window maximum of a
+          // quantity below its bound: short run 4 at 1e-5, x4, 1.4 e), but must not exceed
+          // the bound by more than e.
+          if (r.verdict[q] == Verdict::kAttained) {
+            CHECK(actual <= r.referee_error[q]);
+            worst = std::max(worst, actual / r.referee_error[q]);
+            ++attained;
+          }
+          CHECK(rr->window_ratio[q] - 1 <= r.referee_error[q]);
+          ++judged;
+        }
+      }
+    }
+  }
+  WARN("refereed quantities: " << judged << ", attained " << attained
+                               << ", largest actual error / e where attained " << worst);
+  CHECK(attained >= 3);  // not vacuous: several runs attain the x4 bound at these tolerances
+}

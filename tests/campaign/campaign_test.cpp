@@ -400,38 +400,96 @@ static Predicted all_claimed() {
   return p;
 }
 
-TEST_CASE("summary: ratios above 1 within the slack are counted and named, not violations",
+TEST_CASE("referee_step: held, attained within e, violated, or referee again", "[campaign]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(referee_step(0.999, 1.01, false) == Verdict::kHeld);
+  CHECK(referee_step(1.0, 1.01, true) == Verdict::kHeld);
+  // The x4 bound attained: 1e-6 over it, the looser run 1e-2 over: e = 0.0099.
+  CHECK(referee_step(1 + 1e-6, 1.01, false) == Verdict::kAttained);
+  CHECK(referee_step(1.01, 1.0, false) == Verdict::kAttained);  // over by e exactly
+  // A broken bound: 1.5 at both tolerances, e = 1e-4: a violation at once (> 100 e).
+  CHECK(referee_step(1.5, 1.5001, false) == Verdict::kViolated);
+  // Over by 5 e: not decided above the floor, a violation at it.
+  CHECK(referee_step(1.005, 1.006, false) == Verdict::kNone);
+  CHECK(referee_step(1.005, 1.006, true) == Verdict::kViolated);
+  // No finite-window bound on one of the two runs: unresolved.
+  CHECK(referee_step(nan, 1.01, false) == Verdict::kUnresolved);
+  CHECK(referee_step(1.001, nan, true) == Verdict::kUnresolved);
+}
+
+TEST_CASE("summary: refereed runs are counted by verdict, a violation exits 1, unresolved 3",
           "[campaign]") {
-  TempDir d("within_slack");
+  TempDir d("refereed");
   const Campaign c = load_campaign(d.file("c.toml", small_campaign()));
   const Predicted p = all_claimed();
-  // Three ok runs: x̃4 ratio 1 + 2⁻¹⁵ with no violation bit (above, inside the slack), 1.5 with
-  // its bit (a violation), 0.9 (below).
-  std::vector<RunRecord> recs(3);
-  const double above = 1 + std::ldexp(1.0, -15);  // 1.000030517578125 exactly
-  const double r4[3] = {above, 1.5, 0.9};
-  for (std::size_t i = 0; i < 3; ++i) {
+  // Four ok runs: x4 held at the campaign tolerance; refereed and attained (1 + 2^-15 with
+  // e = 2^-10); refereed and held; refereed and violated (1.5, e = 1e-4).
+  std::vector<RunRecord> recs(4);
+  const double above = 1 + std::ldexp(1.0, -15);
+  for (std::size_t i = 0; i < recs.size(); ++i) {
     recs[i].index = long(i);
+    recs[i].kinds = "ZF";
     recs[i].status = RunStatus::kOk;
-    recs[i].observed = {0.04 * r4[i], 0.5, 0.1, 0.2};
-    recs[i].window_ratio = {r4[i], 0.25, 0.01, 0.02};
-    recs[i].window_violations = i == 1 ? 1u : 0u;
+    recs[i].observed = {0.04, 0.5, 0.1, 0.2};
+    recs[i].window_ratio = {i == 0 ? 0.9 : 1.01, 0.25, 0.01, 0.02};
+    recs[i].verdict = {Verdict::kHolds, Verdict::kHolds, Verdict::kHolds, Verdict::kHolds};
+    if (i > 0) recs[i].referee_levels = 1, recs[i].referee_steps = 100;
   }
-  const nlohmann::ordered_json s = summarize(campaign_meta(c, p), recs);
+  recs[1].verdict[0] = Verdict::kAttained;
+  recs[1].referee_ratio[0] = above;
+  recs[1].referee_error[0] = std::ldexp(1.0, -10);
+  recs[2].verdict[0] = Verdict::kHeld;
+  recs[2].referee_ratio[0] = 0.999;
+  recs[2].referee_error[0] = 0.011;
+  recs[3].verdict[0] = Verdict::kViolated;
+  recs[3].window_violations = 1u;
+  recs[3].referee_ratio[0] = 1.5;
+  recs[3].referee_error[0] = 1e-4;
+  // The record line keeps all of it.
+  for (const RunRecord& r : recs) CHECK(parse_record(format_record(r)) == r);
+  nlohmann::ordered_json s = summarize(campaign_meta(c, p), recs);
   CHECK(s.at("violations").get<long>() == 1);
-  const auto& w4 = s.at("quantities").at("x4_tilde").at("above_bound_within_slack");
-  CHECK(w4.at("runs").get<long>() == 1);
-  CHECK(w4.at("max").get<double>() == above);  // the run inside the slack, not the violation
-  const auto& w5 = s.at("quantities").at("x5_tilde").at("above_bound_within_slack");
-  CHECK(w5.at("runs").get<long>() == 0);
-  CHECK(w5.at("max").is_null());
+  const auto& rf = s.at("refereed");
+  CHECK(rf.at("runs").get<long>() == 3);
+  CHECK(rf.at("held").get<long>() == 1);
+  CHECK(rf.at("attained").get<long>() == 1);
+  CHECK(rf.at("violated").get<long>() == 1);
+  CHECK(rf.at("unresolved").get<long>() == 0);
+  CHECK(rf.at("steps").get<long>() == 300);
+  const auto& q4 = s.at("quantities").at("x4_tilde").at("refereed");
+  CHECK(q4.at("attained").get<long>() == 1);
+  CHECK(q4.at("attained_max_excess").get<double>() == above - 1);
+  CHECK(q4.at("attained_max_error").get<double>() == std::ldexp(1.0, -10));
+  CHECK(s.at("quantities").at("x5_tilde").at("refereed").at("runs").get<long>() == 0);
+  const auto& v = s.at("violating_runs").at(0);
+  CHECK(v.at("run").get<long>() == 3);
+  CHECK(v.at("referee").at("quantities").at("x4_tilde").at("error").get<double>() == 1e-4);
   std::ostringstream os;
   CHECK(print_summary(s, os) == 1);
-  const std::string out = os.str();
-  CHECK(out.find("x4_tilde: 1 run above the bound by less than the slack") != std::string::npos);
-  CHECK(out.find("x5_tilde: ") == std::string::npos);
-  // The largest of those ratios rounded up to 7 digits (1.0000305... -> 1.000031), not 1.5.
-  CHECK(out.find("largest observed/bound 1.000031:") != std::string::npos);
+  std::string out = os.str();
+  CHECK(out.find("refereed: 3 run(s) above a claimed bound") != std::string::npos);
+  CHECK(out.find("1 held there, 1 attained within the estimated error, 1 violated") !=
+        std::string::npos);
+  // The excess 2^-15 = 3.05e-5 and e = 2^-10 = 9.77e-4, rounded up to 2 digits.
+  CHECK(out.find("x4_tilde: 1 run attained within the estimated error") != std::string::npos);
+  CHECK(out.find("<= 3.1e-05, e <= 0.00098") != std::string::npos);
+  CHECK(out.find("VIOLATION: run 3 ") != std::string::npos);
+  CHECK(out.find("(refereed 1 level(s): 1.5, estimated error 0.0001)") != std::string::npos);
+  // Without the violation, a referee run stopped by its step budget is unresolved: exit 3.
+  recs[3].verdict[0] = Verdict::kUnresolved;
+  recs[3].window_violations = 0;
+  recs[3].referee_status = RunStatus::kBudget;
+  recs[3].referee_ratio[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(parse_record(format_record(recs[3])) == recs[3]);
+  s = summarize(campaign_meta(c, p), recs);
+  CHECK(s.at("unresolved").get<long>() == 1);
+  os.str("");
+  CHECK(print_summary(s, os) == 3);
+  out = os.str();
+  CHECK(out.find("UNRESOLVED: run 3 seed ") != std::string::npos);
+  CHECK(out.find("was stopped by the step budget") != std::string::npos);
+  CHECK(out.find("1 run(s) above a claimed bound could not be refereed (runs 3): unresolved") !=
+        std::string::npos);
 }
 
 TEST_CASE("summary: a claimed bound not checked on a run is counted, named and exit 3",

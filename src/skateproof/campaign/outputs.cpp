@@ -25,7 +25,11 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
   for (const char* n : kQuantityNames) csv << ',' << n;
   for (const char* n : kQuantityNames) csv << ",ratio_" << n;
   for (const char* n : kQuantityNames) csv << ",window_ratio_" << n;
-  csv << ",z_g_t1,z_xi_t1,violation\n";
+  csv << ",z_g_t1,z_xi_t1,violation,referee_levels,referee_steps";
+  for (const char* n : kQuantityNames) csv << ",verdict_" << n;
+  for (const char* n : kQuantityNames) csv << ",referee_ratio_" << n;
+  for (const char* n : kQuantityNames) csv << ",referee_error_" << n;
+  csv << '\n';
   csv.precision(17);
   for (const RunRecord& r : rs) {
     csv << r.index << ',' << io::hex64(r.seed) << ',' << to_string(r.status) << ',' << r.kinds
@@ -41,7 +45,14 @@ bool write_outputs(const std::string& dir, const nlohmann::ordered_json& meta,
       if (std::isfinite(x)) csv << x;
     }
     csv << ',' << r.z_g_t1 << ',' << r.z_xi_t1;
-    csv << ',' << (violates(r, p) ? 1 : 0) << '\n';
+    csv << ',' << (violates(r, p) ? 1 : 0) << ',' << r.referee_levels << ',' << r.referee_steps;
+    for (Verdict v : r.verdict) csv << ',' << char(v);
+    for (const auto* a : {&r.referee_ratio, &r.referee_error})
+      for (double x : *a) {
+        csv << ',';
+        if (std::isfinite(x)) csv << x;
+      }
+    csv << '\n';
   }
   // The summary first: interrupted under mpirun, rank 0 has about a second before SIGKILL.
   io::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");

@@ -58,6 +58,7 @@ WindowBound window_bound(const Predicted& p, double delta, double z_g_t1) {
   if (!p.sharp) return w;
   const bounds::BoundsResult& r = *p.sharp;
   w.any = true;
+  w.claimed = p.claimed;
   w.delta = delta;
   w.z_g_t1 = z_g_t1;
   w.lambda_xi = p.lambda_xi;
@@ -76,10 +77,6 @@ WindowBound window_bound(const Predicted& p, double delta, double z_g_t1) {
   return w;
 }
 
-bool exceeds(double observed, double upper) {
-  return observed > upper + kSlackRel * upper + kSlackAbs;
-}
-
 bool violates(const RunRecord& r, const Predicted& p) {
   for (std::size_t q = 0; q < kQuantities; ++q) {
     if (!p.claimed[q]) continue;
@@ -91,6 +88,10 @@ bool violates(const RunRecord& r, const Predicted& p) {
 
 bool checked_on(const RunRecord& r, const Predicted& p, std::size_t q) {
   return !p.claimed[q] || r.status != RunStatus::kOk || !std::isnan(r.window_ratio[q]);
+}
+
+bool unresolved_on(const RunRecord& r, const Predicted& p, std::size_t q) {
+  return p.claimed[q] && r.status == RunStatus::kOk && r.verdict[q] == Verdict::kUnresolved;
 }
 
 }  // namespace skateproof::campaign

@@ -38,22 +38,9 @@ Predicted predict(const Campaign& c, int threads = 0, double kappa_scale = 1.0);
 /// coefficients at X4 = |ε5| + δ, X5 = X5 + c5 δ (no z_g bound when κ X4 < 1 is not proven).
 WindowBound window_bound(const Predicted& p, double delta, double z_g_t1);
 
-/// Relative and absolute slack above a predicted bound before an observation counts as a
-/// violation: it must dominate the numerical error of a sample against its own run's bound.
-/// Evidence: |x̃4| attains its bound (an identity of step 2), and in the 1000-run campaigns
-/// proven-regime and edge-regime 337 runs each exceed it, by at most 9.8e-5 and 5.6e-5
-/// relative (3.9e-6 and 4.5e-6 absolute: the integration error of z_ξ's decay), inside the
-/// slack (1e-4 relative + 1e-4 absolute = 2.6e-3 and 1.3e-3 relative at |ε5| = 0.04, 0.08).
-/// bench_campaign also measures how far the runs themselves move under 100× tighter tolerances: the
-/// window ratios by ≤ 2.2e-4 on the Sec. V campaign, but by up to 5.5e-3 (x̃5) on proven-regime
-/// and 3.2e-2 (x̃5), 3.2e-3 (x̃4) on edge-regime, where the fast β of a small ε5 makes trajectories
-/// part ways (each with its own δ = |z_ξ(t1)| and bound); a ratio that close to 1 is not resolved
-/// by one run at the campaign tolerance.
-inline constexpr double kSlackRel = 1e-4, kSlackAbs = 1e-4;
-bool exceeds(double observed, double upper);
-
-/// Whether run r violates a claimed bound in its finite-window form (a non-finite run
-/// violates every claimed bound).
+/// Whether run r violates a claimed bound in its finite-window form after refereeing
+/// (run.hpp's Verdict: above 1 + e at the floor tolerance), or is non-finite (which violates
+/// every claimed bound).
 bool violates(const RunRecord& r, const Predicted& p);
 
 /// Whether quantity q of run r was checked against its claimed bound: true when q is not
@@ -62,5 +49,9 @@ bool violates(const RunRecord& r, const Predicted& p);
 /// and g~ the small-gain condition kappa (|eps5| + |z_xi(t1)|) < 1 is not proven at the window
 /// start). A campaign with such a run is not a success (summary.hpp: exit 3).
 bool checked_on(const RunRecord& r, const Predicted& p, std::size_t q);
+
+/// Whether quantity q of run r is claimed and unresolved: a referee run stopped (run.hpp's
+/// Verdict::kUnresolved). A campaign with such a run is not a success (exit 3).
+bool unresolved_on(const RunRecord& r, const Predicted& p, std::size_t q);
 
 }  // namespace skateproof::campaign

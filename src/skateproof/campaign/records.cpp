@@ -49,28 +49,49 @@ std::optional<double> parse_value(const std::string& s) {
   throw InputError(file + ": line " + std::to_string(line) + ": " + what);
 }
 
+std::optional<RunStatus> parse_status(const std::string& s) {
+  for (RunStatus x : {RunStatus::kOk, RunStatus::kBudget, RunStatus::kNonFinite})
+    if (s == to_string(x)) return x;
+  return std::nullopt;
+}
+
 // The fields of a record line's body (its checksum already checked).
 RunRecord parse_body(const std::string& body, const std::string& path, std::size_t line) {
   std::istringstream is(body);
-  std::string tag, seed, status, x[kQuantities], treached, w[kQuantities], zg1, zxi1;
+  std::string tag, seed, status, x[kQuantities], treached, w[kQuantities], zg1, zxi1, verdicts,
+      rstatus, rr[kQuantities], re[kQuantities];
   RunRecord r;
   is >> tag >> r.index >> seed >> status;
   for (auto& s : x) is >> s;
   is >> r.steps >> treached >> r.kinds;
   for (auto& s : w) is >> s;
-  is >> r.window_violations >> zg1 >> zxi1;
+  is >> r.window_violations >> zg1 >> zxi1 >> r.referee_levels >> r.referee_steps >> rstatus >>
+      verdicts;
+  for (auto& s : rr) is >> s;
+  for (auto& s : re) is >> s;
   if (!is || tag != "R") bad_line(path, line, "malformed record");
+  if (verdicts.size() != kQuantities) bad_line(path, line, "malformed verdicts '" + verdicts + "'");
+  for (std::size_t q = 0; q < kQuantities; ++q) {
+    const char v = verdicts[q];
+    if (std::string("-HRAVUS").find(v) == std::string::npos)
+      bad_line(path, line, "malformed verdicts '" + verdicts + "'");
+    r.verdict[q] = Verdict(v);
+    const auto a = parse_value(rr[q]), b = parse_value(re[q]);
+    if (!a || !b) bad_line(path, line, "malformed referee value");
+    r.referee_ratio[q] = *a;
+    r.referee_error[q] = *b;
+    if (bool(r.window_violations >> q & 1u) != (r.verdict[q] == Verdict::kViolated))
+      bad_line(path, line, "window_violations disagrees with the verdicts '" + verdicts + "'");
+  }
+  const auto rs = parse_status(rstatus);
+  if (!rs) bad_line(path, line, "unknown referee status '" + rstatus + "'");
+  r.referee_status = *rs;
   const auto sd = io::parse_hex64(seed);
   if (!sd) bad_line(path, line, "malformed seed '" + seed + "'");
   r.seed = *sd;
-  if (status == "ok")
-    r.status = RunStatus::kOk;
-  else if (status == "budget")
-    r.status = RunStatus::kBudget;
-  else if (status == "nonfinite")
-    r.status = RunStatus::kNonFinite;
-  else
-    bad_line(path, line, "unknown run status '" + status + "'");
+  const auto st = parse_status(status);
+  if (!st) bad_line(path, line, "unknown run status '" + status + "'");
+  r.status = *st;
   for (std::size_t q = 0; q < kQuantities; ++q) {
     const auto v = parse_value(x[q]);
     if (!v) bad_line(path, line, "malformed value '" + x[q] + "'");
@@ -321,6 +342,11 @@ std::string format_record(const RunRecord& r) {
   b << ' ' << r.steps << ' ' << value_text(r.t_reached) << ' ' << r.kinds;
   for (double x : r.window_ratio) b << ' ' << value_text(x);
   b << ' ' << r.window_violations << ' ' << value_text(r.z_g_t1) << ' ' << value_text(r.z_xi_t1);
+  b << ' ' << r.referee_levels << ' ' << r.referee_steps << ' ' << to_string(r.referee_status)
+    << ' ';
+  for (Verdict v : r.verdict) b << char(v);
+  for (double x : r.referee_ratio) b << ' ' << value_text(x);
+  for (double x : r.referee_error) b << ' ' << value_text(x);
   return with_checksum(b.str());
 }
 

@@ -11,7 +11,7 @@
 namespace skateproof::campaign {
 
 /// The version of the campaign and record formats; part of every campaign hash.
-inline constexpr const char* kRecordFormat = "skateproof-montecarlo-v2";
+inline constexpr const char* kRecordFormat = "skateproof-montecarlo-v3";
 
 /// The bounded quantities, in the order of every array below.
 inline constexpr int kQuantities = 4;

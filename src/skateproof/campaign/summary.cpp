@@ -40,6 +40,17 @@ nlohmann::ordered_json histogram(const std::vector<double>& v, bool ratio) {
   return {{"lo", 0.0}, {"hi", top}, {"counts", counts}};
 }
 
+// The refereeing of run r: its levels and, per claimed quantity with verdict `which`, the
+// window ratio judged and its estimated error.
+nlohmann::ordered_json referee_json(const RunRecord& r, const Predicted& p, Verdict which) {
+  nlohmann::ordered_json q = nlohmann::ordered_json::object();
+  for (std::size_t k = 0; k < kQuantities; ++k)
+    if (p.claimed[k] && r.verdict[k] == which)
+      q[kQuantityNames[k]] = {{"ratio", io::number_or_null(r.referee_ratio[k])},
+                              {"error", io::number_or_null(r.referee_error[k])}};
+  return {{"levels", r.referee_levels}, {"status", to_string(r.referee_status)}, {"quantities", q}};
+}
+
 }  // namespace
 
 nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
@@ -88,6 +99,7 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
       v["window_ratio"] = w;
       v["z_g_t1"] = r.z_g_t1;
       v["z_xi_t1"] = r.z_xi_t1;
+      v["referee"] = referee_json(r, p, Verdict::kViolated);
       viol.push_back(v);
     }
   s["violations"] = static_cast<long>(viol.size());
@@ -115,6 +127,37 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
   }
   s["unchecked"] = static_cast<long>(unchecked.size());
   s["unchecked_runs"] = unchecked;
+  // Refereeing (run.hpp's Verdict): how the runs above a claimed bound at the campaign
+  // tolerance came out, each run counted once, by its worst verdict.
+  nlohmann::ordered_json unresolved = nlohmann::ordered_json::array();
+  long refereed = 0, held = 0, attained = 0, violated = 0, unres = 0, steps = 0;
+  int levels = 0;
+  for (const RunRecord& r : records) {
+    if (r.status != RunStatus::kOk || r.referee_levels == 0) continue;
+    ++refereed;
+    steps += r.referee_steps;
+    levels = std::max(levels, r.referee_levels);
+    bool a = false, u = false, v = false;
+    for (std::size_t q = 0; q < kQuantities; ++q) {
+      if (!p.claimed[q]) continue;
+      a = a || r.verdict[q] == Verdict::kAttained;
+      u = u || r.verdict[q] == Verdict::kUnresolved;
+      v = v || r.verdict[q] == Verdict::kViolated;
+    }
+    (v ? violated : u ? unres : a ? attained : held) += 1;
+    if (u && !v)
+      unresolved.push_back({{"run", r.index},
+                            {"seed", io::hex64(r.seed)},
+                            {"kinds", r.kinds},
+                            {"referee", referee_json(r, p, Verdict::kUnresolved)}});
+  }
+  s["refereed"] = {{"runs", refereed},       {"held", held},
+                   {"attained", attained},   {"violated", violated},
+                   {"unresolved", unres},    {"max_levels", levels},
+                   {"steps", steps},         {"factor", kRefereeFactor},
+                   {"floor", kRefereeFloor}, {"budget_factor", kRefereeBudget}};
+  s["unresolved"] = static_cast<long>(unresolved.size());
+  s["unresolved_runs"] = unresolved;
   nlohmann::ordered_json qs;
   for (std::size_t q = 0; q < kQuantities; ++q) {
     std::vector<double> v;
@@ -130,28 +173,60 @@ nlohmann::ordered_json summarize(const nlohmann::ordered_json& meta,
     e["claimed_by_bounds"] = p.claimed[q];
     e["not_checked"] = not_checked[q];
     long exc = 0;
-    for (double x : v) exc += has && exceeds(x, p.upper[q]);
+    for (double x : v) exc += has && x > p.upper[q];
     e["exceedances"] = exc;
     // Conservatism of the claimed finite-window bound: max over each run's window of
     // observed(t)/bound(t), quantiles over the runs.
     std::vector<double> wr;
-    long within_slack = 0;  // runs above their bound somewhere, but never by the slack
-    double within_max = 0;
     for (const RunRecord& r : records)
-      if (r.status == RunStatus::kOk && std::isfinite(r.window_ratio[q])) {
+      if (r.status == RunStatus::kOk && std::isfinite(r.window_ratio[q]))
         wr.push_back(r.window_ratio[q]);
-        if (r.window_ratio[q] > 1 && !(r.window_violations >> q & 1u))
-          ++within_slack, within_max = std::max(within_max, r.window_ratio[q]);
-      }
     std::sort(wr.begin(), wr.end());
     if (!wr.empty())
       e["window_ratio"] = {
           {"p50", quantile(wr, 0.5)}, {"p90", quantile(wr, 0.9)}, {"max", wr.back()}};
     else
       e["window_ratio"] = nullptr;
-    e["above_bound_within_slack"] = {
-        {"runs", within_slack},
-        {"max", within_slack > 0 ? nlohmann::ordered_json(within_max) : nlohmann::ordered_json()}};
+    // The refereed runs of this quantity (above its claimed bound at the campaign tolerance)
+    // by verdict; for those attained within the estimated error, the largest excess
+    // (judged ratio - 1) and the largest estimated error e.
+    std::array<long, 5> by{};  // held, attained, violated, unresolved, skipped
+    double max_excess = -1, max_error = -1;
+    for (const RunRecord& r : records) {
+      if (r.status != RunStatus::kOk || !p.claimed[q]) continue;
+      switch (r.verdict[q]) {
+        case Verdict::kHeld:
+          ++by[0];
+          break;
+        case Verdict::kAttained:
+          ++by[1];
+          max_excess = std::max(max_excess, r.referee_ratio[q] - 1);
+          max_error = std::max(max_error, r.referee_error[q]);
+          break;
+        case Verdict::kViolated:
+          ++by[2];
+          break;
+        case Verdict::kUnresolved:
+          ++by[3];
+          break;
+        case Verdict::kSkipped:
+          ++by[4];
+          break;
+        default:
+          break;
+      }
+    }
+    const auto or_null = [](double x) {
+      return x >= 0 ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
+    };
+    e["refereed"] = {{"runs", by[0] + by[1] + by[2] + by[3] + by[4]},
+                     {"held", by[0]},
+                     {"attained", by[1]},
+                     {"violated", by[2]},
+                     {"unresolved", by[3]},
+                     {"skipped", by[4]},
+                     {"attained_max_excess", or_null(max_excess)},
+                     {"attained_max_error", or_null(max_error)}};
     if (!v.empty()) {
       double sum = 0;
       for (double x : v) sum += x;  // ascending order: deterministic
@@ -216,18 +291,31 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
                   wr.is_null() ? "-" : num(wr.at("max")).c_str(), nv);
     os << line;
   }
-  // Ratios above 1 that are not violations: the table's nearest rounding would show them as 1.
+  // Refereeing (run.hpp's Verdict): the runs above a claimed bound at the campaign tolerance.
+  if (s.contains("refereed") && s.at("refereed").at("runs").get<long>() > 0) {
+    const auto& rf = s.at("refereed");
+    os << "  refereed: " << rf.at("runs").get<long>()
+       << " run(s) above a claimed bound at the campaign tolerance, re-run with both tolerances "
+       << io::shortest(rf.at("factor").get<double>()) << "x tighter per level down to "
+       << io::shortest(rf.at("floor").get<double>()) << " (at most "
+       << rf.at("max_levels").get<int>() << " level(s), " << rf.at("steps").get<long>()
+       << " steps in all): " << rf.at("held").get<long>() << " held there, "
+       << rf.at("attained").get<long>() << " attained within the estimated error, "
+       << rf.at("violated").get<long>() << " violated, " << rf.at("unresolved").get<long>()
+       << " unresolved\n";
+  }
   for (const char* q : kQuantityNames) {
     const auto& e = s.at("quantities").at(q);
-    const auto& ws = e.at("above_bound_within_slack");
-    const long n = ws.at("runs").get<long>();
-    if (n > 0) {
-      std::snprintf(line, sizeof line, "%g relative + %g absolute", kSlackRel, kSlackAbs);
+    if (!e.contains("refereed")) continue;
+    const auto& rf = e.at("refereed");
+    const long n = rf.at("attained").get<long>();
+    if (n > 0)
       os << "  " << q << ": " << n << " run" << (n == 1 ? "" : "s")
-         << " above the bound by less than the slack (" << line << "), largest observed/bound "
-         << io::upper(ws.at("max").get<double>(), 7)
-         << ": within the numerical error, not counted as violations\n";
-    }
+         << " attained within the estimated error e = |ratio - ratio one level looser|: "
+            "observed/bound - 1 on the refereed run <= "
+         << io::upper(rf.at("attained_max_excess").get<double>(), 2)
+         << ", e <= " << io::upper(rf.at("attained_max_error").get<double>(), 2)
+         << " (an estimate from two float runs, not a proof)\n";
   }
   // Claimed bounds left unchecked on some runs: never a silent success.
   for (const char* q : kQuantityNames) {
@@ -262,6 +350,15 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
         const auto& x = r.at("window_ratio").at(q);
         os << " " << q << " observed/bound = "
            << (x.is_null() ? std::string("nan") : std::to_string(x.get<double>()));
+        if (r.contains("referee") && r.at("referee").at("quantities").contains(q)) {
+          const auto& rq = r.at("referee").at("quantities").at(q);
+          const auto num = [](const nlohmann::ordered_json& j) {
+            return j.is_null() ? std::string("nan") : io::nearest(j.get<double>(), 7);
+          };
+          os << " (refereed " << r.at("referee").at("levels").get<int>()
+             << " level(s): " << num(rq.at("ratio")) << ", estimated error " << num(rq.at("error"))
+             << ")";
+        }
       }
     if (r.at("status").get<std::string>() != "ok") os << " (every claimed bound)";
     os << "\n";
@@ -270,9 +367,31 @@ int print_summary(const nlohmann::ordered_json& s, std::ostream& os) {
     os << v << " run(s) violate a proven bound: a bug in the code or in the paper\n";
     return 1;
   }
-  if (!unchecked.empty()) {
-    os << unchecked.size() << " run(s) leave a claimed bound unchecked (runs " << unchecked_list
-       << "): the campaign proves nothing about them\n";
+  const auto& unresolved = s.contains("unresolved_runs") ? s.at("unresolved_runs") : none;
+  std::string unresolved_list;
+  for (const auto& r : unresolved) {
+    const auto& rf = r.at("referee");
+    const std::string st = rf.at("status").get<std::string>();
+    os << "UNRESOLVED: run " << r.at("run").get<long>() << " seed "
+       << r.at("seed").get<std::string>() << " (reference " << r.at("kinds").get<std::string>()
+       << "):";
+    for (const auto& [q, x] : rf.at("quantities").items()) os << " " << q;
+    os << "; above the bound at the campaign tolerance, and the refereed run at level "
+       << rf.at("levels").get<int>() << " "
+       << (st == "budget"      ? "was stopped by the step budget"
+           : st == "nonfinite" ? "went non-finite"
+                               : "has no finite-window bound (or its looser run has none)")
+       << "\n";
+    unresolved_list +=
+        (unresolved_list.empty() ? "" : ",") + std::to_string(r.at("run").get<long>());
+  }
+  if (!unchecked.empty() || !unresolved.empty()) {
+    if (!unchecked.empty())
+      os << unchecked.size() << " run(s) leave a claimed bound unchecked (runs " << unchecked_list
+         << "): the campaign proves nothing about them\n";
+    if (!unresolved.empty())
+      os << unresolved.size() << " run(s) above a claimed bound could not be refereed (runs "
+         << unresolved_list << "): unresolved\n";
     return 3;
   }
   const long expected =
