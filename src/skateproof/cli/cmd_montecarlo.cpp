@@ -2,9 +2,10 @@
 ///: N closed-loop runs of model (10) against the Appendix bounds, computed
 /// rigorously by `bounds` for the campaign's parameters and reference class. Writes
 /// DIR/runs.rec (append-only, checksummed per line: what --resume and `merge` read),
-/// DIR/runs.csv, DIR/summary.json and histograms. Exit codes: 0 no violation; 1 a claimed
-/// bound is violated (the seed is printed); 2 bad input; 3 runs missing (interrupted) or
-/// stopped by the step budget.
+/// DIR/runs.csv, DIR/summary.json and histograms. A run above a claimed bound is refereed at
+/// tighter tolerances (docs/campaigns.md). Exit codes: 0 no violation; 1 a claimed bound is
+/// violated after refereeing (the seed is printed); 2 bad input; 3 runs missing (interrupted),
+/// stopped by the step budget, a claimed bound unchecked, or a refereed run unresolved.
 ///
 /// Test hooks (hidden; CTest's must-fail campaigns, checks/CMakeLists.txt): `--test-hook
 /// kappa-scale=S` computes the bounds with κ·S (a deliberately wrong bound), `--test-hook
