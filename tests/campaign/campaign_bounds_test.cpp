@@ -6,6 +6,7 @@
 #include <bit>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "skateproof/campaign/campaign.hpp"
 
@@ -148,16 +149,18 @@ TEST_CASE("the referee's error estimate dominates the error against a 1e-12 run"
   double worst = 0;  // largest |judged - reference| / e where attained
   for (const auto& [text, name] : {std::pair{shortp, "short"}, std::pair{cut, "cut"}}) {
     const Campaign ref = campaign_at(text, name, "1e-12");
+    std::map<long, RunRecord> refs;  // the reference of run i, computed once
     for (const std::string tol : {"1e-5", "1e-6"}) {
       const Campaign c = campaign_at(text, name, tol);
       for (long i = 0; i < c.runs; ++i) {
         const RunRecord r = *run_one(c, i, {}, nullptr, window);
         REQUIRE(r.status == RunStatus::kOk);
-        std::optional<RunRecord> rr;
+        const RunRecord* rr = nullptr;
         for (std::size_t q = 0; q < kQuantities; ++q) {
           CHECK(r.verdict[q] != Verdict::kViolated);
           if (r.verdict[q] != Verdict::kHeld && r.verdict[q] != Verdict::kAttained) continue;
-          if (!rr) rr = run_one(ref, i, {}, nullptr, window);
+          if (!refs.count(i)) refs.emplace(i, *run_one(ref, i, {}, nullptr, window));
+          rr = &refs.at(i);
           const double actual = std::fabs(r.referee_ratio[q] - rr->window_ratio[q]);
           INFO(name << " tol " << tol << " run " << i << " " << kQuantityNames[q] << ": judged "
                     << r.referee_ratio[q] << ", e " << r.referee_error[q] << ", reference "
