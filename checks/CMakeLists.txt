@@ -163,7 +163,9 @@ add_test(NAME montecarlo:tolerance-independent
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mc-tolerance
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_tolerance.cmake)
-set_tests_properties(montecarlo:tolerance-independent PROPERTIES LABELS montecarlo TIMEOUT 120)
+# Over 120 s under ASan: slow, so the sanitizer pass skips it (the refereeing's unit tests in
+# tests/campaign run there).
+set_tests_properties(montecarlo:tolerance-independent PROPERTIES LABELS "montecarlo;slow" TIMEOUT 300)
 
 # A non-finite result is never a success (exit 3, one line on stderr): control at a huge eta_bar.
 add_test(NAME cli:non-finite-is-not-success
