@@ -2,7 +2,8 @@
 /// model (10) (data/scenarios/paper-section5-nominal.toml, plant.model = "nominal"): CPU time,
 /// steps, the horizon reached (and why it stops, if it does) and the pose width (the widest of
 /// x, y, θ enclosures) at t = 0.1, 0.5, 1, 5, 16, 26 when reached and at the end.
-/// Usage: bench_validated [T_END [ORDER [taylor|first]]] (defaults 1, 8, first).
+/// Usage: bench_validated [T_END [ORDER [taylor|first [JACOBIAN_ORDER [TOL]]]]] (defaults 1, 8,
+/// first; JACOBIAN_ORDER −1: ORDER − 1; TOL 1e-14).
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     o.order = argc > 2 ? std::stoi(argv[2]) : 8;
     o.jacobian = argc > 3 && std::string(argv[3]) == "taylor" ? validated::Jacobian::kTaylor
                                                               : validated::Jacobian::kFirstOrder;
+    o.jacobian_order = argc > 4 ? std::stoi(argv[4]) : -1;
+    if (argc > 5) o.tol = std::stod(argv[5]);
     const std::string path =
         std::string(SKATEPROOF_SOURCE_DIR) + "/data/scenarios/paper-section5-nominal.toml";
     std::string text = io::read_file(path);
@@ -47,12 +50,13 @@ int main(int argc, char** argv) {
     for (int i = 0; i < validated::kLoopDim; ++i)  // the state widths at the end, by index
       std::printf("  state %d: width %.3g\n", i, width(run.final.hull[std::size_t(i)]));
     std::printf(
-        "validated Sec. V (model (10)), order %d, %s Jacobian: %zu steps, horizon %g of %g s%s%s; "
+        "validated Sec. V (model (10)), order %d, %s Jacobian (order %d): %zu steps, horizon %g of "
+        "%g s%s%s; "
         "pose width at the end %.3g, widest state %.3g; %.1f s CPU\n",
         o.order, o.jacobian == validated::Jacobian::kTaylor ? "Taylor" : "first-order",
-        run.steps.size(), run.t_reached, t_end,
-        run.complete ? "" : ", stopped: ", run.stop_reason.c_str(), pose_width(run.final.hull),
-        run.final.max_width(), cpu);
+        o.jacobian == validated::Jacobian::kTaylor ? o.jacobian_order : 0, run.steps.size(),
+        run.t_reached, t_end, run.complete ? "" : ", stopped: ", run.stop_reason.c_str(),
+        pose_width(run.final.hull), run.final.max_width(), cpu);
     return 0;
   });
 }

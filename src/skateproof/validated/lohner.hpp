@@ -6,8 +6,10 @@
 /// The vector field is written ONCE, as a functor templated on the scalar,
 ///   template <class T> void operator()(const T& t, const std::array<T, N>& x,
 ///                                      std::array<T, N>& dx) const;
-/// and evaluated here on Interval (a-priori enclosure), Series<Interval> (Taylor coefficients
-/// and remainder) and Series<AD<N, Interval>> (the Jacobian of the Taylor map).
+/// recorded once per segment on TapeVar (scalar/tape.hpp) and replayed in Taylor arithmetic on
+/// Interval (a-priori enclosure, Taylor coefficients and remainder) and AD<N, Interval> (the
+/// Jacobian of the step map). solution_coefficients below is the same on Series<C>, kept as the
+/// tape's reference in tests.
 ///
 /// The set. After each step the solutions from the initial set lie in
 ///   { x̂ + A r : r ∈ r̲ } ∩ hull,
@@ -16,8 +18,9 @@
 ///     solution from hull exists on [t, t+h] and stays in B;
 ///  2. the Taylor polynomial T(x) = Σ_{k<K} c_k(t, x) h^k of the solution, and its Lagrange
 ///     remainder, componentwise h^K c_K(ξ, x(ξ)) ∈ h^K c_K([t, t+h], B);
-///  3. by the mean value theorem on T over hull, for x = x̂ + A r:
-///     φ_h(x) ∈ z + (J A) r̲, z = T(x̂) + h^K c_K([t, t+h], B), J = ∂T/∂x(hull);
+///  3. by the mean value theorem on φ_h over hull, for x = x̂ + A r:
+///     φ_h(x) ∈ z + (J A) r̲, z = T(x̂) + h^K c_K([t, t+h], B), J ∋ ∂φ_h/∂x(hull) (see
+///     lohner_step_tape);
 ///  4. Lohner: x̂' = mid z, A' = Q of a column-pivoted QR of mid(J A) diag(rad r̲),
 ///     r̲' = (A'⁻¹ J A) r̲ + A'⁻¹ (z − x̂'), with A'⁻¹ enclosed rigorously (Neumann series
 ///     bound on I − Aᵀ A), and hull' = (z + J A r̲) ∩ (x̂' + A' r̲').
@@ -28,6 +31,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -38,6 +43,7 @@
 #include "skateproof/scalar/autodiff.hpp"
 #include "skateproof/scalar/interval.hpp"
 #include "skateproof/scalar/interval_eigen.hpp"
+#include "skateproof/scalar/tape.hpp"
 #include "skateproof/scalar/taylor.hpp"
 
 namespace skateproof::validated {
@@ -50,17 +56,22 @@ using IVec = std::array<Interval, N>;
 /// must catch. Never set outside tests.
 inline thread_local int wrong_coefficient_hook = 0;
 
-/// How the Jacobian of the step map over the hull is enclosed: kTaylor, ∂T/∂x from the Taylor
-/// coefficients on AD<N, Interval> (tight; N + 1 times the cost of the coefficients);
-/// kFirstOrder, the variational equation's first-order enclosure I + h Df(B) W, Df(B) from N
-/// first-order series (directional derivatives over the box B; width O(h²) per step, so the
-/// set's width grows faster).
+/// How the Jacobian of the step map over the hull is enclosed (lohner_step_tape): kTaylor, the
+/// Taylor polynomial of the variational equation to order p = jacobian_order from the AD
+/// coefficients over the hull, with its Lagrange remainder over the a-priori box (width
+/// O(h^{p+1}) relative per step); kFirstOrder, p = 0: I + h Df(B) W (width O(h), so the set's
+/// width grows faster).
 enum class Jacobian { kTaylor, kFirstOrder };
 
 struct Options {
   int order = 14;  // K: Taylor terms 0..K−1, remainder of order K
   Jacobian jacobian = Jacobian::kTaylor;
-  double tol = 1e-14;      // per-step size of the last Taylor term (chooses h)
+  /// p of kTaylor, clamped to [0, K − 1] (< 0: K − 1): J's width is O(h^{p+1}) relative per
+  /// step (lohner_step_tape); a smaller p costs less (the AD replays are O(p²)).
+  int jacobian_order = -1;
+  double tol = 1e-14;  // per-step size of the last Taylor term (chooses h)
+  double rem_factor =
+      10;  // h shrinks until the remainder term over the a-priori box is ≤ this × tol
   double h_max = 0.25;     // largest step
   double h_min = 1e-9;     // smaller: the run stops (no a-priori enclosure found)
   int apriori_tries = 12;  // halvings of h before giving up
@@ -80,6 +91,9 @@ inline Interval intersect_or(const Interval& a, const Interval& b) {
   return lo <= hi ? Interval(lo, hi) : a;
 }
 inline double mid(const Interval& x) { return median(x); }
+inline double mag(const Interval& x) {
+  return std::max(std::fabs(x.lower()), std::fabs(x.upper()));
+}
 inline double rad(const Interval& x) {
   return (Interval(x.upper()) - Interval(x.lower())).upper() / 2;  // rounded up
 }
@@ -223,18 +237,35 @@ std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q) {
 }  // namespace detail
 
 /// One validated step from (t0, set) to some t1 ≤ t_limit (a breakpoint, t_end; t1 = t_limit
-/// exactly when the step reaches it): on success the set is advanced and the step's enclosures
-/// returned; on failure the set is unchanged. The step's length is the exact real t1 − t0,
-/// enclosed by Interval(t1) − Interval(t0), so no rounding of t0 + h enters the enclosure.
-template <int N, typename F>
-std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, double t_limit,
-                                                        LohnerSet<N>& set, const Options& o) {
-  using AD = skateproof::AD<N, Interval>;
+/// exactly when the step reaches it), the vector field given by its tape (scalar/tape.hpp): on
+/// success the set is advanced and the step's enclosures returned; on failure the set is
+/// unchanged. The step's length is the exact real t1 − t0, enclosed by Interval(t1) −
+/// Interval(t0), so no rounding of t0 + h enters the enclosure.
+///
+/// The Jacobian J ∋ ∂φ_h/∂x over the hull, with V(s) = ∂φ_s/∂x (V' = Df V, V(0) = I) and p the
+/// Jacobian order: V(h) = Σ_{k ≤ p} V_k h^k + V_{p+1}(ξ) h^{p+1} entrywise (Lagrange), where
+/// V_k = ∂c_k/∂x (t0, x), x ∈ hull, and, since φ_{ξ+s} = φ^ξ_s ∘ φ_ξ (φ^ξ the flow from time
+/// ξ), V_{p+1}(ξ) = ∂c_{p+1}/∂y (ξ, y) V(ξ) with ξ ∈ [t0, t1], y = φ_ξ(x) ∈ B and V(ξ) ∈ W,
+/// W ⊇ V([0, h]) by Picard on the variational equation (I + [0, h] Df(B) W ⊆ W). So
+///   J = Σ_{k ≤ p} ∂c_k/∂x(t0, hull) h^k + h^{p+1} ∂c_{p+1}/∂y([t0, t1], B) W,
+/// whose width is O(h^{p+1}) relative: p = 0 is the first-order enclosure I + h Df(B) W.
+template <int N>
+std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, double t0,
+                                                             double t_limit, LohnerSet<N>& set,
+                                                             const Options& o) {
+  using Jet = SparseJet<N>;
   const int K = o.order;
+  const int p = o.jacobian == Jacobian::kFirstOrder ? 0
+                : o.jacobian_order < 0              ? K - 1
+                                                    : std::clamp(o.jacobian_order, 0, K - 1);
+  const int hook = wrong_coefficient_hook;
+  TaylorReplay<Interval> rep(tape);
+  TaylorReplay<Jet> rep_ad(tape);
   // Point coefficients (from x̂) choose h: the last terms of size tol.
   std::array<Interval, N> xc;
   for (int i = 0; i < N; ++i) xc[std::size_t(i)] = Interval(set.center[std::size_t(i)]);
-  const auto cp = solution_coefficients<N, Interval>(f, Interval(t0), xc, K);
+  rep.run(Interval(t0), xc, K, hook);
+  const auto cp = rep.coefficients();
   double h = std::min(o.h_max, t_limit - t0);
   for (int k : {K - 1, K}) {
     double m = 0;
@@ -245,111 +276,103 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
   }
   if (!(h > 0)) return StepFailure{"no step size (non-finite Taylor coefficients)"};
   const double h_taylor = h;
+  // f over (T, X): the tape at order 0.
+  const auto field = [&](const Interval& T, const IVec<N>& X, IVec<N>& fx) {
+    rep.run(T, X, 0);
+    for (int i = 0; i < N; ++i) fx[std::size_t(i)] = rep.output(i, 0);
+  };
   // 1. A-priori enclosure by first-order Picard iteration, halving h until it holds.
   IVec<N> B{};
-  bool found = false;
   double t1 = t0;
   const auto end_of = [&](double hh) { return t0 + hh >= t_limit ? t_limit : t0 + hh; };
-  for (int attempt = 0; attempt < o.apriori_tries && !found; ++attempt, h *= 0.5) {
-    if (h < o.h_min) break;
-    t1 = end_of(h);
-    const Interval T(t0, t1);
-    const Interval H(0.0, (Interval(t1) - Interval(t0)).upper());
-    IVec<N> fx;
-    f(T, set.hull, fx);
-    for (int i = 0; i < N; ++i) {
-      const Interval b = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
-      const double w = width(b) * 0.1 + 1e-12 * (1 + std::fabs(mid(b)));
-      B[std::size_t(i)] = Interval(b.lower() - w, b.upper() + w);
-    }
-    for (int it = 0; it < 4 && !found; ++it) {
-      f(T, B, fx);
-      bool inside = true;
-      IVec<N> nb;
+  const auto apriori = [&]() {
+    for (int attempt = 0; attempt < o.apriori_tries; ++attempt, h *= 0.5) {
+      if (h < o.h_min) return false;
+      t1 = end_of(h);
+      const Interval T(t0, t1);
+      const Interval H(0.0, (Interval(t1) - Interval(t0)).upper());
+      IVec<N> fx;
+      field(T, set.hull, fx);
       for (int i = 0; i < N; ++i) {
-        nb[std::size_t(i)] = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
-        inside = inside && subset_of(nb[std::size_t(i)], B[std::size_t(i)]);
+        const Interval b = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
+        const double w = width(b) * 0.1 + 1e-12 * (1 + std::fabs(mid(b)));
+        B[std::size_t(i)] = Interval(b.lower() - w, b.upper() + w);
       }
-      if (inside) {
-        found = true;
-        break;
-      }
-      for (int i = 0; i < N; ++i) {  // widen to what the iteration asks for, and a bit
-        Interval u;
-        hull_of(nb[std::size_t(i)], B[std::size_t(i)], &u);
-        const double w = width(u) * 0.1;
-        B[std::size_t(i)] = Interval(u.lower() - w, u.upper() + w);
+      for (int it = 0; it < 4; ++it) {
+        field(T, B, fx);
+        bool inside = true;
+        IVec<N> nb;
+        for (int i = 0; i < N; ++i) {
+          nb[std::size_t(i)] = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
+          inside = inside && subset_of(nb[std::size_t(i)], B[std::size_t(i)]);
+        }
+        if (inside) return true;
+        for (int i = 0; i < N; ++i) {  // widen to what the iteration asks for, and a bit
+          Interval u;
+          hull_of(nb[std::size_t(i)], B[std::size_t(i)], &u);
+          const double w = width(u) * 0.1;
+          B[std::size_t(i)] = Interval(u.lower() - w, u.upper() + w);
+        }
       }
     }
-    if (found) break;
+    return false;
+  };
+  // 2. Remainder coefficient over [t0, t1] × B. Its size over the box B (every solution's
+  //    state over the step) exceeds the point coefficients' by the interval evaluation's
+  //    overestimation: h shrinks until the remainder term h^K c_K is ≈ tol too (a choice of
+  //    h, which needs no proof; any h gives an enclosure).
+  std::vector<Interval> rem(N);
+  Interval Hp, H, T, hk_rem, Hk_rem;  // h (enclosed), [0, h], [t0, t1], h^K, [0, h]^K
+  for (int attempt = 0;; ++attempt) {
+    if (!apriori()) return StepFailure{"no a-priori enclosure down to step " + std::to_string(h)};
+    if (!(t1 > t0)) return StepFailure{"step below the resolution of t"};
+    Hp = Interval(t1) - Interval(t0);  // the exact length, enclosed
+    H = Interval(0.0, Hp.upper());
+    T = Interval(t0, t1);
+    rep.run(T, B, K, hook);
+    hk_rem = Interval(1.0);
+    Hk_rem = Interval(1.0);
+    for (int k = 0; k < K; ++k) hk_rem *= Hp, Hk_rem *= H;
+    double w_rem = 0;
+    for (int i = 0; i < N; ++i) {
+      rem[std::size_t(i)] = rep.coefficients()[std::size_t(i)][std::size_t(K)];
+      w_rem = std::max(w_rem, mag(rem[std::size_t(i)] * hk_rem));
+    }
+    if (!std::isfinite(w_rem)) return StepFailure{"non-finite Taylor remainder"};
+    if (w_rem <= o.rem_factor * o.tol || attempt >= 4 || t1 - t0 <= o.h_min) break;
+    h = (t1 - t0) * std::max(0.1, 0.9 * std::pow(o.tol / w_rem, 1.0 / K));
   }
-  if (!found) return StepFailure{"no a-priori enclosure down to step " + std::to_string(h)};
-  if (!(t1 > t0)) return StepFailure{"step below the resolution of t"};
-  const Interval Hp = Interval(t1) - Interval(t0);  // the exact length, enclosed
-  const Interval H(0.0, Hp.upper()), T(t0, t1);
-  // 2. Remainder coefficient over [t0, t0 + h] × B.
-  const auto cr = solution_coefficients<N, Interval>(f, T, B, K);
-  // 3. Taylor map at x̂ (with its remainder) and its Jacobian over the hull.
+  // 3. Taylor map at x̂ (with its remainder), its range over the step from the hull, and the
+  //    Jacobian J over the hull (above).
   IVec<N> z, tube_taylor = B;
   detail::IMat<N> J;
   std::array<std::vector<Interval>, N> dense;
-  Interval hk_rem(1.0), Hk_rem(1.0);  // h^K and [0, h]^K
-  for (int k = 0; k < K; ++k) hk_rem *= Hp, Hk_rem *= H;
   for (int i = 0; i < N; ++i) {
     Interval pt(0.0);
     for (int k = K - 1; k >= 0; --k) pt = pt * Hp + cp[std::size_t(i)][std::size_t(k)];
-    z[std::size_t(i)] = pt + cr[std::size_t(i)][std::size_t(K)] * hk_rem;
+    z[std::size_t(i)] = pt + rem[std::size_t(i)] * hk_rem;
   }
-  if (o.jacobian == Jacobian::kTaylor) {
-    // J = ∂T/∂x over the hull: the Taylor coefficients on AD<N, Interval>.
-    std::array<AD, N> xa;
+  rep.run(Interval(t0), set.hull, K - 1, hook);
+  for (int i = 0; i < N; ++i) {
+    const auto& ch = rep.coefficients()[std::size_t(i)];
+    Interval ptt(0.0);
+    for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ch[std::size_t(k)];
+    tube_taylor[std::size_t(i)] = ptt + rem[std::size_t(i)] * Hk_rem;
+    dense[std::size_t(i)].assign(ch.begin(), ch.end());
+    dense[std::size_t(i)].push_back(rem[std::size_t(i)]);
+  }
+  {
+    std::array<Jet, N> xa;
+    // ∂c_k/∂y over ([t0, t1], B), k ≤ p + 1: D = Df(B) (k = 1) and the remainder's (k = p + 1).
+    for (int i = 0; i < N; ++i) xa[std::size_t(i)] = Jet::variable(B[std::size_t(i)], i);
+    rep_ad.run(Jet(T), xa, p + 1, hook);
+    detail::IMat<N> D, R, I, W;
     for (int i = 0; i < N; ++i)
-      xa[std::size_t(i)] = ad_variable<N, Interval>(set.hull[std::size_t(i)], i);
-    const auto ca = solution_coefficients<N, AD>(f, ad_constant<N, Interval>(Interval(t0)), xa, K);
-    for (int i = 0; i < N; ++i) {
-      Interval ptt(0.0);
-      for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ca[std::size_t(i)][std::size_t(k)].value();
-      tube_taylor[std::size_t(i)] = ptt + cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
-      for (int k = 0; k < K; ++k)
-        dense[std::size_t(i)].push_back(ca[std::size_t(i)][std::size_t(k)].value());
-      dense[std::size_t(i)].push_back(cr[std::size_t(i)][std::size_t(K)]);
       for (int j = 0; j < N; ++j) {
-        Interval d(0.0);
-        for (int k = K - 1; k >= 0; --k)
-          d = d * Hp + ca[std::size_t(i)][std::size_t(k)].derivatives()(j);
-        J(i, j) = d;
+        D(i, j) = rep_ad.coefficients()[std::size_t(i)][1].derivative(j);
+        R(i, j) = rep_ad.coefficients()[std::size_t(i)][std::size_t(p) + 1].derivative(j);
+        I(i, j) = Interval(i == j ? 1.0 : 0.0);
       }
-    }
-  } else {
-    const auto ch = solution_coefficients<N, Interval>(f, Interval(t0), set.hull, K);
-    for (int i = 0; i < N; ++i) {
-      Interval ptt(0.0);
-      for (int k = K - 1; k >= 0; --k) ptt = ptt * H + ch[std::size_t(i)][std::size_t(k)];
-      tube_taylor[std::size_t(i)] = ptt + cr[std::size_t(i)][std::size_t(K)] * Hk_rem;
-      dense[std::size_t(i)].assign(ch[std::size_t(i)].begin(), ch[std::size_t(i)].end() - 1);
-      dense[std::size_t(i)].push_back(cr[std::size_t(i)][std::size_t(K)]);
-    }
-    // J ∋ ∂φ_h/∂x = V(h), V' = Df(x(s)) V, V(0) = I, along every solution from the hull (all
-    // in B): with D = Df([t0, t1], B) and W ⊇ V([0, h]) (I + [0, h] D W ⊆ W, Picard on the
-    // linear variational equation), V(h) = I + ∫ Df V ∈ I + h D W (an average lies in the
-    // convex interval matrix). The φ_h of the true T differs from T by the remainder only, and
-    // the mean value theorem is applied to φ_h itself: z encloses φ_h(x̂).
-    // Column j of Df([t0, t1], B): the order-1 coefficient of f(T, B + τ e_j), t held at T.
-    detail::IMat<N> D, I, W;
-    {
-      const SeriesOrder first(1);
-      for (int j = 0; j < N; ++j) {
-        std::array<Series<Interval>, N> xs, fs;
-        for (int i = 0; i < N; ++i) {
-          xs[std::size_t(i)] = Series<Interval>(B[std::size_t(i)]);
-          if (i == j) xs[std::size_t(i)][1] = Interval(1.0);
-        }
-        f(Series<Interval>(T), xs, fs);
-        for (int i = 0; i < N; ++i) D(i, j) = fs[std::size_t(i)][1];
-      }
-    }
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) I(i, j) = Interval(i == j ? 1.0 : 0.0);
     W = I;
     bool ok = false;
     for (int it = 0; it < 8 && !ok; ++it) {
@@ -370,9 +393,33 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
         }
     }
     if (!ok) return StepFailure{"no enclosure of the variational equation"};
-    const detail::IMat<N> DW = detail::mat_mat<N>(D, W);
+    const detail::IMat<N> RW = detail::mat_mat<N>(R, W);
+    Interval hp1(1.0);
+    for (int k = 0; k <= p; ++k) hp1 *= Hp;
     for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) J(i, j) = I(i, j) + Hp * DW(i, j);
+      for (int j = 0; j < N; ++j) J(i, j) = hp1 * RW(i, j);
+    if (p > 0) {  // Σ_{k ≤ p} ∂c_k/∂x(t0, hull) h^k (k = 0: the identity)
+      for (int i = 0; i < N; ++i) xa[std::size_t(i)] = Jet::variable(set.hull[std::size_t(i)], i);
+      rep_ad.run(Jet(Interval(t0)), xa, p, hook);
+    }
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) {
+        Interval d(0.0);
+        for (int k = p; k >= 1; --k)
+          d = d * Hp + rep_ad.coefficients()[std::size_t(i)][std::size_t(k)].derivative(j);
+        J(i, j) += d * Hp + I(i, j);
+      }
+  }
+  if (std::getenv("SKP_DEBUG")) {  // DEBUG
+    double wb = 0, wr = 0, wj = 0, wz = 0;
+    for (int i = 0; i < N; ++i) {
+      wb = std::max(wb, width(B[std::size_t(i)]));
+      wr = std::max(wr, width(rem[std::size_t(i)] * hk_rem));
+      wz = std::max(wz, width(z[std::size_t(i)]));
+      for (int j = 0; j < N; ++j) wj = std::max(wj, width(J(i, j)));
+    }
+    std::fprintf(stderr, "t %.6f h %.3g (taylor %.3g) wB %.3g wrem %.3g wz %.3g wJ %.3g\n", t0,
+                 t1 - t0, h_taylor, wb, wr, wz, wj);
   }
   // 4. Lohner's QR wrapping control.
   const detail::IMat<N> M = detail::mat_mat<N>(J, detail::to_interval<N>(set.A));
@@ -417,6 +464,13 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
   return e;
 }
 
+/// The same step with the vector field as a functor on every scalar (recorded here).
+template <int N, typename F>
+std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, double t_limit,
+                                                        LohnerSet<N>& set, const Options& o) {
+  return lohner_step_tape<N>(record_field<N>(f), t0, t_limit, set, o);
+}
+
 /// What integrate() did.
 template <int N>
 struct Run {
@@ -445,6 +499,7 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
   for (double b : breakpoints) {
     if (b <= t) continue;
     if (b > t1) break;
+    std::optional<Tape> tape;  // the segment's field, recorded at its first step
     while (t < b) {
       if (long(run.steps.size()) >= o.max_steps) {
         run.stop_reason = "step budget reached";
@@ -452,11 +507,11 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
         run.t_reached = t;
         return run;
       }
-      const auto& f = f_at(0.5 * (t + b));
       const LohnerSet<N> before = set;
       std::variant<StepEnclosure<N>, StepFailure> s;
       try {
-        s = lohner_step<N>(f, t, b, set, o);
+        if (!tape) tape = record_field<N>(f_at(0.5 * (t + b)));
+        s = lohner_step_tape<N>(*tape, t, b, set, o);
       } catch (const std::exception& e) {  // a NaN bound or an empty interval
         s = StepFailure{std::string("interval evaluation failed: ") + e.what()};
       }
