@@ -16,4 +16,4 @@ skateproof_bench(bench_campaign skateproof::campaign)
 skateproof_bench(bench_mpi skateproof::campaign skateproof::dist)
 skateproof_bench(bench_bounds skateproof::appendix)
 # bench_validated [T_END [ORDER [taylor|first]]]: docs/validated.md's figures.
-skateproof_bench(bench_validated skateproof::validated skateproof::io)
+skateproof_bench(bench_validated skateproof::validated skateproof::campaign skateproof::io)

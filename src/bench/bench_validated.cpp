@@ -2,13 +2,17 @@
 /// model (10) (data/scenarios/paper-section5-nominal.toml, plant.model = "nominal"): CPU time,
 /// steps, the horizon reached (and why it stops, if it does) and the pose width (the widest of
 /// x, y, θ enclosures) at t = 0.1, 0.5, 1, 5, 16, 26 when reached and at the end.
-/// Usage: bench_validated [T_END [ORDER [taylor|first [JACOBIAN_ORDER [TOL]]]]] (defaults 1, 8,
-/// first; JACOBIAN_ORDER −1: ORDER − 1; TOL 1e-14).
+/// Usage: bench_validated [--campaign CAMPAIGN.toml RUN] [T_END [ORDER [taylor|first
+/// [JACOBIAN_ORDER [TOL]]]]] (defaults 1, 8, first; JACOBIAN_ORDER −1: ORDER − 1; TOL 1e-14).
+/// With --campaign, the scenario is run RUN of the campaign (its draw, as montecarlo makes it).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 
+#include "skateproof/campaign/draw.hpp"
+#include "skateproof/campaign/spec.hpp"
 #include "skateproof/io/files.hpp"
 #include "skateproof/validated/closed_loop.hpp"
 #include "guard.hpp"
@@ -17,9 +21,18 @@ int main(int argc, char** argv) {
   using namespace skateproof;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the marks as they come, even if interrupted
   return bench::guarded(argv[0], [&] {
+    std::string campaign_path;
+    long campaign_run = 0;
+    if (argc > 3 && std::string(argv[1]) == "--campaign") {
+      campaign_path = argv[2];
+      campaign_run = std::stol(argv[3]);
+      argc -= 3;
+      argv += 3;
+    }
     const double t_end = argc > 1 ? std::stod(argv[1]) : 1.0;
     validated::Options o;
     o.order = argc > 2 ? std::stoi(argv[2]) : 8;
+    o.keep_steps = false;
     o.jacobian = argc > 3 && std::string(argv[3]) == "taylor" ? validated::Jacobian::kTaylor
                                                               : validated::Jacobian::kFirstOrder;
     o.jacobian_order = argc > 4 ? std::stoi(argv[4]) : -1;
@@ -29,7 +42,11 @@ int main(int argc, char** argv) {
     std::string text = io::read_file(path);
     const std::string from = "model = \"physical\"";
     text.replace(text.find(from), from.size(), "model = \"nominal\"");
-    const sim::Scenario sc = sim::parse_scenario(text, path);
+    sim::Scenario sc = sim::parse_scenario(text, path);
+    if (!campaign_path.empty()) {
+      const campaign::Campaign c = campaign::load_campaign(campaign_path);
+      sc = campaign::make_scenario(c, campaign::draw_run(c, campaign_run));
+    }
     const double marks[] = {0.1, 0.5, 1.0, 5.0, 16.0, 26.0};
     std::size_t next = 0;
     const auto pose_width = [](const validated::IVec<validated::kLoopDim>& x) {
@@ -50,11 +67,11 @@ int main(int argc, char** argv) {
     for (int i = 0; i < validated::kLoopDim; ++i)  // the state widths at the end, by index
       std::printf("  state %d: width %.3g\n", i, width(run.final.hull[std::size_t(i)]));
     std::printf(
-        "validated Sec. V (model (10)), order %d, %s Jacobian (order %d): %zu steps, horizon %g of "
+        "validated Sec. V (model (10)), order %d, %s Jacobian (order %d): %ld steps, horizon %g of "
         "%g s%s%s; "
         "pose width at the end %.3g, widest state %.3g; %.1f s CPU\n",
         o.order, o.jacobian == validated::Jacobian::kTaylor ? "Taylor" : "first-order",
-        o.jacobian == validated::Jacobian::kTaylor ? o.jacobian_order : 0, run.steps.size(),
+        o.jacobian == validated::Jacobian::kTaylor ? o.jacobian_order : 0, run.n_steps,
         run.t_reached, t_end, run.complete ? "" : ", stopped: ", run.stop_reason.c_str(),
         pose_width(run.final.hull), run.final.max_width(), cpu);
     return 0;

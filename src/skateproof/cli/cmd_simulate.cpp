@@ -105,7 +105,7 @@ int simulate_validated(const skateproof::sim::Scenario& sc) {
             std::cout << "validated: pose width at t = " << marks[next]
                       << " s: " << io::upper(pose(e.at(marks[next])), 3) << " m\n";
       });
-  std::cout << "validated: " << run.steps.size() << " steps, horizon " << run.t_reached << " of "
+  std::cout << "validated: " << run.n_steps << " steps, horizon " << run.t_reached << " of "
             << sc.t_end << " s" << (run.complete ? "" : " (stopped: " + run.stop_reason + ")")
             << ", pose width at the end " << io::upper(pose(run.final.hull), 3) << " m, "
             << run.seconds << " s\n";

@@ -75,6 +75,7 @@ LoopRun validate_closed_loop(const sim::Scenario& sc, double t_end, const Option
                             return "";
                           });
   lr.steps = run.steps;
+  lr.n_steps = run.n_steps;
   lr.t_reached = run.t_reached;
   lr.complete = run.complete;
   lr.stop_reason = run.stop_reason;

@@ -21,7 +21,8 @@ namespace skateproof::validated {
 inline constexpr int kLoopDim = kStateDim;  // 16: model (10) and the controller's states
 
 struct LoopRun {
-  std::vector<StepEnclosure<kLoopDim>> steps;
+  std::vector<StepEnclosure<kLoopDim>> steps;  // empty unless Options::keep_steps
+  long n_steps = 0;
   double t_reached = 0;
   bool complete = false;
   std::string stop_reason;  // empty when complete

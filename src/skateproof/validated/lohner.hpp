@@ -31,8 +31,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -72,10 +70,12 @@ struct Options {
   double tol = 1e-14;  // per-step size of the last Taylor term (chooses h)
   double rem_factor =
       10;  // h shrinks until the remainder term over the a-priori box is ≤ this × tol
-  double h_max = 0.25;     // largest step
-  double h_min = 1e-9;     // smaller: the run stops (no a-priori enclosure found)
-  int apriori_tries = 12;  // halvings of h before giving up
+  double h_max = 0.25;         // largest step
+  double h_min = 1e-9;         // smaller: the run stops (no a-priori enclosure found)
+  int apriori_tries = 12;      // halvings of h before giving up
+  int apriori_iterations = 8;  // Picard iterations per try (4 stalled on a campaign run)
   long max_steps = 1000000;
+  bool keep_steps = true;  // Run::steps holds every step (false: only the callback sees them)
 };
 
 inline bool hull_of(const Interval& x, const Interval& y, Interval* out) {
@@ -128,6 +128,7 @@ struct LohnerSet {
   Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Identity();
   IVec<N> r{};
   IVec<N> hull{};
+  double h_last = 0;  // the last step's length (a heuristic for the next one; 0: none)
   static LohnerSet from_box(const IVec<N>& box) {
     LohnerSet s;
     for (int i = 0; i < N; ++i) {
@@ -276,10 +277,30 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
   }
   if (!(h > 0)) return StepFailure{"no step size (non-finite Taylor coefficients)"};
   const double h_taylor = h;
-  // f over (T, X): the tape at order 0.
+  // The remainder over the a-priori box asked for a smaller step last time: start near it.
+  if (set.h_last > 0) h = std::min(h, 1.5 * set.h_last);
+  // f over (T, X): the tape at order 0, the natural extension intersected with the mean
+  // value form at the box's centre (t the (N+1)-th variable). The natural extension of the
+  // closed loop overestimates by orders of magnitude on a box swept by a fast state: its width
+  // on a box 1e-7 wide was 1e-2, which forced the a-priori step below 1e-5.
+  TaylorReplay<SparseJet<N + 1>> rep_box(tape);
   const auto field = [&](const Interval& T, const IVec<N>& X, IVec<N>& fx) {
-    rep.run(T, X, 0);
-    for (int i = 0; i < N; ++i) fx[std::size_t(i)] = rep.output(i, 0);
+    std::array<SparseJet<N + 1>, N> xj;
+    std::array<Interval, N> xm;
+    for (int i = 0; i < N; ++i) {
+      xj[std::size_t(i)] = SparseJet<N + 1>::variable(X[std::size_t(i)], i);
+      xm[std::size_t(i)] = Interval(mid(X[std::size_t(i)]));
+    }
+    rep_box.run(SparseJet<N + 1>::variable(T, N), xj, 0);
+    const double tm = mid(T);
+    rep.run(Interval(tm), xm, 0);
+    for (int i = 0; i < N; ++i) {
+      const SparseJet<N + 1>& g = rep_box.output(i, 0);
+      Interval c = rep.output(i, 0) + g.derivative(N) * (T - Interval(tm));
+      for (int j = 0; j < N; ++j)
+        if ((g.mask >> j) & 1u) c += g.d[std::size_t(j)] * (X[std::size_t(j)] - xm[std::size_t(j)]);
+      fx[std::size_t(i)] = intersect_or(g.value(), c);
+    }
   };
   // 1. A-priori enclosure by first-order Picard iteration, halving h until it holds.
   IVec<N> B{};
@@ -293,12 +314,14 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
       const Interval H(0.0, (Interval(t1) - Interval(t0)).upper());
       IVec<N> fx;
       field(T, set.hull, fx);
+      bool finite = true;
       for (int i = 0; i < N; ++i) {
         const Interval b = set.hull[std::size_t(i)] + H * fx[std::size_t(i)];
         const double w = width(b) * 0.1 + 1e-12 * (1 + std::fabs(mid(b)));
         B[std::size_t(i)] = Interval(b.lower() - w, b.upper() + w);
+        finite = finite && std::isfinite(w);
       }
-      for (int it = 0; it < 4; ++it) {
+      for (int it = 0; it < o.apriori_iterations && finite; ++it) {
         field(T, B, fx);
         bool inside = true;
         IVec<N> nb;
@@ -312,6 +335,7 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
           hull_of(nb[std::size_t(i)], B[std::size_t(i)], &u);
           const double w = width(u) * 0.1;
           B[std::size_t(i)] = Interval(u.lower() - w, u.upper() + w);
+          finite = finite && std::isfinite(w);
         }
       }
     }
@@ -410,17 +434,6 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
         J(i, j) += d * Hp + I(i, j);
       }
   }
-  if (std::getenv("SKP_DEBUG")) {  // DEBUG
-    double wb = 0, wr = 0, wj = 0, wz = 0;
-    for (int i = 0; i < N; ++i) {
-      wb = std::max(wb, width(B[std::size_t(i)]));
-      wr = std::max(wr, width(rem[std::size_t(i)] * hk_rem));
-      wz = std::max(wz, width(z[std::size_t(i)]));
-      for (int j = 0; j < N; ++j) wj = std::max(wj, width(J(i, j)));
-    }
-    std::fprintf(stderr, "t %.6f h %.3g (taylor %.3g) wB %.3g wrem %.3g wz %.3g wJ %.3g\n", t0,
-                 t1 - t0, h_taylor, wb, wr, wz, wj);
-  }
   // 4. Lohner's QR wrapping control.
   const detail::IMat<N> M = detail::mat_mat<N>(J, detail::to_interval<N>(set.A));
   Eigen::Matrix<double, N, N> Mm;
@@ -460,6 +473,7 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
     e.end[std::size_t(i)] = next.hull[std::size_t(i)];
     e.tube[std::size_t(i)] = intersect_or(B[std::size_t(i)], tube_taylor[std::size_t(i)]);
   }
+  next.h_last = t1 < t_limit ? t1 - t0 : set.h_last;  // a step cut by a breakpoint says nothing
   set = next;
   return e;
 }
@@ -474,7 +488,8 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, d
 /// What integrate() did.
 template <int N>
 struct Run {
-  std::vector<StepEnclosure<N>> steps;
+  std::vector<StepEnclosure<N>> steps;  // empty unless Options::keep_steps
+  long n_steps = 0;
   LohnerSet<N> final;
   double t_reached = 0;
   bool complete = false;
@@ -501,7 +516,7 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
     if (b > t1) break;
     std::optional<Tape> tape;  // the segment's field, recorded at its first step
     while (t < b) {
-      if (long(run.steps.size()) >= o.max_steps) {
+      if (run.n_steps >= o.max_steps) {
         run.stop_reason = "step budget reached";
         run.final = set;
         run.t_reached = t;
@@ -531,7 +546,8 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
         }
       }
       t = e.t1;
-      run.steps.push_back(e);
+      ++run.n_steps;
+      if (o.keep_steps) run.steps.push_back(e);
     }
   }
   run.final = set;
