@@ -24,3 +24,4 @@
 #include "skateproof/campaign/run.hpp"
 #include "skateproof/campaign/spec.hpp"
 #include "skateproof/campaign/summary.hpp"
+#include "skateproof/campaign/validated.hpp"

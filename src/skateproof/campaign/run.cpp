@@ -44,19 +44,13 @@ bool RunRecord::operator==(const RunRecord& o) const {
 }
 
 std::array<double, kQuantities> WindowBound::at(double tau) const {
-  std::array<double, kQuantities> b;
-  b.fill(std::numeric_limits<double>::infinity());
-  if (!any) return b;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!any) return {inf, inf, inf, inf};
   // The decays in double: their rounding (~1e-16 relative) is far below the estimated
-  // integration errors that refereeing compares with (run_one).
-  const double dx = delta * std::exp(-lambda_xi * tau);
-  b[0] = x4 + dx;
-  b[1] = x5 + c5 * dx;
-  if (z_claim) {
-    b[2] = B + std::max(0.0, z_g_t1 - B) * std::exp(-a * tau);
-    b[3] = b[2] + f_g;
-  }
-  return b;
+  // integration errors that refereeing compares with (run_one). A validated run evaluates
+  // at_on on Interval (campaign/validated.cpp).
+  return at_on<double>(
+      tau, [](double x) { return std::exp(-x); }, [](double x) { return std::max(0.0, x); }, inf);
 }
 
 namespace {

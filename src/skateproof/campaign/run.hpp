@@ -106,6 +106,23 @@ struct WindowBound {
   bool z_claim = false;
   double a = 0, B = 0;
   std::array<double, kQuantities> at(double tau) const;
+  /// The same formulas on any scalar T, with `decay(x)` = e^{−x} and `pos(x)` = max(0, x)
+  /// (double: std::exp(−x) and std::max, bitwise at(); Interval: validated::exp_neg and its
+  /// interval form, campaign/validated.cpp). Requires `any`; the entries nothing is predicted
+  /// for (z_g and g̃ without z_claim) are `none`.
+  template <typename T, typename Decay, typename Pos>
+  std::array<T, kQuantities> at_on(const T& tau, const Decay& decay, const Pos& pos,
+                                   const T& none) const {
+    std::array<T, kQuantities> b{none, none, none, none};
+    const T dx = T(delta) * decay(T(lambda_xi) * tau);
+    b[0] = T(x4) + dx;
+    b[1] = T(x5) + T(c5) * dx;
+    if (z_claim) {
+      b[2] = T(B) + pos(T(z_g_t1) - T(B)) * decay(T(a) * tau);
+      b[3] = b[2] + T(f_g);
+    }
+    return b;
+  }
 };
 using MakeWindow = std::function<WindowBound(double delta, double z_g_t1)>;
 

@@ -1,16 +1,21 @@
-/// `skateproof montecarlo CAMPAIGN.toml [--threads N] [--shard I/N] [--resume] [--out DIR]`
-///: N closed-loop runs of model (10) against the Appendix bounds, computed
+/// `skateproof montecarlo CAMPAIGN.toml [--threads N] [--shard I/N] [--resume] [--out DIR]
+/// [--validated N]`: N closed-loop runs of model (10) against the Appendix bounds, computed
 /// rigorously by `bounds` for the campaign's parameters and reference class. Writes
 /// DIR/runs.rec (append-only, checksummed per line: what --resume and `merge` read),
 /// DIR/runs.csv, DIR/summary.json and histograms. A run above a claimed bound is refereed at
 /// tighter tolerances (docs/campaigns.md). Exit codes: 0 no violation; 1 a claimed bound is
 /// violated after refereeing (the seed is printed); 2 bad input; 3 runs missing (interrupted),
 /// stopped by the step budget, a claimed bound unchecked, or a refereed run unresolved.
+/// `--validated N` also integrates the first N runs with the validated integrator and judges
+/// each claimed bound on the enclosures (campaign/validated.hpp): a proven violation is exit 1,
+/// an unresolved quantity exit 3 (1 beats 3 beats 0, with the float verdict). Not under MPI and
+/// not with --shard (exit 2).
 ///
 /// Test hooks (hidden; CTest's must-fail campaigns, checks/CMakeLists.txt): `--test-hook
 /// kappa-scale=S` computes the bounds with κ·S (a deliberately wrong bound), `--test-hook
 /// negate-K_g` runs the loop with −K_g in step 1 (a broken controller) against the bounds of
-/// the stated K_g. Both must make a campaign exit 1.
+/// the stated K_g. Both must make a campaign exit 1. `--test-hook validated-max-steps=K` gives
+/// the validated runs a budget of K steps (a run stopped early: unresolved, exit 3).
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -55,6 +60,7 @@ void register_montecarlo(CLI::App& app) {
     int threads = 0;
     bool resume = false;
     std::vector<std::string> test_hooks;
+    std::string validated;  // N, read below (a count: "nan", "2.5", "-1" are refused)
     skateproof::dist::Timing timing;
   };
   auto o = std::make_shared<Opts>();
@@ -66,14 +72,20 @@ void register_montecarlo(CLI::App& app) {
       ->check(skateproof::cli::thread_count());
   sub->add_option("--shard", o->shard, "run slice I of N (1 <= I <= N) of the runs; see `merge`");
   sub->add_flag("--resume", o->resume, "continue the runs recorded in OUT/runs.rec");
+  CLI::Option* validated_opt = sub->add_option(
+      "--validated", o->validated,
+      "also integrate the first N runs validated and judge the claimed bounds on the "
+      "enclosures: holds / attained within w / violated (exit 1) / unresolved (exit 3); "
+      "docs/campaigns.md. Not under MPI or with --shard");
   sub->add_option("--test-hook", o->test_hooks, "")->group("");  // hidden: see above
   skateproof::cli::add_timing_options(sub, o->timing);
-  skateproof::cli::on_run(sub, [o]() -> int {
+  skateproof::cli::on_run(sub, [o, validated_opt]() -> int {
     using namespace skateproof;
     const dist::Session mpi;  // several ranks under mpirun/srun (docs/mpi.md)
     using namespace skateproof::campaign;
     double kappa_scale = 1.0;
     RunHooks hooks;
+    ValidatedOptions vopt;
     const auto parse_hooks = [&](bool say) {
       for (const std::string& h : o->test_hooks) {
         if (h.rfind("kappa-scale=", 0) == 0) {
@@ -82,10 +94,16 @@ void register_montecarlo(CLI::App& app) {
           if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(kappa_scale) ||
               kappa_scale == 0)
             throw InputError("--test-hook: " + h + ": S must be a finite non-zero number");
+        } else if (h.rfind("validated-max-steps=", 0) == 0) {
+          const std::string v = h.substr(20);
+          const auto r = std::from_chars(v.data(), v.data() + v.size(), vopt.max_steps);
+          if (r.ec != std::errc() || r.ptr != v.data() + v.size() || vopt.max_steps < 1)
+            throw InputError("--test-hook: " + h + ": K must be a whole number >= 1");
         } else if (h == "negate-K_g") {
           hooks.mutate_control = [](ControlConfig& cc) { cc.K_g = -cc.K_g; };
         } else {
-          throw InputError("--test-hook: " + h + ": expected kappa-scale=S or negate-K_g");
+          throw InputError("--test-hook: " + h +
+                           ": expected kappa-scale=S, negate-K_g or validated-max-steps=K");
         }
         if (say) std::cerr << "skateproof montecarlo: TEST HOOK " << h << "\n";
       }
@@ -130,6 +148,24 @@ void register_montecarlo(CLI::App& app) {
       }
       cli::expect_kind(o->campaign, cli::FileKind::kCampaign);
       const Campaign c = load_campaign(o->campaign);
+      std::vector<long> chosen;  // the runs --validated integrates
+      if (validated_opt->count() > 0) {
+        long n = -1;
+        const char* b = o->validated.data();
+        const char* e = b + o->validated.size();
+        const auto r = std::from_chars(b, e, n);
+        if (r.ec != std::errc() || r.ptr != e)
+          throw InputError("--validated: " + o->validated +
+                           ": expected a whole number of runs in [0, " + std::to_string(c.runs) +
+                           "]");
+        if (mpi.distributed())
+          throw InputError("--validated: not under MPI (run it in one process, with --threads)");
+        if (sn > 1)
+          throw InputError(
+              "--validated: not with --shard (the validated runs are chosen from the "
+              "whole campaign; run it unsharded)");
+        chosen = validated_choice(c, n);
+      }
       io::prepare_output_dir(o->out);  // before any work
       parse_hooks(true);
       const Predicted p = predict(c, o->threads, kappa_scale);
@@ -161,10 +197,22 @@ void register_montecarlo(CLI::App& app) {
       }
       const std::string missing = missing_runs(lo, hi, r.records);
       if (!missing.empty()) s["missing_runs"] = missing;
+      if (validated_opt->count() > 0 && !r.interrupted) {
+        vopt.threads = o->threads;
+        vopt.cancel = &cli::InterruptGuard::flag();
+        std::cerr << "skateproof montecarlo: " << chosen.size() << " validated run(s)\n";
+        ctrl_c.emplace();
+        s["validated"] = validated_summary(validate_runs(c, chosen, p, hooks, vopt), p);
+        ctrl_c.reset();
+      }
       if (!write_outputs(o->out, meta, r.records, s))
         std::cerr << "skateproof montecarlo: gnuplot failed; the script is " << o->out
                   << "/histograms.gp\n";
-      const int code = print_summary(s, std::cout);
+      int code = print_summary(s, std::cout);
+      if (s.contains("validated")) {
+        const int vc = print_validated(s.at("validated"), std::cout);
+        code = code == 1 || vc == 1 ? 1 : code == 3 || vc == 3 ? 3 : 0;
+      }
       cli::say_wrote(o->out, "runs.rec, runs.csv, summary.json, histograms");
       if (r.resumed > 0) std::cout << "resumed: " << r.resumed << " runs were already recorded\n";
       if (r.interrupted) {
