@@ -167,6 +167,52 @@ add_test(NAME montecarlo:tolerance-independent
 # tests/campaign run there).
 set_tests_properties(montecarlo:tolerance-independent PROPERTIES LABELS "montecarlo;slow" TIMEOUT 300)
 
+# montecarlo --validated (issue 26) on checks/campaigns/validated-cut.toml: 1 run of 0.03 s
+# through the validated integrator (about 3 s of CPU each; slow: the ASan pass skips them).
+#   honest:    x4, x5 hold on the enclosures; z_g, g~ unresolved (kappa (|eps5| + delta) < 1
+#              is not proven at delta = |z_xi(t1)| ~ 0.75), exit 3;
+#   violated:  kappa scaled by -40 (a deliberately wrong bound): z_g proven violated, exit 1;
+#   stopped:   a 10-step budget for the validated run: unresolved, naming the run, exit 3;
+#   bad-n:     N not a whole number in [0, runs], exit 2 (before any work).
+set(_vc ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/validated-cut.toml)
+foreach(_case honest violated stopped bad-n bad-range)
+  set(_args "|--validated|1")
+  if(_case STREQUAL "honest")
+    set(_code 3)
+    set(_match "x4_tilde: 1 holds, 0 attained within w, 0 violated, 0 unresolved.*x5_tilde: 1 holds.*VALIDATED UNRESOLVED: run 0 seed [0-9a-f]+: z_g: precondition not proven")
+  elseif(_case STREQUAL "violated")
+    set(_code 1)
+    set(_args "${_args}|--test-hook|kappa-scale=-40")
+    set(_match "VALIDATED VIOLATION: run 0 seed [0-9a-f]+: z_g above its bound by at least [0-9.]+ .*a proven counterexample")
+  elseif(_case STREQUAL "stopped")
+    set(_code 3)
+    set(_args "${_args}|--test-hook|validated-max-steps=10")
+    set(_match "VALIDATED UNRESOLVED: run 0 seed [0-9a-f]+: x4_tilde: the validated run stopped: step budget reached \\(validated horizon")
+  elseif(_case STREQUAL "bad-n")
+    set(_code 2)
+    set(_args "|--validated|nan")
+    set(_match "--validated: nan: expected a whole number of runs in \\[0, 2\\]")
+  else()
+    set(_code 2)
+    set(_args "|--validated|3")
+    set(_match "--validated: 3: must be in \\[0, 2\\]")
+  endif()
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/mc-validated-${_case})
+  add_test(NAME montecarlo:validated-${_case}:clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${_out})
+  add_test(NAME montecarlo:validated-${_case}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${_code}
+                   "-DCMD=$<TARGET_FILE:skateproof>|montecarlo|${_vc}|--out|${_out}|--threads|2${_args}"
+                   "-DMATCH=${_match}" -P ${_expect})
+  set_tests_properties(montecarlo:validated-${_case}:clean PROPERTIES LABELS montecarlo
+                       FIXTURES_SETUP mc-validated-${_case})
+  set(_labels "montecarlo;slow")
+  if(_case MATCHES "^bad")
+    set(_labels montecarlo)
+  endif()
+  set_tests_properties(montecarlo:validated-${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 120
+                       FIXTURES_REQUIRED mc-validated-${_case})
+endforeach()
+
 # A non-finite result is never a success (exit 3, one line on stderr): control at a huge eta_bar.
 add_test(NAME cli:non-finite-is-not-success
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:skateproof> -DROOT=${PROJECT_SOURCE_DIR}

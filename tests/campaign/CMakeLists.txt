@@ -18,3 +18,8 @@ set_tests_properties(montecarlo:unchecked-bounds:clean PROPERTIES LABELS monteca
 # ~20 s on 2 cores (the runs from |x|, |y| ~ 1000 are stiff): label slow.
 set_tests_properties(montecarlo:unchecked-bounds PROPERTIES LABELS "montecarlo;slow" TIMEOUT 120
                      FIXTURES_REQUIRED mc-unchecked)
+# Verdicts from enclosures (issue 26): exp_neg against MPFR, the window bounds on Interval, and
+# a validated 0.03 s run from z_xi ~ 0 ([slow]: a few seconds, excluded from the ASan pass).
+skateproof_test(campaign_validated_test SOURCES validated_test.cpp
+                LIBS skateproof::campaign PkgConfig::MPFR)
+target_compile_definitions(campaign_validated_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
