@@ -200,7 +200,6 @@ void register_montecarlo(CLI::App& app) {
       if (validated_opt->count() > 0 && !r.interrupted) {
         vopt.threads = o->threads;
         vopt.cancel = &cli::InterruptGuard::flag();
-        std::cerr << "skateproof montecarlo: " << chosen.size() << " validated run(s)\n";
         ctrl_c.emplace();
         s["validated"] = validated_summary(validate_runs(c, chosen, p, hooks, vopt), p);
         ctrl_c.reset();
