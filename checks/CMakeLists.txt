@@ -212,6 +212,15 @@ foreach(_case honest violated stopped bad-n bad-range)
   set_tests_properties(montecarlo:validated-${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 120
                        FIXTURES_REQUIRED mc-validated-${_case})
 endforeach()
+# --validated is refused under MPI (one line, exit 2, before any work): label mpi.
+if(SKATEPROOF_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi:montecarlo-validated-refused
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=2
+                   "-DCMD=${MPIEXEC_EXECUTABLE}|--oversubscribe|-np|2|$<TARGET_FILE:skateproof>|montecarlo|${_vc}|--out|${CMAKE_CURRENT_BINARY_DIR}/mc-validated-mpi|--validated|1"
+                   "-DMATCH=--validated: not under MPI" -P ${_expect})
+  set_tests_properties(mpi:montecarlo-validated-refused PROPERTIES LABELS mpi TIMEOUT 60
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
 
 # A non-finite result is never a success (exit 3, one line on stderr): control at a huge eta_bar.
 add_test(NAME cli:non-finite-is-not-success
