@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "skateproof/campaign/campaign.hpp"
@@ -179,4 +180,20 @@ TEST_CASE("validated_choice: the first N runs, N in [0, runs]", "[campaign][vali
   CHECK(validated_choice(c, 5).size() == 5);
   CHECK_THROWS_AS(validated_choice(c, 6), InputError);
   CHECK_THROWS_AS(validated_choice(c, -1), InputError);
+}
+
+TEST_CASE("validated_verdict: holds, attained, violated, unresolved", "[campaign][validated]") {
+  using V = ValidatedVerdict;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(validated_verdict(false, true, true, true, 1.0, 2.0) == V::kNotClaimed);
+  CHECK(validated_verdict(true, true, true, false, -2.0, -1e-9) == V::kHolds);
+  CHECK(validated_verdict(true, true, true, false, -2.0, 0.0) == V::kHolds);
+  CHECK(validated_verdict(true, true, true, true, -1e-6, 3e-9) == V::kAttained);
+  CHECK(validated_verdict(true, true, true, false, -1e-6, 3e-9) == V::kUnresolved);
+  CHECK(validated_verdict(true, true, true, false, 1e-12, 3e-9) == V::kViolated);
+  CHECK(validated_verdict(true, true, false, false, 1e-12, 3e-9) == V::kViolated);  // stopped later
+  CHECK(validated_verdict(true, true, false, true, -2.0, -1.0) == V::kUnresolved);  // stopped
+  CHECK(validated_verdict(true, false, true, true, -2.0, -1.0) == V::kUnresolved);  // precondition
+  CHECK(validated_verdict(true, true, true, false, nan, nan) == V::kUnresolved);
+  CHECK(validated_verdict(true, true, true, true, -1.0, nan) == V::kUnresolved);
 }

@@ -131,6 +131,16 @@ const char* to_string(ValidatedVerdict x) {
   return "?";
 }
 
+ValidatedVerdict validated_verdict(bool claimed, bool judged, bool complete, bool attainable,
+                                   double excess_lo, double excess_hi) {
+  if (!claimed) return ValidatedVerdict::kNotClaimed;
+  if (judged && excess_lo > 0) return ValidatedVerdict::kViolated;  // even on a partial window
+  if (!complete || !judged) return ValidatedVerdict::kUnresolved;
+  if (excess_hi <= 0) return ValidatedVerdict::kHolds;
+  if (attainable && excess_hi > 0) return ValidatedVerdict::kAttained;  // w = excess_hi, proven
+  return ValidatedVerdict::kUnresolved;                                 // NaN included
+}
+
 std::vector<long> validated_choice(const Campaign& c, long n) {
   if (n < 0 || n > c.runs)
     throw InputError("--validated: " + std::to_string(n) + ": must be in [0, " +
@@ -185,28 +195,17 @@ ValidatedRun validate_run(const Campaign& c, long index, const Predicted& p, con
       " (validated horizon " + io::lower(out.t_reached, 6) + " of " + io::shortest(c.t_end) + " s)";
   for (std::size_t q = 0; q < kQuantities; ++q) {
     ValidatedQuantity& x = out.q[q];
-    if (!p.claimed[q] || !p.sharp) {
-      x.verdict = ValidatedVerdict::kNotClaimed;
-      continue;
-    }
-    if (judge.judged[q] && x.excess_lo > 0) {  // a counterexample, even on a partial window
-      x.verdict = ValidatedVerdict::kViolated;
-      continue;
-    }
-    x.verdict = ValidatedVerdict::kUnresolved;
-    if (!out.complete) {
+    x.verdict = validated_verdict(p.claimed[q] && p.sharp, judge.judged[q], out.complete,
+                                  kAttainable[q], x.excess_lo, x.excess_hi);
+    if (x.verdict != ValidatedVerdict::kUnresolved) continue;
+    if (!out.complete)
       x.reason = "the validated run stopped: " + out.stop_reason + horizon;
-    } else if (!judge.judged[q]) {
+    else if (!judge.judged[q])
       x.reason = "precondition not proven: kappa (|eps5| + delta) < 1 with delta = |z_xi(t1)| <= " +
                  io::upper(out.delta_hi, 4);
-    } else if (x.excess_hi <= 0) {
-      x.verdict = ValidatedVerdict::kHolds;
-    } else if (kAttainable[q]) {
-      x.verdict = ValidatedVerdict::kAttained;
-    } else {
+    else
       x.reason = "the enclosure is above the bound by up to " + io::upper(x.excess_hi, 3) +
                  " and the bound is not attained by construction";
-    }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   return out;

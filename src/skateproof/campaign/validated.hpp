@@ -31,6 +31,13 @@ namespace skateproof::campaign {
 enum class ValidatedVerdict { kNotClaimed, kHolds, kAttained, kViolated, kUnresolved };
 const char* to_string(ValidatedVerdict v);
 
+/// The verdict from the enclosure [excess_lo, excess_hi] of a window's largest excess: claimed
+/// (the bound is), judged (it has a finite-window form: for z_g and g̃ the precondition is
+/// proven), complete (the validated run reached t_end), attainable (x̃4 only). A NaN excess is
+/// never a success.
+ValidatedVerdict validated_verdict(bool claimed, bool judged, bool complete, bool attainable,
+                                   double excess_lo, double excess_hi);
+
 struct ValidatedQuantity {
   ValidatedVerdict verdict = ValidatedVerdict::kNotClaimed;
   double max_lo = 0, max_hi = 0;        // the window's tail maximum of |q| lies in [lo, hi]
