@@ -21,40 +21,57 @@ using namespace skateproof;
 
 const std::string kSrc = SKATEPROOF_SOURCE_DIR;
 
+// The box, its case and the class the two tests use: a box of the size the certificate's
+// boxes have; the case's det sign, and a floor L of sign·det H̄_g on the box proven by the
+// checker's det engine (the norm claims divide by sign·N ≥ L).
+struct Setup {
+  checker::CaseParams cp;
+  checker::UnitBox box;
+  int sign = 1;
+  double L = 0;
+  checker::ClassConsts cc;
+};
+
+Setup setup() {
+  const model::Params p = model::load_params(kSrc + "/data/params/proven-regime.toml");
+  const auto& t = p.transverse;
+  Setup s{{t.eps1, t.eps2, t.eps3, t.eps4, 0, 1, -0.89, 0.89}, {}, 1, 0, {}};
+  s.box.lo = {0.25, 0.375, 0.5};
+  s.box.hi = {0.3125, 0.4375, 1.0};
+  const checker::DetClosed det(s.cp);
+  const auto d0 = det.at_unit_point({0.28, 0.4, 0.75});
+  s.sign = d0[0] > 0 ? 1 : -1;
+  s.L = 0.25 * std::min(std::abs(d0[0]), std::abs(d0[1]));
+  REQUIRE(det.confirm(s.box, s.sign, s.L, 30, 1 << 16).confirmed);
+  s.cc.u_r_max = 1.6, s.cc.u_r3_max = 1.05, s.cc.eta_bar_dot_max = 0.65, s.cc.K_norm = 3.0;
+  return s;
+}
+
+// The largest lower bound of the norm on an 8³ grid of the box, its faces included (the
+// grid's inner points are not dyadic: no bisection centre falls on one).
+double grid_top(const checker::NormClaim& claim, const checker::UnitBox& box) {
+  double top = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int l = 0; l < 8; ++l) {
+        const std::array<double, 3> u{box.lo[0] + i / 7.0 * (box.hi[0] - box.lo[0]),
+                                      box.lo[1] + j / 7.0 * (box.hi[1] - box.lo[1]),
+                                      box.lo[2] + l / 7.0 * (box.hi[2] - box.lo[2])};
+        top = std::max(top, claim.at_unit_point(u)[0]);
+      }
+  return top;
+}
+
 }  // namespace
 
 TEST_CASE("norm claims: a bisected box is confirmed only where the claim holds", "[checker]") {
-  const model::Params p = model::load_params(kSrc + "/data/params/proven-regime.toml");
-  const auto& t = p.transverse;
-  const checker::CaseParams cp{t.eps1, t.eps2, t.eps3, t.eps4, 0, 1, -0.89, 0.89};
-  // A box of the size the certificate's boxes have; the case's det sign, and a floor L of
-  // sign·det H̄_g on the box proven by the checker's det engine (the norm claims divide by
-  // sign·N ≥ L).
-  checker::UnitBox box;
-  box.lo = {0.25, 0.375, 0.5};
-  box.hi = {0.3125, 0.4375, 1.0};
-  const checker::DetClosed det(cp);
-  const auto d0 = det.at_unit_point({0.28, 0.4, 0.75});
-  const int sign = d0[0] > 0 ? 1 : -1;
-  const double L = 0.25 * std::min(std::abs(d0[0]), std::abs(d0[1]));
-  REQUIRE(det.confirm(box, sign, L, 30, 1 << 16).confirmed);
-  checker::ClassConsts cc;
-  cc.u_r_max = 1.6, cc.u_r3_max = 1.05, cc.eta_bar_dot_max = 0.65, cc.K_norm = 3.0;
+  const Setup s = setup();
+  const checker::UnitBox& box = s.box;
   using NK = checker::NormKind;
   for (NK kind : {NK::kBeta1, NK::kSigma1, NK::kInvHg, NK::kFg}) {
     INFO("kind " << static_cast<int>(kind));
-    const checker::NormClaim claim(kind, cp, sign, L, cc);
-    // The largest lower bound of the norm on an 8³ grid of the box, its faces included (the
-    // grid's inner points are not dyadic: no bisection centre falls on one).
-    double top = 0;
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 8; ++j)
-        for (int l = 0; l < 8; ++l) {
-          const std::array<double, 3> u{box.lo[0] + i / 7.0 * (box.hi[0] - box.lo[0]),
-                                        box.lo[1] + j / 7.0 * (box.hi[1] - box.lo[1]),
-                                        box.lo[2] + l / 7.0 * (box.hi[2] - box.lo[2])};
-          top = std::max(top, claim.at_unit_point(u)[0]);
-        }
+    const checker::NormClaim claim(kind, s.cp, s.sign, s.L, s.cc);
+    const double top = grid_top(claim, box);
     REQUIRE(top > 0);
     const checker::Confirmation low = claim.confirm(box, top * (1 - 1e-6), 30, 1 << 16);
     CHECK_FALSE(low.confirmed);
@@ -62,4 +79,43 @@ TEST_CASE("norm claims: a bisected box is confirmed only where the claim holds",
     CHECK(high.confirmed);
     CHECK(high.splits > 0);
   }
+}
+
+// β1 and β0 confirmed together (NormClaim::confirm_with_beta0, verify.cpp's pairs of the same
+// cell): each claim's verdict, evaluations and bisections are the ones it has alone,
+// whichever of the two is false (on this box β0 splits across another axis than β1, so the
+// two go apart), and only a β1 claim may pair.
+TEST_CASE("norm claims: beta1 with beta0 decides each as alone", "[checker]") {
+  const Setup s = setup();
+  const checker::UnitBox& box = s.box;
+  using NK = checker::NormKind;
+  const checker::NormClaim b1(NK::kBeta1, s.cp, s.sign, s.L, s.cc),
+      b0(NK::kBeta0, s.cp, s.sign, s.L, s.cc);
+  const double t1 = grid_top(b1, box), t0 = grid_top(b0, box);
+  REQUIRE((t1 > 0 && t0 > 0));
+  // (bound1, bound0): both true; β1 false; β0 false; β0 far below its value at a centre.
+  const std::array<std::array<double, 2>, 4> claims{{{t1 * 1.02, t0 * 1.02},
+                                                     {t1 * (1 - 1e-6), t0 * 1.02},
+                                                     {t1 * 1.02, t0 * (1 - 1e-6)},
+                                                     {t1 * 1.02, t0 * 0.5}}};
+  for (const auto& bd : claims) {
+    INFO("bounds " << bd[0] << " " << bd[1]);
+    const auto both = b1.confirm_with_beta0(box, bd[0], bd[1], 30, 1 << 16);
+    const checker::Confirmation a1 = b1.confirm(box, bd[0], 30, 1 << 16);
+    const checker::Confirmation a0 = b0.confirm(box, bd[1], 30, 1 << 16);
+    // The same bisection, evaluation by evaluation.
+    for (std::size_t i = 0; i < 2; ++i) {
+      const checker::Confirmation& a = i == 0 ? a1 : a0;
+      CHECK(both[i].confirmed == a.confirmed);
+      CHECK(both[i].refuted == a.refuted);
+      CHECK(both[i].evaluations == a.evaluations);
+      CHECK(both[i].splits == a.splits);
+    }
+  }
+  // Each verdict occurs: both confirmed, β1 not, β0 refuted.
+  CHECK(b1.confirm_with_beta0(box, t1 * 1.02, t0 * 1.02, 30, 1 << 16)[0].confirmed);
+  CHECK_FALSE(b1.confirm_with_beta0(box, t1 * (1 - 1e-6), t0 * 1.02, 30, 1 << 16)[0].confirmed);
+  CHECK(b1.confirm_with_beta0(box, t1 * 1.02, t0 * 0.5, 30, 1 << 16)[1].refuted);
+  const auto wrong = b0.confirm_with_beta0(box, t1 * 1.02, t0 * 1.02, 30, 1 << 16);
+  CHECK_FALSE((wrong[0].confirmed || wrong[1].confirmed));
 }

@@ -37,7 +37,14 @@ class Ball {
     arb_swap(x_, o.x_);
     return *this;
   }
-  ~Ball() { arb_clear(x_); }
+  // arb_clear frees only a heap mantissa (more than ARF_NOPTR_LIMBS limbs) or a heap
+  // exponent (an fmpz beyond a word); at kPrec bits neither usually exists, so the library
+  // call is made only when one does (the same effect, without the call on every temporary).
+  ~Ball() {
+    if (ARF_HAS_PTR(arb_midref(x_)) || COEFF_IS_MPZ(*ARF_EXPREF(arb_midref(x_))) ||
+        COEFF_IS_MPZ(*MAG_EXPREF(arb_radref(x_))))
+      arb_clear(x_);
+  }
 
   arb_ptr get() { return x_; }
   arb_srcptr get() const { return x_; }
@@ -197,63 +204,97 @@ inline Ball interval(double a, double b) {
 
 /// f and its gradient in n variables ((α1, α2, η̄) for the raw determinant, (α1, α2) for the
 /// closed form): forward-mode first derivatives over balls.
+///
+/// `nz` says which derivatives may be nonzero: a derivative whose bit is clear is exactly 0
+/// (its ball is the exact zero, never written), because the function does not depend on
+/// that variable (sin α1 does not depend on α2 or η̄, and neither does anything computed from
+/// α1 alone). The operations skip those components: their exact result is 0, so the skipped
+/// operations would only have computed the zero (or, from an unbounded operand, a ball
+/// containing it). The default is every bit set (no claim), so a dual built without a mask
+/// is handled as before.
 template <std::size_t n>
 struct DualN {
   Ball v;
   std::array<Ball, n> d;
+  unsigned nz = (1u << n) - 1;
+  bool has(std::size_t i) const { return ((nz >> i) & 1u) != 0; }
 };
 using Dual = DualN<3>;
 
 // Linear operations act on the value and every derivative alike.
 // The dual operations below write each component in place (no temporary balls): the same
 // rigorous Arb operations, fewer allocations; a'b + ab' as one fused arb_addmul (one rounding).
+// a ± b: `op` (arb_add, arb_sub) where both derivatives may be nonzero, a's copied where
+// only it may be, and `b_only` (arb_set, arb_neg) of b's where only b's may be.
+template <std::size_t n>
+DualN<n> linear(const DualN<n>& a, const DualN<n>& b,
+                void (*op)(arb_ptr, arb_srcptr, arb_srcptr, slong),
+                void (*b_only)(arb_ptr, arb_srcptr)) {
+  DualN<n> r;
+  r.nz = a.nz | b.nz;
+  op(r.v.get(), a.v.get(), b.v.get(), kPrec);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a.has(i) && b.has(i))
+      op(r.d[i].get(), a.d[i].get(), b.d[i].get(), kPrec);
+    else if (a.has(i))
+      arb_set(r.d[i].get(), a.d[i].get());
+    else if (b.has(i))
+      b_only(r.d[i].get(), b.d[i].get());
+  }
+  return r;
+}
 template <std::size_t n>
 DualN<n> operator+(const DualN<n>& a, const DualN<n>& b) {
-  DualN<n> r;
-  arb_add(r.v.get(), a.v.get(), b.v.get(), kPrec);
-  for (std::size_t i = 0; i < n; ++i) arb_add(r.d[i].get(), a.d[i].get(), b.d[i].get(), kPrec);
-  return r;
+  return linear(a, b, arb_add, arb_set);
 }
 template <std::size_t n>
 DualN<n> operator-(const DualN<n>& a, const DualN<n>& b) {
-  DualN<n> r;
-  arb_sub(r.v.get(), a.v.get(), b.v.get(), kPrec);
-  for (std::size_t i = 0; i < n; ++i) arb_sub(r.d[i].get(), a.d[i].get(), b.d[i].get(), kPrec);
-  return r;
+  return linear(a, b, arb_sub, arb_neg);
 }
 template <std::size_t n>
 DualN<n> operator-(const DualN<n>& a) {
-  DualN<n> r{-a.v, {}};
-  for (std::size_t i = 0; i < n; ++i) r.d[i] = -a.d[i];
+  DualN<n> r{-a.v, {}, a.nz};
+  for (std::size_t i = 0; i < n; ++i)
+    if (a.has(i)) arb_neg(r.d[i].get(), a.d[i].get());
   return r;
 }
 // (ab)' = a'b + ab'
 template <std::size_t n>
 DualN<n> operator*(const DualN<n>& a, const DualN<n>& b) {
   DualN<n> r;
+  r.nz = a.nz | b.nz;
   arb_mul(r.v.get(), a.v.get(), b.v.get(), kPrec);
   for (std::size_t i = 0; i < n; ++i) {
-    arb_mul(r.d[i].get(), a.d[i].get(), b.v.get(), kPrec);
-    arb_addmul(r.d[i].get(), a.v.get(), b.d[i].get(), kPrec);
+    if (a.has(i) && b.has(i)) {
+      arb_mul(r.d[i].get(), a.d[i].get(), b.v.get(), kPrec);
+      arb_addmul(r.d[i].get(), a.v.get(), b.d[i].get(), kPrec);
+    } else if (a.has(i)) {
+      arb_mul(r.d[i].get(), a.d[i].get(), b.v.get(), kPrec);
+    } else if (b.has(i)) {
+      arb_mul(r.d[i].get(), a.v.get(), b.d[i].get(), kPrec);
+    }
   }
   return r;
 }
 template <std::size_t n>
 DualN<n> operator*(const Ball& k, const DualN<n>& a) {
   DualN<n> r;
+  r.nz = a.nz;
   arb_mul(r.v.get(), k.get(), a.v.get(), kPrec);
-  for (std::size_t i = 0; i < n; ++i) arb_mul(r.d[i].get(), k.get(), a.d[i].get(), kPrec);
+  for (std::size_t i = 0; i < n; ++i)
+    if (a.has(i)) arb_mul(r.d[i].get(), k.get(), a.d[i].get(), kPrec);
   return r;
 }
 template <std::size_t n>
 DualN<n> operator+(const Ball& k, const DualN<n>& a) {
-  return {k + a.v, a.d};
+  return {k + a.v, a.d, a.nz};
 }
 // u = φ(a): u' = φ'(a) a'
 template <std::size_t n>
 DualN<n> chain(const DualN<n>& a, Ball f, const Ball& f1) {
-  DualN<n> r{std::move(f), {}};
-  for (std::size_t i = 0; i < n; ++i) arb_mul(r.d[i].get(), f1.get(), a.d[i].get(), kPrec);
+  DualN<n> r{std::move(f), {}, a.nz};
+  for (std::size_t i = 0; i < n; ++i)
+    if (a.has(i)) arb_mul(r.d[i].get(), f1.get(), a.d[i].get(), kPrec);
   return r;
 }
 // (a²)' = 2a a' (the doubling exact)
@@ -265,17 +306,22 @@ DualN<n> sqr(const DualN<n>& a) {
 }
 template <std::size_t n>
 DualN<n> at_least_one(const DualN<n>& a) {
-  return {at_least_one(a.v), a.d};
+  return {at_least_one(a.v), a.d, a.nz};
 }
 // (a/b)' = (a' − (a/b) b')/b
 template <std::size_t n>
 DualN<n> operator/(const DualN<n>& a, const DualN<n>& b) {
   DualN<n> r;
+  r.nz = a.nz | b.nz;
   arb_div(r.v.get(), a.v.get(), b.v.get(), kPrec);
   Ball t;
   for (std::size_t i = 0; i < n; ++i) {
-    arb_set(t.get(), a.d[i].get());
-    arb_submul(t.get(), r.v.get(), b.d[i].get(), kPrec);
+    if (!r.has(i)) continue;
+    if (a.has(i))
+      arb_set(t.get(), a.d[i].get());
+    else
+      arb_zero(t.get());
+    if (b.has(i)) arb_submul(t.get(), r.v.get(), b.d[i].get(), kPrec);
     arb_div(r.d[i].get(), t.get(), b.v.get(), kPrec);
   }
   return r;

@@ -17,6 +17,7 @@ using KConsts = CaseConsts;
 struct WConsts {
   Ball w11, w12, w13, w22, w23, w33, w11_inv;  // w11_inv = (W⁻¹)₁₁
   bool positive_definite = false;              // leading minors > 0, proven
+  bool diagonal = false;                       // w12 = w13 = w23 = 0 exactly
 };
 
 WConsts w_consts(const SymMat3& W) {
@@ -30,6 +31,7 @@ WConsts w_consts(const SymMat3& W) {
   w.positive_definite =
       arb_is_positive(w.w11.get()) && arb_is_positive(m2.get()) && arb_is_positive(det.get());
   if (w.positive_definite) w.w11_inv = cof11 / det;
+  w.diagonal = W[1] == 0 && W[2] == 0 && W[4] == 0;
   return w;
 }
 
@@ -50,7 +52,7 @@ Ball floor_at(const Ball& x, double L) {
 }
 template <std::size_t n>
 DualN<n> floor_at(const DualN<n>& x, double L) {
-  return {floor_at(x.v, L), x.d};
+  return {floor_at(x.v, L), x.d, x.nz};
 }
 
 /// c·|N| = (A d^{3/2}, B d, C d) divided by sign·N, and the two smooth parts of κ:
@@ -88,12 +90,13 @@ struct Cof {
         P(b0 * g1 - b1 * g0),
         d(at_least_one(Ball(1.0) + sqr(F3 + eta * F1))) {}
 
-  /// c = H̄_g⁻¹ e3 = (A d^{3/2}, B d, C d)/n and cᵀ W c.
+  /// c = H̄_g⁻¹ e3 = (A d^{3/2}, B d, C d)/n and cᵀ W c (for a diagonal W, whose
+  /// off-diagonal entries are exactly 0, without the cross terms: they are exactly 0).
   KParts<S> kappa_parts(const WConsts& w) const {
     const S x0 = A * d * sqrt(d) / n, x1 = B * d / n, x2 = C * d / n;
-    const S q = w.w11 * sqr(x0) + w.w22 * sqr(x1) + w.w33 * sqr(x2) +
-                Ball(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2));
-    return {x0, q};
+    const S diag = w.w11 * sqr(x0) + w.w22 * sqr(x1) + w.w33 * sqr(x2);
+    if (w.diagonal) return {x0, diag};
+    return {x0, diag + Ball(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2))};
   }
   /// n² |e1ᵀH̄_g⁻¹|² (row 1 of N H̄_g⁻¹, kappa.hpp), the √d and d^{3/2} entries squared as
   /// d (·)² and d³ (·)².
@@ -152,7 +155,7 @@ DualN<n> nn_sqrt(const DualN<n>& x) {
 ///   ρ22 = |e1ᵀH̄_g⁻¹| |A_g e3| ff,  |A_g e3|² = |(f2, −f1, 1)|² = 1 + |f_12|².
 template <class S>
 S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2, const S& eta,
-                 const KConsts& k, const ClassBalls& cb, int sign, double L) {
+                 const KConsts& k, const ClassBalls& cb, int sign, double L, S* beta0 = nullptr) {
   const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
   const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
   const S F1sq = sqr(F1);
@@ -183,7 +186,12 @@ S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& 
   const S r1_sq = f.row1_sq_n2(eta) / sqr(f.n);  // |e1ᵀH̄⁻¹|²
   if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff(f.d));
   const S b_r1_sq = f.kappa_parts(cb.w).q * r1_sq;  // |b|² |e1ᵀH̄⁻¹|²
-  if (kind == NormKind::kBeta1) return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
+  if (kind == NormKind::kBeta1) {
+    // β0² too where asked (NormClaim::confirm_with_beta0): its own operations, on the
+    // common factor |b|²|e1ᵀH̄⁻¹|² computed once.
+    if (beta0 != nullptr) *beta0 = b_r1_sq * sqr(ff(f.d));
+    return b_r1_sq * sqr(cb.M3 + cb.K * a_norm);
+  }
   return b_r1_sq * sqr(ff(f.d));  // kBeta0
 }
 
@@ -281,12 +289,13 @@ struct UnitMap {
       x.mid[d] = 0.5 * (b.lo[d] + b.hi[d]);
       x.rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
     }
+    // Each depends on one variable only (DualN::nz): α1, α2, η̄.
     const Ball z, one(1.0);
-    x.s1 = {v.s1, {v.c1, z, z}};
-    x.c1 = {v.c1, {-v.s1, z, z}};
-    x.s2 = {v.s2, {z, v.c2, z}};
-    x.c2 = {v.c2, {z, -v.s2, z}};
-    x.eta = {v.eta, {z, z, one}};
+    x.s1 = {v.s1, {v.c1, z, z}, 1u};
+    x.c1 = {v.c1, {-v.s1, z, z}, 1u};
+    x.s2 = {v.s2, {z, v.c2, z}, 2u};
+    x.c2 = {v.c2, {z, -v.s2, z}, 2u};
+    x.eta = {v.eta, {z, z, one}, 4u};
     return x;
   }
   BoxDuals duals(const UnitBox& b) const { return duals(b, balls(b)); }
@@ -463,22 +472,53 @@ struct NormClaim::Impl : UnitMap {
     }
   }
 
-  Ball at_point(const std::array<double, 3>& u) const {
+  // The K claims evaluated together: K = 1, the record's norm²; K = 2 (kind kBeta1 only),
+  // β1² and β0² of the same case and question, sharing their common factor.
+  template <std::size_t K, class S>
+  std::array<S, K> values(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta) const {
+    if constexpr (K == 1) {
+      return {norm_sq<S>(s1, c1, s2, c2, eta)};
+    } else {
+      static_assert(K == 2);
+      S b0;
+      S b1 = lower_order_sq<S>(NormKind::kBeta1, s1, c1, s2, c2, eta, k, cb, sign, L, &b0);
+      return {std::move(b1), std::move(b0)};
+    }
+  }
+
+  template <std::size_t K>
+  std::array<Ball, K> at_point(const std::array<double, 3>& u) const {
     Ball s1, c1, s2, c2;
     sin_cos(two_pi * Ball(u[0]), s1, c1);
     sin_cos(two_pi * Ball(u[1]), s2, c2);
-    return norm_sq<Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
+    return values<K, Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
   }
 
   using Grad = std::array<Ball, 3>;
 
+  // What one evaluation found, per claim.
+  template <std::size_t K>
   struct Eval {
-    double upper = std::numeric_limits<double>::infinity();  // of the norm² on the box
-    int widest = 0;
-    bool refuted = false;
-    double value = 0;  // lower bound of the norm at the centre when refuted
-    Grad grad;         // an enclosure of ∇f over the box (for its halves), when computed
-    bool have_grad = false;
+    std::array<double, K> upper;  // of the norm² on the box
+    std::array<int, K> widest{};
+    std::array<bool, K> refuted{};
+    std::array<double, K> value{};  // lower bound of the norm at the centre when refuted
+    std::array<Grad, K> grad;       // an enclosure of ∇f over the box (for its halves)
+    std::array<bool, K> have_grad{};
+  };
+
+  // The claims' bounds: the norm is ≤ bound on the box where its square's upper end is
+  // ≤ limit = bound² rounded down.
+  template <std::size_t K>
+  struct Bounds {
+    std::array<Ball, K> sq;
+    std::array<double, K> limit;
+    explicit Bounds(const std::array<double, K>& bound) {
+      for (std::size_t i = 0; i < K; ++i) {
+        sq[i] = sqr(Ball(bound[i]));
+        limit[i] = lower_of(sq[i], 1);
+      }
+    }
   };
 
   // The mean-value form about the centre m with the gradient enclosure g over the box:
@@ -497,62 +537,141 @@ struct NormClaim::Impl : UnitMap {
     return mv;
   }
 
-  // The better of the natural extension and the mean-value form at the centre, of the
-  // square: the norm is ≤ bound on the box where its upper end is ≤ bound² rounded down.
+  // Per claim wanted, the better of the natural extension and the mean-value form at the
+  // centre, of the square.
   //
-  // Cheap sufficient tests first, each ending the evaluation where it suffices (none can
-  // change the verdict of the tests after it, which still run where it does not):
+  // Cheap sufficient tests first, each ending the evaluation of a claim where it suffices
+  // (none can change the verdict of the tests after it, which still run where it does not):
   // - the natural extension over balls alone: the value part of the dual evaluation is the
   //   same sequence of ball operations, so the gradient (several times its cost) is not
   //   computed where it is enough;
   // - for a half of a bisected box, the mean-value form with the gradient enclosure of the
   //   enclosing box (`outer`: it encloses ∇f over every sub-box), about the half's centre;
   // - then the half's own gradient, as before.
-  Eval eval(const UnitBox& b, double bound, const Grad* outer) const {
-    Eval out;
+  template <std::size_t K>
+  Eval<K> eval(const UnitBox& b, const Bounds<K>& bd, std::array<bool, K> left,
+               const std::array<const Grad*, K>& outer) const {
+    Eval<K> out;
+    out.upper.fill(std::numeric_limits<double>::infinity());
+    auto any = [&] { return std::find(left.begin(), left.end(), true) != left.end(); };
     const BoxBalls v = balls(b);
-    const Ball bound_sq = sqr(Ball(bound));
-    const double limit = lower_of(bound_sq, 1);
-    out.upper = upper_of(norm_sq<Ball>(v.s1, v.c1, v.s2, v.c2, v.eta), 1);
-    if (out.upper <= limit) return out;
+    const std::array<Ball, K> nb = values<K, Ball>(v.s1, v.c1, v.s2, v.c2, v.eta);
+    for (std::size_t i = 0; i < K; ++i) {
+      if (!left[i]) continue;
+      out.upper[i] = upper_of(nb[i], 1);
+      left[i] = out.upper[i] > bd.limit[i];
+    }
+    if (!any()) return out;
     const BoxDuals x = duals(b, v);
     const std::array<double, 3>&mid = x.mid, &rad = x.rad;
-    const Ball cm = at_point(mid);
-    if (arb_gt(cm.get(), bound_sq.get())) {  // norm² > bound² at the centre
-      out.refuted = true;
-      out.value = lower_of(sqrt(cm), 1);
-      return out;
+    const std::array<Ball, K> cm = at_point<K>(mid);
+    for (std::size_t i = 0; i < K; ++i) {
+      if (!left[i]) continue;
+      if (arb_gt(cm[i].get(), bd.sq[i].get())) {  // norm² > bound² at the centre
+        out.refuted[i] = true;
+        out.value[i] = lower_of(sqrt(cm[i]), 1);
+        left[i] = false;
+      } else if (outer[i] != nullptr) {
+        out.upper[i] =
+            std::min(out.upper[i], upper_of(mean_value(cm[i], *outer[i], rad, nullptr), 1));
+        left[i] = out.upper[i] > bd.limit[i];
+      }
     }
-    if (outer != nullptr) {
-      out.upper = std::min(out.upper, upper_of(mean_value(cm, *outer, rad, nullptr), 1));
-      if (out.upper <= limit) return out;
+    if (!any()) return out;
+    const std::array<D3, K> nat = values<K, D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
+    for (std::size_t i = 0; i < K; ++i) {
+      if (!left[i]) continue;
+      out.upper[i] = std::min(out.upper[i], upper_of(nat[i].v, 1));
+      out.upper[i] =
+          std::min(out.upper[i], upper_of(mean_value(cm[i], nat[i].d, rad, &out.widest[i]), 1));
+      out.grad[i] = nat[i].d;
+      out.have_grad[i] = true;
     }
-    const D3 nat = norm_sq<D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
-    out.upper = std::min(out.upper, upper_of(nat.v, 1));
-    out.upper = std::min(out.upper, upper_of(mean_value(cm, nat.d, rad, &out.widest), 1));
-    out.grad = nat.d;
-    out.have_grad = true;
     return out;
   }
 
-  void confirm(const UnitBox& b, double bound, int depth, std::size_t max_eval, Confirmation& c,
-               const Grad* outer) const {
-    const Eval e = eval(b, bound, outer);
-    ++c.evaluations;
-    if (e.refuted) {
-      c.refuted = true;
-      c.confirmed = false;
-      for (int d = 0; d < 3; ++d)
-        c.point[static_cast<std::size_t>(d)] =
-            0.5 * (b.lo[static_cast<std::size_t>(d)] + b.hi[static_cast<std::size_t>(d)]);
-      c.value = e.value;
-      return;
+  // Confirms the claims `want` on b, each into its own Confirmation, exactly as each would be
+  // alone: a claim the evaluation leaves open is bisected across its own widest mean-value
+  // term until the depth or its evaluation budget ends it, as `bisect` does for one claim,
+  // the second half only while the first held. The open claims go on together while they
+  // split across the same axis, and each alone from where they do not.
+  template <std::size_t K>
+  void confirm(const UnitBox& b, const Bounds<K>& bd, std::array<bool, K> want, int depth,
+               std::size_t max_eval, const std::array<Confirmation*, K>& c,
+               const std::array<const Grad*, K>& outer) const {
+    const Eval<K> e = eval<K>(b, bd, want, outer);
+    int axis = -1;
+    for (std::size_t i = 0; i < K; ++i) {
+      if (!want[i]) continue;
+      Confirmation& ci = *c[i];
+      ++ci.evaluations;
+      want[i] = false;
+      if (e.refuted[i]) {
+        ci.refuted = true;
+        ci.confirmed = false;
+        for (std::size_t d = 0; d < 3; ++d) ci.point[d] = 0.5 * (b.lo[d] + b.hi[d]);
+        ci.value = e.value[i];
+      } else if (e.upper[i] > bd.limit[i]) {
+        if (depth == 0 || ci.evaluations >= max_eval) {
+          ci.best = std::max(ci.best, e.upper[i]);
+          ci.confirmed = false;
+        } else {
+          ++ci.splits;
+          want[i] = true;
+          if (axis < 0) axis = e.widest[i];
+          if (e.widest[i] != axis) axis = -2;  // the open claims split differently
+        }
+      }
     }
-    const Ball bound_sq = sqr(Ball(bound));
-    if (e.upper <= lower_of(bound_sq, 1)) return;
-    const Grad* g = e.have_grad ? &e.grad : outer;
-    bisect(b, e.widest, e.upper, depth, max_eval, c,
-           [&](const UnitBox& half) { confirm(half, bound, depth - 1, max_eval, c, g); });
+    if (axis == -1) return;
+    std::array<const Grad*, K> g;
+    for (std::size_t i = 0; i < K; ++i) g[i] = e.have_grad[i] ? &e.grad[i] : outer[i];
+    auto halves = [&](int a) {
+      const auto w = static_cast<std::size_t>(a);
+      std::array<UnitBox, 2> h{b, b};
+      const double m = 0.5 * (b.lo[w] + b.hi[w]);  // exact: dyadic
+      h[0].hi[w] = m;
+      h[1].lo[w] = m;
+      return h;
+    };
+    if constexpr (K > 1) {
+      if (axis == -2) {
+        // Each open claim alone on its own halves (still evaluated by this claim set's
+        // `values`, which computes claim i as claim i).
+        for (std::size_t i = 0; i < K; ++i) {
+          if (!want[i]) continue;
+          const auto h = halves(e.widest[i]);
+          std::array<bool, K> only{};
+          only[i] = true;
+          confirm<K>(h[0], bd, only, depth - 1, max_eval, c, g);
+          if (c[i]->confirmed && !c[i]->refuted)
+            confirm<K>(h[1], bd, only, depth - 1, max_eval, c, g);
+        }
+        return;
+      }
+    }
+    const auto [lo, hi] = halves(axis);
+    confirm<K>(lo, bd, want, depth - 1, max_eval, c, g);
+    bool more = false;
+    for (std::size_t i = 0; i < K; ++i) {
+      want[i] = want[i] && c[i]->confirmed && !c[i]->refuted;
+      more = more || want[i];
+    }
+    if (more) confirm<K>(hi, bd, want, depth - 1, max_eval, c, g);
+  }
+
+  // The public confirm's start and end for one claim.
+  static Confirmation start(double bound) {
+    Confirmation c;
+    if (!(bound >= 0) || !std::isfinite(bound)) return c;
+    c.confirmed = true;
+    c.best = -std::numeric_limits<double>::infinity();
+    return c;
+  }
+  static void finish(Confirmation& c) {
+    if (c.refuted) c.confirmed = false;
+    if (!c.confirmed && !c.refuted && std::isfinite(c.best))
+      c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // the norm, not its square
   }
 };
 
@@ -574,20 +693,31 @@ NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L,
 NormClaim::~NormClaim() { delete impl_; }
 
 std::array<double, 2> NormClaim::at_unit_point(const std::array<double, 3>& u) const {
-  const Ball v = sqrt(impl_->at_point(u));
+  const Ball v = sqrt(impl_->at_point<1>(u)[0]);
   return {lower_of(v, 1), upper_of(v, 1)};
 }
 
 Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
                                 std::size_t max_evaluations) const {
-  Confirmation c;
-  if (!(bound >= 0) || !std::isfinite(bound)) return c;
-  c.confirmed = true;
-  c.best = -std::numeric_limits<double>::infinity();
-  impl_->confirm(box, bound, max_depth, max_evaluations, c, nullptr);
-  if (c.refuted) c.confirmed = false;
-  if (!c.confirmed && !c.refuted && std::isfinite(c.best))
-    c.best = upper_of(sqrt(Ball(std::max(c.best, 0.0))), 1);  // report the norm, not its square
+  Confirmation c = Impl::start(bound);
+  if (!c.confirmed) return c;
+  impl_->confirm<1>(box, Impl::Bounds<1>({bound}), {true}, max_depth, max_evaluations, {&c},
+                    {nullptr});
+  Impl::finish(c);
+  return c;
+}
+
+std::array<Confirmation, 2> NormClaim::confirm_with_beta0(const UnitBox& box, double bound1,
+                                                          double bound0, int max_depth,
+                                                          std::size_t max_evaluations) const {
+  std::array<Confirmation, 2> c{Impl::start(bound1), Impl::start(bound0)};
+  if (impl_->kind != NormKind::kBeta1) {
+    c[0] = c[1] = Confirmation{};
+    return c;
+  }
+  impl_->confirm<2>(box, Impl::Bounds<2>({bound1, bound0}), {c[0].confirmed, c[1].confirmed},
+                    max_depth, max_evaluations, {&c[0], &c[1]}, {nullptr, nullptr});
+  for (Confirmation& x : c) Impl::finish(x);
   return c;
 }
 

@@ -111,6 +111,14 @@ class NormClaim final : public ConstantClaim {
   Confirmation confirm(const UnitBox& box, double bound, int max_depth,
                        std::size_t max_evaluations) const override;
 
+  /// For a kBeta1 claim: β1 ≤ bound1 and β0 ≤ bound0 on the same box, β0 of this claim's
+  /// case and class (the record β0 of the same case answers the same question), each
+  /// confirmed as `confirm` would (its own evaluations, budget and bisection), evaluating
+  /// their common factor |b|²|e1ᵀH̄_g⁻¹|² once where both are open. Neither is confirmed
+  /// for another kind.
+  std::array<Confirmation, 2> confirm_with_beta0(const UnitBox& box, double bound1, double bound0,
+                                                 int max_depth, std::size_t max_evaluations) const;
+
   struct Impl;
 
  private:

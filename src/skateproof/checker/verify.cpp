@@ -11,7 +11,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -582,14 +584,68 @@ VerifyReport verify_certificate_text(const std::string& text, const VerifyOption
     }
     for (std::size_t b = 0; b < k.cells.size(); ++b) kwork.emplace_back(i, b);
   }
+  // A beta1 box and the same cell of the beta0 record of its case (the same case parameters,
+  // eta_bar range and class): both claims confirmed together, sharing their common factor
+  // (NormClaim::confirm_with_beta0), once, by whichever of their two work items runs first;
+  // each item then reports its own claim's confirmation, as if confirmed alone.
+  struct BetaPair {
+    std::size_t beta1 = 0, box1 = 0, beta0 = 0, box0 = 0;
+    std::once_flag once;
+    std::array<Confirmation, 2> result;
+  };
+  std::vector<std::unique_ptr<BetaPair>> pairs;
+  std::vector<std::pair<BetaPair*, std::size_t>> paired(kwork.size(), {nullptr, 0});
+  {
+    std::vector<std::size_t> first_item(c.constants.size() + 1, 0);
+    for (std::size_t i = 0; i < c.constants.size(); ++i)
+      first_item[i + 1] = first_item[i] + c.constants[i].cells.size();
+    using CellKey = std::pair<std::array<unsigned, 3>, std::array<std::uint64_t, 3>>;
+    for (std::size_t i = 0; i < c.constants.size(); ++i) {
+      const ConstantRecord& k1 = c.constants[i];
+      if (k1.kind != ConstantKind::kBeta1) continue;
+      for (std::size_t j = 0; j < c.constants.size(); ++j) {
+        const ConstantRecord& k0 = c.constants[j];
+        if (k0.kind != ConstantKind::kBeta0 || k0.case_index != k1.case_index ||
+            k0.eta_lo != k1.eta_lo || k0.eta_hi != k1.eta_hi)
+          continue;
+        std::map<CellKey, std::size_t> at;
+        for (std::size_t b = 0; b < k0.cells.size(); ++b)
+          at.emplace(CellKey{k0.cells[b].level, k0.cells[b].index}, b);
+        for (std::size_t b = 0; b < k1.cells.size(); ++b) {
+          const auto it = at.find(CellKey{k1.cells[b].level, k1.cells[b].index});
+          if (it == at.end() || paired[first_item[j] + it->second].first != nullptr) continue;
+          pairs.push_back(std::make_unique<BetaPair>());
+          BetaPair& p = *pairs.back();
+          p.beta1 = i, p.box1 = b, p.beta0 = j, p.box0 = it->second;
+          paired[first_item[i] + b] = {&p, 0};
+          paired[first_item[j] + it->second] = {&p, 1};
+        }
+        break;  // the first beta0 record of the case; any other is confirmed alone
+      }
+    }
+  }
+  auto confirm_item = [&](std::size_t w) {
+    const auto [i, b] = kwork[w];
+    const Cell& cell = c.constants[i].cells[b];
+    const auto [p, side] = paired[w];
+    if (p == nullptr)
+      return claims[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
+    std::call_once(p->once, [&, p = p] {
+      const Cell& c1 = c.constants[p->beta1].cells[p->box1];
+      const Cell& c0 = c.constants[p->beta0].cells[p->box0];
+      p->result =
+          static_cast<const NormClaim&>(*claims[p->beta1])
+              .confirm_with_beta0(unit_box(c1), c1.bound, c0.bound, o.max_depth, o.max_evaluations);
+    });
+    return p->result[side];
+  };
   std::atomic<std::size_t> kevaluations{0}, kbisected{0};
   auto kcheck = [&](std::size_t w) -> std::optional<std::string> {
     const auto [i, b] = kwork[w];
     const ConstantRecord& k = c.constants[i];
     const Cell& cell = k.cells[b];
     if (!budget_left()) return std::nullopt;
-    const Confirmation r =
-        claims[i]->confirm(unit_box(cell), cell.bound, o.max_depth, o.max_evaluations);
+    const Confirmation r = confirm_item(w);
     kevaluations += r.evaluations;
     total += r.evaluations;
     if (r.splits > 0) ++kbisected;
