@@ -40,10 +40,10 @@ S closed(const Parts<S>& p, const Ball& eta) {
 // Seeds: s_i, c_i and their derivatives in α (d sin = cos, d cos = −sin).
 void seed(const Ball& s1, const Ball& c1, const Ball& s2, const Ball& c2, D2 (&x)[4]) {
   const Ball z;
-  x[0] = D2{s1, {c1, z}};
-  x[1] = D2{c1, {-s1, z}};
-  x[2] = D2{s2, {z, c2}};
-  x[3] = D2{c2, {z, -s2}};
+  x[0] = D2{s1, {c1, z}, 1u};  // each of one variable (DualN::nz)
+  x[1] = D2{c1, {-s1, z}, 1u};
+  x[2] = D2{s2, {z, c2}, 2u};
+  x[3] = D2{c2, {z, -s2}, 2u};
 }
 void seed(const Ball& s1, const Ball& c1, const Ball& s2, const Ball& c2, J2 (&x)[4]) {
   const Ball z;

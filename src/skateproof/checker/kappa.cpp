@@ -346,7 +346,8 @@ struct Kappa::Impl {
     out.upper = kappa_upper(q_up, x_up, w);
     if (out.upper <= bound) return out;
     const Ball z;
-    const D2 ds1{s1, {c1, z}}, dc1{c1, {-s1, z}}, ds2{s2, {z, c2}}, dc2{c2, {z, -s2}};
+    const D2 ds1{s1, {c1, z}, 1u}, dc1{c1, {-s1, z}, 1u}, ds2{s2, {z, c2}, 2u},
+        dc2{c2, {z, -s2}, 2u};  // each of one variable (DualN::nz)
     const KParts<D2> nat = kparts<D2>(ds1, dc1, ds2, dc2, eta[e], k, w, sign, L);
     // Mean-value form about the centre m: f(X) ⊂ f(m) + Σ ∇f(X)_d · 2π[−r_d, r_d].
     const KParts<Ball> cm = at_point(mid[0], mid[1], e);
