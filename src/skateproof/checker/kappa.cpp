@@ -475,24 +475,33 @@ struct NormClaim::Impl : UnitMap {
 
   // The K claims evaluated together: K = 1, the record's norm²; K = 2 (kind kBeta1 only),
   // β1² and β0² of the same case and question, sharing their common factor.
+  // Only the claims `want` are computed (the others are left 0 and never read); each claim by
+  // the same operations whether computed with the other or alone.
   template <std::size_t K, class S>
-  std::array<S, K> values(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta) const {
+  std::array<S, K> values(const std::array<bool, K>& want, const S& s1, const S& c1, const S& s2,
+                          const S& c2, const S& eta) const {
     if constexpr (K == 1) {
       return {norm_sq<S>(s1, c1, s2, c2, eta)};
     } else {
       static_assert(K == 2);
-      S b0;
-      S b1 = lower_order_sq<S>(NormKind::kBeta1, s1, c1, s2, c2, eta, k, cb, sign, L, &b0);
-      return {std::move(b1), std::move(b0)};
+      std::array<S, 2> out;
+      if (!want[0]) {
+        out[1] = lower_order_sq<S>(NormKind::kBeta0, s1, c1, s2, c2, eta, k, cb, sign, L);
+        return out;
+      }
+      out[0] = lower_order_sq<S>(NormKind::kBeta1, s1, c1, s2, c2, eta, k, cb, sign, L,
+                                 want[1] ? &out[1] : nullptr);
+      return out;
     }
   }
 
   template <std::size_t K>
-  std::array<Ball, K> at_point(const std::array<double, 3>& u) const {
+  std::array<Ball, K> at_point(const std::array<double, 3>& u,
+                               const std::array<bool, K>& want) const {
     Ball s1, c1, s2, c2;
     sin_cos(two_pi * Ball(u[0]), s1, c1);
     sin_cos(two_pi * Ball(u[1]), s2, c2);
-    return values<K, Ball>(s1, c1, s2, c2, eta_at(Ball(u[2])));
+    return values<K, Ball>(want, s1, c1, s2, c2, eta_at(Ball(u[2])));
   }
 
   using Grad = std::array<Ball, 3>;
@@ -556,7 +565,7 @@ struct NormClaim::Impl : UnitMap {
     out.upper.fill(std::numeric_limits<double>::infinity());
     auto any = [&] { return std::find(left.begin(), left.end(), true) != left.end(); };
     const BoxBalls v = balls(b);
-    const std::array<Ball, K> nb = values<K, Ball>(v.s1, v.c1, v.s2, v.c2, v.eta);
+    const std::array<Ball, K> nb = values<K, Ball>(left, v.s1, v.c1, v.s2, v.c2, v.eta);
     for (std::size_t i = 0; i < K; ++i) {
       if (!left[i]) continue;
       out.upper[i] = upper_of(nb[i], 1);
@@ -565,7 +574,7 @@ struct NormClaim::Impl : UnitMap {
     if (!any()) return out;
     const BoxDuals x = duals(b, v);
     const std::array<double, 3>&mid = x.mid, &rad = x.rad;
-    const std::array<Ball, K> cm = at_point<K>(mid);
+    const std::array<Ball, K> cm = at_point<K>(mid, left);
     for (std::size_t i = 0; i < K; ++i) {
       if (!left[i]) continue;
       if (arb_gt(cm[i].get(), bd.sq[i].get())) {  // norm² > bound² at the centre
@@ -579,7 +588,7 @@ struct NormClaim::Impl : UnitMap {
       }
     }
     if (!any()) return out;
-    const std::array<D3, K> nat = values<K, D3>(x.s1, x.c1, x.s2, x.c2, x.eta);
+    const std::array<D3, K> nat = values<K, D3>(left, x.s1, x.c1, x.s2, x.c2, x.eta);
     for (std::size_t i = 0; i < K; ++i) {
       if (!left[i]) continue;
       out.upper[i] = std::min(out.upper[i], upper_of(nat[i].v, 1));
@@ -694,7 +703,7 @@ NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L,
 NormClaim::~NormClaim() { delete impl_; }
 
 std::array<double, 2> NormClaim::at_unit_point(const std::array<double, 3>& u) const {
-  const Ball v = sqrt(impl_->at_point<1>(u)[0]);
+  const Ball v = sqrt(impl_->at_point<1>(u, {true})[0]);
   return {lower_of(v, 1), upper_of(v, 1)};
 }
 
