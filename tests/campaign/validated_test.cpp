@@ -11,6 +11,7 @@
 
 #include "skateproof/campaign/campaign.hpp"
 #include "skateproof/sim/plant.hpp"
+#include "skateproof/validated/closed_loop.hpp"
 #include "skateproof/validated/tail.hpp"
 
 using namespace skateproof;
@@ -196,4 +197,43 @@ TEST_CASE("validated_verdict: holds, attained, violated, unresolved", "[campaign
   CHECK(validated_verdict(true, false, true, true, -2.0, -1.0) == V::kUnresolved);  // precondition
   CHECK(validated_verdict(true, true, true, false, nan, nan) == V::kUnresolved);
   CHECK(validated_verdict(true, true, true, true, -1.0, nan) == V::kUnresolved);
+}
+
+TEST_CASE("20 proven-regime runs: the float trajectory lies in the validated tube",
+          "[campaign][validated][slow]") {
+  // The first 20 draws of data/campaigns/proven-regime.toml over their first 2 ms (the
+  // validated runs of the whole 30 s are out of reach today: docs/validated.md), the float
+  // run at tolerance 1e-13 sampled every 0.1 ms: each sample inside the step's dense output,
+  // up to the float run's own error (1e-11 (1 + |x|), as the Sec. V test in tests/validated).
+  namespace v = skateproof::validated;
+  const Campaign c =
+      load_campaign(std::string(SKATEPROOF_SOURCE_DIR) + "/data/campaigns/proven-regime.toml");
+  const double t_end = 0.002;
+  long samples = 0;
+  for (long i = 0; i < 20; ++i) {
+    sim::Scenario sc = make_scenario(c, draw_run(c, i));
+    sc.abs_tol = sc.rel_tol = 1e-13;
+    sc.sample = 1e-4;
+    sc.t_end = t_end;
+    v::Options o = v::loop_options();
+    o.keep_steps = true;
+    const v::LoopRun run = v::validate_closed_loop(sc, t_end, o);
+    INFO("run " << i << ": " << run.stop_reason);
+    REQUIRE(run.complete);
+    const sim::SimResult fl = sim::simulate(sc);
+    std::size_t k = 0;
+    for (const sim::Sample& smp : fl.samples) {
+      while (k < run.steps.size() && run.steps[k].t1 < smp.t) ++k;
+      REQUIRE(k < run.steps.size());
+      const auto at = run.steps[k].at(smp.t);
+      for (int j = 0; j < skateproof::kStateDim; ++j) {
+        const double x = smp.s(j);
+        INFO("t = " << smp.t << ", component " << j << ": " << x << " in " << at[std::size_t(j)]);
+        REQUIRE(std::max({0.0, at[std::size_t(j)].lower() - x, x - at[std::size_t(j)].upper()}) <=
+                1e-11 * (1 + std::fabs(x)));
+      }
+      ++samples;
+    }
+  }
+  CHECK(samples >= 20 * 20);
 }

@@ -1,5 +1,5 @@
 # The validated integrator on known solutions (a few seconds): interval code, label interval.
-skateproof_test(validated_test SOURCES lohner_test.cpp closed_loop_test.cpp
+skateproof_test(validated_test SOURCES lohner_test.cpp closed_loop_test.cpp tape_test.cpp
                 LIBS skateproof::validated skateproof::io PkgConfig::MPFR LABELS interval)
 target_compile_definitions(validated_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # simulate --validated (docs/validated.md): a short Sec. V run on model (10) encloses its horizon

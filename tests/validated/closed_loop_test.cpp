@@ -55,15 +55,14 @@ TEST_CASE("validated loop: the templated closed loop is the simulator's right-ha
 
 TEST_CASE("validated loop: the float trajectory of Sec. V (nominal) lies in the tube",
           "[validated]") {
-  const double t_end = 0.05;  // 2 s of CPU: the validated loop costs ~40 s per simulated second
+  const double t_end = 0.05;  // under 1 s of CPU (43 steps)
   sim::Scenario sc = section5_nominal(t_end);
   // The float run's distance outside the tube scales with its tolerance (6.7e-12 at 1e-13,
   // 1.1e-14 at 1e-14, as measured): it is the float run's error, not the tube's.
   sc.abs_tol = sc.rel_tol = 1e-13;
   sc.sample = 0.001;
-  v::Options o;
-  o.order = 8;
-  o.jacobian = v::Jacobian::kFirstOrder;
+  v::Options o = v::loop_options();  // simulate --validated's
+  o.keep_steps = true;
   const v::LoopRun run = v::validate_closed_loop(sc, t_end, o);
   INFO("stop: " << run.stop_reason);
   REQUIRE(run.complete);

@@ -25,8 +25,6 @@ namespace v = skateproof::validated;
 using Step = v::StepEnclosure<v::kLoopDim>;
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-// The validated integrator's settings for campaign runs: those of `simulate --validated`.
-constexpr int kOrder = 8;
 // A window piece whose enclosure is above a bound is bisected, at most this many times below
 // a step (a piece of h/2^12), to tighten hi where the quantity nears its bound.
 constexpr int kMaxDepth = 12;
@@ -160,9 +158,7 @@ ValidatedRun validate_run(const Campaign& c, long index, const Predicted& p, con
   out.index = index;
   out.seed = spec.seed;
   Judge judge{sc, p, c.t_end - c.tail, std::nullopt, {}, out};
-  v::Options vo;
-  vo.order = kOrder;
-  vo.jacobian = v::Jacobian::kFirstOrder;
+  v::Options vo = v::loop_options();  // those of `simulate --validated`
   if (o.max_steps > 0) vo.max_steps = o.max_steps;
   std::string failure;
   double t_last = sc.t_start;
@@ -183,7 +179,7 @@ ValidatedRun validate_run(const Campaign& c, long index, const Predicted& p, con
     out.complete = lr.complete;
     out.t_reached = lr.t_reached;
     out.stop_reason = lr.stop_reason;
-    out.steps = long(lr.steps.size());
+    out.steps = lr.n_steps;
     out.max_width = lr.final.max_width();
   } catch (const Abort&) {
     out.t_reached = t_last;
@@ -236,8 +232,7 @@ nlohmann::ordered_json validated_summary(const std::vector<ValidatedRun>& runs,
   long complete = 0;
   for (const ValidatedRun& r : runs) complete += r.complete ? 1 : 0;
   s["complete"] = complete;
-  s["order"] = kOrder;
-  s["jacobian"] = "first-order";
+  s["integrator"] = v::describe(v::loop_options());
   J qs = J::object();
   for (std::size_t q = 0; q < kQuantities; ++q) {
     J e;

@@ -90,9 +90,7 @@ int simulate_validated(const skateproof::sim::Scenario& sc) {
   using namespace skateproof;
   if (const std::string why = validated::unsupported(sc); !why.empty())
     throw InputError(sc.source + ": plant: --validated: " + why);
-  validated::Options o;
-  o.order = 8;
-  o.jacobian = validated::Jacobian::kFirstOrder;
+  const validated::Options o = validated::loop_options();
   const auto pose = [](const validated::IVec<validated::kLoopDim>& x) {
     return std::max({width(x[0]), width(x[1]), width(x[2])});
   };

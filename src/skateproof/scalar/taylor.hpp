@@ -233,6 +233,13 @@ Series<C> cosh(const Series<C>& a) {
   using std::sinh;
   return series_detail::pair(a, C(sinh(a[0])), C(cosh(a[0])), true).c;
 }
+/// sinh, the other half of cosh's pair.
+template <typename C>
+Series<C> sinh(const Series<C>& a) {
+  using std::cosh;
+  using std::sinh;
+  return series_detail::pair(a, C(sinh(a[0])), C(cosh(a[0])), true).s;
+}
 /// atan: y' = a' / (1 + a²).
 template <typename C>
 Series<C> atan(const Series<C>& a) {

@@ -36,6 +36,13 @@ bool mode_holds(const sim::Scenario& sc, const sim::Regime& r, double t0, double
 
 }  // namespace
 
+std::string describe(const Options& o) {
+  const int p = o.jacobian == Jacobian::kFirstOrder ? 0
+                : o.jacobian_order < 0              ? o.order - 1
+                                                    : std::clamp(o.jacobian_order, 0, o.order - 1);
+  return "order " + std::to_string(o.order) + ", Jacobian order " + std::to_string(p);
+}
+
 std::string unsupported(const sim::Scenario& sc) {
   if (sc.plant != sim::PlantKind::kNominal)
     return "the plant is physical: the validated integrator runs model (10) (plant.model = "
