@@ -60,7 +60,7 @@ struct Judge {
   }
   // A point time: the lower ends (lo).
   void point(const Step& e, const sim::Regime& r, double t) {
-    const v::LoopQuantities lq = v::loop_quantities(sc, r, v::over(e, t, t), Interval(t));
+    const v::LoopQuantities lq = v::loop_quantities(sc, r, e.at(t), Interval(t));
     const std::array<Interval, kQuantities> b = bound(t);
     for (std::size_t q = 0; q < kQuantities; ++q) {
       auto& x = out.q[q];
@@ -71,7 +71,7 @@ struct Judge {
   // The piece [ta, tb] of step e: hi, bisected while a bound not yet violated is exceeded.
   void piece(const Step& e, const sim::Regime& r, double ta, double tb, int depth) {
     point(e, r, ta);
-    const v::LoopQuantities lq = v::loop_quantities(sc, r, v::over(e, ta, tb), Interval(ta, tb));
+    const v::LoopQuantities lq = v::loop_quantities(sc, r, e.over(ta, tb), Interval(ta, tb));
     const std::array<Interval, kQuantities> b = bound(tb);  // the bounds decrease in t
     std::array<double, kQuantities> ex{};
     bool refine = false;
@@ -97,7 +97,7 @@ struct Judge {
     if (e.t1 < t1) return;
     const sim::Regime r = sim::regime_between(sc, e.t0, e.t1, Saturation::kOff);
     if (!wb) {  // the window starts inside (or at the end of) this step
-      const v::LoopQuantities lq = v::loop_quantities(sc, r, v::over(e, t1, t1), Interval(t1));
+      const v::LoopQuantities lq = v::loop_quantities(sc, r, e.at(t1), Interval(t1));
       out.delta_hi = lq.z_xi.upper();
       out.z_g_t1_hi = lq.q[2].upper();
       wb = window_bound(p, out.delta_hi, out.z_g_t1_hi);

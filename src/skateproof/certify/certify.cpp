@@ -94,9 +94,6 @@ Scaling scaling_for(const transverse::FcParams<double>& p, double eta_lo, double
   return sc;
 }
 
-// |v| ≤ this for every v in x: the upper end of |x|.
-double mag(const Interval& x) { return std::max(std::fabs(x.lower()), std::fabs(x.upper())); }
-
 // x·2^(−b) rounded down / up (exact unless it leaves the normal range).
 double scaled_down(double x, const Scaling& sc) {
   return std::isfinite(x) ? (Interval(x) * Interval(sc.inv_kappa())).lower() : x;

@@ -16,6 +16,7 @@
 #include <boost/numeric/interval/utility.hpp>
 #include <boost/numeric/interval/compare/explicit.hpp>
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <cstdlib>
@@ -287,6 +288,10 @@ Interval tanh(const Interval& x);
 Interval sqrt(const Interval& x);
 /// x², tight for intervals containing 0 (unlike x*x).
 Interval sqr(const Interval& x);
+/// |v| ≤ this for every v in x: the upper end of |x| (exact).
+inline double mag(const Interval& x) {
+  return std::max(std::fabs(x.lower()), std::fabs(x.upper()));
+}
 /// x^(3/2) = x·sqrt(x), monotone on [0, +inf).
 Interval pow_three_halves(const Interval& x);
 /// x^(3/2) for double: the same formula, so templated code can call it for any T.

@@ -417,8 +417,9 @@ class TaylorReplay {
       }
       case Op::kSin:
         if (k == 0) {
-          at(j, 0) = C(sin(at(a, 0)));
-          at(j + 1, 0) = C(cos(at(a, 0)));
+          const SinCos<C> sc = sin_cos(at(a, 0));
+          at(j, 0) = sc.s;
+          at(j + 1, 0) = sc.c;
           return;
         }
         at(j, k) = integral(a, j + 1, k);
@@ -576,6 +577,12 @@ struct SparseJet {
   }
 };
 
+/// The pair with one sin and one cos of the value (the replay's kSin at order 0).
+template <int N>
+SinCos<SparseJet<N>> sin_cos(const SparseJet<N>& a) {
+  const Interval s = sin(a.v), c = cos(a.v);
+  return {a.chain(s, c), a.chain(c, -s)};
+}
 template <int N>
 SparseJet<N> sin(const SparseJet<N>& a) {
   return a.chain(sin(a.v), cos(a.v));

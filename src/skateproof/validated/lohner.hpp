@@ -91,9 +91,6 @@ inline Interval intersect_or(const Interval& a, const Interval& b) {
   return lo <= hi ? Interval(lo, hi) : a;
 }
 inline double mid(const Interval& x) { return median(x); }
-inline double mag(const Interval& x) {
-  return std::max(std::fabs(x.lower()), std::fabs(x.upper()));
-}
 inline double rad(const Interval& x) {
   return (Interval(x.upper()) - Interval(x.lower())).upper() / 2;  // rounded up
 }
@@ -156,14 +153,19 @@ struct StepEnclosure {
   /// remainder coefficient c_K over [t0, t1] × B, so that every solution at t ∈ [t0, t1] lies in
   /// Σ_{k<K} c_k τ^k + c_K τ^K, τ = t − t0 (at(t)).
   std::array<std::vector<Interval>, N> coefficients{};
-  IVec<N> at(double t) const {
-    const Interval tau = Interval(t) - Interval(t0);
-    const Interval tau_c(std::max(0.0, tau.lower()), std::max(0.0, tau.upper()));
+  IVec<N> at(double t) const { return over(t, t); }
+  /// Every solution at t ∈ [ta, tb] ⊆ [t0, t1]: the dense output by Horner on the interval
+  /// τ = [ta − t0, tb − t0] (an enclosure of the polynomial's range; c_K is the remainder
+  /// coefficient over the whole step), intersected with the tube.
+  IVec<N> over(double ta, double tb) const {
+    const double lo = (Interval(ta) - Interval(t0)).lower();
+    const double hi = (Interval(tb) - Interval(t0)).upper();
+    const Interval tau(std::max(0.0, lo), std::max(0.0, hi));
     IVec<N> r;
     for (int i = 0; i < N; ++i) {
       const auto& c = coefficients[std::size_t(i)];
       Interval p = c.back();  // c_K τ^K + ... by Horner
-      for (int k = int(c.size()) - 2; k >= 0; --k) p = p * tau_c + c[std::size_t(k)];
+      for (int k = int(c.size()) - 2; k >= 0; --k) p = p * tau + c[std::size_t(k)];
       r[std::size_t(i)] = intersect_or(p, tube[std::size_t(i)]);
     }
     return r;
@@ -476,13 +478,6 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
   next.h_last = t1 < t_limit ? t1 - t0 : set.h_last;  // a step cut by a breakpoint says nothing
   set = next;
   return e;
-}
-
-/// The same step with the vector field as a functor on every scalar (recorded here).
-template <int N, typename F>
-std::variant<StepEnclosure<N>, StepFailure> lohner_step(const F& f, double t0, double t_limit,
-                                                        LohnerSet<N>& set, const Options& o) {
-  return lohner_step_tape<N>(record_field<N>(f), t0, t_limit, set, o);
 }
 
 /// What integrate() did.

@@ -29,20 +29,6 @@ Interval exp_neg_point(double v) {
 
 }  // namespace
 
-IVec<kLoopDim> over(const StepEnclosure<kLoopDim>& e, double ta, double tb) {
-  const double lo = (Interval(ta) - Interval(e.t0)).lower();
-  const double hi = (Interval(tb) - Interval(e.t0)).upper();
-  const Interval tau(std::max(0.0, lo), std::max(0.0, hi));
-  IVec<kLoopDim> r;
-  for (int i = 0; i < kLoopDim; ++i) {
-    const auto& c = e.coefficients[std::size_t(i)];
-    Interval p = c.back();
-    for (int k = int(c.size()) - 2; k >= 0; --k) p = p * tau + c[std::size_t(k)];
-    r[std::size_t(i)] = intersect_or(p, e.tube[std::size_t(i)]);
-  }
-  return r;
-}
-
 LoopQuantities loop_quantities(const sim::Scenario& sc, const sim::Regime& r,
                                const IVec<kLoopDim>& x, const Interval& t) {
   ClState<Interval> s;

@@ -1,19 +1,12 @@
 #pragma once
 /// What a campaign reads off a validated run of the closed loop (campaign/validated.hpp): the
-/// enclosure of every solution over a sub-interval of a step (the step's Taylor model on an
-/// interval time), the claimed quantities there by the controller's own templated formulas on
-/// Interval, and a rigorous e^{−x} for the finite-window bounds' decay.
+/// claimed quantities on a step's enclosure (StepEnclosure::over) by the controller's own
+/// templated formulas on Interval, and a rigorous e^{−x} for the finite-window bounds' decay.
 #include <array>
 
 #include "skateproof/validated/closed_loop.hpp"
 
 namespace skateproof::validated {
-
-/// Every solution at t ∈ [ta, tb] ⊆ [e.t0, e.t1] lies in the result: the step's dense output
-/// Σ_{k<K} c_k τ^k + c_K τ^K evaluated by Horner on the interval τ = [ta − t0, tb − t0] (a
-/// valid enclosure of the polynomial's range, c_K being the remainder coefficient over the
-/// whole step), intersected with the tube. ta = tb gives e.at(ta).
-IVec<kLoopDim> over(const StepEnclosure<kLoopDim>& e, double ta, double tb);
 
 /// The campaign's quantities on a box of closed-loop states x (model (10) and the controller's
 /// states) at times t in regime r: |x̃4| = |x4 − x4*|, |x̃5| = |x5 − x5*|, |z_g|, |g̃| (step 1,
