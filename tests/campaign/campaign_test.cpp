@@ -116,7 +116,7 @@ TEST_CASE("draws respect the reference class and the initial ranges", "[campaign
   for (int n : kinds) CHECK(n > 100);  // 800 pieces, weights 1:1:1:1
 }
 
-TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[campaign]") {
+TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[campaign][slow]") {
   TempDir t("mc_threads");
   const Campaign c = load_campaign(t.file("c.toml", small_campaign()));
   const Predicted p = no_bounds();
@@ -182,7 +182,7 @@ TEST_CASE("identical results for 1 and 2 threads and for any shard split", "[cam
   }
 }
 
-TEST_CASE("resume after an interruption gives the uninterrupted result", "[campaign]") {
+TEST_CASE("resume after an interruption gives the uninterrupted result", "[campaign][slow]") {
   TempDir t("mc_resume");
   const Campaign c = load_campaign(t.file("c.toml", small_campaign()));
   const Predicted p = no_bounds();

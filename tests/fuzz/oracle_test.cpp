@@ -45,7 +45,7 @@ TEST_CASE("the model reads and re-spells the shipped certificate byte for byte",
   CHECK(skateproof::fuzz::serialise(*c, true) == text);
 }
 
-TEST_CASE("the shipped certificate and its one-case reduction pass the oracle", "[fuzz]") {
+TEST_CASE("the shipped certificate and its one-case reduction pass the oracle", "[fuzz][slow]") {
   CHECK_FALSE(skateproof::fuzz::oracle_failure(*skateproof::fuzz::parse_model(shipped())));
   const CertModel c = one_case();
   const std::string text = skateproof::fuzz::serialise(c, true);
