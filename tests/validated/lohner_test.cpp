@@ -229,3 +229,36 @@ TEST_CASE("validated: a wrong Taylor coefficient is caught (must fail)", "[valid
              !inside(mcos(Mp(s.t1)).enclosure(), s.end[0]);
   CHECK(missed);
 }
+
+// A forced oscillator x1' = x2, x2' = −x1 + 4 x3, driven by a constant x3 (x3' = 0) known to
+// ±1e-6: x1 = 4c + (1 − 4c) cos t, x2 = −(1 − 4c) sin t for x3 = c, from (1, 0).
+struct Forced {
+  template <class T>
+  void operator()(const T&, const std::array<T, 3>& x, std::array<T, 3>& dx) const {
+    dx[0] = x[1];
+    dx[1] = 4.0 * x[2] - x[0];
+    dx[2] = 0.0 * x[2];
+  }
+};
+
+TEST_CASE("validated: a state no other state feeds keeps its own frame (block QR)", "[validated]") {
+  // x3 feeds the oscillator, nothing feeds x3: its box stays [c ± 1e-6] (its f is 0; up to
+  // the roundings of the set's centre and frame, 1e-9 relative), and the oscillator's width is
+  // not mixed back into it. One QR frame over all three states
+  // mixes them: x3's width then grows with the oscillator's.
+  const Forced f;
+  const auto at = [&](double) -> const Forced& { return f; };
+  v::IVec<3> box{Interval(1.0), Interval(0.0), Interval(0.5 - 1e-6, 0.5 + 1e-6)};
+  const auto run = v::integrate<3>(at, 0.0, 20.0, v::LohnerSet<3>::from_box(box), v::Options{});
+  INFO("stopped at " << run.t_reached << ": " << run.stop_reason);
+  REQUIRE(run.complete);
+  for (const auto& s : run.steps) {
+    INFO("t = " << s.t1 << ": x3 in " << s.end[2]);
+    REQUIRE(width(s.end[2]) <= 2e-6 * (1 + 1e-9));
+    for (const double c : {0.5 - 1e-6, 0.5, 0.5 + 1e-6}) {
+      const Mp k(4 * c), ct = mcos(Mp(s.t1)), st = msin(Mp(s.t1));
+      REQUIRE(inside((k + (Mp(1) - k) * ct).enclosure(), s.end[0]));
+      REQUIRE(inside((Mp(0) - (Mp(1) - k) * st).enclosure(), s.end[1]));
+    }
+  }
+}

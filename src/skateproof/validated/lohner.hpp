@@ -21,7 +21,8 @@
 ///  3. by the mean value theorem on φ_h over hull, for x = x̂ + A r:
 ///     φ_h(x) ∈ z + (J A) r̲, z = T(x̂) + h^K c_K([t, t+h], B), J ∋ ∂φ_h/∂x(hull) (see
 ///     lohner_step_tape);
-///  4. Lohner: x̂' = mid z, A' = Q of a column-pivoted QR of mid(J A) diag(rad r̲),
+///  4. Lohner: x̂' = mid z, A' = Q of a column-pivoted QR of mid(J A) diag(rad r̲), block by
+///     block over the strongly connected components of J's dependencies (block_qr_frame),
 ///     r̲' = (A'⁻¹ J A) r̲ + A'⁻¹ (z − x̂'), with A'⁻¹ enclosed rigorously (Neumann series
 ///     bound on I − Aᵀ A), and hull' = (z + J A r̲) ∩ (x̂' + A' r̲').
 /// Every operation on enclosures is an Interval operation (directed rounding, elementary
@@ -29,6 +30,7 @@
 #include <Eigen/Core>
 #include <Eigen/QR>
 #include <algorithm>
+#include <cstdio>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -213,11 +215,13 @@ IMat<N> mat_mat(const IMat<N>& a, const IMat<N>& b) {
   return r;
 }
 
-/// An enclosure of Q⁻¹ for a nearly orthogonal Q: with P = Qᵀ and E = I − P Q, ‖E‖∞ < 1 gives
-/// Q⁻¹ = (I − E)⁻¹ P and ‖Q⁻¹ − P‖∞ ≤ ‖E‖∞ ‖P‖∞ / (1 − ‖E‖∞), which bounds every entry.
+/// An enclosure of Q⁻¹ from an approximate inverse p (for a nearly orthogonal Q, p = Qᵀ): with
+/// E = I − P Q, ‖E‖∞ < 1/2 gives Q⁻¹ = (I − E)⁻¹ P and ‖Q⁻¹ − P‖∞ ≤ ‖E‖∞ ‖P‖∞ / (1 − ‖E‖∞),
+/// which bounds every entry.
 template <int N>
-std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q) {
-  const IMat<N> Q = to_interval<N>(q), P = to_interval<N>(q.transpose());
+std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q,
+                                         const Eigen::Matrix<double, N, N>& p) {
+  const IMat<N> Q = to_interval<N>(q), P = to_interval<N>(p);
   const IMat<N> PQ = mat_mat<N>(P, Q);
   Interval e_norm(0.0), p_norm(0.0);
   for (int i = 0; i < N; ++i) {
@@ -235,6 +239,49 @@ std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q) {
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) r(i, j) += Interval(-d, d);
   return r;
+}
+
+/// Lohner's frame for the next step, block by block: the strongly connected components of
+/// J's dependency graph (i depends on j when J(i, j) is not exactly 0), each with the Q of a
+/// column-pivoted QR of its diagonal block of m = mid(J A) diag(rad r̲). A state group that no
+/// other state feeds (the reference, the η̄ filter) then keeps its own frame: one Q over all
+/// states mixes the wide states' box into theirs, where the flow never puts it (their f is
+/// exact). Any invertible frame is sound; this one is orthogonal, and block-diagonal in the
+/// blocks' order. Since A is block-diagonal too, J A is block-triangular: a block's r̲ receives
+/// only what the blocks it depends on put into it.
+template <int N>
+Eigen::Matrix<double, N, N> block_qr_frame(const IMat<N>& J, const Eigen::Matrix<double, N, N>& m) {
+  std::array<std::array<bool, N>, N> reach{};
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      reach[std::size_t(i)][std::size_t(j)] =
+          i == j || !(J(i, j).lower() == 0 && J(i, j).upper() == 0);
+  for (int k = 0; k < N; ++k)  // Warshall's transitive closure
+    for (int i = 0; i < N; ++i)
+      if (reach[std::size_t(i)][std::size_t(k)])
+        for (int j = 0; j < N; ++j)
+          reach[std::size_t(i)][std::size_t(j)] =
+              reach[std::size_t(i)][std::size_t(j)] || reach[std::size_t(k)][std::size_t(j)];
+  Eigen::Matrix<double, N, N> q = Eigen::Matrix<double, N, N>::Zero();
+  std::array<bool, N> done{};
+  for (int i = 0; i < N; ++i) {
+    if (done[std::size_t(i)]) continue;
+    std::vector<int> s;
+    for (int j = i; j < N; ++j)
+      if (reach[std::size_t(i)][std::size_t(j)] && reach[std::size_t(j)][std::size_t(i)]) {
+        s.push_back(j);
+        done[std::size_t(j)] = true;
+      }
+    const int n = int(s.size());
+    Eigen::MatrixXd b(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int c = 0; c < n; ++c) b(a, c) = m(s[std::size_t(a)], s[std::size_t(c)]);
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(b);
+    const Eigen::MatrixXd qb = qr.householderQ();
+    for (int a = 0; a < n; ++a)
+      for (int c = 0; c < n; ++c) q(s[std::size_t(a)], s[std::size_t(c)]) = qb(a, c);
+  }
+  return q;
 }
 
 }  // namespace detail
@@ -349,8 +396,48 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
   //    h, which needs no proof; any h gives an enclosure).
   std::vector<Interval> rem(N);
   Interval Hp, H, T, hk_rem, Hk_rem;  // h (enclosed), [0, h], [t0, t1], h^K, [0, h]^K
+  // The variational equation over ([t0, t1], B): D = Df(B) (∂c_1/∂y), R = ∂c_{p+1}/∂y (the
+  // Jacobian's remainder) and W ⊇ V([0, h]) by Picard, I + [0, h] D W ⊆ W. It fails when h D is
+  // not contracting enough: the step then halves, as for the a-priori enclosure.
+  std::array<Jet, N> xa;
+  detail::IMat<N> R, I, W;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) I(i, j) = Interval(i == j ? 1.0 : 0.0);
+  const auto variational = [&]() {
+    for (int i = 0; i < N; ++i) xa[std::size_t(i)] = Jet::variable(B[std::size_t(i)], i);
+    rep_ad.run(Jet(T), xa, p + 1, hook);
+    detail::IMat<N> D;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) {
+        D(i, j) = rep_ad.coefficients()[std::size_t(i)][1].derivative(j);
+        R(i, j) = rep_ad.coefficients()[std::size_t(i)][std::size_t(p) + 1].derivative(j);
+      }
+    W = I;
+    for (int it = 0; it < 8; ++it) {
+      detail::IMat<N> Wn = detail::mat_mat<N>(D, W);
+      bool ok = true;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Wn(i, j) = I(i, j) + H * Wn(i, j);
+          ok = ok && subset_of(Wn(i, j), W(i, j));
+        }
+      if (ok) return true;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) {
+          Interval u;
+          hull_of(Wn(i, j), W(i, j), &u);
+          const double w = width(u) * 0.1 + 1e-15;
+          W(i, j) = Interval(u.lower() - w, u.upper() + w);
+        }
+    }
+    return false;
+  };
   for (int attempt = 0;; ++attempt) {
-    if (!apriori()) return StepFailure{"no a-priori enclosure down to step " + std::to_string(h)};
+    if (!apriori()) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g s", h);
+      return StepFailure{std::string("no a-priori enclosure down to step ") + buf};
+    }
     if (!(t1 > t0)) return StepFailure{"step below the resolution of t"};
     Hp = Interval(t1) - Interval(t0);  // the exact length, enclosed
     H = Interval(0.0, Hp.upper());
@@ -365,7 +452,12 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
       w_rem = std::max(w_rem, mag(rem[std::size_t(i)] * hk_rem));
     }
     if (!std::isfinite(w_rem)) return StepFailure{"non-finite Taylor remainder"};
-    if (w_rem <= o.rem_factor * o.tol || attempt >= 4 || t1 - t0 <= o.h_min) break;
+    if (w_rem <= o.rem_factor * o.tol || attempt >= 4 || t1 - t0 <= o.h_min) {
+      if (variational()) break;
+      if (t1 - t0 <= o.h_min) return StepFailure{"no enclosure of the variational equation"};
+      h = 0.5 * (t1 - t0);
+      continue;
+    }
     h = (t1 - t0) * std::max(0.1, 0.9 * std::pow(o.tol / w_rem, 1.0 / K));
   }
   // 3. Taylor map at x̂ (with its remainder), its range over the step from the hull, and the
@@ -388,37 +480,6 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
     dense[std::size_t(i)].push_back(rem[std::size_t(i)]);
   }
   {
-    std::array<Jet, N> xa;
-    // ∂c_k/∂y over ([t0, t1], B), k ≤ p + 1: D = Df(B) (k = 1) and the remainder's (k = p + 1).
-    for (int i = 0; i < N; ++i) xa[std::size_t(i)] = Jet::variable(B[std::size_t(i)], i);
-    rep_ad.run(Jet(T), xa, p + 1, hook);
-    detail::IMat<N> D, R, I, W;
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) {
-        D(i, j) = rep_ad.coefficients()[std::size_t(i)][1].derivative(j);
-        R(i, j) = rep_ad.coefficients()[std::size_t(i)][std::size_t(p) + 1].derivative(j);
-        I(i, j) = Interval(i == j ? 1.0 : 0.0);
-      }
-    W = I;
-    bool ok = false;
-    for (int it = 0; it < 8 && !ok; ++it) {
-      detail::IMat<N> Wn = detail::mat_mat<N>(D, W);
-      ok = true;
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) {
-          Wn(i, j) = I(i, j) + H * Wn(i, j);
-          ok = ok && subset_of(Wn(i, j), W(i, j));
-        }
-      if (ok) break;
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) {
-          Interval u;
-          hull_of(Wn(i, j), W(i, j), &u);
-          const double w = width(u) * 0.1 + 1e-15;
-          W(i, j) = Interval(u.lower() - w, u.upper() + w);
-        }
-    }
-    if (!ok) return StepFailure{"no enclosure of the variational equation"};
     const detail::IMat<N> RW = detail::mat_mat<N>(R, W);
     Interval hp1(1.0);
     for (int k = 0; k <= p; ++k) hp1 *= Hp;
@@ -444,9 +505,8 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j)
       Mm(i, j) = mid(M(i, j)) * (any_width ? rad(set.r[std::size_t(j)]) : 1.0);
-  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, N, N>> qr(Mm);
-  Eigen::Matrix<double, N, N> Q = qr.householderQ();
-  std::optional<detail::IMat<N>> Qinv = detail::inverse_enclosure<N>(Q);
+  Eigen::Matrix<double, N, N> Q = detail::block_qr_frame<N>(J, Mm);
+  std::optional<detail::IMat<N>> Qinv = detail::inverse_enclosure<N>(Q, Q.transpose());
   if (!Qinv) {  // Q far from orthogonal (cannot happen for Householder): the identity
     Q.setIdentity();
     Qinv = detail::to_interval<N>(Q);
