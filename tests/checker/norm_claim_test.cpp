@@ -8,10 +8,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <array>
+#include <limits>
+#include <random>
 #include <string>
 
+#include "skateproof/checker/ball.hpp"
 #include "skateproof/checker/det_closed.hpp"
+#include "skateproof/checker/iv.hpp"
 #include "skateproof/checker/kappa.hpp"
 #include "skateproof/model/params.hpp"
 
@@ -118,4 +123,121 @@ TEST_CASE("norm claims: beta1 with beta0 decides each as alone", "[checker]") {
   CHECK(b1.confirm_with_beta0(box, t1 * 1.02, t0 * 0.5, 30, 1 << 16)[1].refuted);
   const auto wrong = b0.confirm_with_beta0(box, t1 * 1.02, t0 * 1.02, 30, 1 << 16);
   CHECK_FALSE((wrong[0].confirmed || wrong[1].confirmed));
+}
+
+// The interval arithmetic (checker/iv.hpp): inside an IvRounding scope an operation's
+// result encloses the exact one (1/3 is not a double: a correctly rounded interval has two
+// distinct ends around it), and an Arb ball converts outward.
+TEST_CASE("norm claims: CGAL intervals round outward inside their scope", "[checker]") {
+  checker::Ball third = checker::Ball(1.0) / checker::Ball(3.0);
+  checker::Iv q(0.0);
+  {
+    const checker::IvRounding scope;
+    q = checker::Iv(1.0) / checker::Iv(3.0);
+  }
+  CHECK(q.inf() < q.sup());
+  CHECK(q.inf() <= checker::lower_of(third, 1));
+  CHECK(checker::upper_of(third, 1) <= q.sup());
+  const checker::Iv t = checker::to_iv(third);
+  CHECK(t.inf() <= checker::lower_of(third, 1));
+  CHECK(checker::upper_of(third, 1) <= t.sup());
+  CHECK(t.inf() < t.sup());
+  const checker::Iv nan(std::nan(""), 1.0);
+  CHECK(checker::up(nan) == std::numeric_limits<double>::infinity());
+  CHECK(checker::lo(nan) == -std::numeric_limits<double>::infinity());
+}
+
+// Every kind's engine enclosure (NormClaim::enclose: CGAL intervals for every kind but kFg)
+// contains the Arb reference (at_unit_point, 64-bit balls) at random points of random
+// sub-boxes of the setup box, from the whole box down to single points (containment, not
+// closeness: the reference's 64-bit ball, rounded outward, must lie inside; at a random
+// point the exact value is not at an end of a correct enclosure, so it does). Sub-boxes of
+// the box only: sign·N ≥ L holds there.
+TEST_CASE("norm claims: the interval engine encloses the Arb reference", "[checker]") {
+  const Setup s = setup();
+  using NK = checker::NormKind;
+  std::mt19937_64 rng(20261224);
+  auto unit = [&] { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); };
+  int points = 0;
+  for (NK kind : {NK::kInvHg, NK::kFg, NK::kX4, NK::kDfDeta, NK::kF12, NK::kSigma1, NK::kQ0,
+                  NK::kBeta1, NK::kBeta0, NK::kRho22}) {
+    INFO("kind " << static_cast<int>(kind));
+    const checker::NormClaim claim(kind, s.cp, s.sign, s.L, s.cc);
+    for (int n = 0; n < 40; ++n) {
+      checker::UnitBox b = s.box;
+      // 2^0 .. 2^-19 of the box for n < 20, a random point of it (width 0) for n ≥ 20.
+      for (std::size_t d = 0; d < 3; ++d) {
+        const double span = s.box.hi[d] - s.box.lo[d];
+        const double w = n < 20 ? span * std::ldexp(1.0, -n) : 0.0;
+        b.lo[d] = s.box.lo[d] + unit() * (span - w);
+        b.hi[d] = b.lo[d] + w;
+      }
+      const std::array<double, 2> enc = claim.enclose(b);
+      REQUIRE(enc[0] <= enc[1]);
+      for (int m = 0; m < 4; ++m) {
+        std::array<double, 3> u;
+        for (std::size_t d = 0; d < 3; ++d) u[d] = b.lo[d] + unit() * (b.hi[d] - b.lo[d]);
+        const std::array<double, 2> ref = claim.at_unit_point(u);
+        INFO("box " << n << " point " << u[0] << " " << u[1] << " " << u[2]);
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "enc %.17g %.17g ref %.17g %.17g", enc[0], enc[1], ref[0],
+                      ref[1]);
+        INFO(buf);
+        CHECK(enc[0] <= ref[0]);
+        CHECK(ref[1] <= enc[1]);
+        ++points;
+      }
+    }
+  }
+  CHECK(points == 1600);
+  // At α = 0 sin and cos are exact (0, 1) and η̄ at a dyadic u3 is exact, so the engine's
+  // interval is its rounding alone: rounded to nearest instead of outward it would be a
+  // point, inside which the reference's outward ball does not fit. The engine's rounding
+  // scope is left behind it: round-to-nearest again (Arb and the rest of the program need it).
+  for (NK kind : {NK::kInvHg, NK::kX4, NK::kDfDeta, NK::kF12, NK::kSigma1, NK::kQ0, NK::kBeta1,
+                  NK::kBeta0, NK::kRho22}) {
+    INFO("kind " << static_cast<int>(kind));
+    const checker::NormClaim claim(kind, s.cp, s.sign, s.L, s.cc);
+    for (int l = 1; l < 8; ++l) {
+      checker::UnitBox b;
+      b.lo = b.hi = {0.0, 0.0, l / 8.0};
+      const std::array<double, 2> enc = claim.enclose(b);
+      CHECK(CGAL::FPU_get_cw() == CGAL_FE_TONEAREST);
+      const std::array<double, 2> ref = claim.at_unit_point(b.lo);
+      INFO("u3 " << l << "/8");
+      CHECK(enc[0] <= ref[0]);
+      CHECK(ref[1] <= enc[1]);
+    }
+    CHECK(claim.confirm(s.box, 1e9, 30, 1 << 16).confirmed);
+    CHECK(CGAL::FPU_get_cw() == CGAL_FE_TONEAREST);
+  }
+}
+
+// A lowered bound is rejected by the interval engine for every kind, alone and paired: just
+// under the largest sampled value it is not confirmed, and under half the centre's value it
+// is refuted at the first evaluation; a bound a little above is confirmed.
+TEST_CASE("norm claims: a lowered bound is rejected on intervals", "[checker]") {
+  const Setup s = setup();
+  const checker::UnitBox& box = s.box;
+  using NK = checker::NormKind;
+  const std::array<double, 3> mid{0.5 * (box.lo[0] + box.hi[0]), 0.5 * (box.lo[1] + box.hi[1]),
+                                  0.5 * (box.lo[2] + box.hi[2])};
+  for (NK kind : {NK::kX4, NK::kDfDeta, NK::kF12, NK::kQ0, NK::kBeta0, NK::kRho22}) {
+    INFO("kind " << static_cast<int>(kind));
+    const checker::NormClaim claim(kind, s.cp, s.sign, s.L, s.cc);
+    const double top = grid_top(claim, box);
+    REQUIRE(top > 0);
+    CHECK_FALSE(claim.confirm(box, top * (1 - 1e-6), 30, 1 << 16).confirmed);
+    const checker::Confirmation r =
+        claim.confirm(box, 0.5 * claim.at_unit_point(mid)[0], 30, 1 << 16);
+    CHECK(r.refuted);
+    CHECK(r.evaluations == 1);
+    CHECK(claim.confirm(box, top * 1.02, 30, 1 << 16).confirmed);
+  }
+  const checker::NormClaim b1(NK::kBeta1, s.cp, s.sign, s.L, s.cc);
+  const double t1 = grid_top(b1, box);
+  const double c0 = checker::NormClaim(NK::kBeta0, s.cp, s.sign, s.L, s.cc).at_unit_point(mid)[0];
+  const auto pair = b1.confirm_with_beta0(box, t1 * (1 - 1e-6), 0.5 * c0, 30, 1 << 16);
+  CHECK_FALSE(pair[0].confirmed);
+  CHECK(pair[1].refuted);
 }

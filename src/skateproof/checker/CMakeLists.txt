@@ -1,5 +1,6 @@
 # The independent certificate checker: shares no code with src/skateproof/certify beyond the
-# file format (proofs/FORMAT.md); Arb (not the certifier's interval type) and CGAL.
+# file format (proofs/FORMAT.md); Arb and CGAL (coverage; Interval_nt for the 3-D norm claims),
+# not the certifier's interval type.
 # The top level's pkg_check_modules(MPFR/GMP) cache MPFR_LIBRARIES = "mpfr;gmp", which CGAL's
 # FindMPFR takes for a library path: a fresh configure fails. Hand CGAL the full paths, in
 # this directory's scope only.

@@ -1,26 +1,29 @@
 #pragma once
 /// The constants of (37) and of N(α) (Coq Nc) for one case, as Arb balls, ε1 and ε3 carrying
-/// the case's sign: shared by the checker's closed-form transcriptions (det_closed.cpp,
-/// kappa.cpp).
+/// the case's sign (over a constant type C: Ball, or kappa.cpp's Iv): shared by the checker's
+/// closed-form transcriptions (det_closed.cpp, kappa.cpp).
 #include "skateproof/checker/ball.hpp"
 #include "skateproof/checker/det_hg.hpp"
 
 namespace skateproof::checker {
 
-struct CaseConsts {
-  Ball e1, e2, e3, e4;
-  Ball mu_term;  // (ε1 + ε3) μ: f_c1 = ε1 (s1 + μ) + ε3 (s2 + μ) (37)
-  Ball k3;  // ε1ε2/2: f_c3 = (ε1ε2/4) sin 2α1 − ε4 c2 = (ε1ε2/2) s1 c1 − ε4 c2 (37)
-  Ball n0;  // ε1ε2ε3ε4/4      (Coq Nc)
-  Ball n1;  // ε1²ε2ε4/3       (Coq Nc)
-  Ball n2;  // ε1²ε2²ε3/12     (Coq Nc)
+template <class C>
+struct CaseConstsT {
+  C e1, e2, e3, e4;
+  C mu_term;  // (ε1 + ε3) μ: f_c1 = ε1 (s1 + μ) + ε3 (s2 + μ) (37)
+  C k3;       // ε1ε2/2: f_c3 = (ε1ε2/4) sin 2α1 − ε4 c2 = (ε1ε2/2) s1 c1 − ε4 c2 (37)
+  C n0;       // ε1ε2ε3ε4/4      (Coq Nc)
+  C n1;       // ε1²ε2ε4/3       (Coq Nc)
+  C n2;       // ε1²ε2²ε3/12     (Coq Nc)
   // f_c4 = (ε1²ε2/6) s1² c1 − (ε3ε4/4) sin 2α2 − ε1ε4 s1 c2, so
   // ∂f_c4/∂α1 = (ε1²ε2/6)(2 s1 c1² − s1³) − ε1ε4 c1 c2, ∂f_c4/∂α2 = −(ε3ε4/2)(c2² − s2²) + ε1ε4 s1
   // s2.
-  Ball p1;  // ε1²ε2/6
-  Ball p2;  // ε3ε4/2
-  Ball p3;  // ε1ε4
+  C p1;  // ε1²ε2/6
+  C p2;  // ε3ε4/2
+  C p3;  // ε1ε4
 };
+/// As Arb balls (kappa.cpp converts them outward to its interval type).
+using CaseConsts = CaseConstsT<Ball>;
 
 inline CaseConsts case_consts(const CaseParams& p) {
   CaseConsts k;

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 #include "skateproof/checker/ball.hpp"
 #include "skateproof/checker/case_consts.hpp"
+#include "skateproof/checker/iv.hpp"
 
 namespace skateproof::checker {
 namespace {
@@ -14,11 +17,30 @@ using D2 = DualN<2>;
 
 using KConsts = CaseConsts;
 
-struct WConsts {
-  Ball w11, w12, w13, w22, w23, w33, w11_inv;  // w11_inv = (W⁻¹)₁₁
-  bool positive_definite = false;              // leading minors > 0, proven
-  bool diagonal = false;                       // w12 = w13 = w23 = 0 exactly
+/// The constant type of a formula's value type S: Ball for Ball and its duals, Iv for Iv
+/// and its duals (iv.hpp). The formulas below are written once for both arithmetics.
+template <class S>
+struct ConstOfT {
+  using type = Ball;
 };
+template <>
+struct ConstOfT<Iv> {
+  using type = Iv;
+};
+template <std::size_t n>
+struct ConstOfT<IvDualN<n>> {
+  using type = Iv;
+};
+template <class S>
+using ConstOf = typename ConstOfT<S>::type;
+
+template <class C>
+struct WConstsT {
+  C w11, w12, w13, w22, w23, w33, w11_inv;  // w11_inv = (W⁻¹)₁₁
+  bool positive_definite = false;           // leading minors > 0, proven
+  bool diagonal = false;                    // w12 = w13 = w23 = 0 exactly
+};
+using WConsts = WConstsT<Ball>;
 
 WConsts w_consts(const SymMat3& W) {
   WConsts w;
@@ -36,10 +58,30 @@ WConsts w_consts(const SymMat3& W) {
 }
 
 /// The question's class constants and gains as balls (lower_order_sq).
-struct ClassBalls {
-  WConsts w;
-  Ball M, M3, eta_dot, K;
+template <class C>
+struct ClassT {
+  WConstsT<C> w;
+  C M, M3, eta_dot, K;
 };
+using ClassBalls = ClassT<Ball>;
+
+/// The outward Iv enclosures of the constants (Arb: outside an IvRounding scope).
+CaseConstsT<Iv> to_iv(const KConsts& k) {
+  CaseConstsT<Iv> r;
+  r.e1 = to_iv(k.e1), r.e2 = to_iv(k.e2), r.e3 = to_iv(k.e3), r.e4 = to_iv(k.e4);
+  r.mu_term = to_iv(k.mu_term), r.k3 = to_iv(k.k3);
+  r.n0 = to_iv(k.n0), r.n1 = to_iv(k.n1), r.n2 = to_iv(k.n2);
+  r.p1 = to_iv(k.p1), r.p2 = to_iv(k.p2), r.p3 = to_iv(k.p3);
+  return r;
+}
+ClassT<Iv> to_iv(const ClassBalls& c) {
+  ClassT<Iv> r;
+  const WConsts& w = c.w;
+  r.w = {to_iv(w.w11), to_iv(w.w12),     to_iv(w.w13),        to_iv(w.w22), to_iv(w.w23),
+         to_iv(w.w33), to_iv(w.w11_inv), w.positive_definite, w.diagonal};
+  r.M = to_iv(c.M), r.M3 = to_iv(c.M3), r.eta_dot = to_iv(c.eta_dot), r.K = to_iv(c.K);
+  return r;
+}
 
 /// sign·N intersected with [L, ∞) (L ≤ |det H̄_g| ≤ |N|, the case's verified bound): the
 /// value part only (for a dual, the function is unchanged, so its derivative stays valid).
@@ -50,8 +92,18 @@ Ball floor_at(const Ball& x, double L) {
   if (!std::isfinite(hi) || hi < L) return x;  // an empty intersection is impossible: keep x
   return interval(L, hi);
 }
+Iv floor_at(const Iv& x, double L) {
+  if (x.inf() >= L) return x;
+  const double hi = x.sup();
+  if (!std::isfinite(hi) || hi < L) return x;
+  return {L, hi};
+}
 template <std::size_t n>
 DualN<n> floor_at(const DualN<n>& x, double L) {
+  return {floor_at(x.v, L), x.d, x.nz};
+}
+template <std::size_t n>
+IvDualN<n> floor_at(const IvDualN<n>& x, double L) {
   return {floor_at(x.v, L), x.d, x.nz};
 }
 
@@ -69,10 +121,12 @@ struct KParts {
 template <class S, class E>
 struct Cof {
   S n, F1, F2, F3, a0, a1, g0, g1, b0, b1, A, B, C, G, P, d;
-  Cof(const S& s1, const S& c1, const S& s2, const S& c2, const E& eta, const KConsts& k, int sign,
+  using Cst = ConstOf<S>;
+  template <class KC>
+  Cof(const S& s1, const S& c1, const S& s2, const S& c2, const E& eta, const KC& k, int sign,
       double L)
       : n(floor_at(
-            Ball(static_cast<double>(sign)) * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))),
+            Cst(static_cast<double>(sign)) * (k.n0 + (k.n1 * (s1 * s2) - k.n2 * (c1 * (s1 * c2)))),
             L)),
         F1(k.mu_term + (k.e1 * s1 + k.e3 * s2)),
         F2(k.e2 * c1),
@@ -81,22 +135,23 @@ struct Cof {
         a1(k.e3 * c2),
         g0(k.k3 * (sqr(c1) - sqr(s1))),  // ∂f_c3/∂α: (ε1ε2/2) cos 2α1, ε4 s2
         g1(k.e4 * s2),
-        b0(k.p1 * (s1 * (Ball(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2)),
+        b0(k.p1 * (s1 * (Cst(2.0) * sqr(c1) - sqr(s1))) - k.p3 * (c1 * c2)),
         b1(k.p3 * (s1 * s2) - k.p2 * (sqr(c2) - sqr(s2))),
         A(a0 * b1 - a1 * b0),
         B(b1 - a1 * F3),
         C(a0 * F3 - b0),
         G(a0 * g1 - a1 * g0),
         P(b0 * g1 - b1 * g0),
-        d(at_least_one(Ball(1.0) + sqr(F3 + eta * F1))) {}
+        d(at_least_one(Cst(1.0) + sqr(F3 + eta * F1))) {}
 
   /// c = H̄_g⁻¹ e3 = (A d^{3/2}, B d, C d)/n and cᵀ W c (for a diagonal W, whose
   /// off-diagonal entries are exactly 0, without the cross terms: they are exactly 0).
-  KParts<S> kappa_parts(const WConsts& w) const {
+  template <class W>
+  KParts<S> kappa_parts(const W& w) const {
     const S x0 = A * d * sqrt(d) / n, x1 = B * d / n, x2 = C * d / n;
     const S diag = w.w11 * sqr(x0) + w.w22 * sqr(x1) + w.w33 * sqr(x2);
     if (w.diagonal) return {x0, diag};
-    return {x0, diag + Ball(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2))};
+    return {x0, diag + Cst(2.0) * (w.w12 * (x0 * x1) + w.w13 * (x0 * x2) + w.w23 * (x1 * x2))};
   }
   /// n² |e1ᵀH̄_g⁻¹|² (row 1 of N H̄_g⁻¹, kappa.hpp), the √d and d^{3/2} entries squared as
   /// d (·)² and d³ (·)².
@@ -115,8 +170,8 @@ void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.
 
 /// ‖H̄_g⁻¹‖_F² = Σ (N H̄_g⁻¹)ᵢⱼ² / N² (kappa.hpp), the squares of the √d and d^{3/2} entries
 /// taken as d (·)² and d³ (·)² (no square root). Indices: a0, a1 = ∂f_c1/∂α1, ∂f_c1/∂α2, etc.
-template <class S>
-S inv_frob_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta, const KConsts& k,
+template <class S, class KC>
+S inv_frob_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta, const KC& k,
               int sign, double L) {
   const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
   const S &F1 = f.F1, &F2 = f.F2, &F3 = f.F3, &a0 = f.a0, &a1 = f.a1, &g0 = f.g0, &g1 = f.g1,
@@ -137,6 +192,7 @@ Ball nn_sqrt(const Ball& x) {
   arb_nonnegative_part(y.get(), y.get());
   return sqrt(y);
 }
+using checker::nn_sqrt;  // Iv's (iv.hpp)
 template <std::size_t n>
 DualN<n> nn_sqrt(const DualN<n>& x) {
   DualN<n> y = x;
@@ -153,38 +209,39 @@ DualN<n> nn_sqrt(const DualN<n>& x) {
 ///   ff = |∂f_g/∂η̄| η̇ + M + M3 |f_12|,  q0 = ‖A_g‖ ff,
 ///   β1 = |b| |e1ᵀH̄_g⁻¹| (‖A_g‖ K + M3),  β0 = |b| |e1ᵀH̄_g⁻¹| ff,  |b|² = cᵀ W c (c = H̄_g⁻¹e3),
 ///   ρ22 = |e1ᵀH̄_g⁻¹| |A_g e3| ff,  |A_g e3|² = |(f2, −f1, 1)|² = 1 + |f_12|².
-template <class S>
+template <class S, class KC, class CB>
 S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2, const S& eta,
-                 const KConsts& k, const ClassBalls& cb, int sign, double L, S* beta0 = nullptr) {
+                 const KC& k, const CB& cb, int sign, double L, S* beta0 = nullptr) {
+  using C = ConstOf<S>;
   const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
   const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
   const S F1sq = sqr(F1);
-  const S f2 = F4 + Ball(0.5) * (eta * F1sq);
+  const S f2 = F4 + C(0.5) * (eta * F1sq);
   const S f12sq = F1sq + sqr(f2);
   if (kind == NormKind::kF12) return f12sq;
   // d = 1 + w², w = F3 + η̄ F1 (Cof computes the same d, with the same operations).
-  auto d_of = [&](const S& F3) { return at_least_one(Ball(1.0) + sqr(F3 + eta * F1)); };
+  auto d_of = [&](const S& F3) { return at_least_one(C(1.0) + sqr(F3 + eta * F1)); };
   if (kind == NormKind::kSigma1) {
     // Expanded with cos² f3 + sin² f3 = 1 and x4* = y d^{−3/2}, y = F2 + η̄:
     // σ1² = (1 + w²)/d + 2 x4* (f2 − w f1)/√d + x4*² (1 + |f_12|²)
     //     = 1 + 2 y (f2 − w F1)/d² + y² (1 + |f_12|²)/d³.
     const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
     const S w = F3 + eta * F1;
-    const S d = at_least_one(Ball(1.0) + sqr(w));
+    const S d = at_least_one(C(1.0) + sqr(w));
     const S y = k.e2 * c1 + eta;  // F2 + η̄
-    return Ball(1.0) + (Ball(2.0) * (y * (f2 - w * F1)) / at_least_one(sqr(d)) +
-                        sqr(y * rpow32(d)) * (Ball(1.0) + f12sq));
+    return C(1.0) + (C(2.0) * (y * (f2 - w * F1)) / at_least_one(sqr(d)) +
+                     sqr(y * rpow32(d)) * (C(1.0) + f12sq));
   }
   const S f12 = nn_sqrt(f12sq);
-  const S a_norm = Ball(0.5) * (f12 + sqrt(Ball(4.0) + f12sq));
+  const S a_norm = C(0.5) * (f12 + sqrt(C(4.0) + f12sq));
   // ff and the cofactors only for the kinds that use them (β1 has no ff, q0 no cofactors).
   auto ff = [&](const S& d) {
-    return cb.eta_dot * nn_sqrt(Ball(0.25) * sqr(F1sq) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
+    return cb.eta_dot * nn_sqrt(C(0.25) * sqr(F1sq) + sqr(F1 / d)) + (cb.M + cb.M3 * f12);
   };
   if (kind == NormKind::kQ0) return sqr(a_norm * ff(d_of(k.k3 * (s1 * c1) - k.e4 * c2)));
   const Cof<S, S> f(s1, c1, s2, c2, eta, k, sign, L);
   const S r1_sq = f.row1_sq_n2(eta) / sqr(f.n);  // |e1ᵀH̄⁻¹|²
-  if (kind == NormKind::kRho22) return r1_sq * (Ball(1.0) + f12sq) * sqr(ff(f.d));
+  if (kind == NormKind::kRho22) return r1_sq * (C(1.0) + f12sq) * sqr(ff(f.d));
   const S b_r1_sq = f.kappa_parts(cb.w).q * r1_sq;  // |b|² |e1ᵀH̄⁻¹|²
   if (kind == NormKind::kBeta1) {
     // β0² too where asked (NormClaim::confirm_with_beta0): its own operations, on the
@@ -200,26 +257,32 @@ S lower_order_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& 
 ///   |f_g|² = F1² + (F4 + η̄ F1²/2)² + atan(w)²,   x4*² = (F2 + η̄)²/d³,
 ///   |∂f_g/∂η̄|² = |(0, F1²/2, F1/d)|² = F1⁴/4 + F1²/d²,
 /// with F4 = (ε1²ε2/6) s1² c1 − (ε3ε4/4) sin 2α2 − ε1ε4 s1 c2 = p1 s1² c1 − p2 s2 c2 − p3 s1 c2.
-template <class S>
+template <class S, class KC>
 S transverse_norm_sq(NormKind kind, const S& s1, const S& c1, const S& s2, const S& c2,
-                     const S& eta, const KConsts& k) {
+                     const S& eta, const KC& k) {
+  using C = ConstOf<S>;
   const S F1 = k.mu_term + (k.e1 * s1 + k.e3 * s2);
   const S F3 = k.k3 * (s1 * c1) - k.e4 * c2;
   const S w = F3 + eta * F1;
   switch (kind) {
     case NormKind::kFg: {
-      const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
-      return sqr(F1) + sqr(F4 + Ball(0.5) * (eta * sqr(F1))) + sqr(atan(w));
+      // Arb only (atan): NormClaim never evaluates kFg on intervals (on_intervals).
+      if constexpr (std::is_same_v<C, Ball>) {
+        const S F4 = k.p1 * (sqr(s1) * c1) - (k.p2 * (s2 * c2) + k.p3 * (s1 * c2));
+        return sqr(F1) + sqr(F4 + C(0.5) * (eta * sqr(F1))) + sqr(atan(w));
+      } else {
+        return C::largest() * sqr(F1);  // unbounded: never a confirmation
+      }
     }
     // d ∈ [1, ·] is a ball whose products with itself may reach below 0 (midpoint-radius), so
     // it is only ever divided by, or raised to −3/2 (rpow32), never multiplied by itself.
     case NormKind::kX4: {
-      const S d = at_least_one(Ball(1.0) + sqr(w));
+      const S d = at_least_one(C(1.0) + sqr(w));
       return sqr((k.e2 * c1 + eta) * rpow32(d));
     }
     default: {  // kDfDeta
-      const S d = at_least_one(Ball(1.0) + sqr(w));
-      return Ball(0.25) * sqr(sqr(F1)) + sqr(F1 / d);
+      const S d = at_least_one(C(1.0) + sqr(w));
+      return C(0.25) * sqr(sqr(F1)) + sqr(F1 / d);
     }
   }
 }
@@ -450,26 +513,63 @@ Confirmation Kappa::confirm(const UnitBox& box, double bound, int max_depth,
   return c;
 }
 
+// The NormClaim engine's two arithmetics over a scalar S: Arb balls (kFg, whose atan has no
+// interval form here) and CGAL intervals (iv.hpp: every other kind). D is S's first-order
+// dual; Scope is the rounding mode S's operations need (none for Arb, upward for Iv).
+template <class S>
+struct Arith;
+template <>
+struct Arith<Ball> {
+  using D = DualN<3>;
+  struct Scope {};
+};
+template <>
+struct Arith<Iv> {
+  using D = IvDualN<3>;
+  using Scope = IvRounding;
+};
+
+double up(const Ball& x) { return upper_of(x, 1); }
+double abs_up(const Ball& x) { return upper_abs_d(x); }
+
 struct NormClaim::Impl : UnitMap {
-  using D3 = DualN<3>;
   NormKind kind = NormKind::kInvHg;
-  KConsts k;
-  ClassBalls cb;
+  // The case's constants and the question's class, in each arithmetic: as balls, and
+  // outward as intervals.
+  template <class C>
+  struct Consts {
+    CaseConstsT<C> k;
+    ClassT<C> cb;
+  };
+  Consts<Ball> arb;
+  Consts<Iv> iv{};
+  Iv two_pi_i{0.0}, eta_lo_i{0.0}, eta_span_i{0.0};  // the unit map, outward
   int sign = 1;
   double L = 0;
+
+  bool on_intervals() const { return kind != NormKind::kFg; }
+
+  template <class C>
+  const Consts<C>& consts() const {
+    if constexpr (std::is_same_v<C, Ball>)
+      return arb;
+    else
+      return iv;
+  }
 
   // The square of the norm (the engine below bounds it: no square root in the enclosures).
   template <class S>
   S norm_sq(const S& s1, const S& c1, const S& s2, const S& c2, const S& eta) const {
+    const auto& c = consts<ConstOf<S>>();
     switch (kind) {
       case NormKind::kInvHg:
-        return inv_frob_sq<S>(s1, c1, s2, c2, eta, k, sign, L);
+        return inv_frob_sq<S>(s1, c1, s2, c2, eta, c.k, sign, L);
       case NormKind::kFg:
       case NormKind::kX4:
       case NormKind::kDfDeta:
-        return transverse_norm_sq<S>(kind, s1, c1, s2, c2, eta, k);
+        return transverse_norm_sq<S>(kind, s1, c1, s2, c2, eta, c.k);
       default:
-        return lower_order_sq<S>(kind, s1, c1, s2, c2, eta, k, cb, sign, L);
+        return lower_order_sq<S>(kind, s1, c1, s2, c2, eta, c.k, c.cb, sign, L);
     }
   }
 
@@ -484,67 +584,139 @@ struct NormClaim::Impl : UnitMap {
       return {norm_sq<S>(s1, c1, s2, c2, eta)};
     } else {
       static_assert(K == 2);
+      const auto& c = consts<ConstOf<S>>();
       std::array<S, 2> out;
       if (!want[0]) {
-        out[1] = lower_order_sq<S>(NormKind::kBeta0, s1, c1, s2, c2, eta, k, cb, sign, L);
+        out[1] = lower_order_sq<S>(NormKind::kBeta0, s1, c1, s2, c2, eta, c.k, c.cb, sign, L);
         return out;
       }
-      out[0] = lower_order_sq<S>(NormKind::kBeta1, s1, c1, s2, c2, eta, k, cb, sign, L,
+      out[0] = lower_order_sq<S>(NormKind::kBeta1, s1, c1, s2, c2, eta, c.k, c.cb, sign, L,
                                  want[1] ? &out[1] : nullptr);
       return out;
     }
   }
 
-  template <std::size_t K>
-  std::array<Ball, K> at_point(const std::array<double, 3>& u,
-                               const std::array<bool, K>& want) const {
-    Ball s1, c1, s2, c2;
-    sin_cos(two_pi * Ball(u[0]), s1, c1);
-    sin_cos(two_pi * Ball(u[1]), s2, c2);
-    return values<K, Ball>(want, s1, c1, s2, c2, eta_at(Ball(u[2])));
+  // sin, cos of α1, α2 over a box or at a point: Arb, then (for Iv) converted outward. They
+  // call Arb, so never inside a Scope.
+  template <class S>
+  struct SinCos {
+    S s1, c1, s2, c2;
+  };
+  template <class S>
+  static SinCos<S> convert(const SinCos<Ball>& b) {
+    if constexpr (std::is_same_v<S, Ball>)
+      return b;
+    else
+      return {to_iv(b.s1), to_iv(b.c1), to_iv(b.s2), to_iv(b.c2)};
+  }
+  template <class S>
+  SinCos<S> box_sc(const UnitBox& b) const {
+    SinCos<Ball> x;
+    sin_cos(two_pi * interval(b.lo[0], b.hi[0]), x.s1, x.c1);
+    sin_cos(two_pi * interval(b.lo[1], b.hi[1]), x.s2, x.c2);
+    return convert<S>(x);
+  }
+  template <class S>
+  SinCos<S> point_sc(const std::array<double, 3>& u) const {
+    SinCos<Ball> x;
+    sin_cos(two_pi * Ball(u[0]), x.s1, x.c1);
+    sin_cos(two_pi * Ball(u[1]), x.s2, x.c2);
+    return convert<S>(x);
+  }
+  // η̄ over the unit range [a, b] (a point when a = b); inside S's Scope.
+  template <class S>
+  S eta_over(double a, double b) const {
+    if constexpr (std::is_same_v<S, Ball>)
+      return eta_at(a == b ? Ball(a) : interval(a, b));
+    else
+      return eta_lo_i + eta_span_i * Iv(a, b);
+  }
+  // The step of the mean-value form in direction d: 2π[−r, r] in α, eta_span·[−r, r] in η̄.
+  template <class S>
+  S step(std::size_t d, double r) const {
+    if constexpr (std::is_same_v<S, Ball>)
+      return zero_pm((d < 2 ? two_pi : eta_span) * Ball(r));
+    else
+      return zero_pm(d < 2 ? two_pi_i : eta_span_i, r);
   }
 
-  using Grad = std::array<Ball, 3>;
+  template <std::size_t K, class S>
+  std::array<S, K> at_point(const std::array<double, 3>& u, const std::array<bool, K>& want) const {
+    const SinCos<S> x = point_sc<S>(u);
+    [[maybe_unused]] const typename Arith<S>::Scope scope;
+    return values<K, S>(want, x.s1, x.c1, x.s2, x.c2, eta_over<S>(u[2], u[2]));
+  }
+
+  template <class S>
+  using Grad = std::array<S, 3>;
 
   // What one evaluation found, per claim.
-  template <std::size_t K>
+  template <std::size_t K, class S>
   struct Eval {
     std::array<double, K> upper;  // of the norm² on the box
     std::array<int, K> widest{};
     std::array<bool, K> refuted{};
     std::array<double, K> value{};  // lower bound of the norm at the centre when refuted
-    std::array<Grad, K> grad;       // an enclosure of ∇f over the box (for its halves)
+    std::array<Grad<S>, K> grad;    // an enclosure of ∇f over the box (for its halves)
     std::array<bool, K> have_grad{};
   };
 
   // The claims' bounds: the norm is ≤ bound on the box where its square's upper end is
-  // ≤ limit = bound² rounded down.
+  // ≤ limit = bound² rounded down; it is refuted where the centre's norm² is above bound²
+  // (above its upper end sq_up for an interval).
   template <std::size_t K>
   struct Bounds {
     std::array<Ball, K> sq;
-    std::array<double, K> limit;
+    std::array<double, K> limit, sq_up;
     explicit Bounds(const std::array<double, K>& bound) {
       for (std::size_t i = 0; i < K; ++i) {
         sq[i] = sqr(Ball(bound[i]));
         limit[i] = lower_of(sq[i], 1);
+        sq_up[i] = upper_of(sq[i], 1);
       }
     }
   };
+  template <std::size_t K>
+  static bool above(const Ball& cm, const Bounds<K>& bd, std::size_t i) {
+    return arb_gt(cm.get(), bd.sq[i].get());
+  }
+  template <std::size_t K>
+  static bool above(const Iv& cm, const Bounds<K>& bd, std::size_t i) {
+    return lo(cm) > bd.sq_up[i];
+  }
+  // The norm's lower bound from its square's enclosure.
+  static double norm_lower(const Ball& sq) { return lower_of(sqrt(sq), 1); }
+  static double norm_lower(const Iv& sq) { return lo(CGAL::sqrt(sq)); }
 
   // The mean-value form about the centre m with the gradient enclosure g over the box:
   // f(X) ⊂ f(m) + Σ g_d · Δ_d, Δ = 2π[−r, r] in α and eta_span·[−r, r] in η̄. `widest`
   // (if given) receives the direction whose term is widest.
-  Ball mean_value(const Ball& cm, const Grad& g, const std::array<double, 3>& rad,
-                  int* widest) const {
-    Ball mv = cm;
+  template <class S>
+  S mean_value(const S& cm, const Grad<S>& g, const std::array<double, 3>& rad, int* widest) const {
+    S mv = cm;
     double w = -1;
     for (std::size_t d = 0; d < 3; ++d) {
-      const Ball term = g[d] * zero_pm((d < 2 ? two_pi : eta_span) * Ball(rad[d]));
+      const S term = g[d] * step<S>(d, rad[d]);
       mv = mv + term;
-      const double t = upper_abs_d(term);
+      const double t = abs_up(term);
       if (widest != nullptr && t > w) w = t, *widest = static_cast<int>(d);
     }
     return mv;
+  }
+
+  // The box's sin, cos and η̄ as duals in (u1, u2, u3), each of one variable (DualN::nz).
+  template <class S>
+  struct Duals {
+    typename Arith<S>::D s1, c1, s2, c2, eta;
+  };
+  template <class S>
+  static Duals<S> duals(const SinCos<S>& v, const S& eta) {
+    const S z(0.0), one(1.0);
+    return {{v.s1, {v.c1, z, z}, 1u},
+            {v.c1, {-v.s1, z, z}, 1u},
+            {v.s2, {z, v.c2, z}, 2u},
+            {v.c2, {z, -v.s2, z}, 2u},
+            {eta, {z, z, one}, 4u}};
   }
 
   // Per claim wanted, the better of the natural extension and the mean-value form at the
@@ -552,48 +724,61 @@ struct NormClaim::Impl : UnitMap {
   //
   // Cheap sufficient tests first, each ending the evaluation of a claim where it suffices
   // (none can change the verdict of the tests after it, which still run where it does not):
-  // - the natural extension over balls alone: the value part of the dual evaluation is the
-  //   same sequence of ball operations, so the gradient (several times its cost) is not
-  //   computed where it is enough;
+  // - the natural extension alone: the value part of the dual evaluation is the same
+  //   sequence of operations, so the gradient (several times its cost) is not computed where
+  //   it is enough;
   // - for a half of a bisected box, the mean-value form with the gradient enclosure of the
   //   enclosing box (`outer`: it encloses ∇f over every sub-box), about the half's centre;
   // - then the half's own gradient, as before.
-  template <std::size_t K>
-  Eval<K> eval(const UnitBox& b, const Bounds<K>& bd, std::array<bool, K> left,
-               const std::array<const Grad*, K>& outer) const {
-    Eval<K> out;
+  // The Arb calls (sin, cos) run before each Scope, the arithmetic of S inside it.
+  template <std::size_t K, class S>
+  Eval<K, S> eval(const UnitBox& b, const Bounds<K>& bd, std::array<bool, K> left,
+                  const std::array<const Grad<S>*, K>& outer) const {
+    using D = typename Arith<S>::D;
+    using Scope = typename Arith<S>::Scope;
+    Eval<K, S> out;
     out.upper.fill(std::numeric_limits<double>::infinity());
     auto any = [&] { return std::find(left.begin(), left.end(), true) != left.end(); };
-    const BoxBalls v = balls(b);
-    const std::array<Ball, K> nb = values<K, Ball>(left, v.s1, v.c1, v.s2, v.c2, v.eta);
+    std::array<double, 3> mid, rad;
+    for (std::size_t d = 0; d < 3; ++d) {
+      mid[d] = 0.5 * (b.lo[d] + b.hi[d]);  // exact: dyadic
+      rad[d] = 0.5 * (b.hi[d] - b.lo[d]);
+    }
+    const SinCos<S> v = box_sc<S>(b);
+    std::optional<Scope> scope;
+    scope.emplace();
+    const S eta = eta_over<S>(b.lo[2], b.hi[2]);
+    const std::array<S, K> nb = values<K, S>(left, v.s1, v.c1, v.s2, v.c2, eta);
     for (std::size_t i = 0; i < K; ++i) {
       if (!left[i]) continue;
-      out.upper[i] = upper_of(nb[i], 1);
+      out.upper[i] = up(nb[i]);
       left[i] = out.upper[i] > bd.limit[i];
     }
     if (!any()) return out;
-    const BoxDuals x = duals(b, v);
-    const std::array<double, 3>&mid = x.mid, &rad = x.rad;
-    const std::array<Ball, K> cm = at_point<K>(mid, left);
+    scope.reset();
+    const SinCos<S> cv = point_sc<S>(mid);
+    scope.emplace();
+    const std::array<S, K> cm =
+        values<K, S>(left, cv.s1, cv.c1, cv.s2, cv.c2, eta_over<S>(mid[2], mid[2]));
     for (std::size_t i = 0; i < K; ++i) {
       if (!left[i]) continue;
-      if (arb_gt(cm[i].get(), bd.sq[i].get())) {  // norm² > bound² at the centre
+      if (above(cm[i], bd, i)) {  // norm² > bound² at the centre
         out.refuted[i] = true;
-        out.value[i] = lower_of(sqrt(cm[i]), 1);
+        out.value[i] = norm_lower(cm[i]);
         left[i] = false;
       } else if (outer[i] != nullptr) {
-        out.upper[i] =
-            std::min(out.upper[i], upper_of(mean_value(cm[i], *outer[i], rad, nullptr), 1));
+        out.upper[i] = std::min(out.upper[i], up(mean_value<S>(cm[i], *outer[i], rad, nullptr)));
         left[i] = out.upper[i] > bd.limit[i];
       }
     }
     if (!any()) return out;
-    const std::array<D3, K> nat = values<K, D3>(left, x.s1, x.c1, x.s2, x.c2, x.eta);
+    const Duals<S> x = duals<S>(v, eta);
+    const std::array<D, K> nat = values<K, D>(left, x.s1, x.c1, x.s2, x.c2, x.eta);
     for (std::size_t i = 0; i < K; ++i) {
       if (!left[i]) continue;
-      out.upper[i] = std::min(out.upper[i], upper_of(nat[i].v, 1));
+      out.upper[i] = std::min(out.upper[i], up(nat[i].v));
       out.upper[i] =
-          std::min(out.upper[i], upper_of(mean_value(cm[i], nat[i].d, rad, &out.widest[i]), 1));
+          std::min(out.upper[i], up(mean_value<S>(cm[i], nat[i].d, rad, &out.widest[i])));
       out.grad[i] = nat[i].d;
       out.have_grad[i] = true;
     }
@@ -605,11 +790,11 @@ struct NormClaim::Impl : UnitMap {
   // term until the depth or its evaluation budget ends it, as `bisect` does for one claim,
   // the second half only while the first held. The open claims go on together while they
   // split across the same axis, and each alone from where they do not.
-  template <std::size_t K>
+  template <std::size_t K, class S>
   void confirm(const UnitBox& b, const Bounds<K>& bd, std::array<bool, K> want, int depth,
                std::size_t max_eval, const std::array<Confirmation*, K>& c,
-               const std::array<const Grad*, K>& outer) const {
-    const Eval<K> e = eval<K>(b, bd, want, outer);
+               const std::array<const Grad<S>*, K>& outer) const {
+    const Eval<K, S> e = eval<K, S>(b, bd, want, outer);
     int axis = -1;
     for (std::size_t i = 0; i < K; ++i) {
       if (!want[i]) continue;
@@ -634,7 +819,7 @@ struct NormClaim::Impl : UnitMap {
       }
     }
     if (axis == -1) return;
-    std::array<const Grad*, K> g;
+    std::array<const Grad<S>*, K> g;
     for (std::size_t i = 0; i < K; ++i) g[i] = e.have_grad[i] ? &e.grad[i] : outer[i];
     auto halves = [&](int a) {
       const auto w = static_cast<std::size_t>(a);
@@ -653,21 +838,43 @@ struct NormClaim::Impl : UnitMap {
           const auto h = halves(e.widest[i]);
           std::array<bool, K> only{};
           only[i] = true;
-          confirm<K>(h[0], bd, only, depth - 1, max_eval, c, g);
+          confirm<K, S>(h[0], bd, only, depth - 1, max_eval, c, g);
           if (c[i]->confirmed && !c[i]->refuted)
-            confirm<K>(h[1], bd, only, depth - 1, max_eval, c, g);
+            confirm<K, S>(h[1], bd, only, depth - 1, max_eval, c, g);
         }
         return;
       }
     }
     const auto [lo, hi] = halves(axis);
-    confirm<K>(lo, bd, want, depth - 1, max_eval, c, g);
+    confirm<K, S>(lo, bd, want, depth - 1, max_eval, c, g);
     bool more = false;
     for (std::size_t i = 0; i < K; ++i) {
       want[i] = want[i] && c[i]->confirmed && !c[i]->refuted;
       more = more || want[i];
     }
-    if (more) confirm<K>(hi, bd, want, depth - 1, max_eval, c, g);
+    if (more) confirm<K, S>(hi, bd, want, depth - 1, max_eval, c, g);
+  }
+
+  // confirm from the top, in the claim's arithmetic.
+  template <std::size_t K>
+  void confirm_top(const UnitBox& b, const Bounds<K>& bd, const std::array<bool, K>& want,
+                   int depth, std::size_t max_eval, const std::array<Confirmation*, K>& c) const {
+    if (on_intervals())
+      confirm<K, Iv>(b, bd, want, depth, max_eval, c, {});
+    else
+      confirm<K, Ball>(b, bd, want, depth, max_eval, c, {});
+  }
+
+  // The natural extension of the norm over b, in the claim's arithmetic.
+  template <class S>
+  std::array<double, 2> enclose(const UnitBox& b) const {
+    const SinCos<S> v = box_sc<S>(b);
+    [[maybe_unused]] const typename Arith<S>::Scope scope;
+    const S sq = values<1, S>({true}, v.s1, v.c1, v.s2, v.c2, eta_over<S>(b.lo[2], b.hi[2]))[0];
+    if constexpr (std::is_same_v<S, Ball>)
+      return {lower_of(nn_sqrt(sq), 1), upper_of(nn_sqrt(sq), 1)};
+    else
+      return {lo(nn_sqrt(sq)), up(nn_sqrt(sq))};
   }
 
   // The public confirm's start and end for one claim.
@@ -689,30 +896,37 @@ NormClaim::NormClaim(NormKind kind, const CaseParams& p, int det_sign, double L,
                      const ClassConsts& q)
     : impl_(new Impl) {
   impl_->kind = kind;
-  impl_->k = case_consts(p);
-  impl_->cb.w = w_consts(q.W);
-  impl_->cb.M = Ball(q.u_r_max);
-  impl_->cb.M3 = Ball(q.u_r3_max);
-  impl_->cb.eta_dot = Ball(q.eta_bar_dot_max);
-  impl_->cb.K = Ball(q.K_norm);
+  impl_->arb.k = case_consts(p);
+  impl_->arb.cb.w = w_consts(q.W);
+  impl_->arb.cb.M = Ball(q.u_r_max);
+  impl_->arb.cb.M3 = Ball(q.u_r3_max);
+  impl_->arb.cb.eta_dot = Ball(q.eta_bar_dot_max);
+  impl_->arb.cb.K = Ball(q.K_norm);
   impl_->sign = det_sign > 0 ? 1 : -1;
   impl_->L = L;
   impl_->set_unit_map(p);
+  impl_->iv = {to_iv(impl_->arb.k), to_iv(impl_->arb.cb)};
+  impl_->two_pi_i = to_iv(impl_->two_pi);
+  impl_->eta_lo_i = to_iv(impl_->eta_lo);
+  impl_->eta_span_i = to_iv(impl_->eta_span);
 }
 
 NormClaim::~NormClaim() { delete impl_; }
 
 std::array<double, 2> NormClaim::at_unit_point(const std::array<double, 3>& u) const {
-  const Ball v = sqrt(impl_->at_point<1>(u, {true})[0]);
+  const Ball v = sqrt(impl_->at_point<1, Ball>(u, {true})[0]);
   return {lower_of(v, 1), upper_of(v, 1)};
+}
+
+std::array<double, 2> NormClaim::enclose(const UnitBox& box) const {
+  return impl_->on_intervals() ? impl_->enclose<Iv>(box) : impl_->enclose<Ball>(box);
 }
 
 Confirmation NormClaim::confirm(const UnitBox& box, double bound, int max_depth,
                                 std::size_t max_evaluations) const {
   Confirmation c = Impl::start(bound);
   if (!c.confirmed) return c;
-  impl_->confirm<1>(box, Impl::Bounds<1>({bound}), {true}, max_depth, max_evaluations, {&c},
-                    {nullptr});
+  impl_->confirm_top<1>(box, Impl::Bounds<1>({bound}), {true}, max_depth, max_evaluations, {&c});
   Impl::finish(c);
   return c;
 }
@@ -725,8 +939,8 @@ std::array<Confirmation, 2> NormClaim::confirm_with_beta0(const UnitBox& box, do
     c[0] = c[1] = Confirmation{};
     return c;
   }
-  impl_->confirm<2>(box, Impl::Bounds<2>({bound1, bound0}), {c[0].confirmed, c[1].confirmed},
-                    max_depth, max_evaluations, {&c[0], &c[1]}, {nullptr, nullptr});
+  impl_->confirm_top<2>(box, Impl::Bounds<2>({bound1, bound0}), {c[0].confirmed, c[1].confirmed},
+                        max_depth, max_evaluations, {&c[0], &c[1]});
   for (Confirmation& x : c) Impl::finish(x);
   return c;
 }

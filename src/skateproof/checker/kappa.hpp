@@ -60,7 +60,9 @@ class Kappa final : public ConstantClaim {
 
 /// The 3-D constant records: a norm on α box × η̄ range, bisected in α and η̄ (none of these
 /// is monotone in η̄, so there is no end reduction). The box's η̄ part is unit coordinates
-/// over [eta_lo, eta_hi] of `p`. Arb, transcribed from (35)–(37) and these derivations:
+/// over [eta_lo, eta_hi] of `p`. Transcribed from (35)–(37) and these derivations, and
+/// evaluated in CGAL's directed-rounding intervals (iv.hpp) on sin, cos from Arb converted
+/// outward, except kFg (its atan: Arb balls throughout):
 /// - kInvHg: ‖H̄_g⁻¹‖_F ≥ ‖H̄_g⁻¹‖₂ (proofs/appendix-bounds.md §5), from
 ///   N H̄_g⁻¹ = [ (P + η̄(f_c1 G − A))√d   −G√d   A d^{3/2} ]
 ///             [ f_c3 g2 − f_c2 b2 + η̄(f_c3 a2 + f_c1 g2 − f_c1 f_c2 a2 − b2)   a2 f_c2 − g2   B d
@@ -105,8 +107,11 @@ class NormClaim final : public ConstantClaim {
   NormClaim(const NormClaim&) = delete;
   NormClaim& operator=(const NormClaim&) = delete;
 
-  /// Enclosure of the norm at the unit point u.
+  /// Enclosure of the norm at the unit point u (Arb: the reference of the tests).
   std::array<double, 2> at_unit_point(const std::array<double, 3>& u) const;
+  /// The engine's natural extension of the norm over `box`, in the arithmetic its confirm
+  /// uses: CGAL intervals (iv.hpp) for every kind but kFg, Arb balls for kFg (atan).
+  std::array<double, 2> enclose(const UnitBox& box) const;
 
   Confirmation confirm(const UnitBox& box, double bound, int max_depth,
                        std::size_t max_evaluations) const override;
