@@ -241,3 +241,58 @@ TEST_CASE("norm claims: a lowered bound is rejected on intervals", "[checker]") 
   CHECK_FALSE(pair[0].confirmed);
   CHECK(pair[1].refuted);
 }
+
+// κ of (24) (checker::Kappa) on intervals likewise: its face enclosure contains the Arb
+// reference at random points of random sub-boxes and at exact-input points, for the paper's
+// diagonal W_g and a full one (its cross terms), the rounding mode is restored after it, and
+// a lowered bound is rejected while one a little above the sampled top is confirmed.
+TEST_CASE("kappa claims: the interval engine encloses the Arb reference", "[checker]") {
+  const Setup s = setup();
+  const checker::UnitBox& box = s.box;
+  std::mt19937_64 rng(20261225);
+  auto unit = [&] { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); };
+  for (const checker::SymMat3& W :
+       {checker::SymMat3{1, 0, 0, 0.01, 0, 0.01}, checker::SymMat3{1, 0.1, 0.02, 0.5, 0.05, 0.3}}) {
+    const checker::Kappa kap(s.cp, W, s.sign, s.L);
+    REQUIRE(kap.end_reduction_valid());
+    double top = 0;
+    for (int e = 0; e < 2; ++e) {
+      INFO("end " << e);
+      for (int n = 0; n < 40; ++n) {
+        checker::UnitBox b = box;
+        for (std::size_t d = 0; d < 2; ++d) {
+          const double span = box.hi[d] - box.lo[d];
+          const double w = n < 20 ? span * std::ldexp(1.0, -n) : 0.0;
+          b.lo[d] = box.lo[d] + unit() * (span - w);
+          b.hi[d] = b.lo[d] + w;
+        }
+        const std::array<double, 2> enc = kap.enclose(b, e);
+        for (int m = 0; m < 4; ++m) {
+          const double u1 = b.lo[0] + unit() * (b.hi[0] - b.lo[0]),
+                       u2 = b.lo[1] + unit() * (b.hi[1] - b.lo[1]);
+          const std::array<double, 2> ref = kap.at_unit_point(u1, u2, e);
+          INFO("box " << n << " point " << u1 << " " << u2);
+          CHECK(enc[0] <= ref[0]);
+          CHECK(ref[1] <= enc[1]);
+          top = std::max(top, ref[0]);
+        }
+      }
+      checker::UnitBox z;
+      z.lo = z.hi = {0.0, 0.0, 0.0};  // α = 0: sin, cos exact
+      const std::array<double, 2> enc = kap.enclose(z, e);
+      CHECK(CGAL::FPU_get_cw() == CGAL_FE_TONEAREST);
+      const std::array<double, 2> ref = kap.at_unit_point(0.0, 0.0, e);
+      CHECK(enc[0] <= ref[0]);
+      CHECK(ref[1] <= enc[1]);
+    }
+    REQUIRE(top > 0);
+    CHECK_FALSE(kap.confirm(box, top * (1 - 1e-6), 30, 1 << 16).confirmed);
+    const double c =
+        kap.at_unit_point(0.5 * (box.lo[0] + box.hi[0]), 0.5 * (box.lo[1] + box.hi[1]), 0)[0];
+    const checker::Confirmation r = kap.confirm(box, 0.5 * c, 30, 1 << 16);
+    CHECK(r.refuted);
+    CHECK(r.evaluations == 1);
+    CHECK(kap.confirm(box, top * 1.02, 30, 1 << 16).confirmed);
+    CHECK(CGAL::FPU_get_cw() == CGAL_FE_TONEAREST);
+  }
+}

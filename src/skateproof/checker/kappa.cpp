@@ -74,11 +74,13 @@ CaseConstsT<Iv> to_iv(const KConsts& k) {
   r.p1 = to_iv(k.p1), r.p2 = to_iv(k.p2), r.p3 = to_iv(k.p3);
   return r;
 }
+WConstsT<Iv> to_iv(const WConsts& w) {
+  return {to_iv(w.w11), to_iv(w.w12),     to_iv(w.w13),        to_iv(w.w22), to_iv(w.w23),
+          to_iv(w.w33), to_iv(w.w11_inv), w.positive_definite, w.diagonal};
+}
 ClassT<Iv> to_iv(const ClassBalls& c) {
   ClassT<Iv> r;
-  const WConsts& w = c.w;
-  r.w = {to_iv(w.w11), to_iv(w.w12),     to_iv(w.w13),        to_iv(w.w22), to_iv(w.w23),
-         to_iv(w.w33), to_iv(w.w11_inv), w.positive_definite, w.diagonal};
+  r.w = to_iv(c.w);
   r.M = to_iv(c.M), r.M3 = to_iv(c.M3), r.eta_dot = to_iv(c.eta_dot), r.K = to_iv(c.K);
   return r;
 }
@@ -160,10 +162,10 @@ struct Cof {
   }
 };
 
-template <class S>
-KParts<S> kparts(const S& s1, const S& c1, const S& s2, const S& c2, const Ball& eta,
-                 const KConsts& k, const WConsts& w, int sign, double L) {
-  return Cof<S, Ball>(s1, c1, s2, c2, eta, k, sign, L).kappa_parts(w);
+template <class S, class KC, class W>
+KParts<S> kparts(const S& s1, const S& c1, const S& s2, const S& c2, const ConstOf<S>& eta,
+                 const KC& k, const W& w, int sign, double L) {
+  return Cof<S, ConstOf<S>>(s1, c1, s2, c2, eta, k, sign, L).kappa_parts(w);
 }
 
 void sin_cos(const Ball& x, Ball& s, Ball& c) { arb_sin_cos(s.get(), c.get(), x.get(), kPrec); }
@@ -367,12 +369,41 @@ struct UnitMap {
 }  // namespace
 
 struct Kappa::Impl {
+  using ID2 = IvDualN<2>;
   KConsts k;
   WConsts w;
   bool valid = false;
   int sign = 1;
   double L = 0;
   Ball two_pi, eta[2];
+  // k, w, 2π and the two ends outward as intervals (the faces are evaluated on them).
+  CaseConstsT<Iv> ki{};
+  WConstsT<Iv> wi{};
+  Iv two_pi_i{0.0}, eta_i[2]{Iv(0.0), Iv(0.0)};
+
+  // sin, cos of α1, α2 over [lo, hi] (a point where lo = hi): Arb, converted outward (so
+  // never inside an IvRounding scope).
+  std::array<Iv, 4> sc(const std::array<double, 2>& lo, const std::array<double, 2>& hi) const {
+    Ball s1, c1, s2, c2;
+    sin_cos(two_pi * (lo[0] == hi[0] ? Ball(lo[0]) : interval(lo[0], hi[0])), s1, c1);
+    sin_cos(two_pi * (lo[1] == hi[1] ? Ball(lo[1]) : interval(lo[1], hi[1])), s2, c2);
+    return {to_iv(s1), to_iv(c1), to_iv(s2), to_iv(c2)};
+  }
+  KParts<Iv> parts(const std::array<Iv, 4>& x, int e) const {
+    return kparts<Iv>(x[0], x[1], x[2], x[3], eta_i[e], ki, wi, sign, L);
+  }
+  // κ = (sqrt((W⁻¹)₁₁ q) + |c1|)/2 over intervals.
+  Iv kappa_of(const KParts<Iv>& v) const {
+    return (CGAL::sqrt(wi.w11_inv * v.q) + CGAL::abs(v.x0)) / Iv(2.0);
+  }
+  // The natural extension of κ over the α box at the end e.
+  std::array<double, 2> enclose(const std::array<double, 2>& lo, const std::array<double, 2>& hi,
+                                int e) const {
+    const std::array<Iv, 4> x = sc(lo, hi);
+    const IvRounding scope;
+    const Iv kap = kappa_of(parts(x, e));
+    return {checker::lo(kap), up(kap)};
+  }
 
   KParts<Ball> at_point(double u1, double u2, int e) const {
     Ball s1, c1, s2, c2;
@@ -389,7 +420,9 @@ struct Kappa::Impl {
   };
 
   // Upper bound of κ on the α box [lo, hi] (unit coordinates) at the η̄ end e: the better of
-  // the natural extension and the mean-value form at the centre, for q and c1 each.
+  // the natural extension and the mean-value form at the centre, for q and c1 each. In
+  // intervals (iv.hpp) on Arb's sin, cos converted outward; κ's upper end from the upper
+  // ends of q and |c1| in Arb (kappa_upper), outside the rounding scope.
   Face face(const std::array<double, 2>& lo, const std::array<double, 2>& hi, int e,
             double bound) const {
     Face out;
@@ -399,42 +432,42 @@ struct Kappa::Impl {
       rad[d] = 0.5 * (hi[d] - lo[d]);
     }
     out.widest = rad[1] > rad[0] ? 1 : 0;
-    Ball s1, c1, s2, c2;
-    sin_cos(two_pi * interval(lo[0], hi[0]), s1, c1);
-    sin_cos(two_pi * interval(lo[1], hi[1]), s2, c2);
-    // The natural extension over balls first: the duals' value parts are the same ball
-    // operations, so where it suffices their gradient cannot change the verdict.
-    const KParts<Ball> nb = kparts<Ball>(s1, c1, s2, c2, eta[e], k, w, sign, L);
-    double q_up = upper_of(nb.q, 1), x_up = upper_abs_d(nb.x0);
+    const std::array<Iv, 4> x = sc(lo, hi);
+    std::optional<IvRounding> scope;
+    scope.emplace();
+    // The natural extension first: the duals' value parts are the same operations, so where
+    // it suffices their gradient cannot change the verdict.
+    const KParts<Iv> nb = parts(x, e);
+    double q_up = up(nb.q), x_up = abs_up(nb.x0);
+    scope.reset();
     out.upper = kappa_upper(q_up, x_up, w);
     if (out.upper <= bound) return out;
-    const Ball z;
-    const D2 ds1{s1, {c1, z}, 1u}, dc1{c1, {-s1, z}, 1u}, ds2{s2, {z, c2}, 2u},
-        dc2{c2, {z, -s2}, 2u};  // each of one variable (DualN::nz)
-    const KParts<D2> nat = kparts<D2>(ds1, dc1, ds2, dc2, eta[e], k, w, sign, L);
+    const std::array<Iv, 4> xm = sc(mid, mid);
+    scope.emplace();
+    const Iv z(0.0);
+    const ID2 ds1{x[0], {x[1], z}, 1u}, dc1{x[1], {-x[0], z}, 1u}, ds2{x[2], {z, x[3]}, 2u},
+        dc2{x[3], {z, -x[2]}, 2u};  // each of one variable (IvDualN::nz)
+    const KParts<ID2> nat = kparts<ID2>(ds1, dc1, ds2, dc2, eta_i[e], ki, wi, sign, L);
     // Mean-value form about the centre m: f(X) ⊂ f(m) + Σ ∇f(X)_d · 2π[−r_d, r_d].
-    const KParts<Ball> cm = at_point(mid[0], mid[1], e);
-    {
-      // κ(m) from below: a claim under it is false.
-      Ball ax;
-      arb_abs(ax.get(), cm.x0.get());
-      const double kap = lower_of((sqrt(w.w11_inv * cm.q) + ax) / Ball(2.0), 1);
-      if (kap > bound) {
-        out.refuted = true;
-        out.u1 = mid[0];
-        out.u2 = mid[1];
-        out.value = kap;
-        return out;
-      }
+    const KParts<Iv> cm = parts(xm, e);
+    // κ(m) from below: a claim under it is false.
+    const double kap = checker::lo(kappa_of(cm));
+    if (kap > bound) {
+      out.refuted = true;
+      out.u1 = mid[0];
+      out.u2 = mid[1];
+      out.value = kap;
+      return out;
     }
-    Ball q_mv = cm.q, x_mv = cm.x0;
-    for (int d = 0; d < 2; ++d) {
-      const Ball delta = zero_pm(two_pi * Ball(rad[d]));
-      q_mv = q_mv + nat.q.d[static_cast<std::size_t>(d)] * delta;
-      x_mv = x_mv + nat.x0.d[static_cast<std::size_t>(d)] * delta;
+    Iv q_mv = cm.q, x_mv = cm.x0;
+    for (std::size_t d = 0; d < 2; ++d) {
+      const Iv delta = zero_pm(two_pi_i, rad[d]);
+      q_mv = q_mv + nat.q.d[d] * delta;
+      x_mv = x_mv + nat.x0.d[d] * delta;
     }
-    q_up = std::min(q_up, upper_of(q_mv, 1));
-    x_up = std::min(x_up, upper_abs_d(x_mv));
+    q_up = std::min(q_up, up(q_mv));
+    x_up = std::min(x_up, abs_up(x_mv));
+    scope.reset();
     out.upper = std::min(out.upper, kappa_upper(q_up, x_up, w));
     return out;
   }
@@ -487,6 +520,11 @@ Kappa::Kappa(const CaseParams& p, const SymMat3& W, int det_sign, double L) : im
   arb_mul_2exp_si(impl_->two_pi.get(), impl_->two_pi.get(), 1);
   impl_->eta[0] = Ball(p.eta_lo);
   impl_->eta[1] = Ball(p.eta_hi);
+  impl_->ki = to_iv(impl_->k);
+  impl_->wi = to_iv(w);
+  impl_->two_pi_i = to_iv(impl_->two_pi);
+  impl_->eta_i[0] = to_iv(impl_->eta[0]);
+  impl_->eta_i[1] = to_iv(impl_->eta[1]);
 }
 
 Kappa::~Kappa() { delete impl_; }
@@ -499,6 +537,10 @@ std::array<double, 2> Kappa::at_unit_point(double u1, double u2, int e) const {
   arb_abs(ax.get(), v.x0.get());
   const Ball kap = (sqrt(impl_->w.w11_inv * v.q) + ax) / Ball(2.0);
   return {lower_of(kap, 1), upper_of(kap, 1)};
+}
+
+std::array<double, 2> Kappa::enclose(const UnitBox& box, int e) const {
+  return impl_->enclose({box.lo[0], box.lo[1]}, {box.hi[0], box.hi[1]}, e);
 }
 
 Confirmation Kappa::confirm(const UnitBox& box, double bound, int max_depth,

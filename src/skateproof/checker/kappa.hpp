@@ -44,8 +44,12 @@ class Kappa final : public ConstantClaim {
   /// the end reduction holds. Nothing else may be confirmed otherwise.
   bool end_reduction_valid() const;
 
-  /// Enclosure of κ at α = 2π(u1, u2), η̄ at the end e (0: lo, 1: hi).
+  /// Enclosure of κ at α = 2π(u1, u2), η̄ at the end e (0: lo, 1: hi) (Arb: the reference
+  /// of the tests).
   std::array<double, 2> at_unit_point(double u1, double u2, int e) const;
+  /// The natural extension of κ over the α box of `box` at the end e, in the arithmetic
+  /// confirm uses (CGAL intervals, iv.hpp, on Arb's sin and cos converted outward).
+  std::array<double, 2> enclose(const UnitBox& box, int e) const;
 
   /// Confirms κ ≤ bound on the α box of `box` (its η̄ part is ignored: the whole range),
   /// bisecting in α only; an evaluation is one α box at one η̄ end.
