@@ -11,6 +11,7 @@
 
 #include "skateproof/io/files.hpp"
 #include "skateproof/io/process.hpp"
+#include "skateproof/sim/gnuplot.hpp"
 
 namespace skateproof::sim {
 namespace {
@@ -92,31 +93,6 @@ int col(const std::string& name) {
 
 std::string using_cols(const char* a, const char* b) {
   return "using " + std::to_string(col(a)) + ":" + std::to_string(col(b));
-}
-
-// A gnuplot single-quoted string: '' is a quote; control characters become spaces.
-std::string gp_string(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) {
-    if (c == '\'')
-      o += "''";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      o += ' ';
-    else
-      o += c;
-  }
-  return o + "'";
-}
-
-// The event lines of the time plots: the chart's breakpoints dashed orange, the mode switches
-// solid purple, both apart from the faint solid grid.
-constexpr const char* kBreakStyle = "dt (10,6) lw 1.5 lc rgb '#d95f02'";
-constexpr const char* kSwitchStyle = "lw 2 lc rgb '#7570b3'";
-
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
-  return b;
 }
 
 // The phase [p.t0, p.t1) of a sample: a left-limit row at t1 belongs to it, a right-limit row
@@ -279,9 +255,9 @@ nlohmann::ordered_json summary_json(const Scenario& sc, const SimResult& r) {
 }
 
 std::string plot_script(const Scenario& sc, const SimResult& r) {
-  const std::string file = sc.source.substr(sc.source.find_last_of('/') + 1);
-  std::string what = sc.description.empty() ? file : sc.description + " (" + file + ")";
-  if (r.t_final < sc.t_end) what += ", t in [" + num(sc.t_start) + ", " + num(r.t_final) + "] s";
+  using gnuplot::num;
+  using gnuplot::quote;
+  const std::string what = gnuplot::what(sc, r.t_final);
   const bool saturating = std::isfinite(sc.control.tau_max);
   const std::string fig = saturating ? "Fig. 4" : "Fig. 3";
   // The file names name the paper's figure: fig2_reference, fig3a_trajectory ... (fig4* under
@@ -292,54 +268,13 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
      << "# Columns of timeseries.csv: docs/simulate-csv.md. At each jump of the reference chart\n"
      << "# or of the (eps1, eps3, mu) mode there are two rows at the same t (side -1, +1), so\n"
      << "# the lines draw the jump of the controls as a vertical segment.\n"
-     << "# Text is UTF-8 (Greek letters as in the paper), printed as written (noenhanced).\n"
-     << "set encoding utf8\nset datafile separator ','\n"
-     << "set grid lt 1 lw 0.5 lc rgb '#d0d0d0'  # faint and solid: apart from the event lines\n"
-     << "set key tmargin horizontal box  # above the data, under the title: it hides no curve\n"
-     << "set offsets 0, 0, graph 0.06, graph 0.06  # no curve on the frame (e.g. ±τ_max)\n"
-     << "set lmargin 12  # the same left edge for both panels of a two-panel figure\n";
-  // Breakpoints of the chart (dashed orange) and the (eps1, eps3, mu) mode switches (solid
-  // purple), drawn on every time plot.
-  std::string marks;
-  for (double b : sc.reference.breakpoints())
-    if (b > sc.t_start && b <= r.t_final)
-      marks += "set arrow from " + num(b) + ", graph 0 to " + num(b) + ", graph 1 nohead " +
-               kBreakStyle + " back\n";
-  bool switches = false;
-  for (double b : sc.reference.threshold_crossings(sc.control.threshold))
-    if (b > sc.t_start && b <= r.t_final) {
-      switches = true;
-      marks += "set arrow from " + num(b) + ", graph 0 to " + num(b) + ", graph 1 nohead " +
-               kSwitchStyle + " back\n";
-    }
-  // Their key entries (gnuplot >= 5.2.6 keyentry), appended to the plot of each time plot.
-  std::string marks_key;
-  if (!marks.empty())
-    marks_key = std::string(", keyentry with lines ") + kBreakStyle +
-                " title 'breakpoint of the reference chart'";
-  if (switches)
-    marks_key += std::string(", keyentry with lines ") + kSwitchStyle +
-                 " title 'switch of the (ε1, ε3, μ) mode'";
+     << gnuplot::preamble();
+  const gnuplot::EventMarks marks = gnuplot::event_marks(sc, r.t_final);
   const std::string csv = "'timeseries.csv' ";
-  // The body's last plot command (the lower panel of a two-panel figure) gets the event keys.
-  const auto with_marks_key = [&marks_key](std::string body) {
-    const std::size_t at = body.rfind("\nplot ");
-    const std::size_t eol = body.find('\n', at + 1);
-    if (at != std::string::npos && eol != std::string::npos) body.insert(eol, marks_key);
-    return body;
-  };
   auto plot = [&](const std::string& name, const std::string& title, bool time_axis,
                   const std::string& body) {
-    for (const char* term : {"pngcairo size 1000,650 font ',12'", "svg size 1000,650 font ',12'"}) {
-      const bool png = term[0] == 'p';
-      // noenhanced after `set terminal`, which resets it: names with _ and ~ print as written.
-      gp << "\nset terminal " << term << "\nset termoption noenhanced\nset output '" << name
-         << (png ? ".png" : ".svg") << "'\nset title " << gp_string(title) << " . \"\\n\" . "
-         << gp_string(what) << "\nunset arrow\n"
-         << "set size noratio 1,1\nset origin 0,0\n"
-         << (time_axis ? marks : "") << (time_axis ? with_marks_key(body) : body)
-         << "unset multiplot\nunset output\n";
-    }
+    gp << gnuplot::figure(name, title, what, time_axis ? marks.arrows : "",
+                          time_axis ? gnuplot::with_key_on_last_plot(body, marks.key) : body);
   };
   plot("fig2_reference", "Fig. 2: reference frame trajectory (x_r, y_r)", false,
        "set size ratio -1\nset xlabel 'x_r (m)'\nset ylabel 'y_r (m)'\nplot " + csv +
@@ -382,7 +317,7 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
       body +=
           "set multiplot layout 2,1\nset size 1,0.4\nset origin 0,0.6\n"
           "set key below horizontal box  # the top panel has no x label\nset title " +
-          gp_string(title) + " . \"\\n\" . " + gp_string(what) + "\nunset xlabel\nplot " + csv +
+          quote(title) + " . \"\\n\" . " + quote(what) + "\nunset xlabel\nplot " + csv +
           using_cols("t", column) + line + ", full range: largest |" + label + "| " + num(top) +
           " " + unit + " at t = " + num(t_top) + " s'" + extra +
           "\nset size 1,0.6\nset origin 0,0\nunset title\nset xlabel 't (s)'\n"
@@ -397,7 +332,7 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
   std::string tau_extra;
   if (saturating)
     tau_extra = ", " + num(sc.control.tau_max) + " with lines dt 2 lw 1.5 lc rgb 'red' title " +
-                gp_string("±τ_max = " + num(sc.control.tau_max) + " N m") + ", " +
+                quote("±τ_max = " + num(sc.control.tau_max) + " N m") + ", " +
                 num(-sc.control.tau_max) + " with lines dt 2 lw 1.5 lc rgb 'red' notitle";
   spiky(
       stem + "d_torque", fig + "(d): torque τ_ψ applied to the momentum bar", "tau_psi", "τ_ψ",
@@ -408,6 +343,96 @@ std::string plot_script(const Scenario& sc, const SimResult& r) {
       [](const Sample& s) { return s.phi_dot; }, 0.1, "");
   return gp.str();
 }
+
+namespace gnuplot {
+
+std::string quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) {
+    if (c == '\'')
+      o += "''";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      o += ' ';
+    else
+      o += c;
+  }
+  return o + "'";
+}
+
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+std::string preamble() {
+  return "# Text is UTF-8 (Greek letters as in the paper), printed as written (noenhanced).\n"
+         "set encoding utf8\nset datafile separator ','\n"
+         "set grid lt 1 lw 0.5 lc rgb '#d0d0d0'  # faint and solid: apart from the event lines\n"
+         "set key tmargin horizontal box  # above the data, under the title: it hides no curve\n"
+         "set offsets 0, 0, graph 0.06, graph 0.06  # no curve on the frame (e.g. ±τ_max)\n"
+         "set lmargin 12  # the same left edge for both panels of a two-panel figure\n";
+}
+
+std::string what(const Scenario& sc, double t_reached) {
+  const std::string file = sc.source.substr(sc.source.find_last_of('/') + 1);
+  std::string w = sc.description.empty() ? file : sc.description + " (" + file + ")";
+  if (t_reached < sc.t_end) w += ", t in [" + num(sc.t_start) + ", " + num(t_reached) + "] s";
+  return w;
+}
+
+namespace {
+// The event lines of the time plots: the chart's breakpoints dashed orange, the mode switches
+// solid purple, both apart from the faint solid grid.
+constexpr const char* kBreakStyle = "dt (10,6) lw 1.5 lc rgb '#d95f02'";
+constexpr const char* kSwitchStyle = "lw 2 lc rgb '#7570b3'";
+}  // namespace
+
+EventMarks event_marks(const Scenario& sc, double t_reached) {
+  EventMarks m;
+  for (double b : sc.reference.breakpoints())
+    if (b > sc.t_start && b <= t_reached)
+      m.arrows += "set arrow from " + num(b) + ", graph 0 to " + num(b) + ", graph 1 nohead " +
+                  kBreakStyle + " back\n";
+  bool switches = false;
+  for (double b : sc.reference.threshold_crossings(sc.control.threshold))
+    if (b > sc.t_start && b <= t_reached) {
+      switches = true;
+      m.arrows += "set arrow from " + num(b) + ", graph 0 to " + num(b) + ", graph 1 nohead " +
+                  kSwitchStyle + " back\n";
+    }
+  // Their key entries (gnuplot >= 5.2.6 keyentry).
+  if (!m.arrows.empty())
+    m.key = std::string(", keyentry with lines ") + kBreakStyle +
+            " title 'breakpoint of the reference chart'";
+  if (switches)
+    m.key += std::string(", keyentry with lines ") + kSwitchStyle +
+             " title 'switch of the (ε1, ε3, μ) mode'";
+  return m;
+}
+
+std::string with_key_on_last_plot(std::string body, const std::string& key) {
+  const std::size_t at = body.rfind("\nplot ");
+  const std::size_t eol = body.find('\n', at + 1);
+  if (at != std::string::npos && eol != std::string::npos) body.insert(eol, key);
+  return body;
+}
+
+std::string figure(const std::string& name, const std::string& title, const std::string& what,
+                   const std::string& arrows, const std::string& body) {
+  std::string gp;
+  for (const char* term : {"pngcairo size 1000,650 font ',12'", "svg size 1000,650 font ',12'"}) {
+    const bool png = term[0] == 'p';
+    // noenhanced after `set terminal`, which resets it: names with _ and ~ print as written.
+    gp += std::string("\nset terminal ") + term + "\nset termoption noenhanced\nset output '" +
+          name + (png ? ".png" : ".svg") + "'\nset title " + quote(title) + " . \"\\n\" . " +
+          quote(what) + "\nunset arrow\n" + "set size noratio 1,1\nset origin 0,0\n" + arrows +
+          body + "unset multiplot\nunset output\n";
+  }
+  return gp;
+}
+
+}  // namespace gnuplot
 
 bool write_plots(const std::string& dir, const Scenario& sc, const SimResult& r) {
   io::write_file_atomic(dir + "/plots.gp", plot_script(sc, r));
