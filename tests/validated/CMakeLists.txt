@@ -16,3 +16,11 @@ add_test(NAME simulate:validated-refuses-physical
                  -P ${PROJECT_SOURCE_DIR}/checks/expect_exit.cmake)
 set_tests_properties(simulate:validated-short simulate:validated-refuses-physical PROPERTIES
                      LABELS "validated;interval" TIMEOUT 60)
+# What simulate --validated writes (validated/band.hpp): outward decimals (GMP), and the CSV of
+# a 0.02 s run on the Sec. V scenario on model (10) with the float run inside its band (~2 s).
+skateproof_test(validated_band_test SOURCES band_test.cpp
+                LIBS skateproof::validated skateproof::io PkgConfig::GMP LABELS "validated;interval;cli")
+target_compile_definitions(validated_band_test PRIVATE SKATEPROOF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SKATEPROOF_BINARY="$<TARGET_FILE:skateproof>"
+                           SKATEPROOF_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(validated_band_test skateproof)

@@ -1,7 +1,9 @@
-/// `skateproof simulate SCENARIO.toml [--out DIR] [--t-end T] [--no-plots] [--convergence]`:
+/// `skateproof simulate SCENARIO.toml [--out DIR] [--t-end T] [--no-plots] [--convergence]
+/// [--validated]`:
 /// runs the closed loop of Sec. V, writes DIR/timeseries.csv (docs/simulate-csv.md),
 /// DIR/summary.txt, DIR/summary.json (docs/formats-outputs.md#simulate) and the figures (Fig. 2,
-/// Figs. 3/4 (a)–(e)) as PNG and SVG with their gnuplot script, and prints the summary.
+/// Figs. 3/4 (a)–(e)) as PNG and SVG with their gnuplot script, and prints the summary; with
+/// --validated, DIR/enclosure.csv and the band figures instead (docs/validated.md).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -20,7 +22,7 @@
 #include "skateproof/sim/closed_loop.hpp"
 #include "skateproof/sim/output.hpp"
 #include "skateproof/sim/scenario.hpp"
-#include "skateproof/validated/closed_loop.hpp"
+#include "skateproof/validated/band.hpp"
 
 namespace {
 
@@ -84,29 +86,39 @@ namespace {
 
 // `simulate --validated` (docs/validated.md): the scenario's closed loop through the validated
 // integrator; prints the horizon reached (and why it stops), the pose width (widest of the x, y,
-// θ enclosures) at t = 5, 16, 26 when reached and at the end. Exit 0 when the whole horizon
-// is enclosed, 3 when the run stops early; a scenario the integrator does not cover is bad input.
-int simulate_validated(const skateproof::sim::Scenario& sc) {
+// θ enclosures) at t = 5, 16, 26 when reached and at the end, and writes OUT/enclosure.csv
+// (docs/simulate-csv.md#validated) and the band figures. Exit 0 when the whole horizon is
+// enclosed, 3 when the run stops early; a scenario the integrator does not cover is bad input.
+int simulate_validated(const skateproof::sim::Scenario& sc, const std::string& out, bool no_plots) {
   using namespace skateproof;
   if (const std::string why = validated::unsupported(sc); !why.empty())
     throw InputError(sc.source + ": plant: --validated: " + why);
+  io::prepare_output_dir(out);  // before any work
   const validated::Options o = validated::loop_options();
-  const auto pose = [](const validated::IVec<validated::kLoopDim>& x) {
-    return std::max({width(x[0]), width(x[1]), width(x[2])});
-  };
   std::size_t next = 0;
   const double marks[] = {5.0, 16.0, 26.0};
+  validated::BandSampler band(sc.t_start, sc.sample);
   const validated::LoopRun run = validated::validate_closed_loop(
       sc, sc.t_end, o, [&](const validated::StepEnclosure<validated::kLoopDim>& e) {
         for (; next < std::size(marks) && marks[next] <= e.t1; ++next)
           if (marks[next] >= e.t0)
             std::cout << "validated: pose width at t = " << marks[next]
-                      << " s: " << io::upper(pose(e.at(marks[next])), 3) << " m\n";
+                      << " s: " << io::upper(validated::pose_width(e.at(marks[next])), 3) << " m\n";
+        band.add(e);
       });
+  band.finish(run.t_reached);
   std::cout << "validated: " << run.n_steps << " steps, horizon " << run.t_reached << " of "
             << sc.t_end << " s" << (run.complete ? "" : " (stopped: " + run.stop_reason + ")")
-            << ", pose width at the end " << io::upper(pose(run.final.hull), 3) << " m, "
-            << run.seconds << " s\n";
+            << ", pose width at the end " << io::upper(validated::pose_width(run.final.hull), 3)
+            << " m, " << run.seconds << " s\n";
+  io::write_file_atomic(out + "/enclosure.csv", validated::band_csv(band.rows()));
+  const bool plotted = !no_plots && validated::write_band_plots(out, sc, run);
+  if (!no_plots && !plotted)
+    std::cerr << "skateproof simulate: gnuplot failed; the script is " << out << "/plots.gp\n";
+  cli::say_wrote(out, std::string("enclosure.csv") + (no_plots  ? ""
+                                                      : plotted ? ", plots.gp and the band "
+                                                                  "figures as PNG and SVG"
+                                                                : ", plots.gp"));
   return run.complete ? 0 : 3;
 }
 
@@ -128,7 +140,9 @@ void register_simulate(CLI::App& app) {
   auto no_plots = std::make_shared<bool>(false);
   auto t_end = std::make_shared<double>(0.0);
   sub->add_option("scenario", *scenario, "scenario TOML file")->required();
-  sub->add_option("--out", *out, "output folder (default out/sim/<stem of SCENARIO>)");
+  sub->add_option("--out", *out,
+                  "output folder (default out/sim/<stem of SCENARIO>, with --validated "
+                  "out/sim/<stem>-validated)");
   // Whether --t-end was given is its count, not a sentinel value: `--t-end nan` is a value,
   // refused below with the range (the range depends on the scenario's chart).
   CLI::Option* t_end_opt =
@@ -151,8 +165,10 @@ void register_simulate(CLI::App& app) {
                          sc.reference_path + ")");
       sc.t_end = *t_end;
     }
-    if (validated_flag()) return simulate_validated(sc);
-    if (out->empty()) *out = "out/sim/" + std::filesystem::path(*scenario).stem().string();
+    if (out->empty())
+      *out = "out/sim/" + std::filesystem::path(*scenario).stem().string() +
+             (validated_flag() ? "-validated" : "");
+    if (validated_flag()) return simulate_validated(sc, *out, *no_plots);
     io::prepare_output_dir(*out);  // and the output folder before any work
     sim::SimOptions opt;
     opt.breakpoint_rows = true;  // both one-sided rows at each jump (docs/simulate-csv.md)

@@ -35,9 +35,10 @@ EventMarks event_marks(const Scenario& sc, double t_reached);
 std::string with_key_on_last_plot(std::string body, const std::string& key);
 
 /// One figure written twice, NAME.png (pngcairo) and NAME.svg, 1000 × 650: the title
-/// line and the `what` line above the plot, then `arrows` and `body` (which ends with its plot
-/// commands).
+/// line, the `subtitle` line when not empty, and the `what` line above the plot, then `arrows`
+/// and `body` (which ends with its plot commands).
 std::string figure(const std::string& name, const std::string& title, const std::string& what,
-                   const std::string& arrows, const std::string& body);
+                   const std::string& arrows, const std::string& body,
+                   const std::string& subtitle = "");
 
 }  // namespace skateproof::sim::gnuplot

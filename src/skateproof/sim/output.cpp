@@ -419,15 +419,19 @@ std::string with_key_on_last_plot(std::string body, const std::string& key) {
 }
 
 std::string figure(const std::string& name, const std::string& title, const std::string& what,
-                   const std::string& arrows, const std::string& body) {
+                   const std::string& arrows, const std::string& body,
+                   const std::string& subtitle) {
+  const std::string lines = quote(title) + " . \"\\n\" . " +
+                            (subtitle.empty() ? "" : quote(subtitle) + " . \"\\n\" . ") +
+                            quote(what);
   std::string gp;
   for (const char* term : {"pngcairo size 1000,650 font ',12'", "svg size 1000,650 font ',12'"}) {
     const bool png = term[0] == 'p';
     // noenhanced after `set terminal`, which resets it: names with _ and ~ print as written.
     gp += std::string("\nset terminal ") + term + "\nset termoption noenhanced\nset output '" +
-          name + (png ? ".png" : ".svg") + "'\nset title " + quote(title) + " . \"\\n\" . " +
-          quote(what) + "\nunset arrow\n" + "set size noratio 1,1\nset origin 0,0\n" + arrows +
-          body + "unset multiplot\nunset output\n";
+          name + (png ? ".png" : ".svg") + "'\nset title " + lines + "\nunset arrow\n" +
+          "set size noratio 1,1\nset origin 0,0\n" + arrows + body +
+          "unset multiplot\nunset output\n";
   }
   return gp;
 }
