@@ -24,3 +24,10 @@ target_compile_definitions(validated_band_test PRIVATE SKATEPROOF_SOURCE_DIR="${
                            SKATEPROOF_BINARY="$<TARGET_FILE:skateproof>"
                            SKATEPROOF_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(validated_band_test skateproof)
+# simulate --validated with an --out that is a file: bad input before any work (exit 2, one line).
+add_test(NAME simulate:validated-bad-out
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=2
+                 "-DCMD=$<TARGET_FILE:skateproof>|simulate|${CMAKE_CURRENT_SOURCE_DIR}/section5-model10.toml|--validated|--out|${PROJECT_SOURCE_DIR}/data/examples/state.json"
+                 "-DMATCH=^[^\n]*state.json: --out: exists and is not a directory\n$"
+                 -P ${PROJECT_SOURCE_DIR}/checks/expect_exit.cmake)
+set_tests_properties(simulate:validated-bad-out PROPERTIES LABELS "validated;cli" TIMEOUT 60)

@@ -150,7 +150,8 @@ void register_simulate(CLI::App& app) {
                       "end time in s (default: the scenario's t_end; at most the chart's last t1)");
   sub->add_flag("--no-plots", *no_plots, "write the CSV and the summary only (no gnuplot)");
   sub->add_flag("--validated", validated_flag(),
-                "validated (interval) integration of model (10) instead (docs/validated.md)");
+                "validated (interval) integration of model (10) instead: writes enclosure.csv and "
+                "the band figures (docs/validated.md)");
   sub->add_flag("--convergence", *convergence,
                 "rerun at 100x tighter tolerances; name the worst state component and its "
                 "threshold (0.1 % of its range); exit 3 if it is not converged");

@@ -55,8 +55,10 @@ std::string band_csv_header() {
 
 std::string band_csv_row(const BandRow& r) {
   std::string s = io::shortest(r.t0) + "," + io::shortest(r.t1);
-  for (const Interval& q : r.q)
-    s += "," + io::lower(q.lower(), kDigits) + "," + io::upper(q.upper(), kDigits);
+  for (const Interval& q : r.q) {
+    const double lo = q.lower() == 0 ? 0.0 : q.lower();  // "0", not "-0"
+    s += "," + io::lower(lo, kDigits) + "," + io::upper(q.upper(), kDigits);
+  }
   return s + "," + io::upper(r.pose_width, kDigits);
 }
 
@@ -140,7 +142,7 @@ std::string band_plot_script(const sim::Scenario& sc, const LoopRun& run) {
   std::string what = sim::gnuplot::what(sc, run.t_reached);
   if (!run.complete) what += "; the validated run stopped there";
   const std::string proven =
-      "the band is a proven enclosure of every solution of model (10) from this initial state";
+      "band: a proven enclosure of all solutions of model (10) from this initial state";
   const sim::gnuplot::EventMarks marks = sim::gnuplot::event_marks(sc, run.t_reached);
   std::ostringstream gp;
   gp << "# gnuplot script written by skateproof simulate --validated; run from this folder:\n"
@@ -173,7 +175,7 @@ std::string band_plot_script(const sim::Scenario& sc, const LoopRun& run) {
               boxes(t_mid, "column(1)", "column(2)", g2, "red") + " title 'g̃2 (m)', " +
               boxes(t_mid, "column(1)", "column(2)", g3, "dark-green") + " title 'g̃3 (rad)'\n",
           marks.key),
-      proven + ", over each sample period (boxes)");
+      proven + " (a box per sample period)");
   gp << sim::gnuplot::figure(
       "pose_width", "Width of the validated enclosure of the pose (widest of x, y, θ), log scale",
       what, marks.arrows,
@@ -185,7 +187,7 @@ std::string band_plot_script(const sim::Scenario& sc, const LoopRun& run) {
               quote("pose width at the samples (m), rounded up") + "\n",
           marks.key) +
           "unset logscale y\nset format y '% h'\n",
-      "the band of Figs. 3(a), 3(b) is this wide: far below a pixel there");
+      "the width of the band of Figs. 3(a), 3(b), mostly far below a pixel there");
   return gp.str();
 }
 
