@@ -1,6 +1,6 @@
 // bench_verify CERTIFICATE [REPEATS] [THREADS]: wall time of the independent checker on a
-// certificate (the paper's certificate in under 1 s). Prints one line per run
-// and the median.
+// certificate (goal: the paper's certificate in under 0.5 s on one core). Prints one line per run
+// and the median, with the det and the Appendix records' box and evaluation counts.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -38,9 +38,11 @@ int main(int argc, char** argv) {
   std::sort(secs.begin(), secs.end());
   std::printf(
       "bench_verify %s: exit %d, %zu bytes, %zu cases, %zu boxes, %zu evaluations, %zu boxes "
-      "bisected, L = %a; threads %u; median %.4f s, min %.4f s over %d runs\n",
+      "bisected, L = %a; %zu Appendix records, %zu boxes, %zu evaluations, %zu boxes bisected; "
+      "threads %u; median %.4f s, min %.4f s over %d runs\n",
       argv[1], rep.exit_code, rep.bytes, rep.cases, rep.boxes, rep.evaluations, rep.bisected_boxes,
-      rep.L, opt.threads, secs[secs.size() / 2], secs.front(), repeats);
+      rep.L, rep.constants, rep.constant_boxes, rep.constant_evaluations, rep.constant_bisected,
+      opt.threads, secs[secs.size() / 2], secs.front(), repeats);
   if (rep.exit_code != 0) std::printf("reason: %s\n", rep.reason.c_str());
   return rep.exit_code;
 }
