@@ -189,6 +189,19 @@ def test_montecarlo_equals_cli(tmp_path):
     for name in ("summary.json", "runs.csv"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
     assert len(res.runs) == 4 and list(res.runs["index"]) == [0, 1, 2, 3]
+    # The refereeing columns are runs.csv's, run by run.
+    with open(tmp_path / "cli" / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    names = ("x4_tilde", "x5_tilde", "z_g", "g_tilde")
+    for run, row in zip(res.runs, rows):
+        assert int(row["run"]) == run["index"]
+        assert int(row["referee_levels"]) == run["referee_levels"]
+        assert int(row["referee_steps"]) == run["referee_steps"]
+        assert [row["verdict_" + n] for n in names] == list(run["verdict"])
+        for key in ("referee_ratio", "referee_error"):
+            for q, n in enumerate(names):
+                cell = row[key + "_" + n]
+                assert (np.isnan(run[key][q]) if cell == "" else float(cell) == run[key][q])
     again = skateproof.montecarlo(camp)  # a temporary folder
     assert again.summary == res.summary
     np.testing.assert_array_equal(again.runs["observed"], res.runs["observed"])

@@ -523,10 +523,15 @@ py::tuple montecarlo_py(const Text& text, const std::string& name, std::optional
   }
   if (write) write_outputs(out_dir, o.meta, o.exec.records, o.summary);
   py::list records;
-  for (const RunRecord& r : o.exec.records)
-    records.append(py::make_tuple(r.index, r.seed, to_string(r.status), r.observed, r.window_ratio,
-                                  r.window_violations, r.z_g_t1, r.z_xi_t1, r.steps, r.t_reached,
-                                  r.kinds));
+  for (const RunRecord& r : o.exec.records) {
+    py::tuple verdict(kQuantities);  // the one-letter codes of runs.csv's verdict_ columns
+    for (std::size_t q = 0; q < kQuantities; ++q)
+      verdict[q] = py::str(std::string(1, char(r.verdict[q])));
+    records.append(py::make_tuple(
+        r.index, r.seed, to_string(r.status), r.observed, r.window_ratio, r.window_violations,
+        r.z_g_t1, r.z_xi_t1, r.steps, r.t_reached, r.kinds, r.referee_levels, r.referee_steps,
+        to_string(r.referee_status), verdict, r.referee_ratio, r.referee_error));
+  }
   return py::make_tuple(to_py(o.summary), records, interrupted,
                         interrupted && code != 1 ? 3 : code);
 }

@@ -501,7 +501,9 @@ class MonteCarloResult(_collections.namedtuple("MonteCarloResult", "summary runs
 _RUNS_FIELDS = ([
     ("index", "i8"), ("seed", "u8"), ("status", "U10"), ("observed", "f8", (4,)),
     ("window_ratio", "f8", (4,)), ("window_violations", "u4"), ("z_g_t1", "f8"),
-    ("z_xi_t1", "f8"), ("steps", "i8"), ("t_reached", "f8"), ("kinds", "O")])
+    ("z_xi_t1", "f8"), ("steps", "i8"), ("t_reached", "f8"), ("kinds", "O"),
+    ("referee_levels", "i4"), ("referee_steps", "i8"), ("referee_status", "U10"),
+    ("verdict", "U1", (4,)), ("referee_ratio", "f8", (4,)), ("referee_error", "f8", (4,))])
 
 
 def montecarlo(campaign, runs=None, out=None, *, threads=None, resume=False, progress=None):
@@ -514,7 +516,9 @@ def montecarlo(campaign, runs=None, out=None, *, threads=None, resume=False, pro
     Each run is seeded from the campaign seed and its index: results do not depend on threads.
     Returns a :class:`MonteCarloResult` (summary, runs, exit_code): ``summary`` the dict of
     summary.json; ``exit_code`` the program's (1 a claimed bound violated, 3 runs missing or
-    stopped, else 0); ``runs`` a structured array (:data:`RUNS_DTYPE`; columns of ``observed`` and ``window_ratio`` in the
+    stopped, else 0); ``runs`` a structured array (:data:`RUNS_DTYPE`, runs.csv's columns; those of ``observed``,
+    ``window_ratio``, ``verdict`` (runs.csv's one-letter codes), ``referee_ratio`` and
+    ``referee_error`` in the
     order of :data:`QUANTITIES`: |x4~| 1/m, |x5~| m/s, |z_g| m, |g~| m). A bound is proven only
     when the summary's regime says so. Ctrl-C keeps the finished runs: Interrupted.result is
     the MonteCarloResult of them, and with ``out`` the same call with resume=True continues.
