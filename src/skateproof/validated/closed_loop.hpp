@@ -31,17 +31,17 @@ struct LoopRun {
 };
 
 /// The integrator's settings for the closed loop (simulate --validated, montecarlo --validated,
-/// bench_validated's defaults): order 14, Jacobian of order 5 (docs/validated.md has the
+/// bench_validated's defaults): order 14, Jacobian of order 9 (docs/validated.md has the
 /// measurements behind the choice), steps not kept (a long run streams them to on_step).
 inline Options loop_options() {
   Options o;
   o.order = 14;
   o.jacobian = Jacobian::kTaylor;
-  o.jacobian_order = 5;
+  o.jacobian_order = 9;
   o.keep_steps = false;
   return o;
 }
-/// "order 14, Jacobian order 5" of the options, for printed and JSON settings.
+/// "order 14, Jacobian order 9" of the options, for printed and JSON settings.
 std::string describe(const Options& o);
 
 /// Why the scenario cannot be integrated validated ("" when it can): a physical plant,
