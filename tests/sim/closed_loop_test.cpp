@@ -65,7 +65,8 @@ TEST_CASE("(34) along a nominal run: |z_xi| decays exactly at the rate of K_xi",
   }
 }
 
-TEST_CASE("autodiff x*-dot agrees with a 5-point finite difference along a trajectory", "[sim][slow]") {
+TEST_CASE("autodiff x*-dot agrees with a 5-point finite difference along a trajectory",
+          "[sim][slow]") {
   // A check only: ẋ* in the controller is autodiff. The trajectory around t0 is integrated
   // with fixed-step RK4 (δ = 1e-5 s, local error ~δ⁵: rounding-level), x* sampled at t0 ± h,
   // ± 2h with h = 1e-3 s. The 5-point difference has truncation h⁴ f⁽⁵⁾/30 and rounding
