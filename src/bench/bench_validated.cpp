@@ -14,7 +14,7 @@
 #include "skateproof/campaign/draw.hpp"
 #include "skateproof/campaign/spec.hpp"
 #include "skateproof/io/files.hpp"
-#include "skateproof/validated/closed_loop.hpp"
+#include "skateproof/validated/band.hpp"
 #include "guard.hpp"
 
 int main(int argc, char** argv) {
@@ -49,16 +49,13 @@ int main(int argc, char** argv) {
     }
     const double marks[] = {0.1, 0.5, 1.0, 5.0, 16.0, 26.0};
     std::size_t next = 0;
-    const auto pose_width = [](const validated::IVec<validated::kLoopDim>& x) {
-      return std::max({width(x[0]), width(x[1]), width(x[2])});
-    };
     const std::clock_t c0 = std::clock();
     const validated::LoopRun run = validated::validate_closed_loop(
         sc, t_end, o, [&](const validated::StepEnclosure<validated::kLoopDim>& e) {
           while (next < std::size(marks) && marks[next] <= e.t1) {
             if (marks[next] >= e.t0)
               std::printf("  t = %g: pose width %.3g (CPU %.1f s)\n", marks[next],
-                          pose_width(e.at(marks[next])),
+                          validated::pose_width(e.at(marks[next])),
                           double(std::clock() - c0) / CLOCKS_PER_SEC);
             ++next;
           }
@@ -73,7 +70,7 @@ int main(int argc, char** argv) {
         o.order, o.jacobian == validated::Jacobian::kTaylor ? "Taylor" : "first-order",
         o.jacobian == validated::Jacobian::kTaylor ? o.jacobian_order : 0, run.n_steps,
         run.t_reached, t_end, run.complete ? "" : ", stopped: ", run.stop_reason.c_str(),
-        pose_width(run.final.hull), run.final.max_width(), cpu);
+        validated::pose_width(run.final.hull), run.final.max_width(), cpu);
     return 0;
   });
 }

@@ -215,13 +215,11 @@ IMat<N> mat_mat(const IMat<N>& a, const IMat<N>& b) {
   return r;
 }
 
-/// An enclosure of Q⁻¹ from an approximate inverse p (for a nearly orthogonal Q, p = Qᵀ): with
-/// E = I − P Q, ‖E‖∞ < 1/2 gives Q⁻¹ = (I − E)⁻¹ P and ‖Q⁻¹ − P‖∞ ≤ ‖E‖∞ ‖P‖∞ / (1 − ‖E‖∞),
-/// which bounds every entry.
+/// An enclosure of Q⁻¹ for a nearly orthogonal Q: with P = Qᵀ and E = I − P Q, ‖E‖∞ < 1/2
+/// gives Q⁻¹ = (I − E)⁻¹ P and ‖Q⁻¹ − P‖∞ ≤ ‖E‖∞ ‖P‖∞ / (1 − ‖E‖∞), which bounds every entry.
 template <int N>
-std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q,
-                                         const Eigen::Matrix<double, N, N>& p) {
-  const IMat<N> Q = to_interval<N>(q), P = to_interval<N>(p);
+std::optional<IMat<N>> inverse_enclosure(const Eigen::Matrix<double, N, N>& q) {
+  const IMat<N> Q = to_interval<N>(q), P = to_interval<N>(q.transpose());
   const IMat<N> PQ = mat_mat<N>(P, Q);
   Interval e_norm(0.0), p_norm(0.0);
   for (int i = 0; i < N; ++i) {
@@ -506,7 +504,7 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
     for (int j = 0; j < N; ++j)
       Mm(i, j) = mid(M(i, j)) * (any_width ? rad(set.r[std::size_t(j)]) : 1.0);
   Eigen::Matrix<double, N, N> Q = detail::block_qr_frame<N>(J, Mm);
-  std::optional<detail::IMat<N>> Qinv = detail::inverse_enclosure<N>(Q, Q.transpose());
+  std::optional<detail::IMat<N>> Qinv = detail::inverse_enclosure<N>(Q);
   if (!Qinv) {  // Q far from orthogonal (cannot happen for Householder): the identity
     Q.setIdentity();
     Qinv = detail::to_interval<N>(Q);
