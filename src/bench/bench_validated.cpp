@@ -66,11 +66,11 @@ int main(int argc, char** argv) {
     std::printf(
         "validated Sec. V (model (10)), order %d, %s Jacobian (order %d): %ld steps, horizon %g of "
         "%g s%s%s; "
-        "pose width at the end %.3g, widest state %.3g; %.1f s CPU\n",
+        "pose width at the end %.3g, widest state %.3g; %.1f s CPU (tape %zu nodes)\n",
         o.order, o.jacobian == validated::Jacobian::kTaylor ? "Taylor" : "first-order",
         o.jacobian == validated::Jacobian::kTaylor ? o.jacobian_order : 0, run.n_steps,
         run.t_reached, t_end, run.complete ? "" : ", stopped: ", run.stop_reason.c_str(),
-        validated::pose_width(run.final.hull), run.final.max_width(), cpu);
+        validated::pose_width(run.final.hull), run.final.max_width(), cpu, run.tape_nodes);
     return 0;
   });
 }

@@ -163,3 +163,63 @@ TEST_CASE("tape: constants fold, dead nodes go, sin and cos of one operand share
       CHECK(n.b < int(&n - tape.nodes.data()));
     }
 }
+
+namespace {
+
+// The same field twice: written with repeated sub-expressions and the identities a · 1, a · 0,
+// a + 0, a − 0, 0 − a, a / 1 (as AD<1, TapeVar> and the controller's formulas produce them), and
+// written by hand with each sub-expression once and the identities removed.
+template <bool kShared>
+struct Twice {
+  template <class T>
+  void operator()(const T& t, const std::array<T, 3>& x, std::array<T, 3>& dx) const {
+    using std::cos;
+    using std::sin;
+    using std::tanh;
+    const T a = x[0], b = x[1], c = x[2];
+    if constexpr (!kShared) {
+      const T zero(0.0), one(1.0);
+      dx[0] = sin(a * b) * c + sin(a * b) * (a * b) + (a * b) * one + zero * c + (c - zero);
+      dx[1] = (a * b) / (1.0 + a * a) - (a * b) / (1.0 + a * a) * tanh(c) + tanh(c) / one +
+              (zero - cos(a * b)) + t * (a * b);
+      dx[2] = -(a * b) + (zero + c) * (a * b) - one * (c * c) + (c * c) * -1.0;
+    } else {
+      const T s = a * b, q = s / (1.0 + a * a), th = tanh(c), cc = c * c;
+      dx[0] = sin(s) * c + sin(s) * s + s + c;
+      dx[1] = q - q * th + th + -cos(s) + t * s;
+      dx[2] = -s + c * s - cc + -cc;
+    }
+  }
+};
+using Repeated = Twice<false>;
+using Shared = Twice<true>;
+
+}  // namespace
+
+TEST_CASE("tape: a repeated sub-expression and a · 1, a · 0, a + 0 are recorded once or not at all",
+          "[tape]") {
+  const Tape rep = skateproof::record_field<3>(Repeated{});
+  const Tape sh = skateproof::record_field<3>(Shared{});
+  CHECK(rep.nodes.size() == sh.nodes.size());
+  // The replay is the same recurrences on the same operands: bit for bit the shared field's.
+  const int K = 12;
+  const std::array<Interval, 3> x{Interval(0.3, 0.31), Interval(-0.7), Interval(0.45, 0.46)};
+  TaylorReplay<Interval> r1(rep), r2(sh);
+  r1.run(Interval(0.2), x, K);
+  r2.run(Interval(0.2), x, K);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k <= K; ++k) {
+      const Interval& u = r1.coefficients()[std::size_t(i)][std::size_t(k)];
+      const Interval& v = r2.coefficients()[std::size_t(i)][std::size_t(k)];
+      INFO("state " << i << ", order " << k << ": " << u << " and " << v);
+      CHECK(u.lower() == v.lower());
+      CHECK(u.upper() == v.upper());
+    }
+  // And both are the field's coefficients (Series<Interval> re-evaluating Repeated).
+  const auto ref =
+      skateproof::validated::solution_coefficients<3, Interval>(Repeated{}, Interval(0.2), x, K);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k <= K; ++k)
+      CHECK(overlap(r1.coefficients()[std::size_t(i)][std::size_t(k)],
+                    ref[std::size_t(i)][std::size_t(k)]));
+}

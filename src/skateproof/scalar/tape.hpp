@@ -17,15 +17,20 @@
 /// vector field f(t, x) is recorded once and replayed at any (t0, x0) on any coefficient type C
 /// (Interval, or AD<N, Interval> for the Jacobian of the Taylor map).
 ///
-/// Constants are folded when recording (their Interval enclosures: sound), sin and cos of one
-/// operand share one node pair, and nodes no output depends on are dropped.
+/// Constants are folded when recording (their Interval enclosures: sound), an operation on the
+/// same operands is recorded once (common sub-expressions), a + 0, a · 1, a · (−1) and a · 0
+/// are recorded as a, a, −a and 0 (exact for every real a, in every coefficient type), sin and
+/// cos of one operand share one node pair, and nodes no output depends on are dropped.
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "skateproof/scalar/autodiff.hpp"
@@ -87,17 +92,33 @@ class Tape {
     return int(nodes.size()) - 1;
   }
   int add_const(const Interval& c) {
+    const std::pair<std::uint64_t, std::uint64_t> key{bits(c.lower()), bits(c.upper())};
+    const auto it = constants_.find(key);
+    if (it != constants_.end()) return it->second;
     const int i = add(Op::kConst);
     constant.back() = c;
+    constants_.emplace(key, i);
     return i;
   }
-  /// The (sin, cos) or (sinh, cosh) pair of node a, recorded once.
+  /// The node (op, a, b), recorded once: asked again, it returns the first one (common
+  /// subexpressions). The replay is the same recurrence on the same operands, so merging them
+  /// changes no coefficient, bit for bit.
+  int op(Op o, int a, int b = -1) {
+    const std::uint64_t key =
+        (std::uint64_t(o) << 58) | (std::uint64_t(a + 1) << 29) | std::uint64_t(b + 1);
+    const auto it = ops_.find(key);
+    if (it != ops_.end()) return it->second;
+    const int i = add(o, a, b);
+    ops_.emplace(key, i);
+    return i;
+  }
+  /// The (sin, cos), (sinh, cosh) or (tanh, 1 − tanh²) pair of node a, recorded once.
   int pair(Op op, int a) {
-    auto& m = op == Op::kSin ? sincos_ : sinhcosh_;
+    auto& m = op == Op::kSin ? sincos_ : op == Op::kSinh ? sinhcosh_ : tanh_;
     const auto it = m.find(a);
     if (it != m.end()) return it->second;
     const int i = add(op, a);
-    add(op == Op::kSin ? Op::kCos : Op::kCosh, a);
+    add(op == Op::kSin ? Op::kCos : op == Op::kSinh ? Op::kCosh : Op::kTanhD, a);
     m.emplace(a, i);
     return i;
   }
@@ -134,10 +155,25 @@ class Tape {
     constant = std::move(kept_c);
     sincos_.clear();
     sinhcosh_.clear();
+    tanh_.clear();
+    ops_.clear();
+    constants_.clear();
   }
 
  private:
-  std::unordered_map<int, int> sincos_, sinhcosh_;
+  static std::uint64_t bits(double v) {
+    std::uint64_t u;
+    std::memcpy(&u, &v, sizeof u);
+    return u;
+  }
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
+      return std::hash<std::uint64_t>{}(p.first * 0x9E3779B97F4A7C15ULL ^ p.second);
+    }
+  };
+  std::unordered_map<int, int> sincos_, sinhcosh_, tanh_;
+  std::unordered_map<std::uint64_t, int> ops_;
+  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, int, PairHash> constants_;
 };
 
 namespace tape_detail {
@@ -163,6 +199,12 @@ class TapeVar {
   int id() const { return id_; }
   bool is_const() const { return tape_detail::tape().is_const(id_); }
   const Interval& value() const { return tape_detail::tape().constant[std::size_t(id_)]; }
+  /// A constant that is exactly the point c: a + 0, a · 1 and a · (−1) are then recorded as a
+  /// and −a (exact in every coefficient type), and a · 0 as 0 (exact for every real a: the
+  /// derivative parts of constants in AD<1, TapeVar>).
+  bool is_exactly(double c) const {
+    return is_const() && value().lower() == c && value().upper() == c;
+  }
 
   TapeVar& operator+=(const TapeVar& b) { return *this = *this + b; }
   TapeVar& operator-=(const TapeVar& b) { return *this = *this - b; }
@@ -172,34 +214,44 @@ class TapeVar {
   friend TapeVar operator+(const TapeVar& a, const TapeVar& b) {
     Tape& t = tape_detail::tape();
     if (a.is_const() && b.is_const()) return TapeVar(a.value() + b.value());
-    if (b.is_const()) return node(t.add(Op::kAddC, a.id_, b.id_));
-    if (a.is_const()) return node(t.add(Op::kAddC, b.id_, a.id_));
-    return node(t.add(Op::kAdd, a.id_, b.id_));
+    if (b.is_exactly(0)) return a;
+    if (a.is_exactly(0)) return b;
+    if (b.is_const()) return node(t.op(Op::kAddC, a.id_, b.id_));
+    if (a.is_const()) return node(t.op(Op::kAddC, b.id_, a.id_));
+    return node(t.op(Op::kAdd, a.id_, b.id_));
   }
   friend TapeVar operator-(const TapeVar& a, const TapeVar& b) {
     Tape& t = tape_detail::tape();
     if (a.is_const() && b.is_const()) return TapeVar(a.value() - b.value());
-    if (b.is_const()) return node(t.add(Op::kAddC, a.id_, t.add_const(-b.value())));
-    if (a.is_const()) return node(t.add(Op::kCSub, b.id_, a.id_));
-    return node(t.add(Op::kSub, a.id_, b.id_));
+    if (b.is_exactly(0)) return a;
+    if (a.is_exactly(0)) return -b;
+    if (b.is_const()) return node(t.op(Op::kAddC, a.id_, t.add_const(-b.value())));
+    if (a.is_const()) return node(t.op(Op::kCSub, b.id_, a.id_));
+    return node(t.op(Op::kSub, a.id_, b.id_));
   }
   TapeVar operator-() const {
     if (is_const()) return TapeVar(-value());
-    return node(tape_detail::tape().add(Op::kNeg, id_));
+    return node(tape_detail::tape().op(Op::kNeg, id_));
   }
   friend TapeVar operator*(const TapeVar& a, const TapeVar& b) {
     Tape& t = tape_detail::tape();
     if (a.is_const() && b.is_const()) return TapeVar(a.value() * b.value());
-    if (b.is_const()) return node(t.add(Op::kMulC, a.id_, b.id_));
-    if (a.is_const()) return node(t.add(Op::kMulC, b.id_, a.id_));
-    if (a.id_ == b.id_) return node(t.add(Op::kSqr, a.id_));
-    return node(t.add(Op::kMul, a.id_, b.id_));
+    if (a.is_exactly(0) || b.is_exactly(0)) return TapeVar(0.0);
+    if (b.is_exactly(1)) return a;
+    if (a.is_exactly(1)) return b;
+    if (b.is_exactly(-1)) return -a;
+    if (a.is_exactly(-1)) return -b;
+    if (b.is_const()) return node(t.op(Op::kMulC, a.id_, b.id_));
+    if (a.is_const()) return node(t.op(Op::kMulC, b.id_, a.id_));
+    if (a.id_ == b.id_) return node(t.op(Op::kSqr, a.id_));
+    return node(t.op(Op::kMul, a.id_, b.id_));
   }
   friend TapeVar operator/(const TapeVar& a, const TapeVar& b) {
     Tape& t = tape_detail::tape();
     if (a.is_const() && b.is_const()) return TapeVar(a.value() / b.value());
-    if (b.is_const()) return node(t.add(Op::kDivC, a.id_, b.id_));
-    return node(t.add(Op::kDiv, a.id_, b.id_));
+    if (b.is_exactly(1)) return a;
+    if (b.is_const()) return node(t.op(Op::kDivC, a.id_, b.id_));
+    return node(t.op(Op::kDiv, a.id_, b.id_));
   }
   // Mixed with double constants, as the formulas write them.
   friend TapeVar operator+(const TapeVar& a, double c) { return a + TapeVar(c); }
@@ -220,7 +272,7 @@ class TapeVar {
 inline TapeVar sqr(const TapeVar& a) { return a * a; }
 inline TapeVar sqrt(const TapeVar& a) {
   if (a.is_const()) return TapeVar(sqrt(a.value()));
-  return TapeVar::node(tape_detail::tape().add(tape_detail::Op::kSqrt, a.id()));
+  return TapeVar::node(tape_detail::tape().op(tape_detail::Op::kSqrt, a.id()));
 }
 inline SinCos<TapeVar> sin_cos(const TapeVar& a) {
   if (a.is_const()) return {TapeVar(sin(a.value())), TapeVar(cos(a.value()))};
@@ -240,14 +292,12 @@ inline TapeVar sinh(const TapeVar& a) {
 inline TapeVar tanh(const TapeVar& a) {
   if (a.is_const()) return TapeVar(tanh(a.value()));
   Tape& t = tape_detail::tape();
-  const int i = t.add(tape_detail::Op::kTanh, a.id());
-  t.add(tape_detail::Op::kTanhD, a.id());
-  return TapeVar::node(i);
+  return TapeVar::node(t.pair(tape_detail::Op::kTanh, a.id()));
 }
 inline TapeVar atan(const TapeVar& a) {
   if (a.is_const()) return TapeVar(atan(a.value()));
   const TapeVar g = 1.0 / (1.0 + sqr(a));
-  return TapeVar::node(tape_detail::tape().add(tape_detail::Op::kAtan, a.id(), g.id()));
+  return TapeVar::node(tape_detail::tape().op(tape_detail::Op::kAtan, a.id(), g.id()));
 }
 
 /// Records f(t, x, dx) (N inputs and outputs) on this thread: the tape of a vector field.

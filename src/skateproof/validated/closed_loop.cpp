@@ -87,6 +87,7 @@ LoopRun validate_closed_loop(const sim::Scenario& sc, double t_end, const Option
   lr.complete = run.complete;
   lr.stop_reason = run.stop_reason;
   lr.final = run.final;
+  lr.tape_nodes = run.tape_nodes;
   lr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   return lr;
 }

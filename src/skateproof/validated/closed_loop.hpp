@@ -28,6 +28,7 @@ struct LoopRun {
   std::string stop_reason;  // empty when complete
   LohnerSet<kLoopDim> final;
   double seconds = 0;
+  std::size_t tape_nodes = 0;  // the largest segment tape's node count
 };
 
 /// The integrator's settings for the closed loop (simulate --validated, montecarlo --validated,

@@ -547,6 +547,7 @@ struct Run {
   double t_reached = 0;
   bool complete = false;
   std::string stop_reason;  // empty when complete
+  std::size_t tape_nodes = 0;  // the largest segment tape's node count
 };
 
 /// A check of each step before it is accepted: "" accepts it, a reason rejects it (the run
@@ -578,7 +579,10 @@ Run<N> integrate(const FieldAt& f_at, double t0, double t1, LohnerSet<N> set, co
       const LohnerSet<N> before = set;
       std::variant<StepEnclosure<N>, StepFailure> s;
       try {
-        if (!tape) tape = record_field<N>(f_at(0.5 * (t + b)));
+        if (!tape) {
+          tape = record_field<N>(f_at(0.5 * (t + b)));
+          run.tape_nodes = std::max(run.tape_nodes, tape->nodes.size());
+        }
         s = lohner_step_tape<N>(*tape, t, b, set, o);
       } catch (const std::exception& e) {  // a NaN bound or an empty interval
         s = StepFailure{std::string("interval evaluation failed: ") + e.what()};
