@@ -546,7 +546,7 @@ struct Run {
   LohnerSet<N> final;
   double t_reached = 0;
   bool complete = false;
-  std::string stop_reason;  // empty when complete
+  std::string stop_reason;     // empty when complete
   std::size_t tape_nodes = 0;  // the largest segment tape's node count
 };
 
