@@ -104,6 +104,8 @@ class Tape {
   /// subexpressions). The replay is the same recurrence on the same operands, so merging them
   /// changes no coefficient, bit for bit.
   int op(Op o, int a, int b = -1) {
+    if (a + 1 >= (1 << 29) || b + 1 >= (1 << 29))  // the key holds 29 bits per operand
+      throw std::length_error("tape: more than 2^29 nodes");
     const std::uint64_t key =
         (std::uint64_t(o) << 58) | (std::uint64_t(a + 1) << 29) | std::uint64_t(b + 1);
     const auto it = ops_.find(key);
