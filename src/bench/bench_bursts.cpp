@@ -1,0 +1,69 @@
+/// Benchmark: what the first N runs of a campaign ask of a validated integrator (docs/validated.md,
+/// "Why a 30 s validated run is out of reach"). For each run, on the float integrator at the
+/// campaign's tolerances: the steps to t_end and their CPU time; on samples 1 ms apart, the
+/// largest |β̇|, |u1|, |u2| and the time spent with |β̇| > 500 rad/s; and over the run, the
+/// smallest singular value of B_ξ (31) and the smallest denominator z_ξᵀ B_ξ W_ξ⁻¹ B_ξᵀ z_ξ + ε_ξ
+/// of (33). Near z_ξ = 0 the denominator is ε_ξ and (33) applies B_ξ⁻¹ ε_ξ / ε_ξ = B_ξ⁻¹, of norm
+/// 1 / σ_min(B_ξ), to K_ξ z_ξ + q_ξ: that is where β̇ reaches 10⁴–10⁵ rad/s.
+/// Usage: bench_bursts CAMPAIGN.toml [N] (default 20, the runs `montecarlo --validated 20` takes).
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+#include "skateproof/campaign/draw.hpp"
+#include "skateproof/campaign/spec.hpp"
+#include "skateproof/sim/closed_loop.hpp"
+#include "guard.hpp"
+
+int main(int argc, char** argv) {
+  using namespace skateproof;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s CAMPAIGN.toml [N]\n", argv[0]);
+    return 2;
+  }
+  return bench::guarded(argv[0], [&] {
+    const campaign::Campaign c = campaign::load_campaign(argv[1]);
+    const long n = std::min(argc > 2 ? std::stol(argv[2]) : 20L, c.runs);
+    long total_steps = 0;
+    double total_cpu = 0, total_fast = 0;
+    for (long k = 0; k < n; ++k) {
+      sim::Scenario sc = campaign::make_scenario(c, campaign::draw_run(c, k));
+      const Eigen::Matrix3d W_inv = sc.control.W_xi.inverse();
+      sc.sample = 1e-3;
+      double beta_max = 0, t_beta = 0, u1_max = 0, u2_max = 0, fast = 0;
+      double sigma_min = std::numeric_limits<double>::infinity(), den_min = sigma_min;
+      sim::SimOptions o;
+      o.max_steps = c.max_steps;
+      o.observe = [&](const sim::Regime& reg, const sim::SimVector& y, double t, int) {
+        const ControlEval ce = sim::control_at(sc, reg, y, t);
+        const Eigen::Matrix3d B = ce.s2.B_xi;
+        const Eigen::Vector3d z = ce.s2.z_xi, v = ce.s2.v_xi;
+        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(B).singularValues();
+        sigma_min = std::min(sigma_min, sv.minCoeff());
+        den_min = std::min(den_min, z.dot(B * W_inv * B.transpose() * z) + sc.control.eps_xi);
+        if (std::fabs(v(2)) > beta_max) beta_max = std::fabs(v(2)), t_beta = t;
+        if (std::fabs(v(2)) > 500) fast += 1e-3;
+        u1_max = std::max(u1_max, std::fabs(v(0)));
+        u2_max = std::max(u2_max, std::fabs(v(1)));
+      };
+      const std::clock_t c0 = std::clock();
+      const sim::SimResult r = sim::simulate(sc, o);
+      const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+      total_steps += r.stats.steps;
+      total_cpu += cpu;
+      total_fast += fast;
+      std::printf(
+          "run %2ld: %7ld float steps (%.2f s CPU, with the samples); max |beta_dot| %.3g rad/s at "
+          "t = %.3f s; %.2f s with |beta_dot| > 500; max |u1| %.3g, |u2| %.3g; min sigma(B_xi) "
+          "%.4g; min denominator of (33) %.4g\n",
+          k, r.stats.steps, cpu, beta_max, t_beta, fast, u1_max, u2_max, sigma_min, den_min);
+    }
+    std::printf("%ld runs: %ld float steps in all, %.1f s CPU; %.1f s with |beta_dot| > 500\n", n,
+                total_steps, total_cpu, total_fast);
+    return 0;
+  });
+}
