@@ -17,5 +17,5 @@ skateproof_bench(bench_mpi skateproof::campaign skateproof::dist)
 skateproof_bench(bench_bounds skateproof::appendix)
 # bench_validated [T_END [ORDER [taylor|first]]]: docs/validated.md's figures.
 skateproof_bench(bench_validated skateproof::validated skateproof::campaign skateproof::io)
-# bench_bursts CAMPAIGN.toml [N]: the inputs a campaign's runs ask for (docs/validated.md).
-skateproof_bench(bench_bursts skateproof::campaign)
+# bench_bursts CAMPAIGN.toml [N [--series]]: the inputs a campaign's runs ask for (docs/validated.md).
+skateproof_bench(bench_bursts skateproof::campaign skateproof::validated)

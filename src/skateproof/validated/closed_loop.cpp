@@ -36,6 +36,20 @@ bool mode_holds(const sim::Scenario& sc, const sim::Regime& r, double t0, double
 
 }  // namespace
 
+Tape loop_tape(const sim::Scenario& sc, const sim::Regime& r) {
+  LoopField f;
+  f.sc = &sc;
+  f.regime = r;
+  return record_field<kLoopDim>(f);
+}
+
+std::vector<double> loop_breakpoints(const sim::Scenario& sc) {
+  std::vector<double> breaks = sc.reference.breakpoints();
+  const auto sw = sc.reference.threshold_crossings(sc.control.threshold);
+  breaks.insert(breaks.end(), sw.begin(), sw.end());
+  return breaks;
+}
+
 std::string describe(const Options& o) {
   const int p = o.jacobian == Jacobian::kFirstOrder ? 0
                 : o.jacobian_order < 0              ? o.order - 1
@@ -59,9 +73,7 @@ LoopRun validate_closed_loop(const sim::Scenario& sc, double t_end, const Option
   if (const std::string why = unsupported(sc); !why.empty()) throw std::invalid_argument(why);
   const auto clock0 = std::chrono::steady_clock::now();
   // Steps restart at the chart's breakpoints and at the mode-switching instants.
-  std::vector<double> breaks = sc.reference.breakpoints();
-  const auto sw = sc.reference.threshold_crossings(sc.control.threshold);
-  breaks.insert(breaks.end(), sw.begin(), sw.end());
+  const std::vector<double> breaks = loop_breakpoints(sc);
   IVec<kLoopDim> box;
   for (int i = 0; i < kLoopDim; ++i) box[std::size_t(i)] = Interval(sc.initial(i));
   LoopField field;

@@ -49,6 +49,13 @@ std::string describe(const Options& o);
 /// friction, saturation.
 std::string unsupported(const sim::Scenario& sc);
 
+/// The closed loop of regime r recorded on the tape (the vector field validate_closed_loop
+/// integrates on a segment where r is in force).
+Tape loop_tape(const sim::Scenario& sc, const sim::Regime& r);
+/// The instants where the loop's field may change, so that a step restarts there: the chart's
+/// breakpoints and the mode-switching instants (unsorted).
+std::vector<double> loop_breakpoints(const sim::Scenario& sc);
+
 /// Validated run of the scenario's closed loop from its (point) initial state over
 /// [t_start, t_end]; `on_step` sees every step. Throws std::invalid_argument when
 /// unsupported(sc) is not empty.

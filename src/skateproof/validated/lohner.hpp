@@ -284,6 +284,23 @@ Eigen::Matrix<double, N, N> block_qr_frame(const IMat<N>& J, const Eigen::Matrix
 
 }  // namespace detail
 
+/// The step that point Taylor coefficients c_0..c_K (per state, from x̂) ask for, at most h: the
+/// last two terms of size tol, h = 0.8 (tol / max_i |c_k,i|)^{1/k} for k = K − 1, K (step 1 of
+/// lohner_step_tape, before the tests over the a-priori box; bench_bursts counts the steps of
+/// this rule alone). A choice of h, which needs no proof; an infinite coefficient gives 0, which
+/// the caller refuses.
+inline double series_step(const std::vector<std::vector<Interval>>& cp, int K, double tol,
+                          double h) {
+  for (int k : {K - 1, K}) {
+    double m = 0;
+    for (const auto& c : cp)
+      m = std::max(
+          m, std::max(std::fabs(c[std::size_t(k)].lower()), std::fabs(c[std::size_t(k)].upper())));
+    if (m > 0) h = std::min(h, 0.8 * std::pow(tol / m, 1.0 / k));
+  }
+  return h;
+}
+
 /// One validated step from (t0, set) to some t1 ≤ t_limit (a breakpoint, t_end; t1 = t_limit
 /// exactly when the step reaches it), the vector field given by its tape (scalar/tape.hpp): on
 /// success the set is advanced and the step's enclosures returned; on failure the set is
@@ -314,14 +331,7 @@ std::variant<StepEnclosure<N>, StepFailure> lohner_step_tape(const Tape& tape, d
   for (int i = 0; i < N; ++i) xc[std::size_t(i)] = Interval(set.center[std::size_t(i)]);
   rep.run(Interval(t0), xc, K, hook);
   const auto cp = rep.coefficients();
-  double h = std::min(o.h_max, t_limit - t0);
-  for (int k : {K - 1, K}) {
-    double m = 0;
-    for (const auto& c : cp)
-      m = std::max(
-          m, std::max(std::fabs(c[std::size_t(k)].lower()), std::fabs(c[std::size_t(k)].upper())));
-    if (m > 0) h = std::min(h, 0.8 * std::pow(o.tol / m, 1.0 / k));
-  }
+  double h = series_step(cp, K, o.tol, std::min(o.h_max, t_limit - t0));
   if (!(h > 0)) return StepFailure{"no step size (non-finite Taylor coefficients)"};
   const double h_taylor = h;
   // The remainder over the a-priori box asked for a smaller step last time: start near it.
