@@ -17,7 +17,10 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "skateproof/campaign/draw.hpp"
 #include "skateproof/campaign/spec.hpp"
