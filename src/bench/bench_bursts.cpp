@@ -1,7 +1,8 @@
 /// Benchmark: what the first N runs of a campaign ask of a validated integrator (docs/validated.md,
 /// "Why a 30 s validated run is out of reach"). For each run, on the float integrator at the
 /// campaign's tolerances: the steps to t_end and their CPU time; on samples 1 ms apart, the
-/// largest |β̇|, |u1|, |u2| and the time spent with |β̇| > 500 rad/s; and over the run, the
+/// largest |β̇|, |u1|, |u2| of (33) (before any saturation) and the time spent with |β̇| > 500
+/// rad/s; and over the run, the
 /// smallest singular value of B_ξ (31) and the smallest denominator z_ξᵀ B_ξ W_ξ⁻¹ B_ξᵀ z_ξ + ε_ξ
 /// of (33). Near z_ξ = 0 the denominator is ε_ξ and (33) applies B_ξ⁻¹ ε_ξ / ε_ξ = B_ξ⁻¹, of norm
 /// 1 / σ_min(B_ξ), to K_ξ z_ξ + q_ξ: that is where β̇ reaches 10⁴–10⁵ rad/s.
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   using namespace skateproof;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s CAMPAIGN.toml [N]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s CAMPAIGN.toml [N [--series]]\n", argv[0]);
     return 2;
   }
   return bench::guarded(argv[0], [&] {
@@ -119,10 +120,17 @@ int main(int argc, char** argv) {
           "t = %.3f s; %.2f s with |beta_dot| > 500; max |u1| %.3g, |u2| %.3g; min sigma(B_xi) "
           "%.4g; min denominator of (33) %.4g\n",
           k, r.stats.steps, cpu, beta_max, t_beta, fast, u1_max, u2_max, sigma_min, den_min);
+      if (r.stats.stopped)
+        std::printf("        the float run stopped at t = %g s (step budget): figures to there\n",
+                    r.t_final);
       if (series) {
         const std::clock_t s0 = std::clock();
         const long ns = series_steps(sc, c.t_end);
         const double scpu = double(std::clock() - s0) / CLOCKS_PER_SEC;
+        if (ns < 0) {
+          std::printf("        the point series gave no step size (a coefficient not finite)\n");
+          continue;
+        }
         total_series += ns;
         total_series_cpu += scpu;
         std::printf("        %ld point-series steps to %g s (%.1f s CPU, %.2f ms a step)\n", ns,
