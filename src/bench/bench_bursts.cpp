@@ -3,9 +3,9 @@
 /// campaign's tolerances: the steps to t_end and their CPU time; on samples 1 ms apart, the
 /// largest |β̇|, |u1|, |u2| of (33) (before any saturation) and the time spent with |β̇| > 500
 /// rad/s; and over the run, the
-/// smallest singular value of B_ξ (31) and the smallest denominator z_ξᵀ B_ξ W_ξ⁻¹ B_ξᵀ z_ξ + ε_ξ
-/// of (33). Near z_ξ = 0 the denominator is ε_ξ and (33) applies B_ξ⁻¹ ε_ξ / ε_ξ = B_ξ⁻¹, of norm
-/// 1 / σ_min(B_ξ), to K_ξ z_ξ + q_ξ: that is where β̇ reaches 10⁴–10⁵ rad/s.
+/// smallest singular value of B_ξ (31) and the smallest |z_ξ|. Near z_ξ = 0 the denominator of (33)
+/// is ε_ξ and (33) applies B_ξ⁻¹ ε_ξ / ε_ξ = B_ξ⁻¹, of norm 1 / σ_min(B_ξ), to K_ξ z_ξ + q_ξ: that
+/// is where β̇ reaches 10⁴–10⁵ rad/s.
 /// With --series, also the fewest steps the validated integrator could take on each run: a point
 /// Taylor integration (no enclosures) whose every step is the one its point series asks for
 /// (validated::series_step at loop_options()' order and tol), as if the tests over the a-priori
@@ -91,19 +91,17 @@ int main(int argc, char** argv) {
     double total_cpu = 0, total_fast = 0, total_series_cpu = 0;
     for (long k = 0; k < n; ++k) {
       sim::Scenario sc = campaign::make_scenario(c, campaign::draw_run(c, k));
-      const Eigen::Matrix3d W_inv = sc.control.W_xi.inverse();
       sc.sample = 1e-3;
       double beta_max = 0, t_beta = 0, u1_max = 0, u2_max = 0, fast = 0;
-      double sigma_min = std::numeric_limits<double>::infinity(), den_min = sigma_min;
+      double sigma_min = std::numeric_limits<double>::infinity(), z_min = sigma_min;
       sim::SimOptions o;
       o.max_steps = c.max_steps;
       o.observe = [&](const sim::Regime& reg, const sim::SimVector& y, double t, int) {
         const ControlEval ce = sim::control_at(sc, reg, y, t);
-        const Eigen::Matrix3d B = ce.s2.B_xi;
-        const Eigen::Vector3d z = ce.s2.z_xi, v = ce.s2.v_xi;
-        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(B).singularValues();
+        const Eigen::Vector3d v = ce.s2.v_xi;
+        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(ce.s2.B_xi).singularValues();
         sigma_min = std::min(sigma_min, sv.minCoeff());
-        den_min = std::min(den_min, z.dot(B * W_inv * B.transpose() * z) + sc.control.eps_xi);
+        z_min = std::min(z_min, ce.s2.z_xi.norm());
         if (std::fabs(v(2)) > beta_max) beta_max = std::fabs(v(2)), t_beta = t;
         if (std::fabs(v(2)) > 500) fast += 1e-3;
         u1_max = std::max(u1_max, std::fabs(v(0)));
@@ -118,8 +116,8 @@ int main(int argc, char** argv) {
       std::printf(
           "run %2ld: %7ld float steps (%.2f s CPU, with the samples); max |beta_dot| %.3g rad/s at "
           "t = %.3f s; %.2f s with |beta_dot| > 500; max |u1| %.3g, |u2| %.3g; min sigma(B_xi) "
-          "%.4g; min denominator of (33) %.4g\n",
-          k, r.stats.steps, cpu, beta_max, t_beta, fast, u1_max, u2_max, sigma_min, den_min);
+          "%.4g; min |z_xi| %.3g\n",
+          k, r.stats.steps, cpu, beta_max, t_beta, fast, u1_max, u2_max, sigma_min, z_min);
       if (r.stats.stopped)
         std::printf("        the float run stopped at t = %g s (step budget): figures to there\n",
                     r.t_final);

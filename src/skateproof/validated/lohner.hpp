@@ -293,9 +293,7 @@ inline double series_step(const std::vector<std::vector<Interval>>& cp, int K, d
                           double h) {
   for (int k : {K - 1, K}) {
     double m = 0;
-    for (const auto& c : cp)
-      m = std::max(
-          m, std::max(std::fabs(c[std::size_t(k)].lower()), std::fabs(c[std::size_t(k)].upper())));
+    for (const auto& c : cp) m = std::max(m, mag(c[std::size_t(k)]));
     if (m > 0) h = std::min(h, 0.8 * std::pow(tol / m, 1.0 / k));
   }
   return h;
